@@ -1,0 +1,39 @@
+# Every target that runs the project's tools depends on `venv`, which makes
+# .venv on first use and reinstalls into it whenever pyproject.toml changes.
+
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV).stamp
+
+.PHONY: venv check-examples test test-quick lint bench
+
+venv: $(STAMP)
+
+$(VENV)/pyvenv.cfg:
+	$(PYTHON) -m venv $(VENV)
+
+$(STAMP): pyproject.toml $(VENV)/pyvenv.cfg
+	$(BIN)/python -m pip install --disable-pip-version-check -e '.[dev]'
+	touch $@
+
+check-examples: venv
+	$(BIN)/frob-check list examples/
+
+test: venv
+	$(BIN)/python -m pytest -q
+
+test-quick: venv
+	$(BIN)/python -m pytest -q -m "not slow"
+
+lint: venv
+	$(BIN)/ruff check .
+	$(BIN)/mypy frob_spec checker runtime
+
+bench: venv
+	@set -e; found=0; \
+	for f in bench/bench_*.py; do \
+		[ -e "$$f" ] || continue; \
+		found=1; echo "== $$f"; $(BIN)/python "$$f"; \
+	done; \
+	[ $$found = 1 ] || echo "no benchmarks in bench/"

@@ -1,0 +1,86 @@
+"""The exceptions a spec author can meet, all under one base class.
+
+Each also inherits the builtin it refines (``ValueError``, ``TypeError``, ...), so
+callers that already catch the builtin keep working, and each carries the spec
+file and line it was raised for, so the CLI can print it without a traceback.
+"""
+
+from __future__ import annotations
+
+from frob_spec.source import SourceLoc
+
+__all__ = [
+    "FrobError",
+    "SpecError",
+    "SpecTypeError",
+    "ClockError",
+    "CapabilityError",
+    "EffectorDeclarationError",
+    "SymbolicBranchError",
+    "InstantaneousLoopError",
+    "TraceError",
+]
+
+
+class FrobError(Exception):
+    """Base class of every error this project raises on purpose.
+
+    Parameters
+    ----------
+    message:
+        What was wrong.
+    loc:
+        Where, in the spec (file and line); ``None`` when not tied to a spec line.
+    hint:
+        What to write or do instead.
+    """
+
+    def __init__(self, message: str, loc: SourceLoc | None = None, hint: str | None = None) -> None:
+        self.message = message
+        self.loc = loc
+        self.hint = hint
+        super().__init__(self.render())
+
+    def render(self) -> str:
+        """The message as a person reads it: ``file:line: message`` and the hint."""
+        where = f"{self.loc}: " if self.loc is not None else ""
+        text = f"{where}{self.message}"
+        if self.hint:
+            text += f"\n  hint: {self.hint}"
+        return text
+
+    def __str__(self) -> str:
+        return self.render()
+
+
+class SpecError(FrobError, ValueError):
+    """A spec is malformed: a construct used wrongly, a bad parameter."""
+
+
+class SpecTypeError(FrobError, TypeError):
+    """A spec passes the wrong kind of thing (a non-callable to ``lift``, a
+    non-task yielded from a task generator)."""
+
+
+class ClockError(SpecError):
+    """Events of two different clocks were combined pointwise."""
+
+
+class CapabilityError(SpecError):
+    """A spec needs a sensor or effector that the robot does not have."""
+
+
+class EffectorDeclarationError(SpecError):
+    """A controller writes an effector, or reads a sensor, it did not declare."""
+
+
+class SymbolicBranchError(FrobError, TypeError):
+    """Python ``if``/``while``/``and``/``or`` was used on a symbolic behavior."""
+
+
+class InstantaneousLoopError(SpecError):
+    """A chain of instantaneous tasks did not settle within the per-tick bound."""
+
+
+class TraceError(FrobError, ValueError):
+    """A trace file is malformed: wrong version, bad record, truncated."""

@@ -1,0 +1,222 @@
+"""Static inspection of a task: which sensors it reads and effectors it writes.
+
+Task generators are opaque until run, so this explorer *replays* them: each
+yielded task gets a stand-in result (:class:`Unknown`) that supports
+arithmetic and comparison, and a Python branch on it forks the exploration
+(the generator is replayed with the other decision). Recursion and loops are
+cut at a bound; the result says whether the exploration was complete.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from frob_spec.behavior import Behavior
+from frob_spec.capabilities import Effector, capability_of_sensor
+from frob_spec.controller import Controller
+from frob_spec.errors import FrobError
+from frob_spec.event import Event
+from frob_spec.node import Node
+from frob_spec.source import SourceLoc
+from frob_spec.task import Task
+from frob_spec.walk import iter_nodes
+
+__all__ = ["Unknown", "Requirements", "requirements"]
+
+
+class _Abandon(Exception):
+    """This replay cannot go on (the stand-in was used in a way it cannot model)."""
+
+
+class Unknown:
+    """A stand-in for a task result during exploration."""
+
+    def __init__(self, oracle: _Oracle) -> None:
+        self._oracle = oracle
+
+    def _same(self, *_: Any) -> Unknown:
+        return Unknown(self._oracle)
+
+    __add__ = __radd__ = __sub__ = __rsub__ = __mul__ = __rmul__ = _same
+    __truediv__ = __rtruediv__ = __floordiv__ = __mod__ = __pow__ = _same
+    __neg__ = __abs__ = __pos__ = _same
+    __lt__ = __le__ = __gt__ = __ge__ = _same
+    __eq__ = __ne__ = _same  # type: ignore[assignment]
+    __getitem__ = __getattr__ = _same  # type: ignore[assignment]
+    __call__ = _same
+    __hash__ = object.__hash__
+
+    def __bool__(self) -> bool:
+        return self._oracle.decide()
+
+    def __float__(self) -> float:
+        return 1.0
+
+    def __int__(self) -> int:
+        return 1
+
+    __index__ = __int__
+
+    def __iter__(self) -> Any:
+        raise _Abandon
+
+    def __len__(self) -> int:
+        raise _Abandon
+
+    def __repr__(self) -> str:
+        return "<result>"
+
+
+class _Oracle:
+    """Decisions for one replay: a prefix to follow, then False, noting branch points."""
+
+    def __init__(self, prefix: list[bool]) -> None:
+        self.prefix = prefix
+        self.taken: list[bool] = []
+
+    def decide(self) -> bool:
+        i = len(self.taken)
+        d = self.prefix[i] if i < len(self.prefix) else False
+        self.taken.append(d)
+        return d
+
+
+@dataclass
+class Requirements:
+    """What a task needs, as far as exploration could see."""
+
+    sensors: set[str] = field(default_factory=set)
+    effectors: set[Effector] = field(default_factory=set)
+    tasks: dict[str, SourceLoc] = field(default_factory=dict)
+    complete: bool = True
+    notes: list[str] = field(default_factory=list)
+
+    @property
+    def sensor_capabilities(self) -> set[str]:
+        return {c for c in (capability_of_sensor(s) for s in self.sensors) if c is not None}
+
+    @property
+    def effector_capabilities(self) -> set[str]:
+        return {e.capability for e in self.effectors}
+
+    def incomplete(self, why: str) -> None:
+        self.complete = False
+        if why not in self.notes:
+            self.notes.append(why)
+
+
+def requirements(t: Task, max_runs: int = 64, max_yields: int = 400,
+                 max_depth: int = 12) -> Requirements:
+    """Explore ``t`` and collect its sensors, effectors and subtasks."""
+    req = Requirements()
+    _Explorer(req, max_runs, max_yields, max_depth).task(t, 0)
+    return req
+
+
+class _Explorer:
+    def __init__(self, req: Requirements, max_runs: int, max_yields: int, max_depth: int) -> None:
+        self.req = req
+        self.max_runs, self.max_yields, self.max_depth = max_runs, max_yields, max_depth
+        self.seen_calls: set[tuple[int, str]] = set()
+        self.seen_nodes: set[int] = set()
+
+    def signals(self, *roots: Any) -> None:
+        for n in iter_nodes(*roots):
+            if n.op == "sensor" and isinstance(n, (Behavior, Event)):
+                self.req.sensors.add(n.data)
+
+    def controller(self, c: Controller | None) -> None:
+        if c is None:
+            return
+        self.req.effectors.update(c.writes)
+        self.signals(*c.writes.values())
+
+    def call(self, f: Callable[..., Any], *args: Any) -> Any:
+        try:
+            return f(*args)
+        except (_Abandon, FrobError, Exception):
+            self.req.incomplete("a function building a subtask could not be explored")
+            return None
+
+    def task(self, t: Any, depth: int) -> None:
+        if not isinstance(t, Task):
+            return
+        if id(t) in self.seen_nodes:
+            return
+        self.seen_nodes.add(id(t))
+        if depth > self.max_depth:
+            self.req.incomplete(f"nesting deeper than {self.max_depth} was not explored")
+            return
+        op = t.op
+        if op == "prim":
+            self.req.tasks.setdefault(t.name, t.loc)
+            self.controller(t.args[0])
+            self.signals(t.args[1])
+            return
+        if op == "command":
+            self.req.effectors.add(t.data[0])
+            return
+        if op == "do":
+            self.do(t, depth)
+            return
+        for a in t.args:
+            if isinstance(a, Task):
+                self.task(a, depth + 1)
+            elif isinstance(a, Node):
+                self.signals(a)
+        if op == "named":
+            self.req.tasks.setdefault(t.data[0], t.loc)
+        elif op == "spawn":
+            self.req.tasks.setdefault(t.data, t.loc)
+        elif op == "then":
+            self.task(self.call(t.data, Unknown(_Oracle([]))), depth + 1)
+        elif op == "till_b":
+            self.signals(self.call(t.data, Behavior("observe", (), None, t.loc)))
+        elif op == "par_obs":
+            for h in t.data:
+                self.task(self.call(h, Behavior("observe", (), None, t.loc)), depth + 1)
+        elif op == "catch":
+            self.req.incomplete("exception handlers are explored only when they run")
+
+    def do(self, t: Task, depth: int) -> None:
+        fn, args, kwargs, name, is_gen, def_loc = t.data
+        self.req.tasks.setdefault(name, def_loc)
+        key = (id(fn), repr((args, sorted(kwargs.items())))[:200])
+        if key in self.seen_calls:
+            return
+        self.seen_calls.add(key)
+        if not is_gen:
+            self.task(self.call(fn, *args, **kwargs), depth + 1)
+            return
+        pending: list[list[bool]] = [[]]
+        runs = 0
+        while pending:
+            if runs >= self.max_runs:
+                self.req.incomplete(f"{name}: more than {self.max_runs} paths")
+                return
+            runs += 1
+            prefix = pending.pop()
+            oracle = _Oracle(prefix)
+            self.replay(fn, args, kwargs, name, oracle, depth)
+            for i in range(len(prefix), len(oracle.taken)):
+                pending.append([*oracle.taken[:i], True])
+
+    def replay(self, fn: Callable[..., Any], args: Any, kwargs: Any, name: str, oracle: _Oracle,
+               depth: int) -> None:
+        try:
+            gen = fn(*args, **kwargs)
+            value: Any = None
+            for _ in range(self.max_yields):
+                y = gen.send(value)
+                self.task(y, depth + 1)
+                value = y.data if isinstance(y, Task) and y.op == "return" else Unknown(oracle)
+            else:
+                self.req.incomplete(f"{name}: only the first {self.max_yields} steps of a long "
+                                    "loop were explored")
+            gen.close()
+        except StopIteration as stop:
+            self.task(stop.value, depth + 1)
+        except (_Abandon, FrobError, Exception):
+            self.req.incomplete(f"{name}: a path could not be explored without running it")

@@ -1,0 +1,112 @@
+"""Loading spec modules from files and folders, the way pytest loads test files.
+
+A spec module is a Python file; its module-level :class:`~frob_spec.properties.Spec`
+objects are the specs. Folders are searched recursively for ``*.py`` files
+(skipping ``_*.py`` and hidden folders). A file that fails to import is
+reported with the file and line where it failed.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib.util
+import os
+import sys
+import traceback
+from dataclasses import dataclass
+from pathlib import Path
+
+from frob_spec.errors import FrobError, SpecError
+from frob_spec.properties import Spec
+from frob_spec.source import SourceLoc
+
+__all__ = ["SpecModule", "load_path", "load_paths", "spec_files"]
+
+
+@dataclass(frozen=True)
+class SpecModule:
+    """A loaded spec file and the specs it declares, in source order."""
+
+    path: Path
+    name: str
+    specs: tuple[Spec, ...]
+    doc: str
+
+
+def spec_files(path: str | os.PathLike[str]) -> list[Path]:
+    """The spec files at ``path`` (a file, or every ``*.py`` below a folder)."""
+    p = Path(path)
+    if not p.exists():
+        raise SpecError(f"no such file or folder: {p}", None,
+                        "give a spec file (.py) or a folder that contains spec files")
+    if p.is_file():
+        if p.suffix != ".py":
+            raise SpecError(f"not a Python spec file: {p}", None, "spec files end in .py")
+        return [p]
+    out = []
+    for root, dirs, files in os.walk(p):
+        dirs[:] = sorted(d for d in dirs if not d.startswith((".", "_")))
+        out.extend(Path(root, f) for f in sorted(files)
+                   if f.endswith(".py") and not f.startswith("_"))
+    return out
+
+
+def _module_name(path: Path) -> str:
+    digest = hashlib.sha256(str(path.resolve()).encode()).hexdigest()[:10]
+    return f"frob_specs.{path.stem}_{digest}"
+
+
+def _where(path: Path, exc: BaseException) -> SourceLoc:
+    if isinstance(exc, SyntaxError) and exc.lineno is not None:
+        return SourceLoc(str(path), exc.lineno)
+    resolved = str(path.resolve())
+    line = 0
+    for fs in traceback.extract_tb(exc.__traceback__):
+        if os.path.abspath(fs.filename) == resolved:
+            line = fs.lineno or 0
+    return SourceLoc(str(path), line)
+
+
+def load_path(path: Path) -> SpecModule:
+    """Import one spec file and collect its specs."""
+    name = _module_name(path)
+    spec = importlib.util.spec_from_file_location(name, path)
+    if spec is None or spec.loader is None:
+        raise SpecError(f"cannot load {path} as a Python module", SourceLoc(str(path), 0))
+    module = importlib.util.module_from_spec(spec)
+    module.__dict__["__spec_file__"] = str(path)
+    sys.modules[name] = module
+    folder = str(path.parent.resolve())
+    added = folder not in sys.path
+    if added:
+        sys.path.insert(0, folder)  # let a spec import its sibling helper modules
+    try:
+        spec.loader.exec_module(module)
+    except FrobError:
+        sys.modules.pop(name, None)
+        raise
+    except Exception as e:
+        sys.modules.pop(name, None)
+        raise SpecError(f"loading the spec failed: {type(e).__name__}: {e}", _where(path, e),
+                        "fix the error above; the spec file must import without errors") from e
+    finally:
+        if added:
+            sys.path.remove(folder)
+    specs = [v for v in vars(module).values() if isinstance(v, Spec)]
+    specs.sort(key=lambda s: s.loc.line)
+    seen: dict[str, Spec] = {}
+    for s in specs:
+        if s.name in seen:
+            raise SpecError(f"two specs in {path.name} are named {s.name!r}", s.loc,
+                            "give each spec its own name=")
+        seen[s.name] = s
+    return SpecModule(path, path.stem, tuple(specs), (module.__doc__ or "").strip())
+
+
+def load_paths(paths: list[str]) -> list[SpecModule]:
+    """Load every spec file under ``paths``, in order."""
+    out = []
+    for p in paths:
+        for f in spec_files(p):
+            out.append(load_path(f))
+    return out
