@@ -8,6 +8,7 @@ reported with the file and line where it failed.
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import importlib.util
 import os
@@ -43,12 +44,21 @@ def spec_files(path: str | os.PathLike[str]) -> list[Path]:
         if p.suffix != ".py":
             raise SpecError(f"not a Python spec file: {p}", None, "spec files end in .py")
         return [p]
-    out = []
+    out: list[Path] = []
     for root, dirs, files in os.walk(p):
         dirs[:] = sorted(d for d in dirs if not d.startswith((".", "_")))
         out.extend(Path(root, f) for f in sorted(files)
                    if f.endswith(".py") and not f.startswith("_"))
     return out
+
+
+def display_name(path: Path) -> str:
+    """The dotted name people read: the path relative to the working folder."""
+    try:
+        rel = path.resolve().relative_to(Path.cwd().resolve())
+    except ValueError:
+        rel = Path(path.name)
+    return ".".join(rel.with_suffix("").parts)
 
 
 def _module_name(path: Path) -> str:
@@ -92,7 +102,9 @@ def load_path(path: Path) -> SpecModule:
     finally:
         if added:
             sys.path.remove(folder)
-    specs = [v for v in vars(module).values() if isinstance(v, Spec)]
+    shown = display_name(path)
+    specs = [dataclasses.replace(v, module=shown) for v in vars(module).values()
+             if isinstance(v, Spec)]
     specs.sort(key=lambda s: s.loc.line)
     seen: dict[str, Spec] = {}
     for s in specs:
@@ -100,7 +112,7 @@ def load_path(path: Path) -> SpecModule:
             raise SpecError(f"two specs in {path.name} are named {s.name!r}", s.loc,
                             "give each spec its own name=")
         seen[s.name] = s
-    return SpecModule(path, path.stem, tuple(specs), (module.__doc__ or "").strip())
+    return SpecModule(path, shown, tuple(specs), (module.__doc__ or "").strip())
 
 
 def load_paths(paths: list[str]) -> list[SpecModule]:

@@ -1,0 +1,145 @@
+"""The ``frob-check`` command line.
+
+Exit codes (the same for every subcommand):
+
+====  ===========================================================
+0     success (for ``check``: every property proven)
+1     a property was violated
+2     something is unknown and nothing was violated
+3     a usage or spec error (bad arguments, a spec that fails to load)
+====  ===========================================================
+
+Subcommands available now: ``list``. Errors a user can cause are printed as
+``error: file:line: message`` with a hint, never as a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from typing import Any, NoReturn
+
+import frob_spec
+from frob_spec.errors import FrobError
+from frob_spec.explore import requirements
+from frob_spec.loader import SpecModule, load_paths
+from frob_spec.properties import Spec
+
+__all__ = ["main", "EXIT_OK", "EXIT_VIOLATED", "EXIT_UNKNOWN", "EXIT_ERROR"]
+
+EXIT_OK = 0
+EXIT_VIOLATED = 1
+EXIT_UNKNOWN = 2
+EXIT_ERROR = 3
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, but usage errors exit with the documented code 3."""
+
+    def error(self, message: str) -> NoReturn:
+        self.print_usage(sys.stderr)
+        self.exit(EXIT_ERROR, f"{self.prog}: error: {message}\n")
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = _Parser(
+        prog="frob-check",
+        description="Check and run robot task specs written with frob_spec.",
+        epilog="exit codes: 0 ok / all proven, 1 violated, 2 unknown, 3 usage or spec error",
+    )
+    p.add_argument("--version", action="version", version=f"frob-check {frob_spec.__version__}")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    ls = sub.add_parser("list", help="list the specs in files or folders",
+                        description="Load spec modules and list each spec with the sensors and "
+                                    "effectors it needs and its properties and assumptions.")
+    ls.add_argument("paths", nargs="+", metavar="PATH", help="spec files or folders")
+    ls.add_argument("--json", action="store_true", help="print JSON instead of text")
+    return p
+
+
+def spec_summary(s: Spec) -> dict[str, Any]:
+    """What ``list`` shows of one spec, as JSON-ready data."""
+    req = requirements(s.task)
+    robot = None if s.robot is None else {"name": s.robot.name,
+                                          "sensors": s.robot.sensor_names,
+                                          "effectors": s.robot.effector_names}
+    return {
+        "name": s.name,
+        "module": s.module,
+        "source": s.loc.to_json(),
+        "description": s.description,
+        "sensors": sorted(req.sensor_capabilities),
+        "effectors": sorted(req.effector_capabilities),
+        "inputs": sorted(req.sensors),
+        "outputs": sorted(e.name for e in req.effectors),
+        "subtasks": [{"name": n, "source": loc.to_json()}
+                     for n, loc in sorted(req.tasks.items(), key=lambda kv: (kv[1].line, kv[0]))],
+        "properties": [p.to_json() for p in s.properties],
+        "assumptions": [a.to_json() for a in s.assumptions],
+        "robot": robot,
+        "explored": {"complete": req.complete, "notes": req.notes},
+    }
+
+
+def _print_text(modules: Sequence[SpecModule], summaries: dict[int, dict[str, Any]]) -> None:
+    for m in modules:
+        print(f"{m.path}")
+        if not m.specs:
+            print("  (no specs)")
+        for s in m.specs:
+            d = summaries[id(s)]
+            print(f"  {d['name']}  ({d['source']['file']}:{d['source']['line']})")
+            if d["description"]:
+                print(f"    {d['description']}")
+            print(f"    sensors:   {', '.join(d['sensors']) or '-'}"
+                  + (f"  [{', '.join(d['inputs'])}]" if d["inputs"] else ""))
+            print(f"    effectors: {', '.join(d['effectors']) or '-'}"
+                  + (f"  [{', '.join(d['outputs'])}]" if d["outputs"] else ""))
+            if d["robot"] is not None:
+                print(f"    robot:     {d['robot']['name']}")
+            for p in d["properties"]:
+                print(f"    property   {p['kind']:<10} {p['description']}  "
+                      f"(line {p['source']['line']})")
+            for a in d["assumptions"]:
+                print(f"    assumes    {a['kind']:<14} {a['description']}  "
+                      f"(line {a['source']['line']})")
+            if not d["explored"]["complete"]:
+                print(f"    note: explored partly ({'; '.join(d['explored']['notes'])})")
+
+
+def _cmd_list(args: argparse.Namespace) -> int:
+    modules = load_paths(args.paths)
+    summaries = {id(s): spec_summary(s) for m in modules for s in m.specs}
+    if args.json:
+        tasks = [summaries[id(s)] for m in modules for s in m.specs]
+        json.dump(tasks, sys.stdout, indent=2, sort_keys=True)
+        sys.stdout.write("\n")
+    else:
+        _print_text(modules, summaries)
+    return EXIT_OK
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run ``frob-check``; returns the exit code."""
+    parser = _parser()
+    args = parser.parse_args(argv)
+    if args.command is None:
+        parser.print_help()
+        return EXIT_ERROR
+    try:
+        return _cmd_list(args)
+    except FrobError as e:
+        print(f"error: {e.render()}", file=sys.stderr)
+        return EXIT_ERROR
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:  # output piped into `head` and the like
+        sys.stderr.close()
+        return EXIT_OK
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
