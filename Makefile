@@ -31,6 +31,7 @@ lint: venv
 	$(BIN)/mypy frob_spec checker runtime
 
 bench: venv
+	@$(BIN)/python -c "import py_trees" 2>/dev/null || $(BIN)/python -m pip install --disable-pip-version-check -q -e '.[bench]'
 	@set -e; found=0; \
 	for f in bench/bench_*.py; do \
 		[ -e "$$f" ] || continue; \
