@@ -472,7 +472,10 @@ class DoInst(Inst):
 
     def abort(self) -> None:
         if not self.done and self.gen is not None:
-            self.gen.close()
+            try:
+                self.gen.close()
+            except ValueError:  # it is the generator aborting itself: it is already unwinding
+                pass
         super().abort()
 
     def path_label(self) -> str:

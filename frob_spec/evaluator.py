@@ -269,9 +269,12 @@ class Evaluator:
             writes.extend(self.impulses)
             self.impulses.clear()
         outputs: dict[str, Any] = {}
-        if len(writes) == 1:
-            eff, v, _ = writes[0]
-            outputs[eff.name] = v
+        branch0 = writes[0][2].branch if writes else ()
+        if all(w[2].branch == branch0 for w in writes):
+            # one branch: its writes are sequential (an impulse, then a controller), the
+            # later stands; the common case, so it skips the conflict analysis
+            for eff, v, _ in writes:
+                outputs[eff.name] = v
             return outputs, ()
         conflicts: list[Conflict] = []
         by_resource: dict[str, list[tuple[Any, Any, Inst]]] = {}
@@ -283,17 +286,12 @@ class Evaluator:
             if len({w[2].branch for w in ws}) > 1:
                 for w in ws:
                     group = clashing.setdefault(w[0].name, [])
-                    if w not in group:
+                    if all(g is not w for g in group):
                         group.append(w)
         for eff, v, inst in writes:
             name = eff.name
-            if name in clashing:
-                if name in outputs and self.conflict_policy != "last":
-                    continue
-            elif name in outputs:
-                # the same branch wrote twice in one tick (an impulse, then a controller):
-                # sequential, so the later write stands
-                pass
+            if name in clashing and name in outputs and self.conflict_policy != "last":
+                continue
             outputs[name] = v
         for name, ws in sorted(clashing.items()):
             others = {w[0].name for w in ws}
