@@ -356,6 +356,10 @@ def local_time() -> Behavior:
     """Seconds since this behavior was started (by its task or switch).
 
     It advances only while its task is active: a suspended task's clock stops.
+
+    >>> from frob_spec import local_time, sample
+    >>> sample(local_time(), ticks=3, dt=0.5)
+    [0.0, 0.5, 1.0]
     """
     return Behavior("local_time", (), None, caller_loc())
 

@@ -121,7 +121,12 @@ class Event(Node):
         return Event("filter", (self,), pred, loc, self.clock)
 
     def once(self) -> Event:
-        """Only the first occurrence (after the start of whatever uses it)."""
+        """Only the first occurrence (after the start of whatever uses it).
+
+        >>> from frob_spec import sensor_event, sample
+        >>> sample(sensor_event("e").once(), e=[None, 1, 2])
+        [_, 1, _]
+        """
         return Event("once", (self,), None, caller_loc(), self.clock)
 
     # Pointwise arithmetic is defined for synchronous (same-clock) events only.
@@ -180,7 +185,12 @@ def sensor_event(name: str, clock: Clock | None = None) -> Event:
 
 
 def never() -> Event:
-    """The event that never occurs (FRP's ``neverE``)."""
+    """The event that never occurs (FRP's ``neverE``).
+
+    >>> from frob_spec import never, sample
+    >>> sample(never(), ticks=3)
+    [_, _, _]
+    """
     return Event("never", (), None, caller_loc())
 
 
@@ -249,6 +259,11 @@ def merge(*events: Event) -> Event:
     """Occurs when any of ``events`` does; the leftmost occurring one gives the value.
 
     Merging events of different clocks is allowed: the result is unclocked.
+
+    >>> from frob_spec import merge, sensor_event, sample
+    >>> a, b, c = sensor_event("a"), sensor_event("b"), sensor_event("c")
+    >>> sample(merge(a, b, c), a=[None, None, 1], b=[None, 2, 2], c=[3, 3, 3])
+    [3, 2, 1]
     """
     loc = caller_loc()
     if not events:
@@ -315,6 +330,10 @@ def message(topic: str | None = None) -> Event:
 
     Messages come from the robot's ``Messages`` input or from ``send`` in
     another task; a message sent at one tick arrives at the next.
+
+    >>> from frob_spec import message, sample
+    >>> sample(message("door"), messages=[[], [("door", "open")], [("bell", 1)]])
+    [_, 'open', _]
     """
     return Event("message", (), topic, caller_loc())
 

@@ -101,6 +101,8 @@ def sample(node: Behavior | Event, ticks: int | None = None, dt: float = 1.0,
         ctx.tick = k
         ctx.time = k * ctx.dt
         ctx.inputs = script.at(k, ctx.time)
+        msgs = ctx.inputs.get("messages") or ()
+        ctx.messages = tuple((m, None) if isinstance(m, str) else (m[0], m[1]) for m in msgs)
         out.append(r.get())
     return out
 
@@ -122,6 +124,7 @@ def run(task: Any, ticks: int | None = None, dt: float = 0.01, plant: Plant | No
     fed: dict[str, Any] = dict(plant_inputs or {})
     steps: list[Step] = []
     for k in range(n):
+        script.events |= ev.ctx.event_inputs  # events first built inside task bodies
         inputs = {**fed, **script.at(k, k * ev.ctx.dt)}
         s = ev.step(inputs)
         steps.append(s)
