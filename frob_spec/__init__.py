@@ -43,6 +43,7 @@ from frob_spec.capabilities import (
     Camera,
     Effector,
     Gripper,
+    GripperState,
     HeadingControl,
     Keyboard,
     Messages,
@@ -157,7 +158,7 @@ __all__ = [
     "till", "switch", "step", "step_accum", "hold",
     # capabilities and controllers (sec. 3.2)
     "Effector", "Robot", "Odometry", "StuckDetection", "RobotProperties", "RangeDetection",
-    "Bumpers", "Vision", "Messages", "Battery", "Keyboard", "WheelControl", "HeadingControl",
+    "Bumpers", "Vision", "Messages", "GripperState", "Battery", "Keyboard", "WheelControl", "HeadingControl",
     "Buzzer", "Camera", "Gripper", "Speaker", "WHEELS", "HEADING", "SPEED", "BUZZER", "CAMERA",
     "GRIPPER", "SPEAKER", "Controller", "controller", "no_command",
     # tasks (sec. 3.2, 4, and the constructs of sec. 2)

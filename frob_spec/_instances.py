@@ -24,7 +24,7 @@ from frob_spec.controller import Controller
 from frob_spec.errors import FrobError, SpecError, SpecTypeError
 from frob_spec.event import Event, after
 from frob_spec.node import NO_EVENT
-from frob_spec.source import SourceLoc
+from frob_spec.source import SourceLoc, attribute_to, is_internal
 from frob_spec.task import TIMED_OUT, Task, TaskException, as_task
 
 if TYPE_CHECKING:
@@ -138,15 +138,27 @@ def start_instance(ev: Evaluator, parent: Parent, t: Task, branch: tuple[int | s
     if cls is None:
         raise SpecError(f"not a task construct: {t.op!r}", t.loc)
     if depth > ev.max_depth:
-        raise SpecError(
-            f"tasks are nested more than {ev.max_depth} deep: unbounded recursion?", t.loc,
-            "end a recursive task generator with 'return loop()' (a tail call, constant depth) "
-            "instead of 'yield loop()'")
+        raise _too_deep(f"more than {ev.max_depth}", t)
     ev.count_instant(t)
     inst = cls(ev, parent, t, branch, depth, xform)
     ev.changed()
-    inst.start()
+    try:
+        inst.start()
+    except RecursionError:
+        # Python's stack can run out before max_depth (each level takes a few frames)
+        raise _too_deep(f"{depth} or more", t) from None
+    except SpecError as e:
+        if isinstance(e.__cause__, RecursionError):  # wrapped by a task generator's handler
+            raise _too_deep(f"{depth} or more", t) from None
+        raise
     return inst
+
+
+def _too_deep(how: str, t: Task) -> SpecError:
+    return SpecError(
+        f"tasks are nested {how} deep: unbounded recursion?", t.loc,
+        "end a recursive task generator with 'return loop()' (a tail call, constant depth) "
+        "instead of 'yield loop()'")
 
 
 class Port:
@@ -188,7 +200,7 @@ class PrimInst(Inst):
             if not isinstance(c, Controller):
                 raise SpecTypeError("the function given to bmap must return a Controller",
                                     self.node.loc)
-        inst = Instantiation(self.ev.ctx)
+        inst = Instantiation(self.ev.ctx, self.node.loc)
         self.outs = [] if c is None else [(eff, inst.any(cmd), isinstance(cmd, Event))
                                           for eff, cmd in c.writes.items()]
         self.until = inst.event(e)
@@ -344,7 +356,8 @@ class DoInst(Inst):
         self.pending: tuple[bool, Any] | None = None
         self.gen = None
         try:
-            made = fn(*args, **kwargs)
+            with attribute_to(self.attribution()):
+                made = fn(*args, **kwargs)
         except (FrobError, TaskException) as e:
             if isinstance(e, TaskException):
                 self.raise_(e)
@@ -366,7 +379,8 @@ class DoInst(Inst):
             fn, args, kwargs, name, _, def_loc = t.data
             self.node, self.fn_name, self.def_loc, self.label = t, name, def_loc, name
             try:
-                self.gen = fn(*args, **kwargs)
+                with attribute_to(self.attribution()):
+                    self.gen = fn(*args, **kwargs)
             except Exception as e:
                 raise SpecError(f"task {name} raised {type(e).__name__}: {e}", t.loc) from e
             self.ev.count_instant(t)
@@ -374,6 +388,10 @@ class DoInst(Inst):
             return
         self.run_child(t)
         self.drain()
+
+    def attribution(self) -> SourceLoc | None:
+        """For frob_spec's own task generators, the spec line that asked for the task."""
+        return self.node.loc if is_internal(self.def_loc.file) else None
 
     def yield_loc(self) -> SourceLoc:
         frame = getattr(self.gen, "gi_frame", None)
@@ -406,7 +424,8 @@ class DoInst(Inst):
         gen = self.gen
         while not self.done:
             try:
-                y = gen.throw(value) if raised else gen.send(value)  # type: ignore[union-attr]
+                with attribute_to(self.attribution()):
+                    y = gen.throw(value) if raised else gen.send(value)  # type: ignore[union-attr]
             except StopIteration as stop:
                 if isinstance(stop.value, Task):
                     self.become(stop.value)

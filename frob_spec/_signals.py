@@ -35,7 +35,7 @@ class Ctx:
     """What every runtime node reads: the tick, inputs, and the run's shared state."""
 
     __slots__ = ("tick", "time", "dt", "inputs", "state", "db", "messages", "statuses",
-                 "outputs", "sensor_check")
+                 "outputs", "sensor_check", "event_inputs")
 
     def __init__(self, dt: float) -> None:
         self.tick = -1
@@ -48,6 +48,9 @@ class Ctx:
         self.statuses: dict[str, str] = {}
         self.outputs: dict[str, Any] = {}
         self.sensor_check: Callable[[str, SourceLoc], None] | None = None
+        # names of the event inputs started so far: the scripted backend needs them to
+        # read a list as an event stream when the event is only built inside a task body
+        self.event_inputs: set[str] = set()
 
 
 def ticks_for(seconds: float, dt: float) -> int:
@@ -369,7 +372,8 @@ class _SensorE:
         self.c, self.name = c, name
 
     def get(self) -> Any:
-        return self.c.inputs.get(self.name, _NO)
+        v = self.c.inputs.get(self.name, _NO)
+        return _NO if v is None else v  # a None input is "no occurrence", as in the streams
 
 
 class _Never:
@@ -576,11 +580,14 @@ class _Message(_R):
 class Instantiation:
     """Starts behaviors and events at the current tick, sharing nodes within one start."""
 
-    __slots__ = ("c", "memo")
+    __slots__ = ("c", "memo", "where")
 
-    def __init__(self, c: Ctx) -> None:
+    def __init__(self, c: Ctx, where: SourceLoc | None = None) -> None:
         self.c = c
         self.memo: dict[int, Any] = {}
+        # the innermost spec line being started: the capability classes' shared sensor
+        # nodes have no line of their own, so errors about them point here
+        self.where = where
 
     def behavior(self, b: Behavior) -> Any:
         key = id(b)
@@ -590,7 +597,13 @@ class Instantiation:
                 make = _BEHAVIOR_OPS[b.op]
             except KeyError:
                 raise SpecError(f"not a behavior construct: {b.op!r}", b.loc) from None
-            r = make(self, b)
+            outer = self.where
+            if b.loc.line:
+                self.where = b.loc
+            try:
+                r = make(self, b)
+            finally:
+                self.where = outer
             self.memo[key] = r
         return r
 
@@ -602,7 +615,13 @@ class Instantiation:
                 make = _EVENT_OPS[e.op]
             except KeyError:
                 raise SpecError(f"not an event construct: {e.op!r}", e.loc) from None
-            r = make(self, e)
+            outer = self.where
+            if e.loc.line:
+                self.where = e.loc
+            try:
+                r = make(self, e)
+            finally:
+                self.where = outer
             self.memo[key] = r
         return r
 
@@ -612,7 +631,7 @@ class Instantiation:
 
 def _sensor(i: Instantiation, b: Node) -> Any:
     if i.c.sensor_check is not None:
-        i.c.sensor_check(b.data, b.loc)
+        i.c.sensor_check(b.data, b.loc if b.loc.line or i.where is None else i.where)
     return _Sensor(i.c, b.data, b)
 
 
@@ -651,7 +670,8 @@ _BEHAVIOR_OPS: dict[str, Callable[[Instantiation, Any], Any]] = {
 
 def _sensor_e(i: Instantiation, e: Node) -> Any:
     if i.c.sensor_check is not None:
-        i.c.sensor_check(e.data, e.loc)
+        i.c.sensor_check(e.data, e.loc if e.loc.line or i.where is None else i.where)
+    i.c.event_inputs.add(e.data)
     return _SensorE(i.c, e.data)
 
 

@@ -394,7 +394,8 @@ def delay(b: BehaviorLike, seconds: float, initial: Any = None) -> Behavior:
     [0, 0, 1, 2]
     """
     loc = caller_loc()
-    if not isinstance(seconds, (int, float)) or seconds < 0 or seconds != seconds:
+    if not isinstance(seconds, (int, float)) or isinstance(seconds, bool) or seconds < 0 \
+            or seconds != seconds or seconds == float("inf"):
         raise SpecError(f"delay needs a non-negative number of seconds, got {seconds!r}", loc)
     return Behavior("delay", (as_behavior(b, loc),), (float(seconds), initial), loc)
 

@@ -35,6 +35,7 @@ __all__ = [
     "Bumpers",
     "Vision",
     "Messages",
+    "GripperState",
     "Battery",
     "Keyboard",
     "WheelControl",
@@ -194,6 +195,15 @@ class Messages(SensorCapability):
     messages = _e("messages", "Messages")
 
 
+class GripperState(SensorCapability):
+    """``holding``: whether the gripper holds an object; ``lost_object``: occurs when
+    a held object slips out."""
+
+    inputs = ("holding", "lost_object")
+    holding = _s("holding", "GripperState")
+    lost_object = _e("lost_object", "GripperState")
+
+
 class Battery(SensorCapability):
     """``level``: battery charge in [0, 1] (PRS's ``battery-level``)."""
 
@@ -279,7 +289,7 @@ class Speaker(EffectorCapability):
 
 ALL_CAPABILITIES: tuple[type[Capability], ...] = (
     Odometry, StuckDetection, RobotProperties, RangeDetection, Bumpers, Vision, Messages,
-    Battery, Keyboard, WheelControl, HeadingControl, Buzzer, Camera, Gripper, Speaker,
+    GripperState, Battery, Keyboard, WheelControl, HeadingControl, Buzzer, Camera, Gripper, Speaker,
 )
 _BY_NAME = {c.__name__: c for c in ALL_CAPABILITIES}
 

@@ -34,7 +34,7 @@ from frob_spec._signals import Ctx, Instantiation
 from frob_spec.behavior import Behavior
 from frob_spec.capabilities import Robot, capability_of_sensor, event_input_names
 from frob_spec.errors import FrobError, InstantaneousLoopError, SpecError
-from frob_spec.source import SourceLoc
+from frob_spec.source import SourceLoc, caller_loc
 from frob_spec.task import Task, as_task
 
 __all__ = ["Evaluator", "Step", "ActiveTask", "Conflict", "ConflictError", "Monitor",
@@ -145,10 +145,10 @@ class Evaluator:
                  conflict_policy: ConflictPolicy = "first", max_instant: int = 1000,
                  max_depth: int = 200, monitors: Iterable[Monitor] = ()) -> None:
         if not (isinstance(dt, (int, float)) and dt > 0 and dt == dt and dt != float("inf")):
-            raise SpecError(f"dt must be a positive number of seconds, got {dt!r}")
+            raise SpecError(f"dt must be a positive number of seconds, got {dt!r}", caller_loc())
         if conflict_policy not in ("first", "last", "error"):
             raise SpecError(f"conflict_policy is 'first', 'last' or 'error', got "
-                            f"{conflict_policy!r}")
+                            f"{conflict_policy!r}", caller_loc())
         self.task = as_task(task)
         self.ctx = Ctx(float(dt))
         self.ctx.state = state
@@ -281,23 +281,34 @@ class Evaluator:
         for w in writes:
             for r in w[0].resources:
                 by_resource.setdefault(r, []).append(w)
+        # one conflict per set of effectors clashing on a resource (WHEELS and HEADING
+        # share the steering), listing every writer involved
         clashing: dict[str, list[tuple[Any, Any, Inst]]] = {}
         for ws in by_resource.values():
             if len({w[2].branch for w in ws}) > 1:
+                group = clashing.setdefault("+".join(sorted({w[0].name for w in ws})), [])
                 for w in ws:
-                    group = clashing.setdefault(w[0].name, [])
                     if all(g is not w for g in group):
                         group.append(w)
-        for eff, v, inst in writes:
-            name = eff.name
-            if name in clashing and name in outputs and self.conflict_policy != "last":
-                continue
-            outputs[name] = v
-        for name, ws in sorted(clashing.items()):
-            others = {w[0].name for w in ws}
-            label = name if len(others) == 1 else "+".join(sorted(others))
+        clashed = [w for ws in clashing.values() for w in ws]
+        kept: list[tuple[Any, Any, Inst]] = []
+        for w in writes:
+            if any(c is w for c in clashed):
+                rivals = [k for k in kept
+                          if k[2].branch != w[2].branch and k[0].resources & w[0].resources]
+                if rivals:
+                    if self.conflict_policy != "last":
+                        continue  # the first writer of the resource stands
+                    kept = [k for k in kept if all(k is not r for r in rivals)]
+            kept.append(w)
+        for eff, v, _ in kept:
+            outputs[eff.name] = v
+        for label, ws in sorted(clashing.items()):
             writers = tuple(_writer(w[2]) for w in ws)
-            c = Conflict(label, writers, outputs.get(name))
+            names = label.split("+")
+            chosen = (outputs.get(label) if len(names) == 1
+                      else {n: outputs[n] for n in names if n in outputs})
+            c = Conflict(label, writers, chosen)
             if self.conflict_policy == "error":
                 raise ConflictError(
                     f"effector conflict at tick {self.ctx.tick}: {label} written by "

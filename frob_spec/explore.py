@@ -68,6 +68,12 @@ class Unknown:
     def __repr__(self) -> str:
         return "<result>"
 
+    def __format__(self, spec: str) -> str:
+        return "?"
+
+    def __round__(self, ndigits: int | None = None) -> Unknown:
+        return Unknown(self._oracle)
+
 
 class _Oracle:
     """Decisions for one replay: a prefix to follow, then False, noting branch points."""
@@ -178,7 +184,13 @@ class _Explorer:
             for h in t.data:
                 self.task(self.call(h, Behavior("observe", (), None, t.loc)), depth + 1)
         elif op == "catch":
-            self.req.incomplete("exception handlers are explored only when they run")
+            types, handler = t.data
+            try:
+                exc = types[0]()
+            except Exception:
+                self.req.incomplete("an exception handler could not be explored")
+            else:
+                self.task(self.call(handler, exc), depth + 1)
 
     def do(self, t: Task, depth: int) -> None:
         fn, args, kwargs, name, is_gen, def_loc = t.data
@@ -213,8 +225,8 @@ class _Explorer:
                 self.task(y, depth + 1)
                 value = y.data if isinstance(y, Task) and y.op == "return" else Unknown(oracle)
             else:
-                self.req.incomplete(f"{name}: only the first {self.max_yields} steps of a long "
-                                    "loop were explored")
+                self.req.incomplete(f"{name} loops: its first {self.max_yields} steps were "
+                                    "explored")
             gen.close()
         except StopIteration as stop:
             self.task(stop.value, depth + 1)

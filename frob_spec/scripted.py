@@ -8,7 +8,7 @@ Tests and doctests read like the paper's stream diagrams::
     [0, 1, 1, 2, 3]
 
 A stream is a list (one value per tick), a function of time in seconds, or a
-constant. For a behavior input a list holds its last value once it runs out;
+constant (anything else, tuples included: a tuple is one value). For a behavior input a list holds its last value once it runs out;
 for an event input ``None`` means "no occurrence" and a list that runs out
 stops occurring.
 """
@@ -51,20 +51,20 @@ class Scripted:
         self.streams = dict(streams)
         self.events = set(event_input_names()) | set(events or ())
         for k, s in self.streams.items():
-            if k in self.events and not (isinstance(s, (list, tuple)) or callable(s)):
+            if k in self.events and not (isinstance(s, list) or callable(s)):
                 raise SpecError(f"event input {k!r} needs a list or a function of time, "
                                 f"got {s!r}")
 
     def length(self) -> int | None:
         """The longest list stream (None if there is none)."""
-        lens = [len(s) for s in self.streams.values() if isinstance(s, (list, tuple))]
+        lens = [len(s) for s in self.streams.values() if isinstance(s, list)]
         return max(lens) if lens else None
 
     def at(self, tick: int, time: float) -> dict[str, Any]:
         out: dict[str, Any] = {}
         for k, s in self.streams.items():
             is_event = k in self.events
-            if isinstance(s, (list, tuple)):
+            if isinstance(s, list):
                 if tick < len(s):
                     v = s[tick]
                 elif is_event or not s:

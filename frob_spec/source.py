@@ -6,7 +6,7 @@ import os
 import sys
 from dataclasses import dataclass
 
-__all__ = ["SourceLoc", "caller_loc", "UNKNOWN_LOC"]
+__all__ = ["SourceLoc", "caller_loc", "UNKNOWN_LOC", "is_internal", "attribute_to"]
 
 _PKG_DIR = os.path.dirname(os.path.abspath(__file__))
 
@@ -32,12 +32,40 @@ def _is_internal(filename: str) -> bool:
     return os.path.dirname(os.path.abspath(filename)) == _PKG_DIR or filename.startswith("<frozen")
 
 
+def is_internal(filename: str) -> bool:
+    """Whether ``filename`` is part of ``frob_spec`` itself (not a spec)."""
+    return _is_internal(filename)
+
+
+# While a task generator of frob_spec's own (``move``, ``turn``) runs, the spec
+# line that asked for it is not on the stack: the evaluator resumed it. Nodes it
+# builds are attributed to that line instead.
+_ATTRIBUTION: list[SourceLoc] = []
+
+
+class attribute_to:
+    """Context manager: nodes built inside are attributed to ``loc``."""
+
+    def __init__(self, loc: SourceLoc | None) -> None:
+        self.loc = loc
+
+    def __enter__(self) -> None:
+        if self.loc is not None:
+            _ATTRIBUTION.append(self.loc)
+
+    def __exit__(self, *_: object) -> None:
+        if self.loc is not None:
+            _ATTRIBUTION.pop()
+
+
 def caller_loc() -> SourceLoc:
     """The first stack frame outside ``frob_spec``: the spec line that called us.
 
     Walks frames directly (``sys._getframe``) rather than building a traceback,
     since every DSL constructor records its location.
     """
+    if _ATTRIBUTION:
+        return _ATTRIBUTION[-1]
     frame = sys._getframe(1)
     while frame is not None and _is_internal(frame.f_code.co_filename):
         frame = frame.f_back  # type: ignore[assignment]

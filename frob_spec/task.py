@@ -287,10 +287,8 @@ def race(*ts: Task) -> Task:
     loc = caller_loc()
     if len(ts) < 2:
         raise SpecError("race needs at least two tasks", loc)
-    out = as_task(ts[0], loc)
-    for t in ts[1:]:
-        out = Task("race", (out, as_task(t, loc)), None, loc)
-    return out
+    # one flat node: nesting binary races would make a long race exceed the depth bound
+    return Task("race", tuple(as_task(t, loc) for t in ts), None, loc)
 
 
 def both(t1: Task, t2: Task) -> Task:
