@@ -220,7 +220,15 @@ def as_behavior(x: BehaviorLike, loc: SourceLoc | None = None) -> Behavior:
             loc or caller_loc(),
             "an event is not a behavior: use step(initial, event) to hold its last value",
         )
+    if isinstance(x, tuple) and any(isinstance(v, Node) for v in x):
+        # (heading, 10.0) with a behavior inside is the tuple behavior, not a constant
+        loc = loc or caller_loc()
+        return Behavior("lift", tuple(as_behavior(v, loc) for v in x), (_tuple, "tuple"), loc)
     return Behavior("const", (), x, loc or caller_loc())
+
+
+def _tuple(*xs: Any) -> tuple[Any, ...]:
+    return xs
 
 
 def _op1(f: Callable[[Any], Any], name: str, a: BehaviorLike) -> Behavior:
