@@ -25,6 +25,7 @@ from frob_spec.behavior import (
     lift4,
     local_time,
     pair,
+    recursive,
     sensor,
     time,
     true_b,
@@ -149,7 +150,7 @@ __version__ = "0.1.0"
 __all__ = [
     # behaviors (sec. 3.1)
     "Behavior", "as_behavior", "const", "lift0", "lift", "lift1", "lift2", "lift3", "lift4", "ap",
-    "if_b", "pair", "sensor", "time", "local_time", "integral", "derivative", "delay", "true_b",
+    "if_b", "pair", "recursive", "sensor", "time", "local_time", "integral", "derivative", "delay", "true_b",
     "false_b",
     # events
     "Event", "NO_EVENT", "sensor_event", "never", "when", "holds", "after", "every", "merge",

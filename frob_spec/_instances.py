@@ -92,6 +92,8 @@ class Inst(Parent):
     def finish(self, value: Any) -> None:
         if self.done:
             return
+        if self.started == self.ev.ctx.tick:
+            self.ev.count_instant(self.node)  # bounds chains of instantaneous tasks
         self.done = True
         self.ev.changed()
         self.parent.child_done(self, value)
@@ -99,6 +101,8 @@ class Inst(Parent):
     def raise_(self, exc: TaskException) -> None:
         if self.done:
             return
+        if self.started == self.ev.ctx.tick:
+            self.ev.count_instant(self.node)
         self.done = True
         self.ev.changed()
         for ch in list(self.children()):
@@ -139,7 +143,6 @@ def start_instance(ev: Evaluator, parent: Parent, t: Task, branch: tuple[int | s
         raise SpecError(f"not a task construct: {t.op!r}", t.loc)
     if depth > ev.max_depth:
         raise _too_deep(f"more than {ev.max_depth}", t)
-    ev.count_instant(t)
     inst = cls(ev, parent, t, branch, depth, xform)
     ev.changed()
     try:

@@ -353,6 +353,40 @@ class _Commanded:
         return self.c.outputs.get(self.name, self.default)
 
 
+class _Fix(_R):
+    """A behavior defined in terms of itself; its self-reference sees the last tick."""
+
+    __slots__ = ("body", "prev")
+
+    def __init__(self, c: Ctx, initial: Any) -> None:
+        super().__init__(c)
+        self.v = self.prev = initial
+        self.body: Any = None
+
+    def compute(self) -> Any:
+        self.prev = self.v  # still the previous tick's value: _R.get assigns after compute
+        return self.body.get()
+
+
+class _Pre:
+    __slots__ = ("fix",)
+
+    def __init__(self, fix: _Fix) -> None:
+        self.fix = fix
+
+    def get(self) -> Any:
+        f = self.fix
+        return f.prev if f.t == f.c.tick else f.v
+
+
+def _fix(i: Instantiation, b: Node) -> Any:
+    self_ref, initial = b.data
+    r = _Fix(i.c, initial)
+    i.memo[id(self_ref)] = _Pre(r)  # before the body, which refers to it
+    r.body = i.behavior(b.args[0])
+    return r
+
+
 class _Observe:
     __slots__ = ("port",)
 
@@ -665,6 +699,7 @@ _BEHAVIOR_OPS: dict[str, Callable[[Instantiation, Any], Any]] = {
     "status": lambda i, b: _Status(i.c, b.data),
     "commanded": lambda i, b: _Commanded(i.c, b.data[0], b.data[1]),
     "observe": lambda i, b: _Observe(b.data),
+    "fix": _fix,
 }
 
 

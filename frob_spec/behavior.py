@@ -49,6 +49,7 @@ __all__ = [
     "delay",
     "true_b",
     "false_b",
+    "recursive",
 ]
 
 BehaviorLike = Any  # a Behavior, or a plain value lifted to a constant one
@@ -406,6 +407,28 @@ def delay(b: BehaviorLike, seconds: float, initial: Any = None) -> Behavior:
             or seconds != seconds or seconds == float("inf"):
         raise SpecError(f"delay needs a non-negative number of seconds, got {seconds!r}", loc)
     return Behavior("delay", (as_behavior(b, loc),), (float(seconds), initial), loc)
+
+
+def recursive(f: Callable[[Behavior], BehaviorLike], initial: Any) -> Behavior:
+    """A behavior defined in terms of itself (Haskell's lazy ``let b = ... b ...``).
+
+    ``f`` receives the behavior being defined and returns its definition; inside
+    it, the self-reference has the value of the previous tick (``initial`` at
+    the start), which keeps the definition causal.
+
+    >>> from frob_spec import recursive, sensor_event, sample
+    >>> lbp = sensor_event("lbp")
+    >>> flip = {"red": "yellow", "yellow": "green", "green": "red"}
+    >>> color = recursive(lambda c: c.switch(lbp.snapshot_(c).map(flip.get)), "red")
+    >>> sample(color, lbp=[None, 1, None, 1, 1])
+    ['red', 'yellow', 'yellow', 'green', 'red']
+    """
+    loc = caller_loc()
+    if not callable(f):
+        raise SpecTypeError(f"recursive() needs a function of the behavior, got {f!r}", loc)
+    self_ref = Behavior("self", (), None, loc)
+    body = as_behavior(f(self_ref), loc)
+    return Behavior("fix", (body,), (self_ref, initial), loc)
 
 
 def true_b() -> Behavior:

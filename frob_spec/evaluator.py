@@ -13,8 +13,8 @@ One tick, in order:
 1. inputs are set; messages sent on the previous tick are delivered;
 2. ``check``: the active task tree looks at its terminating events top-down
    (outer terminations first, left branches first); ended tasks hand their
-   results on and successors start at once (instantaneous chains settle here,
-   at most ``max_instant`` task starts per tick);
+   results on and successors start at once (instantaneous chains settle here:
+   at most ``max_instant`` tasks may start and end within one tick);
 3. ``collect``: the active primitive tasks' controllers are sampled; two
    writers in different parallel branches that drive one actuator resource are
    a conflict (resolved by ``conflict_policy``: the first writer, the last, or
@@ -126,7 +126,7 @@ class Evaluator:
         ``"first"`` (default: the leftmost writer wins and the conflict is
         reported), ``"last"``, or ``"error"`` (raise :class:`ConflictError`).
     max_instant:
-        The bound on task starts within one tick.
+        The bound on tasks that start and end within one tick (instantaneous chains).
     monitors:
         ``always`` predicates sampled at every tick; a false one is reported in
         :attr:`Step.violations`.
@@ -182,7 +182,7 @@ class Evaluator:
         self._instant += 1
         if self._instant > self.max_instant:
             raise InstantaneousLoopError(
-                f"more than {self.max_instant} tasks started within one tick "
+                f"more than {self.max_instant} tasks started and ended within one tick "
                 f"(tick {self.ctx.tick}): an instantaneous loop", t.loc,
                 "make sure every loop contains a task that takes time (one that waits for an "
                 "event), or raise max_instant if the chain is really that long")

@@ -12,8 +12,9 @@ Timing, shared by every combinator (see also :mod:`frob_spec.switching`):
 * When a task ends at tick k its successor starts at tick k (no gap).
 * Instantaneous tasks (``pure``, ``snapshot_now``, ``get_state``, ``set_state``,
   ``send``, ``interrupt`` ...) take no time: any number of them run within one
-  tick, up to the evaluator's bound (1,000 by default); a chain that does not
-  settle is an :class:`~frob_spec.errors.InstantaneousLoopError`.
+  tick, up to the evaluator's bound (1,000 tasks that start and end in one tick,
+  by default); a chain that does not settle is an
+  :class:`~frob_spec.errors.InstantaneousLoopError`.
 * A termination added from outside (``till``, ``time_limit``, ``race``'s other
   branch) takes precedence over one inside at the same tick; in ``race`` and
   ``both`` the left branch is looked at first.

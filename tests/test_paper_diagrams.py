@@ -21,8 +21,8 @@ import pytest
 from frob_spec import (
     NO_EVENT,
     const,
-    delay,
     local_time,
+    recursive,
     sample,
     sensor,
     sensor_event,
@@ -194,32 +194,25 @@ def change_color(old: str) -> Any:
     return yellow if old == RED else green if old == YELLOW else red
 
 
-def color_unrolled(presses: int) -> Any:
-    """The paper's recursive ``color``, unrolled ``presses`` times.
+def paper_color() -> Any:
+    """``color = red `switch` (lbp `snapshotE_` color ==> changeColor)``, literally.
 
-    Expression trees are acyclic, so ``color`` cannot name itself. Under immediate
-    switching the snapshot must see the colour of the previous tick (with a
-    same-tick snapshot the definition would be a causality loop); the k-th
-    unrolling agrees with the recursive definition up to the k-th press.
+    ``recursive`` gives the definition its own name; the self-reference sees the
+    previous tick's colour (a same-tick snapshot of itself would be a causality loop).
     """
     lbp = sensor_event("lbp")
-    color = red
-    for _ in range(presses):
-        color = red.switch(lbp.snapshot_(delay(color, 1, RED)).map(change_color))
-    return color
+    return recursive(lambda color: red.switch(lbp.snapshot_(color).map(change_color)), RED)
 
 
 def test_color_cycling() -> None:
     lbp = parse_row(r"\_ | \_ \_ | | \_ | \_ | \_")
     want = [RED, YELLOW, YELLOW, YELLOW, GREEN, RED, RED, YELLOW, YELLOW, GREEN, GREEN]
-    assert sample(color_unrolled(5), lbp=lbp) == want
+    assert sample(paper_color(), lbp=lbp) == want
 
 
-def test_color_unrolling_is_exact_only_up_to_its_depth() -> None:
-    # one unrolling too few gets the last press wrong: the test can tell them apart
-    lbp = [(), (), ()]
-    assert sample(color_unrolled(3), lbp=lbp) == [YELLOW, GREEN, RED]
-    assert sample(color_unrolled(2), lbp=lbp) != [YELLOW, GREEN, RED]
+def test_color_cycles_through_all_three_on_consecutive_presses() -> None:
+    assert sample(paper_color(), lbp=[(), (), (), ()]) == [YELLOW, GREEN, RED, YELLOW]
+    assert sample(paper_color(), lbp=[None, None]) == [RED, RED]
 
 
 # ---------------------------------------------------------------------------------------------
