@@ -150,8 +150,8 @@ __version__ = "0.1.0"
 __all__ = [
     # behaviors (sec. 3.1)
     "Behavior", "as_behavior", "const", "lift0", "lift", "lift1", "lift2", "lift3", "lift4", "ap",
-    "if_b", "pair", "recursive", "sensor", "time", "local_time", "integral", "derivative", "delay", "true_b",
-    "false_b",
+    "if_b", "pair", "recursive", "sensor", "time", "local_time", "integral", "derivative", "delay",
+    "true_b", "false_b",
     # events
     "Event", "NO_EVENT", "sensor_event", "never", "when", "holds", "after", "every", "merge",
     "merge_with", "lift_e", "message", "Clock",
@@ -159,7 +159,8 @@ __all__ = [
     "till", "switch", "step", "step_accum", "hold",
     # capabilities and controllers (sec. 3.2)
     "Effector", "Robot", "Odometry", "StuckDetection", "RobotProperties", "RangeDetection",
-    "Bumpers", "Vision", "Messages", "GripperState", "Battery", "Keyboard", "WheelControl", "HeadingControl",
+    "Bumpers", "Vision", "Messages", "GripperState", "Battery", "Keyboard", "WheelControl",
+    "HeadingControl",
     "Buzzer", "Camera", "Gripper", "Speaker", "WHEELS", "HEADING", "SPEED", "BUZZER", "CAMERA",
     "GRIPPER", "SPEAKER", "Controller", "controller", "no_command",
     # tasks (sec. 3.2, 4, and the constructs of sec. 2)

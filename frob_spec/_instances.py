@@ -15,6 +15,7 @@ each task op of :mod:`frob_spec.task` to its instance class.
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Callable, Iterator
 from typing import TYPE_CHECKING, Any
 
@@ -189,7 +190,7 @@ def _observe(port: Port) -> Behavior:
     return Behavior("observe", (), port, SourceLoc(__file__, 0))
 
 
-# -- primitive and instantaneous tasks -------------------------------------------------------
+# -- primitive and instantaneous tasks --------------------------------------------------------
 
 class PrimInst(Inst):
     """``mk_task``: a controller and a terminating event."""
@@ -344,7 +345,7 @@ class FailInst(Inst):
         self.raise_(self.node.data)
 
 
-# -- sequencing ----------------------------------------------------------------------------------
+# -- sequencing -------------------------------------------------------------------------------
 
 class DoInst(Inst):
     """A task generator (do-notation) or a task function called at start."""
@@ -448,7 +449,8 @@ class DoInst(Inst):
                 loc = self.yield_loc()
                 hint = "yield a task (mk_task, lift_t(...).till(e), pure(v), another @task call)"
                 if isinstance(y, Controller):
-                    hint = "a controller is not a task: yield lift_t(c).till(event) or mk_task(c, e)"
+                    hint = ("a controller is not a task: yield lift_t(c).till(event) or "
+                            "mk_task(c, e)")
                 elif isinstance(y, (Behavior, Event)):
                     hint = ("a behavior or event is not a task: to read a value yield "
                             "snapshot_now(b); to wait for an event yield wait(e)")
@@ -494,10 +496,9 @@ class DoInst(Inst):
 
     def abort(self) -> None:
         if not self.done and self.gen is not None:
-            try:
+            # a generator aborting itself is already unwinding: close() refuses, harmlessly
+            with contextlib.suppress(ValueError):
                 self.gen.close()
-            except ValueError:  # it is the generator aborting itself: it is already unwinding
-                pass
         super().abort()
 
     def path_label(self) -> str:
@@ -624,7 +625,7 @@ class ForeverInst(_Loop):
     __slots__ = ()
 
 
-# -- wrappers -------------------------------------------------------------------------------------
+# -- wrappers ---------------------------------------------------------------------------------
 
 class _Wrap(Inst):
     """One child; subclasses decide how its end is reported."""
@@ -786,7 +787,7 @@ class CatchInst(_Wrap):
         self.child = self.spawn_child(as_task(t, self.node.loc, "a task from catch()'s handler"))
 
 
-# -- parallel ---------------------------------------------------------------------------------------
+# -- parallel ---------------------------------------------------------------------------------
 
 class RaceInst(Inst):
     """``|.|``: the first to end ends both; the left is looked at first."""
@@ -894,7 +895,7 @@ class ParObsInst(BothInst):
         return "par_obs"
 
 
-# -- named tasks, spawning, scopes, maintain ----------------------------------------------------
+# -- named tasks, spawning, scopes, maintain --------------------------------------------------
 
 class NamedInst(Inst):
     """A task that can be interrupted and resumed by name."""

@@ -522,7 +522,8 @@ class _When(_R):
 
     def __init__(self, c: Ctx, b: Any) -> None:
         super().__init__(c)
-        self.b, self.prev = b, None
+        self.b = b
+        self.prev: bool | None = None
 
     def compute(self) -> Any:
         now = bool(self.b.get())

@@ -300,10 +300,10 @@ class Robot:
     >>> from frob_spec import Robot, Odometry, WheelControl
     >>> r = Robot("pioneer", [Odometry, WheelControl])
     >>> r.require({"Odometry"}, {"WheelControl"})
-    >>> r.require({"Vision"}, set())
+    >>> r.require({"Vision"}, set())  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    frob_spec.errors.CapabilityError: the spec needs sensor capability Vision, which robot 'pioneer' does not have
+    frob_spec.errors.CapabilityError: the spec needs sensor capability Vision, which robot ...
       hint: run it on a robot that declares Vision, or remove the parts of the spec that use it
     """
 

@@ -111,7 +111,7 @@ def controller(reads: Iterable[type[Capability]] = (),
     >>> sneaky()  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    frob_spec.errors.EffectorDeclarationError: ...: controller 'sneaky' writes wheels (WheelControl), which it did not declare
+    frob_spec.errors.EffectorDeclarationError: ...: controller 'sneaky' writes wheels ...
       hint: add WheelControl to writes=[...] of @controller, or remove the command
     """
     read_names = _cap_names(reads, SensorCapability)

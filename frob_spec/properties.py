@@ -236,7 +236,6 @@ def check_assumptions(assumptions: Iterable[Assumption]) -> None:
     for ev, group in by_event.items():
         limit = min((a.times for a in group if isinstance(a, AtMost)), default=None)
         earliest = max((a.seconds for a in group if isinstance(a, NotBefore)), default=0.0)
-        sep = max((a.seconds for a in group if isinstance(a, MinSeparation)), default=0.0)
         for w in (a for a in group if isinstance(a, OccursWithin)):
             if limit == 0:
                 raise SpecError(f"assumptions contradict each other: {ev} occurs at most 0 "
@@ -246,15 +245,16 @@ def check_assumptions(assumptions: Iterable[Assumption]) -> None:
                 raise SpecError(f"assumptions contradict each other: {ev} does not occur "
                                 f"before {earliest:g} s, yet occurs within [{w.lo:g}, {w.hi:g}] s",
                                 w.loc, "drop one of them")
-        windows = sorted((a for a in group if isinstance(a, OccursWithin)), key=lambda a: a.lo)
-        if limit is not None and sep >= 0:
+        # the fewest occurrences that hit every window = the most pairwise disjoint
+        # windows, found greedily by earliest end
+        windows = sorted((a for a in group if isinstance(a, OccursWithin)), key=lambda a: a.hi)
+        if limit is not None:
             disjoint = 0
             last_hi = -1.0
             for w in windows:
-                if w.lo > last_hi + sep or disjoint == 0:
-                    if w.lo > last_hi:
-                        disjoint += 1
-                        last_hi = w.hi
+                if w.lo > last_hi:
+                    disjoint += 1
+                    last_hi = w.hi
             if disjoint > limit:
                 raise SpecError(f"assumptions contradict each other: {ev} must occur in "
                                 f"{disjoint} separate windows but at most {limit} time(s)",

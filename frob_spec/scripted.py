@@ -8,7 +8,8 @@ Tests and doctests read like the paper's stream diagrams::
     [0, 1, 1, 2, 3]
 
 A stream is a list (one value per tick), a function of time in seconds, or a
-constant (anything else, tuples included: a tuple is one value). For a behavior input a list holds its last value once it runs out;
+constant (anything else, tuples included: a tuple is one value). For a
+behavior input a list holds its last value once it runs out;
 for an event input ``None`` means "no occurrence" and a list that runs out
 stops occurring.
 """

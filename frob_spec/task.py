@@ -28,7 +28,7 @@ from collections.abc import Callable
 from typing import Any
 
 from frob_spec.behavior import Behavior, BehaviorLike, as_behavior
-from frob_spec.capabilities import CAMERA, GRIPPER, SPEAKER, BUZZER, Effector
+from frob_spec.capabilities import BUZZER, CAMERA, GRIPPER, SPEAKER, Effector
 from frob_spec.controller import Controller
 from frob_spec.errors import SpecError, SpecTypeError, SymbolicBranchError
 from frob_spec.event import Event, never
