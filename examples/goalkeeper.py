@@ -18,8 +18,8 @@ The ball position is not a sensor of its own: it is computed from
 ``Vision.ball`` (distance and bearing from the robot) and odometry; while the
 ball is not seen the keeper treats it as lying at the goal centre (stay home).
 
-The voting variant (the first mechanism of sec. 4.4, whose code is not in our
-copy of the paper): the three parts are voters over a fixed set of wheel
+The voting variant (the first mechanism of sec. 4.4, whose code is missing
+from the paper's text): the three parts are voters over a fixed set of wheel
 commands; each votes its weight for the candidate nearest to its own command
 while its situation holds, and :func:`~frob_spec.vote` picks the candidate with
 the most votes, so two lower-weight parts that agree outvote a heavier one.

@@ -2,22 +2,21 @@
 
 The table of sec. 4.2, each operator a small function:
 
-==============  ==============  ==========================  =======================
-Lyons           FROB            here                        ends
-==============  ==============  ==========================  =======================
-``P ; Q``       ``do {P; Q}``   :func:`sequential`          when Q ends
-``P | Q``       ``P ||| Q``     :func:`concurrent`          when both have ended
-``P <v> :@ Qv`` ``do {v <- P;   :func:`conditional`         when ``Q v`` ends
-                Q v}``
-``P # Q``       ``P |.| Q``     :func:`disabling`           when the first ends
-==============  ==============  ==========================  =======================
+=================  ======================  =====================  ======================
+Lyons              FROB                    here                   ends
+=================  ======================  =====================  ======================
+``P ; Q``          ``do {P; Q}``           :func:`sequential`     when Q ends
+``P | Q``          ``P ||| Q``             :func:`concurrent`     when both have ended
+``P <v> @: Q_v``   ``do {v <- P; Q v}``    :func:`conditional`    when ``Q v`` ends
+``P # Q``          ``P |.| Q``             :func:`disabling`      when the first ends
+=================  ======================  =====================  ======================
 
 ``concurrent`` is :func:`~frob_spec.par_obs`: each side is a function of the
 other's output behavior (its effector commands, one tick delayed), which
 replaces the ports connecting Lyons' processes.
 
-The knitting problem's FROB code is missing from our copy of the paper, so
-this is our reading of it: a knitting machine (the robot's wheel drive moving
+The paper's FROB code for the knitting problem is missing from its text, so
+this is one reading of it: a knitting machine (the robot's wheel drive moving
 the carriage) knits a *mixed batch*, pieces of several kinds, each at its own
 carriage speed and length, with a cut after each piece. The next piece depends
 on the last one: changing to another kind of piece needs a yarn change first
@@ -136,7 +135,7 @@ def concurrent(f: Callable[[Behavior], Task], g: Callable[[Behavior], Task]) -> 
 
 @task
 def conditional(p: Task, q: Callable[[Any], Task]) -> Any:
-    """``P <v> :@ Q_v`` = ``do {v <- P; Q v}``: P's result chooses the task that follows."""
+    """``P <v> @: Q_v`` = ``do {v <- P; Q v}``: P's result chooses the task that follows."""
     v = yield p
     return q(v)
 

@@ -204,6 +204,8 @@ class PrimInst(Inst):
             if not isinstance(c, Controller):
                 raise SpecTypeError("the function given to bmap must return a Controller",
                                     self.node.loc)
+        if c is not None:
+            self.ev.check_effectors(c.writes, self.node.loc)
         inst = Instantiation(self.ev.ctx, self.node.loc)
         self.outs = [] if c is None else [(eff, inst.any(cmd), isinstance(cmd, Event))
                                           for eff, cmd in c.writes.items()]
@@ -298,6 +300,7 @@ class CommandInst(_Instant):
 
     def value(self) -> Any:
         eff, v = self.node.data
+        self.ev.check_effectors((eff,), self.node.loc)
         self.ev.impulses.append((eff, v, self))
         return None
 

@@ -117,7 +117,8 @@ class Evaluator:
     dt:
         The tick length in seconds.
     robot:
-        If given, every sensor the task reads must be one of its capabilities.
+        If given, every sensor the task reads and every effector it commands must
+        be one of its capabilities (checked when the part that needs it starts).
     state:
         The initial task state (``get_state`` / ``set_state``).
     db:
@@ -198,6 +199,11 @@ class Evaluator:
                 del self.mailbox[i]
                 return True, payload
         return False, None
+
+    def check_effectors(self, effectors: Iterable[Any], loc: SourceLoc) -> None:
+        """Refuse commands to an effector the robot does not have."""
+        if self.robot is not None:
+            self.robot.require((), {eff.capability for eff in effectors}, loc)
 
     def _sensor_check(self, name: str, loc: SourceLoc) -> None:
         owner = capability_of_sensor(name)

@@ -281,3 +281,13 @@ def test_bad_clock_period() -> None:
         line = here() + 1
         Clock("c", period=0)
     check(info.value, line, "whole number of ticks >= 1")
+
+
+def test_commanding_an_effector_the_robot_lacks_is_refused() -> None:
+    from frob_spec import CapabilityError, Evaluator, HeadingControl, Odometry, Robot, lift_t
+
+    t = lift_t(HeadingControl.set_speed(0.2))
+    line = sys._getframe().f_lineno - 1
+    with pytest.raises(CapabilityError, match="HeadingControl") as e:
+        Evaluator(t, robot=Robot("k", [Odometry])).step({})
+    assert e.value.loc is not None and e.value.loc.line == line

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib
+import itertools
 import math
 import sys
 from pathlib import Path
@@ -68,7 +69,7 @@ def test_each_path_of_the_automaton(form: str, kw: dict[str, Any], path: list[st
 
 def test_the_scan_result_drives_the_branch() -> None:
     steps = scenario(F.t(), targets_from=0.5)
-    t3_ends = [s.tick for prev, s in zip(steps, steps[1:], strict=False)
+    t3_ends = [s.tick for prev, s in itertools.pairwise(steps)
                if any(a.task == "t3" for a in prev.active)
                and not any(a.task == "t3" for a in s.active)]
     # the first scan times out after 0.2 s (x == 0), the second sees a target at once

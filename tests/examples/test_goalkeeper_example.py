@@ -32,8 +32,9 @@ def sighting(robot: tuple[float, float], heading: float,
 
 def _cmd(c: Any, position: tuple[float, float], heading: float,
          ball: tuple[float, float]) -> Any:
+    seen = sighting(position, heading, ball)
     return sample(c.writes[WHEELS], ticks=1, dt=DT, position=lambda t: position,
-                  heading=heading, diameter=0.4, ball=lambda t: sighting(position, heading, ball))[0]
+                  heading=heading, diameter=0.4, ball=lambda t: seen)[0]
 
 
 @pytest.mark.parametrize(("position", "heading", "ball", "winner"), [

@@ -121,7 +121,7 @@ def test_pickup_priority_and_done_flag() -> None:
     stim, done = S.pickup(S.GOALS)
     positions = [(-2.0, -2.0), (0.5, 0.5), (-2.0, -2.0), (2.0, 2.0), (1.5, 1.5), (1.0, 1.0),
                  (0.0, 0.0)]
-    kw = dict(position=positions, heading=0.0, diameter=0.4)
+    kw: dict[str, Any] = dict(position=positions, heading=0.0, diameter=0.4)
     # unseen: 0; seen: 5, and it stays 5 though the goal drops out of sight again;
     # visited: the next goal (1.4 m away, so seen) at once; all visited: 0 and done
     assert sample(stim.priority, **kw) == [0.0, 5.0, 5.0, 5.0, 5.0, 0.0, 0.0]
