@@ -39,7 +39,7 @@ def patrol(n: int) -> Any:
         yield move(1.0)
 
 
-def record_inputs(t: Any, robot: KinematicRobot, ticks: int) -> list[dict[str, Any]]:
+def record_inputs(t: Any, robot: Any, ticks: int) -> list[dict[str, Any]]:
     """Close the loop once with the kinematic robot, keeping every tick's inputs."""
     ev = Evaluator(t, dt=DT)
     inputs = [robot.inputs()]
@@ -49,6 +49,20 @@ def record_inputs(t: Any, robot: KinematicRobot, ticks: int) -> list[dict[str, A
             break
         inputs.append(robot(s))
     return inputs
+
+
+class _with_open_sonars:
+    """The kinematic robot with a ring of 8 sonars that see open floor (5 m)."""
+
+    def __init__(self, robot: KinematicRobot) -> None:
+        self.robot = robot
+
+    def inputs(self) -> dict[str, Any]:
+        return {**self.robot.inputs(), "sonars": (5.0,) * 8}
+
+    def __call__(self, step: Any) -> dict[str, Any]:
+        self.robot(step)
+        return self.inputs()
 
 
 def replay(t: Any, inputs: list[dict[str, Any]], repeats: int = 3) -> float:
@@ -118,14 +132,12 @@ def main() -> int:
     rows.append(("patrol (Colbert, fig. 1)", replay(patrol(-1), p_inputs), 50_000.0))
     sub = ROOT / "examples" / "subsumption.py"
     if sub.exists():
-        mod = load_path(sub)
-        s = mod.specs[0]
-        bench_inputs = getattr(sys.modules.get(f"frob_specs.{sub.stem}"), "bench_inputs", None)
-        inputs = bench_inputs(20_000) if callable(bench_inputs) else None
-        if inputs is not None:
-            rows.append((f"subsumption ({s.name})", replay(s.task, inputs), None))
-        else:
-            print("(subsumption example has no bench_inputs(n); skipped)")
+        s = load_path(sub).specs[0]
+        robot = KinematicRobot(dt=DT)
+        wheel_robot = _with_open_sonars(robot)
+        s_inputs = record_inputs(s.task, wheel_robot, 60_000)
+        rows.append((f"subsumption (sec. 4.3), {len(s_inputs)} ticks", replay(s.task, s_inputs),
+                     None))
     print(f"{'spec':<34}{'ticks/s':>12}{'target':>12}")
     for name, rate, target in rows:
         tgt = f">= {target:,.0f}" if target else "-"
