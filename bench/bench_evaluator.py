@@ -23,20 +23,14 @@ from typing import Any
 from frob_spec import Evaluator, HeadingControl, after, lift_t, task, wait
 from frob_spec.kinematic import KinematicRobot
 from frob_spec.loader import load_path
-from frob_spec.primitives import move, turn_to
 
 ROOT = Path(__file__).resolve().parent.parent
 DT = 0.01
 
 
-@task
-def patrol(n: int) -> Any:
-    while n != 0:
-        n -= 1
-        yield turn_to(180)
-        yield move(1.0)
-        yield turn_to(0)
-        yield move(1.0)
+def example_task(file: str, name: str) -> Any:
+    """The task of spec ``name`` in ``examples/<file>``."""
+    return next(s.task for s in load_path(ROOT / "examples" / file).specs if s.name == name)
 
 
 def record_inputs(t: Any, robot: Any, ticks: int) -> list[dict[str, Any]]:
@@ -128,8 +122,9 @@ def py_trees_per_tick_us(leaves: int, kind: str, ticks: int = 2_000) -> float | 
 def main() -> int:
     print("frob_spec reference evaluator, dt = 0.01 s, scripted backend (recorded inputs)\n")
     rows = []
-    p_inputs = record_inputs(patrol(-1), KinematicRobot(dt=DT), 60_000)
-    rows.append(("patrol (Colbert, fig. 1)", replay(patrol(-1), p_inputs), 50_000.0))
+    patrol = example_task("colbert_patrol.py", "patrol_forever")
+    p_inputs = record_inputs(patrol, KinematicRobot(dt=DT), 60_000)
+    rows.append(("patrol (Colbert, fig. 1)", replay(patrol, p_inputs), 50_000.0))
     sub = ROOT / "examples" / "subsumption.py"
     if sub.exists():
         s = load_path(sub).specs[0]
