@@ -15,6 +15,7 @@ each task op of :mod:`frob_spec.task` to its instance class.
 
 from __future__ import annotations
 
+import abc
 import contextlib
 from collections.abc import Callable, Iterator
 from typing import TYPE_CHECKING, Any
@@ -38,14 +39,16 @@ _NO = NO_EVENT
 Write = tuple[Any, Any, "Inst"]  # (effector, value, writer)
 
 
-class Parent:
+class Parent(abc.ABC):
     """What an instance reports to when it ends."""
 
+    @abc.abstractmethod
     def child_done(self, child: Inst, value: Any) -> None:
-        raise NotImplementedError  # overridden by every parent kind
+        """``child`` ended with ``value``."""
 
+    @abc.abstractmethod
     def child_raised(self, child: Inst, exc: TaskException) -> None:
-        raise NotImplementedError  # overridden by every parent kind
+        """``child`` raised ``exc``."""
 
 
 class Inst(Parent):
@@ -111,6 +114,10 @@ class Inst(Parent):
         self.parent.child_raised(self, exc)
 
     # children ---------------------------------------------------------------------------
+    def child_done(self, child: Inst, value: Any) -> None:
+        # only kinds that start children override this; reaching it is an evaluator bug
+        raise AssertionError(f"{type(self).__name__} has no children, yet one ended")
+
     def child_raised(self, child: Inst, exc: TaskException) -> None:
         self.raise_(exc)
 
@@ -644,7 +651,7 @@ class _Wrap(Inst):
                 self.child = ch
 
     def before_child(self) -> None:
-        pass
+        """Set up what the wrapper needs before its child starts (nothing by default)."""
 
     def check(self) -> None:
         if self.child is not None and not self.child.done:

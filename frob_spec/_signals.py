@@ -15,6 +15,7 @@ evaluator's back end for the node types of :mod:`frob_spec.behavior` and
 
 from __future__ import annotations
 
+import abc
 import math
 from collections import deque
 from collections.abc import Callable
@@ -63,7 +64,7 @@ def _user_error(node: Node, exc: Exception) -> SpecError:
                      "check the function lifted or mapped here for the values it receives")
 
 
-class _R:
+class _R(abc.ABC):
     """Base runtime node: memoised ``get``."""
 
     __slots__ = ("c", "t", "v")
@@ -80,8 +81,9 @@ class _R:
             self.v = self.compute()
         return self.v
 
+    @abc.abstractmethod
     def compute(self) -> Any:
-        raise NotImplementedError  # every subclass defines it
+        """This tick's value (called at most once per tick)."""
 
 
 # -- behaviors ------------------------------------------------------------------------
@@ -202,16 +204,14 @@ class _Integral(_R):
         super().__init__(c)
         self.a, self.v, self.prev, self.first = a, initial, 0.0, True
 
-    def get(self) -> Any:
-        c = self.c
-        if self.t != c.tick:
-            self.t = c.tick
-            if self.first:
-                self.first = False
-            else:
-                self.v = self.v + self.prev * c.dt
-            self.prev = self.a.get()
-        return self.v
+    def compute(self) -> Any:
+        v = self.v  # the previous tick's value: _R.get assigns after compute
+        if self.first:
+            self.first = False
+        else:
+            v = v + self.prev * self.c.dt
+        self.prev = self.a.get()
+        return v
 
 
 class _Derivative(_R):
@@ -283,14 +283,9 @@ class _Step(_R):
         super().__init__(c)
         self.e, self.v = e, initial
 
-    def get(self) -> Any:
-        c = self.c
-        if self.t != c.tick:
-            self.t = c.tick
-            x = self.e.get()
-            if x is not _NO:
-                self.v = x
-        return self.v
+    def compute(self) -> Any:
+        x = self.e.get()
+        return self.v if x is _NO else x
 
 
 class _StepAccum(_R):
@@ -300,17 +295,14 @@ class _StepAccum(_R):
         super().__init__(c)
         self.e, self.v, self.node = e, initial, node
 
-    def get(self) -> Any:
-        c = self.c
-        if self.t != c.tick:
-            self.t = c.tick
-            f = self.e.get()
-            if f is not _NO:
-                try:
-                    self.v = f(self.v)
-                except Exception as ex:
-                    raise _user_error(self.node, ex) from ex
-        return self.v
+    def compute(self) -> Any:
+        f = self.e.get()
+        if f is _NO:
+            return self.v
+        try:
+            return f(self.v)
+        except Exception as ex:
+            raise _user_error(self.node, ex) from ex
 
 
 class _State:
