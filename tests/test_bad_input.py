@@ -122,7 +122,7 @@ def test_python_if_on_a_behavior() -> None:
     with pytest.raises(SymbolicBranchError) as info:
         line = here() + 1
         if x > 1:
-            pass
+            raise AssertionError("bool() of a behavior should have refused")
     check(info.value, line, "if_b(", "snapshot_now(b)")
 
 

@@ -397,11 +397,11 @@ def test_scope_ends_its_spawned_tasks() -> None:
 
 
 class Oops(TaskException):
-    pass
+    """A task failure the tests raise and catch."""
 
 
 class Other(TaskException):
-    pass
+    """A second kind, to check that handlers match by type."""
 
 
 def test_fail_and_catch() -> None:
