@@ -2,7 +2,9 @@
 
 Written once against capabilities (:class:`Odometry`, :class:`HeadingControl`),
 so they run on any robot that has them (the paper's point about ``gotoPoint``).
-Units: metres, degrees, seconds. Each ends on a level condition
+Each is a :func:`~frob_spec.do.task` function, so tools recognise a call of it
+(the checker attaches a dwell-time contract to it). Units: metres, degrees,
+seconds. Each ends on a level condition
 (:func:`~frob_spec.event.holds`), so asking for where the robot already is
 ends on the next tick.
 """
@@ -50,6 +52,7 @@ def _heading_error(target: float) -> Behavior:
     return abs(lift(angle_diff, Odometry.heading, target))
 
 
+@task
 def turn_to(heading: float, rate: float = TURN_RATE, tol: float = HEADING_TOL) -> Task:
     """Turn in place to the absolute ``heading`` at ``rate`` deg/s (Colbert's ``turnto``)."""
     c = HeadingControl.set_heading((heading, rate)) + HeadingControl.set_speed(0.0)
@@ -81,6 +84,7 @@ def move(dist: float, speed: float = SPEED, tol: float = POSITION_TOL) -> Any:
     return mk_task(c, holds(done >= goal - tol), name=f"move({dist:g})")
 
 
+@task
 def goto_point(point: tuple[float, float], speed: float = SPEED, tol: float = 0.05) -> Task:
     """Drive to ``point``: steer towards it, slow down near it (FROB's ``gotoPoint``)."""
     p = (float(point[0]), float(point[1]))
