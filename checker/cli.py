@@ -9,7 +9,8 @@ Exit codes (the same for every subcommand):
 3     a usage or spec error (bad arguments, a spec that fails to load)
 ====  ===========================================================
 
-Subcommands available now: ``list``. Errors a user can cause are printed as
+Subcommands: ``list`` (what the specs need and declare) and ``check`` (prove or
+refute their properties). Errors a user can cause are printed as
 ``error: file:line: message`` with a hint, never as a traceback.
 """
 
@@ -56,6 +57,19 @@ def _parser() -> argparse.ArgumentParser:
                                     "effectors it needs and its properties and assumptions.")
     ls.add_argument("paths", nargs="+", metavar="PATH", help="spec files or folders")
     ls.add_argument("--json", action="store_true", help="print JSON instead of text")
+    ck = sub.add_parser("check", help="prove or refute the specs' properties",
+                        description="Check effector-conflict freedom and the declared deadlines "
+                                    "of every spec. Each property ends PROVEN (with a re-checked "
+                                    "certificate), VIOLATED (with a counterexample trace) or "
+                                    "UNKNOWN (with the reason).")
+    ck.add_argument("paths", nargs="+", metavar="PATH", help="spec files or folders")
+    ck.add_argument("--json", metavar="FILE", help="also write the JSON report to FILE")
+    ck.add_argument("--out", metavar="DIR", default="out/check",
+                    help="where certificates and counterexamples go (default: out/check)")
+    ck.add_argument("--timeout", metavar="S", type=float, default=30.0,
+                    help="seconds per solver call (default 30); a timeout is UNKNOWN")
+    ck.add_argument("--dt", metavar="S", type=float, default=0.01,
+                    help="the tick the specs run at (default 0.01 s)")
     return p
 
 
@@ -121,6 +135,30 @@ def _cmd_list(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _cmd_check(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from checker.certificate import write_atomically
+    from checker.check import CheckOptions, check_spec
+    from checker.report import exit_code, report_json, table
+
+    if not args.timeout > 0 or not args.dt > 0:
+        raise FrobError("--timeout and --dt must be positive numbers of seconds")
+    modules = load_paths(args.paths)
+    opts = CheckOptions(dt=args.dt, timeout=args.timeout, out=Path(args.out))
+    results = []
+    specs = [(m, s) for m in modules for s in m.specs]
+    for i, (m, s) in enumerate(specs, 1):
+        if sys.stderr.isatty():
+            print(f"[{i}/{len(specs)}] {m.name} {s.name}", file=sys.stderr)
+        results.extend(check_spec(s, m.name, opts))
+    print(table(results))
+    if args.json:
+        write_atomically(Path(args.json),
+                         json.dumps(report_json(results, frob_spec.__version__), indent=2) + "\n")
+    return exit_code(results)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run ``frob-check``; returns the exit code."""
     parser = _parser()
@@ -129,7 +167,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help()
         return EXIT_ERROR
     try:
-        return _cmd_list(args)
+        return _cmd_check(args) if args.command == "check" else _cmd_list(args)
     except FrobError as e:
         print(f"error: {e.render()}", file=sys.stderr)
         return EXIT_ERROR

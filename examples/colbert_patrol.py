@@ -97,3 +97,13 @@ approach_spec = spec(
     assumptions=[at_most(StuckDetection.stuck, 1)],
     description="patrol for at most 30 s or until an object is within 2 m, then move to "
                 "within 20 cm of it; fail if stuck")
+
+# The verdicts `frob-check check` gives this spec (tests/checker checks them);
+# UNKNOWN says the checker cannot decide yet, with its reason in the report.
+EXPECTED = {
+    ('patrol', 'no effector conflict'): 'PROVEN',
+    ('patrol', 'deadline 25s'): 'PROVEN',
+    ('patrol_forever', 'no effector conflict'): 'UNKNOWN',
+    ('approach', 'no effector conflict'): 'PROVEN',
+    ('approach', 'approach ends within 40 s'): 'UNKNOWN',
+}

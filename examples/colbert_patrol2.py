@@ -133,3 +133,11 @@ patrol2_supervised = spec(
     supervised_patrol2(3), name="patrol2_supervised",
     robot=Robot("pioneer", [Odometry, HeadingControl, Keyboard]),
     description="three patrols, interrupted on key 'i' and resumed on key 'r'")
+
+# The verdicts `frob-check check` gives this spec (tests/checker checks them);
+# UNKNOWN says the checker cannot decide yet, with its reason in the report.
+EXPECTED = {
+    ('patrol2', 'no effector conflict'): 'UNKNOWN',
+    ('patrol2', 'deadline 35s'): 'UNKNOWN',
+    ('patrol2_supervised', 'no effector conflict'): 'UNKNOWN',
+}

@@ -211,3 +211,12 @@ fsa_time_limited = spec(time_limit(2.0, t()), name="fsa_time_limited", robot=_WH
 find_goto = spec(find_and_go(), name="find_goto",
                  robot=Robot("seeker", [Odometry, Vision, HeadingControl]),
                  description="do (x, y) <- findObject; goto (x, y)")
+
+# The verdicts `frob-check check` gives this spec (tests/checker checks them);
+# UNKNOWN says the checker cannot decide yet, with its reason in the report.
+EXPECTED = {
+    ('fsa', 'no effector conflict'): 'UNKNOWN',
+    ('fsa_alt', 'no effector conflict'): 'UNKNOWN',
+    ('fsa_time_limited', 'no effector conflict'): 'UNKNOWN',
+    ('find_goto', 'no effector conflict'): 'UNKNOWN',
+}

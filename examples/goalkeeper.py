@@ -184,3 +184,10 @@ keeper = spec(lift_t(goalkeeper().controller), name="goalkeeper", robot=ROBOT,
               description="stayNear .+. kickIt .+. blockIt")
 voting = spec(lift_t(voting_keeper()), name="voting_goalkeeper", robot=ROBOT,
               description="the same three parts, voting over fixed wheel commands")
+
+# The verdicts `frob-check check` gives this spec (tests/checker checks them);
+# UNKNOWN says the checker cannot decide yet, with its reason in the report.
+EXPECTED = {
+    ('goalkeeper', 'no effector conflict'): 'PROVEN',
+    ('voting_goalkeeper', 'no effector conflict'): 'PROVEN',
+}

@@ -121,3 +121,14 @@ goto_pioneer = spec(goto_point(TARGET), name="goto_pioneer", robot=PIONEER,
 goto_b21 = spec(goto_point(TARGET), name="goto_b21", robot=B21, properties=[deadline(30.0)])
 goto_khepera = spec(goto_point_on(KHEPERA, TARGET), name="goto_khepera", robot=KHEPERA,
                     properties=[deadline(30.0)])
+
+# The verdicts `frob-check check` gives this spec (tests/checker checks them);
+# UNKNOWN says the checker cannot decide yet, with its reason in the report.
+EXPECTED = {
+    ('goto_pioneer', 'no effector conflict'): 'PROVEN',
+    ('goto_pioneer', 'deadline 30s'): 'UNKNOWN',
+    ('goto_b21', 'no effector conflict'): 'PROVEN',
+    ('goto_b21', 'deadline 30s'): 'UNKNOWN',
+    ('goto_khepera', 'no effector conflict'): 'PROVEN',
+    ('goto_khepera', 'deadline 30s'): 'UNKNOWN',
+}

@@ -322,3 +322,14 @@ mixed_batch = spec(knitting(("sleeve", "sleeve", "body", "collar", "body")),
 traffic = spec(mk_task(None, holds(lift(len, cars()) >= 3).tag("three cars"), name="traffic"),
                name="traffic", robot=Robot("traffic-world", [Keyboard]),
                description="wait until three cars are on the road")
+
+# The verdicts `frob-check check` gives this spec (tests/checker checks them);
+# UNKNOWN says the checker cannot decide yet, with its reason in the report.
+EXPECTED = {
+    ('sequential', 'no effector conflict'): 'PROVEN',
+    ('concurrent', 'no effector conflict'): 'UNKNOWN',
+    ('conditional', 'no effector conflict'): 'PROVEN',
+    ('disabling', 'no effector conflict'): 'PROVEN',
+    ('mixed_batch', 'no effector conflict'): 'UNKNOWN',
+    ('traffic', 'no effector conflict'): 'PROVEN',
+}

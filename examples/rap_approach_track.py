@@ -121,3 +121,10 @@ approach_track_spec = spec(
     assumptions=[at_most(StuckDetection.stuck, 1)],
     description="camera on; move to the target while tracking it until there, lost, "
                 "stuck or a camera problem; camera off; continue by the outcome")
+
+# The verdicts `frob-check check` gives this spec (tests/checker checks them);
+# UNKNOWN says the checker cannot decide yet, with its reason in the report.
+EXPECTED = {
+    ('approach_track', 'no effector conflict'): 'UNKNOWN',
+    ('approach_track', 'approach and continuation end within 15 s'): 'UNKNOWN',
+}

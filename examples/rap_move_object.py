@@ -158,3 +158,14 @@ deliver_spec = spec(
 drop_off_spec = spec(
     drop_off_object(), name="drop_off_object", robot=ROBOT, properties=[deadline(1.5)],
     description="drop-off-object on its own: no monitor is running, so the second method")
+
+# The verdicts `frob-check check` gives this spec (tests/checker checks them);
+# UNKNOWN says the checker cannot decide yet, with its reason in the report.
+EXPECTED = {
+    ('move_object', 'no effector conflict'): 'UNKNOWN',
+    ('move_object', 'deadline 15s'): 'UNKNOWN',
+    ('deliver', 'no effector conflict'): 'UNKNOWN',
+    ('deliver', 'deadline 15s'): 'UNKNOWN',
+    ('drop_off_object', 'no effector conflict'): 'UNKNOWN',
+    ('drop_off_object', 'deadline 1.5s'): 'UNKNOWN',
+}

@@ -126,3 +126,10 @@ double_click = spec(click_loop(), name="double_click", robot=Robot("mouse", [Key
 click_beeper = spec(lift_t(click_tones()), name="click_beeper",
                     robot=Robot("mouse-with-buzzer", [Keyboard, Buzzer]),
                     description="the event definition driving the buzzer")
+
+# The verdicts `frob-check check` gives this spec (tests/checker checks them);
+# UNKNOWN says the checker cannot decide yet, with its reason in the report.
+EXPECTED = {
+    ('double_click', 'no effector conflict'): 'UNKNOWN',
+    ('click_beeper', 'no effector conflict'): 'PROVEN',
+}

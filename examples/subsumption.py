@@ -200,3 +200,10 @@ subsumption = spec(
     properties=[deadline(120.0, name="home within 2 minutes")],
     description="wander, avoid, visit both pickup points, go home",
 )
+
+# The verdicts `frob-check check` gives this spec (tests/checker checks them);
+# UNKNOWN says the checker cannot decide yet, with its reason in the report.
+EXPECTED = {
+    ('subsumption', 'no effector conflict'): 'PROVEN',
+    ('subsumption', 'home within 2 minutes'): 'UNKNOWN',
+}

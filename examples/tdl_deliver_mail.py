@@ -184,3 +184,12 @@ center_on_door_spec = spec(
 mail_round_spec = spec(
     mail_round((5301, 5302)), name="mail_round", robot=ROBOT,
     description="deliver to two rooms, skipping one that cannot be reached")
+
+# The verdicts `frob-check check` gives this spec (tests/checker checks them);
+# UNKNOWN says the checker cannot decide yet, with its reason in the report.
+EXPECTED = {
+    ('deliver_mail', 'no effector conflict'): 'UNKNOWN',
+    ('center_on_door', 'no effector conflict'): 'UNKNOWN',
+    ('center_on_door', 'deadline 30s'): 'UNKNOWN',
+    ('mail_round', 'no effector conflict'): 'UNKNOWN',
+}

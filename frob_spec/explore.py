@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Protocol
 
 from frob_spec.behavior import Behavior
 from frob_spec.capabilities import Effector, capability_of_sensor
@@ -23,17 +23,23 @@ from frob_spec.source import SourceLoc
 from frob_spec.task import Task
 from frob_spec.walk import iter_nodes
 
-__all__ = ["Unknown", "Requirements", "requirements"]
+__all__ = ["Unknown", "Decides", "Requirements", "requirements"]
 
 
 class _Abandon(Exception):
     """This replay cannot go on (the stand-in was used in a way it cannot model)."""
 
 
+class Decides(Protocol):
+    """What a stand-in asks when Python branches on it."""
+
+    def decide(self) -> bool: ...
+
+
 class Unknown:
     """A stand-in for a task result during exploration."""
 
-    def __init__(self, oracle: _Oracle) -> None:
+    def __init__(self, oracle: Decides) -> None:
         self._oracle = oracle
 
     def _same(self, *_: Any) -> Unknown:

@@ -1,0 +1,57 @@
+"""Certificates: SMT-LIB2 scripts that a fresh solver re-checks before PROVEN.
+
+A proof here is the claim "these constraints (the lowered task and its
+contracts and assumptions) together with the negated property have no
+solution". The certificate is exactly that script; plain ``z3 FILE`` answers
+``unsat`` for it. :func:`recheck` runs it in a new Z3 context, so nothing of
+the solver that produced the proof is trusted.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import z3
+
+__all__ = ["script", "recheck", "write_atomically"]
+
+
+def script(formula: z3.BoolRef, comment: str) -> str:
+    """The SMT-LIB2 text asserting ``formula``, with ``(check-sat)``; expected: unsat."""
+    s = z3.Solver()
+    s.add(formula)
+    head = "".join(f"; {line}\n" for line in comment.splitlines())
+    return head + "; expected answer: unsat\n" + s.to_smt2()
+
+
+def recheck(text: str, timeout_s: float) -> tuple[bool, str]:
+    """Re-check a certificate with a fresh solver: (holds, what the solver said)."""
+    ctx = z3.Context()
+    s = z3.Solver(ctx=ctx)
+    s.set("timeout", max(1, int(timeout_s * 1000)))
+    try:
+        s.from_string(text)
+        r = s.check()
+    except z3.Z3Exception as e:
+        return False, f"the solver failed on the certificate: {e}"
+    if r == z3.unsat:
+        return True, "unsat"
+    if r == z3.sat:
+        return False, "the certificate is satisfiable: it does not prove the property"
+    return False, f"the re-check was inconclusive ({s.reason_unknown()})"
+
+
+def write_atomically(path: Path, text: str) -> None:
+    """Write ``text`` to ``path`` through a temporary file in the same folder."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".part")
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise

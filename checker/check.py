@@ -1,0 +1,242 @@
+"""Checking a spec: lower it, encode each property, solve, certify or confirm.
+
+Properties checked now: effector-conflict freedom and every declared deadline
+(with the worst-case duration computed by Z3 optimisation). Each ends PROVEN
+only with a certificate that a fresh solver re-checked, VIOLATED only with a
+counterexample the reference semantics reproduced, and otherwise UNKNOWN with
+the reason. Declared properties of other kinds are reported UNKNOWN ("not
+checked yet"), never dropped.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import z3
+
+from checker.certificate import recheck, script, write_atomically
+from checker.encode import Active, Encoding, encode, overlap, parallel
+from checker.ir import Alt, Phase
+from checker.lower import LowerCtx, Unsupported, lower
+from checker.result import Result
+from checker.witness import replay, write_counterexample
+from frob_spec.evaluator import Step
+from frob_spec.properties import AtMost, Deadline, Spec
+
+__all__ = ["CheckOptions", "check_spec"]
+
+
+@dataclass
+class CheckOptions:
+    dt: float = 0.01
+    timeout: float = 30.0  # seconds per solver call
+    out: Path = Path("out/check")
+
+
+def _slug(s: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", s).strip("_") or "x"
+
+
+class _Checker:
+    def __init__(self, spec: Spec, module: str, opts: CheckOptions) -> None:
+        self.spec, self.module, self.opts = spec, module, opts
+        self.dir = opts.out / _slug(module) / _slug(spec.name)
+
+    def result(self, prop: str, kind: str, verdict: str, reason: str, t0: float,
+               source: Any, **kw: Any) -> Result:
+        return Result(self.module, self.spec.name, prop, kind, verdict,  # type: ignore[arg-type]
+                      reason, time.perf_counter() - t0, source.to_json(), **kw)
+
+    # -- solving --------------------------------------------------------------------------------
+    def solve(self, formula: z3.BoolRef) -> tuple[str, z3.ModelRef | None, str]:
+        s = z3.Solver()
+        s.set("timeout", max(1, int(self.opts.timeout * 1000)))
+        s.add(formula)
+        try:
+            r = s.check()
+        except z3.Z3Exception as e:
+            return "unknown", None, f"solver failure: {e}"
+        if r == z3.sat:
+            return "sat", s.model(), ""
+        if r == z3.unsat:
+            return "unsat", None, ""
+        return "unknown", None, f"solver gave up: {s.reason_unknown()}"
+
+    def prove(self, name: str, kind: str, formula: z3.BoolRef, comment: str, t0: float,
+              source: Any, encs: list[Encoding]) -> Result | None:
+        """PROVEN with a re-checked certificate if ``formula`` (the violation) is unsat."""
+        verdict, _, why = self.solve(formula)
+        if verdict == "unknown":
+            return self.result(name, kind, "UNKNOWN", why, t0, source, engine="z3-structural")
+        if verdict == "sat":
+            return None
+        vac, _, _ = self.solve(z3.Or(*[e.formula() for e in encs]))
+        text = script(formula, comment)
+        path = self.dir / f"{_slug(name)}.smt2"
+        write_atomically(path, text)
+        ok, said = recheck(text, self.opts.timeout)
+        if not ok:
+            return self.result(name, kind, "UNKNOWN", f"certificate re-check failed: {said}", t0,
+                               source, engine="z3-structural", certificate=str(path))
+        if vac == "unsat":
+            return self.result(name, kind, "UNKNOWN", "vacuous: the contracts and assumptions "
+                               "allow no run at all, so the proof says nothing", t0, source,
+                               engine="z3-structural", certificate=str(path))
+        return self.result(name, kind, "PROVEN", "certificate re-checked by a fresh solver "
+                           "(relative to the controller contracts and the assumptions)", t0,
+                           source, engine="z3-structural", certificate=str(path))
+
+    def confirm(self, name: str, kind: str, model: z3.ModelRef, enc: Encoding, horizon: int,
+                violated: Any, t0: float, source: Any, what: str) -> Result:
+        events = _events(model, enc)
+        rep = replay(self.spec, events, horizon, self.opts.dt, violated)
+        witness = _witness(model, enc, self.opts.dt)
+        if rep.reproduced:
+            path = self.dir / f"{_slug(name)}.cex.jsonl"
+            write_counterexample(path, self.spec, self.opts.dt, rep.steps, what)
+            when = (rep.tick or 0) * self.opts.dt
+            return self.result(name, kind, "VIOLATED", f"{what} at {when:g} s (tick {rep.tick})",
+                               t0, source, engine="z3-structural+replay", counterexample=str(path),
+                               details={"witness": witness, "events": events})
+        data = " (the alternative depends on data the checker does not track)" if enc.alt.data \
+            else ""
+        return self.result(name, kind, "UNKNOWN", f"a candidate counterexample was not confirmed"
+                           f"{data}: {rep.why}", t0, source, engine="z3-structural+replay",
+                           details={"witness": witness, "events": events})
+
+    # -- properties -------------------------------------------------------------------------------
+    def conflicts(self, encs: list[Encoding]) -> Result:
+        t0 = time.perf_counter()
+        name = "no effector conflict"
+        cases: list[z3.BoolRef] = []
+        pairs: list[tuple[Encoding, Active, Active]] = []
+        for e in encs:
+            acts = e.actives
+            ov = []
+            for i, a in enumerate(acts):
+                for b in acts[i + 1:]:
+                    if a.item.resources & b.item.resources and parallel(a, b):
+                        ov.append(overlap(a, b))
+                        pairs.append((e, a, b))
+            if ov:
+                cases.append(z3.And(e.formula(), z3.Or(*ov)))
+        formula = z3.Or(*cases) if cases else z3.BoolVal(False)
+        n_pairs = len(pairs)
+        comment = (f"{self.spec.name}: no two phases in different parallel branches that drive "
+                   f"one actuator are active on a common tick ({n_pairs} candidate pair(s) over "
+                   f"{len(encs)} alternative(s))")
+        proven = self.prove(name, "conflict", formula, comment, t0, self.spec.loc, encs)
+        if proven is not None:
+            return proven
+        _, model, _ = self.solve(formula)
+        assert model is not None
+        for e, a, b in pairs:
+            if z3.is_true(model.eval(z3.And(e.formula(), overlap(a, b)), model_completion=True)):
+                horizon = max(_eval(model, a.start), _eval(model, b.start)) + 2
+                what = (f"{a.item.name} ({a.item.loc.line}) and {b.item.name} "
+                        f"({b.item.loc.line}) both drive "
+                        f"{'+'.join(sorted(a.item.resources & b.item.resources))}")
+                return self.confirm(name, "conflict", model, e, horizon,
+                                    lambda s: bool(s.conflicts), t0, self.spec.loc, what)
+        return self.result(name, "conflict", "UNKNOWN", "the solver's model matched no pair", t0,
+                           self.spec.loc)
+
+    def deadline(self, p: Deadline, encs: list[Encoding]) -> Result:
+        t0 = time.perf_counter()
+        n = math.floor(p.seconds / self.opts.dt + 1e-9)
+        cases = [z3.And(e.formula(), e.end > n) if e.end is not None else e.formula()
+                 for e in encs]
+        comment = f"{self.spec.name}: every way the task can go ends by tick {n} ({p.seconds:g} s)"
+        wcet = self.wcet(encs)
+        proven = self.prove(p.name, "deadline", z3.Or(*cases), comment, t0, p.loc, encs)
+        if proven is not None:
+            proven.details["worst_case_seconds"] = wcet
+            return proven
+        _, model, _ = self.solve(z3.Or(*cases))
+        assert model is not None
+        for e, c in zip(encs, cases, strict=True):
+            if z3.is_true(model.eval(c, model_completion=True)):
+                r = self.confirm(p.name, "deadline", model, e, n,
+                                 lambda s: s.tick >= n and s.status == "running", t0, p.loc,
+                                 f"still running at the deadline {p.seconds:g} s")
+                r.details["worst_case_seconds"] = wcet
+                return r
+        return self.result(p.name, "deadline", "UNKNOWN", "the solver's model matched no case",
+                           t0, p.loc)
+
+    def wcet(self, encs: list[Encoding]) -> float | None:
+        """The exact worst-case duration in seconds (None: unbounded or never ends)."""
+        worst = 0
+        for e in encs:
+            if e.end is None:
+                return None
+            o = z3.Optimize()
+            o.set("timeout", max(1, int(self.opts.timeout * 1000)))
+            o.add(e.formula())
+            h = o.maximize(e.end)
+            r = o.check()
+            if r != z3.sat:
+                if r == z3.unsat:
+                    continue
+                return None
+            v = h.upper()
+            if not z3.is_int_value(v):
+                return None
+            worst = max(worst, v.as_long())
+        return worst * self.opts.dt
+
+
+def _eval(model: z3.ModelRef, x: z3.ArithRef) -> int:
+    v = model.eval(x, model_completion=True)
+    return v.as_long() if z3.is_int_value(v) else 0
+
+
+def _events(model: z3.ModelRef, enc: Encoding) -> dict[str, list[int]]:
+    """Environment events the witness needs: each waiting phase's end tick."""
+    out: dict[str, list[int]] = {}
+    for a in enc.actives:
+        if isinstance(a.item, Phase) and a.item.env and a.end is not None \
+                and ":" not in a.item.env and "@" not in a.item.env:
+            out.setdefault(a.item.env, []).append(_eval(model, a.end))
+    return {k: sorted(set(v)) for k, v in out.items()}
+
+
+def _witness(model: z3.ModelRef, enc: Encoding, dt: float) -> list[dict[str, Any]]:
+    rows = []
+    for a in enc.actives:
+        rows.append({"phase": a.item.name, "line": a.item.loc.line,
+                     "start": _eval(model, a.start) * dt,
+                     "end": None if a.end is None else _eval(model, a.end) * dt,
+                     "branch": ".".join(str(c) for _, c in a.branch) or "main"})
+    return rows
+
+
+def check_spec(spec: Spec, module: str, opts: CheckOptions) -> list[Result]:
+    """Check every property of ``spec`` (conflict freedom always; declared deadlines)."""
+    c = _Checker(spec, module, opts)
+    t0 = time.perf_counter()
+    never = frozenset(a.event for a in spec.assumptions if isinstance(a, AtMost) and a.times == 0)
+    props: list[tuple[str, str, Any]] = [("no effector conflict", "conflict", spec.loc)]
+    props += [(p.name, p.kind, p.loc) for p in spec.properties]
+    try:
+        alts: list[Alt] = lower(spec.task, LowerCtx(opts.dt, env_never=never))
+        encs = [encode(a, i, list(spec.assumptions), opts.dt) for i, a in enumerate(alts)]
+    except Unsupported as e:
+        return [c.result(name, kind, "UNKNOWN", f"cannot be lowered: {e.render()}", t0, loc,
+                         engine="lowering") for name, kind, loc in props]
+    out = [c.conflicts(encs)]
+    for p in spec.properties:
+        if isinstance(p, Deadline):
+            out.append(c.deadline(p, encs))
+        else:
+            out.append(c.result(p.name, p.kind, "UNKNOWN", f"{p.kind} properties are not checked "
+                                "yet (the evaluator monitors them at run time)", t0, p.loc))
+    return out
+
+
+_ = Step

@@ -1,0 +1,439 @@
+"""Dwell-time contracts: how long each primitive motion task can run.
+
+Continuous motion enters the checker only through these bounds. A
+:class:`Contract` says a task, once started, ends no sooner than ``lo`` and no
+later than ``hi`` seconds (``hi=None``: no bound is known). Derived contracts
+come from the closed loop the primitives of :mod:`frob_spec.primitives` run in
+(today :class:`frob_spec.kinematic.KinematicRobot`); declared ones come from the
+spec's author (:func:`declared`).
+
+The derivation, for a loop that drives an error ``e`` to a tolerance:
+
+* the controller is a P-loop of gain ``k`` on ``e`` whose command is clamped to
+  ``[lower, upper]``, so ``de/dt = -clamp(k e, lower, upper)``;
+* saturated phase: at ``upper`` while ``e > upper / k`` (a straight slew);
+* linear phase: ``de/dt = -k e``, the first-order closed loop ``k / (s + k)``,
+  from ``upper / k`` down to ``max(tol, lower / k)``. Its settling time is taken
+  from :func:`control.step_info` with the threshold set to ``tol / e_switch``
+  and cross-checked against the analytic ``ln(e_switch / tol) / k``;
+* floor phase: at ``lower`` from ``lower / k`` to ``tol`` (the floor makes the
+  end faster than the linear model would be, the upper limit makes the start
+  slower; the sum of the phases is exact for the continuous loop).
+
+The evaluator samples the loop every ``dt`` with the command held over the tick
+(forward Euler). The clamped command is monotone in ``e`` and ``k dt <= 1``, so
+the sampled error never lags the continuous one; the task ends on the first
+tick the condition holds, which is at most one tick after the continuous time,
+plus one tick when the condition is a strict inequality met with equality.
+Hence :data:`TICK_SLACK` ticks are added to every derived ``hi``. Lower bounds
+use the largest speed the loop can command, minus one tick for rounding, and
+are never below one tick: a task's terminating condition is looked at only
+from the tick after it starts.
+
+>>> c = turn_to_contract(rate=90.0, tol=1.0)
+>>> round(c.lo, 2), round(c.hi, 3)
+(0.01, 2.009)
+"""
+
+from __future__ import annotations
+
+import functools
+import inspect
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any, cast
+
+import control
+import numpy as np
+
+from frob_spec import primitives
+from frob_spec.do import TaskFunction
+from frob_spec.errors import SpecError
+from frob_spec.primitives import TURN_RATE
+from frob_spec.task import Task
+
+__all__ = [
+    "Contract",
+    "declared",
+    "contract_of",
+    "turn_to_contract",
+    "turn_contract",
+    "move_contract",
+    "goto_point_contract",
+    "first_order_loop",
+    "linear_settling_time",
+    "step_info_settling_time",
+    "saturated_settling_time",
+    "TICK_SLACK",
+    "MOVE_GAIN",
+    "GOTO_GAIN",
+    "MIN_SPEED",
+    "GOTO_DRIVE_ANGLE",
+]
+
+TICK_SLACK = 2  # ticks added to every derived upper bound (see the module docstring)
+
+# The constants of the primitives' control laws (literals in frob_spec/primitives.py;
+# the contract tests run the primitives, so a change there shows up as a failure here).
+MOVE_GAIN = 2.0  # 1/s: move's speed = 2.0 * remaining distance
+GOTO_GAIN = 1.5  # 1/s: goto_point's speed = 1.5 * distance to the point
+MIN_SPEED = 0.05  # m/s: the floor of both speed laws
+GOTO_DRIVE_ANGLE = 45.0  # deg: goto_point drives only while its heading error is at most this
+
+
+@dataclass(frozen=True)
+class Contract:
+    """A dwell-time bound: the task ends within ``[lo, hi]`` seconds of its start.
+
+    Parameters
+    ----------
+    lo:
+        Least duration, seconds (at least one tick for a task that takes time).
+    hi:
+        Greatest duration, seconds; ``None`` when no bound is known.
+    source:
+        One line saying where the bound comes from.
+    derivation:
+        ``"derived"`` (from a closed-loop model) or ``"declared"`` (by the author).
+    """
+
+    lo: float
+    hi: float | None
+    source: str
+    derivation: str = "derived"
+
+    def __post_init__(self) -> None:
+        if self.derivation not in ("derived", "declared"):
+            raise SpecError(f"contract derivation must be 'derived' or 'declared', "
+                            f"got {self.derivation!r}")
+        if not (math.isfinite(self.lo) and self.lo >= 0.0):
+            raise SpecError(f"contract lower bound must be a finite number >= 0, got {self.lo!r}")
+        if self.hi is not None and not (math.isfinite(self.hi) and self.hi >= self.lo):
+            raise SpecError(f"contract upper bound must be finite and >= lo={self.lo:g}, "
+                            f"got {self.hi!r}", hint="use hi=None for 'no bound'")
+
+    @property
+    def bounded(self) -> bool:
+        """Whether the task is known to end (``hi`` is not ``None``)."""
+        return self.hi is not None
+
+    def contains(self, duration: float) -> bool:
+        """Whether a measured duration (seconds) satisfies the contract."""
+        return self.lo <= duration and (self.hi is None or duration <= self.hi)
+
+    def to_json(self) -> dict[str, Any]:
+        """A JSON-ready dict (``hi`` is ``null`` when unbounded)."""
+        return {"lo": self.lo, "hi": self.hi, "source": self.source,
+                "derivation": self.derivation}
+
+
+def declared(lo: float, hi: float | None, source: str) -> Contract:
+    """An author-declared contract (the checker trusts it; runs are checked against it).
+
+    >>> declared(1.0, 5.0, "arm settles within 5 s (datasheet)").derivation
+    'declared'
+    """
+    return Contract(float(lo), None if hi is None else float(hi), source, "declared")
+
+
+# --------------------------------------------------------------------------- linear loop
+
+
+def first_order_loop(k: float) -> control.TransferFunction:
+    """The linear part of a saturated P-loop: ``k / (s + k)``, an integrator under gain ``k``."""
+    if not k > 0:
+        raise ValueError(f"loop gain must be > 0, got {k!r}")
+    return control.TransferFunction([k], [1.0, k])
+
+
+def linear_settling_time(k: float, e_start: float, eps: float) -> float:
+    """Time for ``de/dt = -k e`` to go from ``e_start`` to ``eps``: ``ln(e_start/eps)/k``."""
+    if e_start <= eps:
+        return 0.0
+    return math.log(e_start / eps) / k
+
+
+@functools.lru_cache(maxsize=256)
+def step_info_settling_time(k: float, e_start: float, eps: float) -> float:
+    """Settling time of :func:`first_order_loop` from ``e_start`` into ``eps``, by ``step_info``.
+
+    The error of a step response is ``1 - y``, so settling an error ``e_start``
+    into ``eps`` is settling the unit step within ``eps / e_start``. ``step_info``
+    reports the first grid time after the last sample outside the band, so the
+    answer is at most one grid step (``t / 2000``, or ``3 / (k 20000)`` for a
+    very short settle) above the exact one.
+    """
+    if e_start <= eps:
+        return 0.0
+    t_exact = linear_settling_time(k, e_start, eps)
+    # step_info also measures the rise time, so the grid must reach 90 % (t = ln 10 / k)
+    end = max(2.0 * t_exact, 3.0 / k)
+    n = min(20_001, max(4001, math.ceil(end / (t_exact / 2000.0)) + 1))
+    grid = np.linspace(0.0, end, n)
+    info = control.step_info(first_order_loop(k), T=grid, SettlingTimeThreshold=eps / e_start)
+    return float(info["SettlingTime"])
+
+
+def _linear_phase(k: float, e_start: float, eps: float) -> float:
+    analytic = linear_settling_time(k, e_start, eps)
+    if analytic == 0.0:
+        return 0.0
+    numeric = step_info_settling_time(k, e_start, eps)
+    grid_step = max(2.0 * analytic, 3.0 / k) / 20_000
+    if abs(numeric - analytic) > 0.01 * analytic + grid_step:  # model and formula must agree
+        raise ArithmeticError(f"step_info settling {numeric:g} s disagrees with "
+                              f"ln(e/eps)/k = {analytic:g} s")
+    return max(numeric, analytic)
+
+
+@dataclass(frozen=True)
+class _Phases:
+    slew: float
+    linear: float
+    floor: float
+
+    @property
+    def total(self) -> float:
+        return self.slew + self.linear + self.floor
+
+
+def saturated_settling_time(e0: float, k: float, upper: float, tol: float,
+                            lower: float = 0.0) -> float | None:
+    """Time for ``de/dt = -clamp(k e, lower, upper)`` to bring ``e0`` to ``tol``.
+
+    ``None`` when it never gets there (``tol <= 0`` with no floor).
+
+    >>> round(saturated_settling_time(1.0, 2.0, 0.5, 0.02, lower=0.05), 2)
+    2.75
+    """
+    p = _phases(e0, k, upper, tol, lower)
+    return None if p is None else p.total
+
+
+def _phases(e0: float, k: float, upper: float, tol: float, lower: float,
+            cross_check: bool = True) -> _Phases | None:
+    if not (k > 0 and upper > 0 and 0 <= lower <= upper):
+        raise ValueError(f"need k > 0 and 0 <= lower <= upper > 0, got k={k}, "
+                         f"lower={lower}, upper={upper}")
+    e = e0
+    slew = linear = floor = 0.0
+    e_sat, e_floor = upper / k, lower / k
+    if e > max(e_sat, tol):
+        slew = (e - max(e_sat, tol)) / upper
+        e = max(e_sat, tol)
+    if e > max(e_floor, tol):
+        if max(e_floor, tol) <= 0:
+            return None
+        if cross_check:
+            linear = _linear_phase(k, e, max(e_floor, tol))
+        else:
+            linear = linear_settling_time(k, e, max(e_floor, tol))
+        e = max(e_floor, tol)
+    if e > tol:
+        if lower <= 0:
+            return None
+        floor = (e - tol) / lower
+    return _Phases(slew, linear, floor)
+
+
+def _fmt(x: float) -> str:
+    return f"{x:g}"
+
+
+# --------------------------------------------------------------------------- primitives
+
+
+def turn_to_contract(rate: float, tol: float, dt: float = 0.01, max_error: float = 180.0,
+                     min_error: float = 0.0, name: str = "turn_to") -> Contract:
+    """Contract of ``turn_to`` at ``rate`` deg/s to within ``tol`` deg.
+
+    The heading loop of the plant is a P-loop of gain ``1/dt`` saturated at
+    ``rate``. ``max_error`` bounds the initial heading error (180 deg when the
+    start heading is unknown); ``min_error`` (0 when unknown) gives the lower
+    bound: the error shrinks by at most ``rate`` deg/s.
+    """
+    k = 1.0 / dt
+    e_max = min(abs(float(max_error)), 180.0)
+    e_min = min(abs(float(min_error)), e_max)
+    lo = max(dt, (e_min - tol) / rate - dt) if rate > 0 else dt
+    head = f"{name}: P-loop k={_fmt(k)}/s saturated at {_fmt(rate)} deg/s"
+    if not rate > 0:
+        return Contract(dt, None, f"{head}: a rate <= 0 never turns")
+    if not tol > 0:
+        return Contract(dt, None, f"{head}: |error| < {_fmt(tol)} deg never holds")
+    p = _phases(e_max, k, rate, tol, 0.0)
+    assert p is not None  # tol > 0: the linear phase ends
+    hi = max(dt, p.total + TICK_SLACK * dt)
+    return Contract(lo, hi, f"{head}: worst initial error {_fmt(e_max)} deg -> "
+                            f"{p.slew:.2f} s slew + {p.linear:.2f} s settle + {TICK_SLACK} ticks")
+
+
+def turn_contract(delta: float, rate: float, tol: float, dt: float = 0.01) -> Contract:
+    """Contract of ``turn(delta)``: the initial error is ``delta`` wrapped into [-180, 180)."""
+    e0 = abs(primitives.angle_diff(float(delta), 0.0))
+    return turn_to_contract(rate, tol, dt, max_error=e0, min_error=e0,
+                            name=f"turn({_fmt(float(delta))})")
+
+
+def _speeds(speed: float, max_speed: float) -> tuple[float, float]:
+    """(upper, lower) speed limits of the primitives' speed laws after the plant's clamp."""
+    # max(MIN_SPEED, min(speed, k d)): a speed below the floor still drives at the floor.
+    return min(max_speed, max(MIN_SPEED, speed)), min(max_speed, MIN_SPEED)
+
+
+def move_contract(dist: float, speed: float, tol: float, dt: float = 0.01,
+                  max_speed: float = 1.0) -> Contract:
+    """Contract of ``move(dist, speed, tol)`` on a plant clamping speed to ``max_speed``.
+
+    The remaining distance follows a P-loop of gain 2/s saturated above at
+    ``min(speed, max_speed)`` and below at 0.05 m/s.
+    """
+    goal = abs(float(dist))
+    head = f"move({_fmt(float(dist))}): P-loop k={_fmt(MOVE_GAIN)}/s"
+    if not max_speed > 0:
+        return Contract(dt, None, f"{head}: the plant's max speed {_fmt(max_speed)} never moves")
+    upper, lower = _speeds(speed, max_speed)
+    head += f" saturated in [{_fmt(lower)}, {_fmt(upper)}] m/s"
+    lo = max(dt, (goal - tol) / upper - dt)
+    p = _phases(goal, MOVE_GAIN, upper, tol, lower)
+    if p is None:  # unreachable with lower > 0; kept for a zero floor
+        return Contract(dt, None, f"{head}: never within tol {_fmt(tol)} m")
+    hi = max(dt, p.total + TICK_SLACK * dt)
+    return Contract(lo, hi, f"{head}: {_fmt(goal)} m -> {p.slew:.2f} s slew + "
+                            f"{p.linear:.2f} s settle + {p.floor:.2f} s at the floor + "
+                            f"{TICK_SLACK} ticks")
+
+
+def _upper_integral(f: Callable[[float], float], a: float, b: float, n: int = 200) -> float:
+    """Right Riemann sum of an increasing ``f`` on [a, b]: an upper bound of its integral."""
+    h = (b - a) / n
+    return sum(f(a + (i + 1) * h) for i in range(n)) * h
+
+
+def goto_point_contract(distance_bound: float | None, speed: float, tol: float,
+                        dt: float = 0.01, max_speed: float = 1.0, rate: float = TURN_RATE,
+                        max_error: float = 180.0) -> Contract:
+    """Contract of ``goto_point(p, speed, tol)`` started at most ``distance_bound`` m from ``p``.
+
+    Phases: turn on the spot until the heading error is at most 45 deg (speed 0);
+    then align while driving: moving at ``v`` with error ``e`` at distance ``d``
+    turns the bearing at ``v sin(e) / d`` rad/s, at most ``g sin(e)`` with ``g``
+    the largest ``v / d`` the speed law allows before the end, so the error
+    falls at least as fast as ``de/dt = -(rate - g sin e)`` (no progress is
+    counted while it falls to ``e1``); then drive with the error below ``e1``,
+    i.e. the distance P-loop of gain 1.5/s with every speed scaled by
+    ``cos(e1)``. ``e1`` is chosen to make the bound least. ``hi`` is ``None``
+    without a start distance bound, or when the turn rate cannot out-turn the
+    bearing drift (the robot could circle the point).
+    """
+    head = f"goto_point: steer at {_fmt(rate)} deg/s, drive within {_fmt(GOTO_DRIVE_ANGLE)} deg"
+    if distance_bound is None:
+        return Contract(dt, None, f"{head}: start distance unknown, no bound on the time")
+    if not (tol > 0 and max_speed > 0 and rate > 0):
+        return Contract(dt, None, f"{head}: tol, max speed and rate must be > 0 to end")
+    upper, lower = _speeds(speed, max_speed)
+
+    def vcap(d: float) -> float:
+        return min(upper, max(lower, GOTO_GAIN * d))
+
+    # largest bearing rate per unit sin(e), over the distances before the end (d >= tol);
+    # the bearing moves a little more than v dt sin(e) / d in one tick, hence d - v dt.
+    worst = 0.0
+    for d in (tol, max(tol, lower / GOTO_GAIN), max(tol, upper / GOTO_GAIN)):
+        if d - vcap(d) * dt <= 0:
+            return Contract(dt, None, f"{head}: tol {_fmt(tol)} m is within one tick's travel")
+        worst = max(worst, vcap(d) / (d - vcap(d) * dt))
+    g = math.degrees(worst)
+    drive = math.radians(GOTO_DRIVE_ANGLE)
+    if rate <= g * math.sin(drive):
+        return Contract(dt, None, f"{head}: bearing drift up to {g * math.sin(drive):.0f} deg/s "
+                                  f"is not below the turn rate; the robot may circle the point")
+    turn = max(0.0, min(abs(max_error), 180.0) - GOTO_DRIVE_ANGLE) / rate
+    rate_per_rad = math.degrees(1.0)
+    best: tuple[float, float, float, _Phases] | None = None
+    e1_min = math.radians(2.0 * (rate + g) * dt)  # the sampled loop's own jitter
+    for i in range(1, 45):
+        e1 = max(e1_min, math.radians(float(i)))
+        if e1 >= drive:
+            break
+        align = _upper_integral(lambda e: rate_per_rad / (rate - g * math.sin(e)), e1, drive)
+        c = math.cos(e1)
+        # the search uses the formula; the chosen e1 is cross-checked with step_info below
+        p = _phases(float(distance_bound), GOTO_GAIN * c, upper * c, tol, lower * c, False)
+        assert p is not None  # lower > 0
+        if best is None or align + p.total < best[0] + best[3].total:
+            best = (align, e1, c, p)
+    assert best is not None
+    align, e1, c, _ = best
+    p = _phases(float(distance_bound), GOTO_GAIN * c, upper * c, tol, lower * c)
+    assert p is not None
+    # one tick more than the other loops: the switch to driving is itself sampled
+    hi = turn + align + p.total + (TICK_SLACK + 1) * dt
+    return Contract(dt, hi, f"{head}: start within {_fmt(float(distance_bound))} m -> "
+                            f"{turn:.2f} s turn + {align:.2f} s align to "
+                            f"{math.degrees(e1):.0f} deg + {p.total:.2f} s drive + "
+                            f"{TICK_SLACK + 1} ticks")
+
+
+# --------------------------------------------------------------------------- recognition
+
+
+def _fn(tf: Callable[..., Task]) -> Callable[..., Any]:
+    return cast(TaskFunction, tf).fn
+
+
+def _num(x: Any) -> float | None:
+    """``x`` as a float if it is a plain number (a behavior or a tuple is not)."""
+    if isinstance(x, bool) or not isinstance(x, (int, float, np.integer, np.floating)):
+        return None
+    v = float(x)
+    return v if math.isfinite(v) else None
+
+
+def contract_of(t: Task, dt: float = 0.01, *, max_speed: float = 1.0,
+                start_distance_bound: float | None = None) -> Contract | None:
+    """The derived contract of a call of a primitive (turn_to, turn, move, goto_point).
+
+    Arguments the call leaves out take the primitive's defaults. ``None`` for
+    any other task. ``max_speed`` is the plant's speed clamp;
+    ``start_distance_bound`` bounds how far from its point a ``goto_point``
+    starts (without it, its time is unbounded).
+
+    >>> from frob_spec.primitives import move
+    >>> c = contract_of(move(1.0))
+    >>> round(c.lo, 2), round(c.hi, 2)
+    (1.95, 2.77)
+    """
+    if not isinstance(t, Task) or t.op != "do":
+        return None
+    fn, args, kwargs = t.data[0], t.data[1], t.data[2]
+    kinds = {_fn(primitives.turn_to): "turn_to", _fn(primitives.turn): "turn",
+             _fn(primitives.move): "move", _fn(primitives.goto_point): "goto_point"}
+    kind = next((v for f, v in kinds.items() if f is fn), None)
+    if kind is None:
+        return None
+    try:
+        bound = inspect.signature(fn).bind(*args, **kwargs)
+    except TypeError as exc:
+        raise SpecError(f"bad call of {kind}: {exc}", t.loc) from None
+    bound.apply_defaults()
+    a = bound.arguments
+    nums = {k: _num(v) for k, v in a.items()}
+    unknown = [k for k in a if nums[k] is None and k not in ("heading", "point", "delta")]
+    if unknown:
+        return Contract(dt, None, f"{kind}: {', '.join(unknown)} not a constant number, "
+                                  f"no bound on the time")
+    if kind == "turn_to":  # the start heading is unknown: any error up to 180 deg
+        return turn_to_contract(cast(float, nums["rate"]), cast(float, nums["tol"]), dt)
+    if kind == "turn":
+        if nums["delta"] is None:  # relative to an unknown heading by an unknown angle
+            return turn_to_contract(cast(float, nums["rate"]), cast(float, nums["tol"]), dt,
+                                    name="turn")
+        return turn_contract(nums["delta"], cast(float, nums["rate"]),
+                             cast(float, nums["tol"]), dt)
+    if kind == "move":
+        return move_contract(cast(float, nums["dist"]), cast(float, nums["speed"]),
+                             cast(float, nums["tol"]), dt, max_speed)
+    return goto_point_contract(start_distance_bound, cast(float, nums["speed"]),
+                               cast(float, nums["tol"]), dt, max_speed)

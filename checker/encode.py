@@ -1,0 +1,181 @@
+"""The SMT encoding of the timed IR: start and end ticks as integer variables.
+
+Ticks are exact: the evaluator is synchronous, so every start and end is a
+whole tick and the encoding agrees with it at every boundary (a conflict iff
+one phase's longest dwell exceeds another's shortest is decided exactly at, just
+under and just over the bound). For each alternative:
+
+* a phase started at ``s`` ends at ``e`` with ``s + lo <= e <= s + hi``;
+* a sequence chains ends to starts; parallel children share their start;
+* in a race the winner's end is the race's end; a child left of the winner
+  ends strictly later, one right of it no earlier (the left wins a tie);
+* a phase inside a race's losing side is *cut*: it is active on the ticks
+  ``[s, min(e, cuts))``;
+* assumptions on environment events bound the phases that wait for them.
+
+Two phases overlap iff both are active on some common tick.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import z3
+
+from checker.ir import Alt, Both, Instant, Phase, Race, Seq
+from frob_spec.properties import Assumption, NotBefore, OccursWithin
+
+__all__ = ["Active", "Encoding", "encode", "overlap", "parallel"]
+
+
+@dataclass
+class Active:
+    """One phase (or instant) occurrence in an alternative, with its variables."""
+
+    item: Phase | Instant
+    start: z3.ArithRef
+    end: z3.ArithRef | None  # natural end; None: never ends by itself
+    stop: z3.ArithRef | None  # the tick it stops claiming its resources (None: never)
+    branch: tuple[tuple[int, int], ...]  # (parallel node, child) from the root
+
+
+@dataclass
+class Encoding:
+    alt: Alt
+    index: int
+    constraints: list[z3.BoolRef] = field(default_factory=list)
+    actives: list[Active] = field(default_factory=list)
+    end: z3.ArithRef | None = None
+
+    def formula(self) -> z3.BoolRef:
+        return z3.And(*self.constraints) if self.constraints else z3.BoolVal(True)
+
+
+class _Encoder:
+    def __init__(self, alt: Alt, index: int, assumptions: dict[str, list[Assumption]],
+                 dt: float) -> None:
+        self.enc = Encoding(alt, index)
+        self.assumptions = assumptions
+        self.dt = dt
+        self.n = 0
+        self.par = 0
+
+    def var(self, what: str) -> z3.ArithRef:
+        self.n += 1
+        safe = "".join(ch if ch.isalnum() else "_" for ch in what)[:24]
+        return z3.Int(f"a{self.enc.index}_{self.n}_{safe}")
+
+    def add(self, c: Any) -> None:
+        self.enc.constraints.append(c)
+
+    def minimum(self, xs: list[z3.ArithRef], what: str) -> z3.ArithRef:
+        if len(xs) == 1:
+            return xs[0]
+        m = self.var(what)
+        for x in xs:
+            self.add(m <= x)
+        self.add(z3.Or(*[m == x for x in xs]))
+        return m
+
+    def walk(self, n: Any, s: z3.ArithRef, cuts: list[z3.ArithRef],
+             branch: tuple[tuple[int, int], ...]) -> z3.ArithRef | None:
+        if isinstance(n, Phase):
+            return self.phase(n, s, cuts, branch)
+        if isinstance(n, Instant):
+            stop = s + 1
+            self.enc.actives.append(Active(n, s, s, stop if not cuts else
+                                           self.minimum([stop, *cuts], "stop"), branch))
+            return s
+        if isinstance(n, Seq):
+            t: z3.ArithRef | None = s
+            for item in n.items:
+                assert t is not None
+                t = self.walk(item, t, cuts, branch)
+                if t is None:
+                    return None
+            return None if n.cut else t
+        if isinstance(n, Race):
+            self.par += 1
+            pid = self.par
+            if n.winner < 0:  # nobody ends: every child runs on, under the outer cuts
+                for i, c in enumerate(n.children):
+                    self.walk(c, s, cuts, (*branch, (pid, i)))
+                return None
+            end = self.var("race_end")
+            ends: list[z3.ArithRef | None] = []
+            for i, c in enumerate(n.children):
+                inner = cuts if i == n.winner else [*cuts, end]
+                ends.append(self.walk(c, s, inner, (*branch, (pid, i))))
+            we = ends[n.winner]
+            assert we is not None, "a race's winner must be able to end"
+            self.add(end == we)
+            for i, e in enumerate(ends):
+                if i != n.winner and e is not None:
+                    self.add(e > end if i < n.winner else e >= end)
+            return end
+        if isinstance(n, Both):
+            self.par += 1
+            pid = self.par
+            ends2 = [self.walk(c, s, cuts, (*branch, (pid, i))) for i, c in enumerate(n.children)]
+            if any(e is None for e in ends2):
+                return None
+            e2 = self.var("both_end")
+            for e in ends2:
+                assert e is not None
+                self.add(e2 >= e)
+            self.add(z3.Or(*[e2 == e for e in ends2 if e is not None]))
+            return e2
+        raise TypeError(f"not an IR node: {n!r}")
+
+    def phase(self, p: Phase, s: z3.ArithRef, cuts: list[z3.ArithRef],
+              branch: tuple[tuple[int, int], ...]) -> z3.ArithRef | None:
+        e: z3.ArithRef | None = None
+        if p.ends:
+            e = self.var(p.name)
+            self.add(e >= s + p.lo)
+            if p.hi is not None:
+                self.add(e <= s + p.hi)
+            for a in self.assumptions.get(p.env or "", []):
+                if isinstance(a, NotBefore):
+                    self.add(e >= math.ceil(a.seconds / self.dt - 1e-9))
+                elif isinstance(a, OccursWithin):
+                    lo = math.ceil(a.lo / self.dt - 1e-9)
+                    hi = math.floor(a.hi / self.dt + 1e-9)
+                    self.add(z3.Implies(s < lo, e <= hi))
+        bounds = ([e] if e is not None else []) + cuts
+        stop = self.minimum(bounds, "stop") if bounds else None
+        self.enc.actives.append(Active(p, s, e, stop, branch))
+        return e
+
+
+def encode(alt: Alt, index: int, assumptions: list[Assumption], dt: float) -> Encoding:
+    """The constraints of one alternative, started at tick 0."""
+    by_event: dict[str, list[Assumption]] = {}
+    for a in assumptions:
+        by_event.setdefault(a.event, []).append(a)
+    en = _Encoder(alt, index, by_event, dt)
+    start = z3.IntVal(0)
+    en.enc.end = en.walk(alt.node, start, [], ())
+    return en.enc
+
+
+def parallel(a: Active, b: Active) -> bool:
+    """Whether two occurrences are in different children of one parallel node."""
+    for (pa, ca), (pb, cb) in zip(a.branch, b.branch, strict=False):
+        if pa != pb:
+            return False
+        if ca != cb:
+            return True
+    return False
+
+
+def overlap(a: Active, b: Active) -> z3.BoolRef:
+    """Both are active on some common tick."""
+    terms = []
+    if a.stop is not None:
+        terms += [a.start < a.stop, b.start < a.stop]
+    if b.stop is not None:
+        terms += [b.start < b.stop, a.start < b.stop]
+    return z3.And(*terms) if terms else z3.BoolVal(True)

@@ -1,0 +1,130 @@
+"""The timed task IR: what the checker reasons about.
+
+A task lowers to *alternatives*, one per way it can go (which branch of a race
+wins, which result a finished task gave, which way a generator branched). Each
+alternative is a series-parallel term over *phases* (a primitive task active
+from its start to its end, with a dwell-time window in ticks and the actuator
+resources it claims) and *instants* (effector commands that take no time).
+This structure is what the encoding uses instead of interleaving unrolling: a
+phase's start and end ticks are variables, sequencing chains them, parallel
+composition shares a start.
+
+Every phase keeps the spec line it came from.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from frob_spec.source import SourceLoc
+
+__all__ = ["Phase", "Instant", "Seq", "Race", "Both", "Node", "Alt", "EndSource",
+           "min_ticks", "ends"]
+
+
+@dataclass(frozen=True)
+class EndSource:
+    """One way a phase can end: its window in ticks after the start, its result."""
+
+    lo: int
+    hi: int | None
+    value: Any
+    env: str | None = None  # the environment event (or condition) that ends it, if any
+    why: str = ""
+
+
+@dataclass(frozen=True, eq=False)
+class Phase:
+    """A primitive task: active (claiming ``resources``) from its start tick until
+    its end tick, which lies in ``[start + lo, start + hi]`` (``hi`` None: no bound;
+    ``ends`` False: it never ends by itself)."""
+
+    name: str
+    loc: SourceLoc
+    resources: frozenset[str]
+    effectors: tuple[str, ...]
+    lo: int
+    hi: int | None
+    ends: bool
+    env: str | None = None
+    why: str = ""
+    data: bool = False  # the window depends on a data value the checker does not track
+
+
+@dataclass(frozen=True, eq=False)
+class Instant:
+    """An effector command: claims ``resources`` for the one tick it happens in."""
+
+    name: str
+    loc: SourceLoc
+    resources: frozenset[str]
+    effectors: tuple[str, ...]
+
+
+@dataclass(frozen=True, eq=False)
+class Seq:
+    """One after the other. ``cut``: the sequence was cut off by an enclosing time
+    bound before it ended (what follows can never be active)."""
+
+    items: tuple[Any, ...]
+    cut: bool = False
+
+
+@dataclass(frozen=True, eq=False)
+class Race:
+    """FROB's ``|.|`` (and ``till`` / ``time_limit``): all start together; child
+    ``winner`` ends first and its end ends the others (left wins a tie)."""
+
+    children: tuple[Any, ...]
+    winner: int
+
+
+@dataclass(frozen=True, eq=False)
+class Both:
+    """All start together; the whole ends when the last one ends."""
+
+    children: tuple[Any, ...]
+
+
+Node = Phase | Instant | Seq | Race | Both
+
+
+@dataclass
+class Alt:
+    """One way a task can go: its IR, its result, and whether a data branch was taken."""
+
+    node: Any
+    result: Any
+    data: bool = False
+    notes: list[str] = field(default_factory=list)
+
+
+def ends(n: Any) -> bool:
+    """Whether ``n`` can end by itself."""
+    if isinstance(n, Phase):
+        return n.ends
+    if isinstance(n, Instant):
+        return True
+    if isinstance(n, Seq):
+        return not n.cut and all(ends(i) for i in n.items)
+    if isinstance(n, Race):
+        return ends(n.children[n.winner])
+    if isinstance(n, Both):
+        return all(ends(c) for c in n.children)
+    raise TypeError(n)
+
+
+def min_ticks(n: Any) -> int:
+    """A lower bound on the ticks ``n`` takes (for bounded unrolling)."""
+    if isinstance(n, Phase):
+        return n.lo
+    if isinstance(n, Instant):
+        return 0
+    if isinstance(n, Seq):
+        return sum(min_ticks(i) for i in n.items)
+    if isinstance(n, Race):
+        return min_ticks(n.children[n.winner])
+    if isinstance(n, Both):
+        return max((min_ticks(c) for c in n.children), default=0)
+    raise TypeError(n)

@@ -1,0 +1,511 @@
+"""Lowering: frob_spec tasks to the timed IR (:mod:`checker.ir`).
+
+Task generators are replayed, as the evaluator would run them, but with each
+yielded task standing for every way it can go: its alternatives (which branch
+of a race won, which tag ended a task) are enumerated and the generator is
+replayed once per combination. Finite results are enumerated exactly; a result
+the checker does not track (a sensor snapshot) becomes a stand-in, and a
+Python branch on it forks both ways, marking the alternative *data-dependent*
+(its counterexamples are confirmed by the reference semantics before they are
+reported). Loops are unrolled while an enclosing time bound (``time_limit``, a
+timed ``till``) can still be running; an unbounded loop is refused.
+
+A construct that cannot be lowered raises :class:`Unsupported` naming it and
+its spec line; nothing is dropped silently.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+from dataclasses import dataclass, replace
+from typing import Any
+
+from checker.contracts import contract_of
+from checker.ir import Alt, Both, EndSource, Instant, Phase, Race, Seq, ends, min_ticks
+from frob_spec import primitives
+from frob_spec._signals import ticks_for
+from frob_spec.controller import Controller
+from frob_spec.errors import FrobError
+from frob_spec.event import Event, _const
+from frob_spec.explore import Unknown, requirements
+from frob_spec.source import SourceLoc, attribute_to, is_internal
+from frob_spec.task import TIMED_OUT, Task, TaskException
+
+__all__ = ["Unsupported", "LowerCtx", "lower"]
+
+
+class Unsupported(FrobError, ValueError):
+    """A construct the checker cannot lower (yet); names it and its line."""
+
+
+@dataclass
+class LowerCtx:
+    dt: float
+    horizon: int | None = None  # ticks this subtree can be active at most (an enclosing bound)
+    depth: int = 0
+    max_paths: int = 512
+    max_depth: int = 40
+    max_yields: int = 2000
+    env_never: frozenset[str] = frozenset()  # events assumed never to occur
+
+    def within(self, horizon: int | None) -> LowerCtx:
+        h = self.horizon if horizon is None else (
+            horizon if self.horizon is None else min(self.horizon, horizon))
+        return replace(self, horizon=h, depth=self.depth + 1)
+
+    def after(self, spent: int) -> LowerCtx:
+        return replace(self, horizon=None if self.horizon is None else self.horizon - spent)
+
+
+def _is_unknown(x: Any) -> bool:
+    return isinstance(x, Unknown)
+
+
+class _Decider:
+    """Choices for one replay: follow a prefix, then take option 0, noting the forks."""
+
+    def __init__(self, prefix: list[int]) -> None:
+        self.prefix = prefix
+        self.taken: list[tuple[int, int]] = []
+        self.data = False
+
+    def choose(self, n: int) -> int:
+        i = len(self.taken)
+        c = self.prefix[i] if i < len(self.prefix) else 0
+        self.taken.append((c, n))
+        return c
+
+    def decide(self) -> bool:  # a Python branch on an untracked result
+        self.data = True
+        return self.choose(2) == 1
+
+    def forks(self) -> Iterator[list[int]]:
+        for i in range(len(self.prefix), len(self.taken)):
+            _, n = self.taken[i]
+            for c in range(1, n):
+                yield [*(t for t, _ in self.taken[:i]), c]
+
+
+# -- events: how a primitive can end ------------------------------------------------------
+
+def _sources(e: Event, ctx: LowerCtx) -> list[EndSource]:
+    op = e.op
+    if op == "never":
+        return []
+    if op == "after":
+        n = ticks_for(e.data, ctx.dt)
+        return [EndSource(n, n, (), None, f"after({e.data:g})")]
+    if op == "every":
+        n = ticks_for(e.data, ctx.dt)
+        return [EndSource(n, n, 1, None, f"every({e.data:g})")]
+    if op == "sensor":
+        if e.data in ctx.env_never:
+            return []
+        return [EndSource(1, None, Unknown(_NO_DECIDER), e.data, f"event {e.data}")]
+    if op in ("when", "holds"):
+        where = f"{op} at {e.loc.file.rsplit('/', 1)[-1]}:{e.loc.line}"
+        return [EndSource(1, None, (), f"condition@{e.loc.line}", where)]
+    if op == "message":
+        return [EndSource(1, None, Unknown(_NO_DECIDER), f"message:{e.data}", "a message")]
+    if op == "map":
+        f = e.data[0]
+        out = []
+        for s in _sources(e.args[0], ctx):
+            if isinstance(f, _const):
+                v = f.value
+            elif _is_unknown(s.value):
+                v = s.value
+            else:
+                try:
+                    v = f(s.value)
+                except Exception:
+                    v = Unknown(_NO_DECIDER)
+            out.append(replace(s, value=v))
+        return out
+    if op in ("merge", "merge_with"):
+        return [s for a in e.args for s in _sources(a, ctx)]
+    if op == "snapshot":
+        keep = e.data
+        return [replace(s, value=(s.value, Unknown(_NO_DECIDER)) if keep else Unknown(_NO_DECIDER))
+                for s in _sources(e.args[0], ctx)]
+    if op in ("filter", "once"):
+        return [replace(s, hi=None) for s in _sources(e.args[0], ctx)]
+    if op in ("clock_sample", "lift_e"):
+        return [EndSource(1, None, Unknown(_NO_DECIDER), f"clock@{e.loc.line}", "a clocked event")]
+    raise Unsupported(f"the checker cannot lower the event construct {op!r}", e.loc)
+
+
+class _Never:
+    def decide(self) -> bool:
+        raise _Abandon
+
+
+class _Abandon(Exception):
+    pass
+
+
+_NO_DECIDER = _Never()
+
+
+# -- tasks ----------------------------------------------------------------------------------------
+
+def _effects(c: Controller | None) -> tuple[frozenset[str], tuple[str, ...]]:
+    if c is None:
+        return frozenset(), ()
+    res: set[str] = set()
+    for eff in c.writes:
+        res |= eff.resources
+    return frozenset(res), tuple(sorted(e.name for e in c.writes))
+
+
+def _prim(t: Task, ctx: LowerCtx) -> list[Alt]:
+    c, until = t.args
+    res, effs = _effects(c)
+    srcs = _sources(until, ctx)
+    if not srcs:
+        return [Alt(Phase(t.name, t.loc, res, effs, 1, None, False, None, "never ends"), None)]
+    bounded = [s.hi for s in srcs if s.hi is not None]
+    cap = min(bounded) if bounded else None
+    out = []
+    for s in srcs:
+        hi = s.hi if cap is None else (cap if s.hi is None else min(s.hi, cap))
+        lo = max(1, s.lo)
+        if hi is not None and hi < lo:
+            continue  # another source always ends it first
+        out.append(Alt(Phase(t.name, t.loc, res, effs, lo, hi, True, s.env, s.why), s.value))
+    return out
+
+
+def _has_unknown(x: Any) -> bool:
+    if _is_unknown(x):
+        return True
+    if isinstance(x, (tuple, list)):
+        return any(_has_unknown(y) for y in x)
+    if isinstance(x, dict):
+        return any(_has_unknown(y) for y in x.values())
+    return False
+
+
+def _primitive(t: Task, ctx: LowerCtx) -> list[Alt] | None:
+    """A call of a known primitive (turn_to, move ...) becomes one phase with its contract."""
+    fn, args, kwargs = t.data[0], t.data[1], t.data[2]
+    if fn not in _PRIMITIVES:
+        return None
+    data = _has_unknown(args) or _has_unknown(kwargs)
+    contract = None if data else contract_of(t, ctx.dt)
+    req = requirements(t)
+    res: set[str] = set()
+    for eff in req.effectors:
+        res |= eff.resources
+    effs = tuple(sorted(e.name for e in req.effectors))
+    if contract is None:
+        why = f"{t.name}: its size depends on a value the checker does not track"
+        return [Alt(Phase(t.data[3], t.loc, frozenset(res), effs, 1, None, True, None, why,
+                          data=True), None, data=True)]
+    lo = max(1, math.floor(contract.lo / ctx.dt + 1e-9))
+    hi = None if contract.hi is None else math.ceil(contract.hi / ctx.dt - 1e-9)
+    return [Alt(Phase(_call_name(t), t.loc, frozenset(res), effs, lo, hi, True, None,
+                      contract.source), None)]
+
+
+_PRIMITIVES = frozenset(getattr(p, "fn", p) for p in (primitives.turn_to, primitives.turn,
+                                                      primitives.move, primitives.goto_point))
+
+
+def _call_name(t: Task) -> str:
+    args, kwargs, name = t.data[1], t.data[2], t.data[3]
+    shown = [f"{a:g}" if isinstance(a, float) else repr(a) for a in args]
+    shown += [f"{k}={v!r}" for k, v in kwargs.items()]
+    return f"{name}({', '.join(shown)})"
+
+
+def _product(groups: list[list[Alt]], ctx: LowerCtx, loc: SourceLoc) -> list[list[Alt]]:
+    out: list[list[Alt]] = [[]]
+    for g in groups:
+        out = [[*p, a] for p in out for a in g]
+        if len(out) > ctx.max_paths:
+            raise Unsupported(f"more than {ctx.max_paths} ways this task can go", loc,
+                              "split the spec, or bound its loops with time_limit")
+    return out
+
+
+def _merge_data(alts: list[Alt]) -> bool:
+    return any(a.data for a in alts)
+
+
+def lower(t: Any, ctx: LowerCtx) -> list[Alt]:
+    """Every way task ``t`` can go, as IR alternatives."""
+    if not isinstance(t, Task):
+        raise Unsupported(f"not a task: {t!r}", None)
+    if ctx.depth > ctx.max_depth:
+        raise Unsupported(f"tasks nest deeper than {ctx.max_depth} levels", t.loc,
+                          "unbounded recursion cannot be lowered; use a loop under a time bound")
+    if ctx.horizon is not None and ctx.horizon <= 0:
+        return [Alt(Seq((), cut=True), None)]
+    op = t.op
+    handler = _OPS.get(op)
+    if handler is None:
+        raise Unsupported(f"the checker cannot lower {op!r} yet", t.loc,
+                          "this construct runs in the evaluator; its properties are UNKNOWN")
+    return handler(t, ctx)
+
+
+def _do(t: Task, ctx: LowerCtx) -> list[Alt]:
+    prim = _primitive(t, ctx)
+    if prim is not None:
+        return prim
+    fn, args, kwargs, name, is_gen, def_loc = t.data
+    attrib = t.loc if is_internal(def_loc.file) else None
+    if not is_gen:
+        with attribute_to(attrib):
+            made = fn(*args, **kwargs)
+        return lower(made, ctx.within(None))
+    alts: list[Alt] = []
+    pending: list[list[int]] = [[]]
+    while pending:
+        dec = _Decider(pending.pop())
+        alts.extend(_replay(t, fn, args, kwargs, dec, ctx, attrib))
+        if len(alts) > ctx.max_paths:
+            raise Unsupported(f"more than {ctx.max_paths} ways {name} can go", t.loc,
+                              "split the task, or bound its loops with time_limit")
+        pending.extend(dec.forks())
+    return alts
+
+
+def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerCtx,
+            attrib: SourceLoc | None) -> list[Alt]:
+    items: list[Any] = []
+    data = False
+    spent = 0
+    sub = ctx.within(None)
+    try:
+        with attribute_to(attrib):
+            gen = fn(*args, **kwargs)
+        value: Any = None
+        for _ in range(ctx.max_yields):
+            try:
+                with attribute_to(attrib):
+                    y = gen.send(value)
+            except StopIteration as stop:
+                return _finish(items, stop.value, data or dec.data, sub.after(spent), t)
+            if not isinstance(y, Task):
+                raise Unsupported(f"{t.name} yields {type(y).__name__}, not a task", t.loc)
+            choices = lower(y, sub.after(spent))
+            a = choices[dec.choose(len(choices))]
+            items.append(a.node)
+            data = data or a.data
+            spent += min_ticks(a.node)
+            if not ends(a.node):
+                gen.close()
+                return [Alt(Seq(tuple(items)), None, data or dec.data)]
+            if ctx.horizon is not None and spent >= ctx.horizon:
+                gen.close()
+                return [Alt(Seq(tuple(items), cut=True), None, data or dec.data)]
+            value = _rebind(a.result, dec)
+        raise Unsupported(f"{t.name} runs more than {ctx.max_yields} steps with no bound on "
+                          "its time", t.loc, "bound the loop with time_limit(...) or till(...)")
+    except (Unsupported, FrobError):
+        raise
+    except TaskException as e:
+        raise Unsupported(f"{t.name} raises {type(e).__name__}: task exceptions are not lowered "
+                          "yet", t.loc) from None
+    except _Abandon:
+        raise Unsupported(f"{t.name} computes with a task result the checker does not track",
+                          t.loc) from None
+    except Exception as e:
+        raise Unsupported(f"{t.name} could not be replayed for checking ({type(e).__name__}: "
+                          f"{e})", t.loc) from e
+
+
+def _rebind(x: Any, dec: _Decider) -> Any:
+    """Stand-ins handed to a generator fork its replay when it branches on them."""
+    if _is_unknown(x):
+        return Unknown(dec)
+    if isinstance(x, tuple):
+        return tuple(_rebind(y, dec) for y in x)
+    if isinstance(x, list):
+        return [_rebind(y, dec) for y in x]
+    return x
+
+
+def _finish(items: list[Any], ret: Any, data: bool, ctx: LowerCtx, t: Task) -> list[Alt]:
+    if isinstance(ret, Task):
+        return [Alt(Seq((*items, a.node)), a.result, data or a.data) for a in lower(ret, ctx)]
+    return [Alt(Seq(tuple(items)), ret, data)]
+
+
+def _then(t: Task, ctx: LowerCtx) -> list[Alt]:
+    out = []
+    for a in lower(t.args[0], ctx.within(None)):
+        if not ends(a.node):
+            out.append(a)
+            continue
+        try:
+            nxt = t.data(a.result)
+        except Exception as e:
+            raise Unsupported(f"then()'s function could not be applied for checking: {e}",
+                              t.loc) from e
+        for b in lower(nxt, ctx.within(None).after(min_ticks(a.node))):
+            out.append(Alt(Seq((a.node, b.node)), b.result, a.data or b.data))
+    return out
+
+
+def _race_of(children: list[list[Alt]], ctx: LowerCtx, loc: SourceLoc) -> list[Alt]:
+    out = []
+    for combo in _product(children, ctx, loc):
+        nodes = tuple(a.node for a in combo)
+        for w, a in enumerate(combo):
+            if ends(a.node):
+                out.append(Alt(Race(nodes, w), a.result, _merge_data(combo)))
+    if not out:  # nobody ends: the race never ends
+        for combo in _product(children, ctx, loc):
+            out.append(Alt(Seq((Race(tuple(a.node for a in combo), -1),), cut=True), None,
+                           _merge_data(combo)))
+    return out
+
+
+def _bound_of(srcs: list[EndSource]) -> int | None:
+    his = [s.hi for s in srcs]
+    return None if not his or any(h is None for h in his) else max(h for h in his if h)
+
+
+def _till(t: Task, ctx: LowerCtx) -> list[Alt]:
+    srcs = _sources(t.args[1], ctx)
+    body = lower(t.args[0], ctx.within(_bound_of(srcs)))
+    waits = _prim(Task("prim", (None, t.args[1]), "till", t.args[1].loc), ctx)
+    return _outer_race(body, waits, ctx, t)
+
+
+def _outer_race(body: list[Alt], waits: list[Alt], ctx: LowerCtx, t: Task,
+                on_timeout: Any = None, unit: bool = False) -> list[Alt]:
+    """``body`` raced against an added termination, which wins a tie (it is outer)."""
+    out = []
+    for b in body:
+        for w in waits:
+            if isinstance(w.node, Phase) and w.node.ends:
+                out.append(Alt(Race((w.node, b.node), 0),
+                               on_timeout if on_timeout is not None else w.result,
+                               b.data or w.data))
+            if ends(b.node):
+                out.append(Alt(Race((w.node, b.node), 1), None if unit else b.result,
+                               b.data or w.data))
+        if not waits:
+            out.append(b)
+    if len(out) > ctx.max_paths:
+        raise Unsupported(f"more than {ctx.max_paths} ways this task can go", t.loc)
+    return out
+
+
+def _time_limit(t: Task, ctx: LowerCtx) -> list[Alt]:
+    seconds, unit = t.data
+    n = ticks_for(seconds, ctx.dt)
+    body = lower(t.args[0], ctx.within(n))
+    limit = Phase(f"time_limit({seconds:g})", t.loc, frozenset(), (), n, n, True, None,
+                  f"time limit {seconds:g} s")
+    return _outer_race(body, [Alt(limit, None)], ctx, t, None if unit else TIMED_OUT, unit)
+
+
+def _race(t: Task, ctx: LowerCtx) -> list[Alt]:
+    return _race_of([lower(c, ctx.within(None)) for c in t.args], ctx, t.loc)
+
+
+def _both(t: Task, ctx: LowerCtx) -> list[Alt]:
+    out = []
+    for combo in _product([lower(c, ctx.within(None)) for c in t.args], ctx, t.loc):
+        out.append(Alt(Both(tuple(a.node for a in combo)), tuple(a.result for a in combo),
+                       _merge_data(combo)))
+    return out
+
+
+def _map(t: Task, ctx: LowerCtx) -> list[Alt]:
+    out = []
+    for a in lower(t.args[0], ctx.within(None)):
+        try:  # stand-ins support arithmetic and indexing, so most functions apply
+            out.append(Alt(a.node, t.data(a.result), a.data))
+        except Exception:
+            out.append(Alt(a.node, Unknown(_NO_DECIDER), a.data))
+    return out
+
+
+def _snapshot(t: Task, ctx: LowerCtx) -> list[Alt]:
+    return [Alt(a.node, (a.result, Unknown(_NO_DECIDER)), a.data)
+            for a in lower(t.args[0], ctx.within(None))]
+
+
+def _instant(value: Any) -> Any:
+    def h(t: Task, ctx: LowerCtx) -> list[Alt]:
+        return [Alt(Seq(()), value(t) if callable(value) else value)]
+    return h
+
+
+def _command(t: Task, ctx: LowerCtx) -> list[Alt]:
+    eff = t.data[0]
+    return [Alt(Instant(f"{eff.name} := {t.data[1]!r}", t.loc, eff.resources, (eff.name,)), None)]
+
+
+def _repeat(t: Task, ctx: LowerCtx) -> list[Alt]:
+    return _loop(t, ctx, int(t.data))
+
+
+def _forever(t: Task, ctx: LowerCtx) -> list[Alt]:
+    if ctx.horizon is None:
+        raise Unsupported("forever(...) with no enclosing bound on its time", t.loc,
+                          "bound it with time_limit(...) or a timed till(...)")
+    return _loop(t, ctx, None)
+
+
+def _loop(t: Task, ctx: LowerCtx, n: int | None) -> list[Alt]:
+    paths: list[Alt] = [Alt(Seq(()), [])]
+    done: list[Alt] = []
+    k = 0
+    while paths:
+        if n is not None and k >= n:
+            done.extend(paths)
+            break
+        nxt = []
+        for p in paths:
+            spent = min_ticks(p.node)
+            if ctx.horizon is not None and spent >= ctx.horizon:
+                done.append(Alt(Seq(p.node.items, cut=True), None, p.data))
+                continue
+            for a in lower(t.args[0], ctx.within(None).after(spent)):
+                node = Seq((*p.node.items, a.node))
+                if not ends(a.node):
+                    done.append(Alt(node, None, p.data or a.data))
+                else:
+                    nxt.append(Alt(node, [*p.result, a.result], p.data or a.data))
+            if len(nxt) + len(done) > ctx.max_paths:
+                raise Unsupported(f"more than {ctx.max_paths} ways this loop can go", t.loc)
+        if n is None and nxt and all(min_ticks(a.node) == min_ticks(p.node)
+                                     for a, p in zip(nxt, paths, strict=False)):
+            raise Unsupported("a loop whose body can take no time", t.loc)
+        paths = nxt
+        k += 1
+        if k > ctx.max_yields:
+            raise Unsupported("a loop runs too many rounds to unroll", t.loc)
+    return done
+
+
+_OPS: dict[str, Any] = {
+    "prim": _prim,
+    "do": _do,
+    "then": _then,
+    "return": _instant(lambda t: t.data),
+    "snapshot_now": _instant(lambda t: Unknown(_NO_DECIDER)),
+    "get_state": _instant(lambda t: Unknown(_NO_DECIDER)),
+    "set_state": _instant(None),
+    "db_set": _instant(None),
+    "send": _instant(None),
+    "command": _command,
+    "till": _till,
+    "time_limit": _time_limit,
+    "race": _race,
+    "both": _both,
+    "map": _map,
+    "snapshot": _snapshot,
+    "repeat": _repeat,
+    "forever": _forever,
+    "scope": lambda t, ctx: lower(t.args[0], ctx.within(None)),
+}
+

@@ -1,0 +1,71 @@
+"""Confirming a solver's witness in the reference semantics.
+
+The timed IR over-approximates the evaluator (contracts are windows, data is
+untracked), so a satisfying assignment is only a *candidate*. It becomes a
+counterexample when the reference evaluator, fed the witness's environment
+events at the witness's ticks (with the kinematic robot closing the loop),
+shows the same violation; the steps of that run are the counterexample trace.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from frob_spec.errors import FrobError
+from frob_spec.evaluator import Evaluator, Step
+from frob_spec.kinematic import KinematicRobot
+from frob_spec.properties import Spec
+from frob_spec.recording import trace_header
+from frob_spec.trace import TraceWriter
+
+__all__ = ["Replay", "replay"]
+
+
+@dataclass
+class Replay:
+    reproduced: bool
+    tick: int | None
+    why: str
+    steps: list[Step]
+
+
+def replay(spec: Spec, events: dict[str, list[int]], ticks: int, dt: float,
+           violated: Callable[[Step], bool]) -> Replay:
+    """Run ``spec`` for up to ``ticks`` with ``events`` (name -> ticks it occurs at)."""
+    robot = KinematicRobot(dt=dt)
+    ev = Evaluator(spec.task, dt=dt)
+    at: dict[int, dict[str, Any]] = {}
+    for name, ts in events.items():
+        for t in ts:
+            at.setdefault(t, {})[name] = True
+    fed = robot.inputs()
+    steps: list[Step] = []
+    try:
+        for k in range(ticks + 1):
+            s = ev.step({**fed, **at.get(k, {})})
+            steps.append(s)
+            if violated(s):
+                return Replay(True, k, "", steps)
+            if ev.done:
+                break
+            fed = robot(s)
+    except FrobError as e:
+        return Replay(False, None, f"the replay stopped: {e.message}", steps)
+    return Replay(False, None, f"the reference semantics did not show it within {ticks} ticks",
+                  steps)
+
+
+def write_counterexample(path: Path, spec: Spec, dt: float, steps: list[Step],
+                         reason: str) -> None:
+    """The replayed run in the trace format, written atomically."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with TraceWriter(path, trace_header(spec, dt)) as w:
+        for s in steps:
+            w.write_tick(s.to_record())
+        last = steps[-1] if steps else None
+        status = "stopped" if last is None or last.status == "running" else last.status
+        w.close(status if status in ("done", "failed") else "stopped",
+                None if last is None else last.result, reason)
