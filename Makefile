@@ -18,7 +18,7 @@ $(STAMP): pyproject.toml $(VENV)/pyvenv.cfg
 	touch $@
 
 check-examples: venv
-	$(BIN)/frob-check list examples/
+	$(BIN)/frob-check check examples/ --expected --jobs 2
 
 test: venv
 	$(BIN)/python -m pytest -q

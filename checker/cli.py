@@ -70,6 +70,11 @@ def _parser() -> argparse.ArgumentParser:
                     help="seconds per solver call (default 30); a timeout is UNKNOWN")
     ck.add_argument("--dt", metavar="S", type=float, default=0.01,
                     help="the tick the specs run at (default 0.01 s)")
+    ck.add_argument("--jobs", metavar="N", type=int, default=1,
+                    help="check specs in N parallel processes (default 1)")
+    ck.add_argument("--expected", action="store_true",
+                    help="compare with each module's recorded EXPECTED verdicts: exit 0 if all "
+                         "match, 1 if any differs")
     return p
 
 
@@ -138,24 +143,30 @@ def _cmd_list(args: argparse.Namespace) -> int:
 def _cmd_check(args: argparse.Namespace) -> int:
     from pathlib import Path
 
+    from checker.batch import check_modules, compare_expected
     from checker.certificate import write_atomically
-    from checker.check import CheckOptions, check_spec
+    from checker.check import CheckOptions
     from checker.report import exit_code, report_json, table
 
     if not args.timeout > 0 or not args.dt > 0:
         raise FrobError("--timeout and --dt must be positive numbers of seconds")
+    if args.jobs < 1:
+        raise FrobError(f"--jobs must be at least 1, got {args.jobs}")
     modules = load_paths(args.paths)
     opts = CheckOptions(dt=args.dt, timeout=args.timeout, out=Path(args.out))
-    results = []
-    specs = [(m, s) for m in modules for s in m.specs]
-    for i, (m, s) in enumerate(specs, 1):
-        if sys.stderr.isatty():
-            print(f"[{i}/{len(specs)}] {m.name} {s.name}", file=sys.stderr)
-        results.extend(check_spec(s, m.name, opts))
+    results = check_modules(modules, opts, args.jobs, progress=sys.stderr.isatty())
     print(table(results))
     if args.json:
         write_atomically(Path(args.json),
                          json.dumps(report_json(results, frob_spec.__version__), indent=2) + "\n")
+    if args.expected:
+        wrong = compare_expected(modules, results)
+        for w in wrong:
+            print(f"MISMATCH {w.module} {w.task} / {w.property}: expected {w.expected}, "
+                  f"got {w.got}")
+        print("every verdict as expected" if not wrong else f"{len(wrong)} verdict(s) differ "
+              "from EXPECTED")
+        return EXIT_VIOLATED if wrong else EXIT_OK
     return exit_code(results)
 
 

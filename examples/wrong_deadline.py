@@ -34,5 +34,6 @@ enough = spec(patrol(3), name="patrol_40s", robot=ROBOT,
 EXPECTED = {
     ("patrol_20s", "within 20 s"): "VIOLATED",
     ("patrol_20s", "no effector conflict"): "PROVEN",
+    ("patrol_40s", "no effector conflict"): "PROVEN",
     ("patrol_40s", "within 40 s"): "PROVEN",
 }

@@ -32,6 +32,7 @@ class SpecModule:
     name: str
     specs: tuple[Spec, ...]
     doc: str
+    expected: dict[tuple[str, str], str] = dataclasses.field(default_factory=dict)
 
 
 def spec_files(path: str | os.PathLike[str]) -> list[Path]:
@@ -112,7 +113,23 @@ def load_path(path: Path) -> SpecModule:
             raise SpecError(f"two specs in {path.name} are named {s.name!r}", s.loc,
                             "give each spec its own name=")
         seen[s.name] = s
-    return SpecModule(path, shown, tuple(specs), (module.__doc__ or "").strip())
+    expected = _expected(vars(module).get("EXPECTED", {}), path)
+    return SpecModule(path, shown, tuple(specs), (module.__doc__ or "").strip(), expected)
+
+
+def _expected(raw: object, path: Path) -> dict[tuple[str, str], str]:
+    """A module's recorded verdicts: ``EXPECTED = {(spec, property): verdict}``."""
+    where = SourceLoc(str(path), 0)
+    if not isinstance(raw, dict):
+        raise SpecError("EXPECTED must be a dict {(spec name, property): verdict}", where)
+    out = {}
+    for k, v in raw.items():
+        if not (isinstance(k, tuple) and len(k) == 2 and all(isinstance(x, str) for x in k)) \
+                or v not in ("PROVEN", "VIOLATED", "UNKNOWN"):
+            raise SpecError(f"bad EXPECTED entry {k!r}: {v!r}", where,
+                            "write (spec name, property name): 'PROVEN' | 'VIOLATED' | 'UNKNOWN'")
+        out[k] = v
+    return out
 
 
 def load_paths(paths: list[str]) -> list[SpecModule]:

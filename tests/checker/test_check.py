@@ -146,13 +146,28 @@ def test_check_cli_on_the_examples_writes_a_valid_report(
                  "--out", str(tmp_path / "out")])
     report = json.loads((tmp_path / "r.json").read_text())
     jsonschema.validate(report, load_schema())
-    assert code == report["summary"]["exit_code"]
-    results = {(r["spec"], r["task"], r["property"]): r["verdict"] for r in report["results"]}
-    for path in sorted(Path("examples").glob("*.py")):
-        import runpy
-
-        expected = runpy.run_path(str(path)).get("EXPECTED", {})
-        for (task, prop), verdict in expected.items():
-            assert results[(f"examples.{path.stem}", task, prop)] == verdict, (path, task, prop)
+    assert code == report["summary"]["exit_code"] == 1  # the wrong examples are violated
     out = capsys.readouterr().out
     assert "proven" in out and "violated" in out
+    for r in report["results"]:
+        if r["verdict"] == "PROVEN":
+            assert Path(r["certificate"]).exists()
+        if r["verdict"] == "VIOLATED":
+            assert read_trace(r["counterexample"]).complete
+
+
+def test_every_example_gives_its_recorded_verdicts(tmp_path: Path,
+                                                   capsys: pytest.CaptureFixture[str]) -> None:
+    code = main(["check", "examples/", "--expected", "--jobs", "2", "--out", str(tmp_path)])
+    out = capsys.readouterr().out
+    assert code == 0, out[-2000:]
+    assert "every verdict as expected" in out
+
+
+def test_expected_mismatch_exits_1(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    f = tmp_path / "spec.py"
+    f.write_text("from frob_spec import *\n"
+                 "s = spec(wait(after(1)), name='w', properties=[deadline(2, 'd')])\n"
+                 "EXPECTED = {('w', 'd'): 'VIOLATED', ('w', 'no effector conflict'): 'PROVEN'}\n")
+    assert main(["check", str(f), "--expected", "--out", str(tmp_path / "o")]) == 1
+    assert "MISMATCH" in capsys.readouterr().out

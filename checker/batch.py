@@ -1,0 +1,74 @@
+"""Checking many specs: in this process or in parallel worker processes.
+
+Specs are Python code and do not pickle, so a worker loads the spec file
+itself and checks the one spec it was given by name; results (plain data)
+come back and are put in spec order, so ``--jobs`` never changes the report.
+"""
+
+from __future__ import annotations
+
+import os
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+from checker.check import CheckOptions, check_spec
+from checker.result import Result
+from frob_spec.loader import SpecModule, load_path
+
+__all__ = ["check_modules", "Mismatch", "compare_expected"]
+
+
+def _one(path: str, name: str, opts: CheckOptions) -> list[Result]:
+    os.environ.setdefault("PYTHONHASHSEED", "0")
+    m = load_path(Path(path))
+    s = next(s for s in m.specs if s.name == name)
+    return check_spec(s, m.name, opts)
+
+
+def check_modules(modules: list[SpecModule], opts: CheckOptions, jobs: int = 1,
+                  progress: bool = False) -> list[Result]:
+    """Every property of every spec of ``modules``, in spec order."""
+    specs = [(m, s) for m in modules for s in m.specs]
+    if jobs <= 1 or len(specs) <= 1:
+        out: list[Result] = []
+        for i, (m, s) in enumerate(specs, 1):
+            if progress:
+                print(f"[{i}/{len(specs)}] {m.name} {s.name}", flush=True,
+                      file=__import__("sys").stderr)
+            out.extend(check_spec(s, m.name, opts))
+        return out
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        futures = [pool.submit(_one, str(m.path), s.name, opts) for m, s in specs]
+        results = []
+        for i, f in enumerate(futures, 1):
+            results.extend(f.result())
+            if progress:
+                print(f"[{i}/{len(specs)}] done", flush=True, file=__import__("sys").stderr)
+        return results
+
+
+@dataclass(frozen=True)
+class Mismatch:
+    module: str
+    task: str
+    property: str
+    expected: str | None
+    got: str | None
+
+
+def compare_expected(modules: list[SpecModule], results: list[Result]) -> list[Mismatch]:
+    """Where the verdicts differ from the modules' recorded ``EXPECTED`` ones.
+
+    Modules without ``EXPECTED`` are not compared; in a module with it, every
+    result must be recorded and every record must have a result.
+    """
+    out = []
+    for m in modules:
+        if not m.expected:
+            continue
+        got = {(r.task, r.property): r.verdict for r in results if r.spec == m.name}
+        for key in sorted(set(got) | set(m.expected)):
+            if got.get(key) != m.expected.get(key):
+                out.append(Mismatch(m.name, key[0], key[1], m.expected.get(key), got.get(key)))
+    return out
