@@ -1,7 +1,8 @@
 """Checking a spec: lower it, encode each property, solve, certify or confirm.
 
-Properties checked now: effector-conflict freedom and every declared deadline
-(with the worst-case duration computed by Z3 optimisation). Each ends PROVEN
+Properties checked now: effector-conflict freedom, deadlock freedom (no reached
+wait that can never end), timelock freedom (time always advances), and every
+declared deadline (with the worst-case duration computed by Z3 optimisation). Each ends PROVEN
 only with a certificate that a fresh solver re-checked, VIOLATED only with a
 counterexample the reference semantics reproduced, and otherwise UNKNOWN with
 the reason. Declared properties of other kinds are reported UNKNOWN ("not
@@ -22,10 +23,11 @@ import z3
 from checker.certificate import recheck, script, write_atomically
 from checker.encode import Active, Encoding, encode, overlap, parallel
 from checker.ir import Alt, Phase
-from checker.lower import LowerCtx, Unsupported, lower
+from checker.lower import LowerCtx, Timelock, Unsupported, lower
 from checker.result import Result
 from checker.witness import replay, write_counterexample
-from frob_spec.evaluator import Step
+from frob_spec.errors import InstantaneousLoopError
+from frob_spec.evaluator import Evaluator, Step
 from frob_spec.properties import AtMost, Deadline, Spec
 
 __all__ = ["CheckOptions", "check_spec"]
@@ -146,6 +148,86 @@ class _Checker:
         return self.result(name, "conflict", "UNKNOWN", "the solver's model matched no pair", t0,
                            self.spec.loc)
 
+    def deadlock(self, encs: list[Encoding], external: bool) -> Result:
+        """No reachable wait that can never end: a message nobody is left to send, an
+        event the assumptions exclude."""
+        t0 = time.perf_counter()
+        name = "no deadlock"
+        cases: list[tuple[Encoding, Active, z3.BoolRef]] = []
+        for e in encs:
+            for a in e.actives:
+                p = a.item
+                if not isinstance(p, Phase) or p.blocked is None or a.stop is not None:
+                    continue  # not a wait that can block, or cut off by a bound around it
+                if p.topic is not None and external:
+                    continue  # a message may always come from outside
+                # the encoding already says no message is left for a receive that waits
+                cases.append((e, a, e.formula()))
+        formula = z3.Or(*[f for _, _, f in cases]) if cases else z3.BoolVal(False)
+        comment = (f"{self.spec.name}: no alternative reaches a wait that can never end "
+                   f"({len(cases)} candidate wait(s) over {len(encs)} alternative(s)); a receive "
+                   "blocks only if every message on its topic was taken by another")
+        proven = self.prove(name, "deadlock", formula, comment, t0, self.spec.loc, encs)
+        if proven is not None:
+            return proven
+        _, model, _ = self.solve(formula)
+        assert model is not None
+        for e, a, f in cases:
+            if z3.is_true(model.eval(f, model_completion=True)):
+                label = a.item.name
+                since: list[int] = []
+
+                def stuck(s: Step, label: str = label, since: list[int] = since) -> bool:
+                    # reached, and still waiting 50 ticks later (why it waits for ever is the
+                    # structural argument above: nothing is left that could end it)
+                    if not any(x.task == label for x in s.active):
+                        since.clear()
+                        return False
+                    since.append(s.tick)
+                    return len(since) > 50
+
+                at = max(_eval(model, a.start) + 51, int(60 / self.opts.dt))
+                assert isinstance(a.item, Phase)
+                return self.confirm(name, "deadlock", model, e, at, stuck, t0, a.item.loc,
+                                    f"{label} (line {a.item.loc.line}) {a.item.blocked}; still "
+                                    "waiting")
+        return self.result(name, "deadlock", "UNKNOWN", "the solver's model matched no case", t0,
+                           self.spec.loc)
+
+    def timelock(self, encs: list[Encoding]) -> Result:
+        """Time can always advance: every phase takes at least a tick, and the lowering
+        found every chain of instantaneous tasks finite."""
+        t0 = time.perf_counter()
+        cases = [z3.And(e.formula(), z3.Or(*[a.end <= a.start for a in e.actives
+                                             if isinstance(a.item, Phase) and a.end is not None]))
+                 for e in encs if any(isinstance(a.item, Phase) and a.end is not None
+                                      for a in e.actives)]
+        comment = (f"{self.spec.name}: every chain of instantaneous tasks is finite (the lowering "
+                   "terminated on every alternative) and no phase ends on the tick it starts")
+        r = self.prove("no timelock", "timelock", z3.Or(*cases) if cases else z3.BoolVal(False),
+                       comment, t0, self.spec.loc, encs)
+        return r if r is not None else self.result(
+            "no timelock", "timelock", "UNKNOWN", "a phase can end on its start tick", t0,
+            self.spec.loc)
+
+    def timelocked(self, err: Unsupported) -> Result:
+        """The lowering found a loop that takes no time: confirm it in the evaluator."""
+        t0 = time.perf_counter()
+        try:
+            Evaluator(self.spec.task, dt=self.opts.dt).step(_AnyInputs())
+        except InstantaneousLoopError as e:
+            path = self.dir / "no_timelock.cex.jsonl"
+            write_counterexample(path, self.spec, self.opts.dt, [], e.render())
+            return self.result("no timelock", "timelock", "VIOLATED",
+                               f"time cannot advance: {e.message} ({e.loc})", t0,
+                               err.loc or self.spec.loc, engine="lowering+replay",
+                               counterexample=str(path))
+        except Exception as e:  # the replay could not get there: do not claim it
+            return self.result("no timelock", "timelock", "UNKNOWN",
+                               f"{err.render()}; not confirmed: {e}", t0, self.spec.loc)
+        return self.result("no timelock", "timelock", "UNKNOWN",
+                           f"{err.render()}; not confirmed on the first tick", t0, self.spec.loc)
+
     def deadline(self, p: Deadline, encs: list[Encoding]) -> Result:
         t0 = time.perf_counter()
         n = math.floor(p.seconds / self.opts.dt + 1e-9)
@@ -191,6 +273,16 @@ class _Checker:
         return worst * self.opts.dt
 
 
+class _AnyInputs(dict):  # type: ignore[type-arg]
+    """Inputs for a one-tick replay: every sensor reads 0."""
+
+    def __missing__(self, key: str) -> float:
+        return 0.0
+
+    def get(self, key: str, default: Any = None) -> Any:
+        return default
+
+
 def _eval(model: z3.ModelRef, x: z3.ArithRef) -> int:
     v = model.eval(x, model_completion=True)
     return v.as_long() if z3.is_int_value(v) else 0
@@ -221,15 +313,23 @@ def check_spec(spec: Spec, module: str, opts: CheckOptions) -> list[Result]:
     c = _Checker(spec, module, opts)
     t0 = time.perf_counter()
     never = frozenset(a.event for a in spec.assumptions if isinstance(a, AtMost) and a.times == 0)
-    props: list[tuple[str, str, Any]] = [("no effector conflict", "conflict", spec.loc)]
+    external = spec.robot is not None and spec.robot.has("Messages")
+    props: list[tuple[str, str, Any]] = [("no effector conflict", "conflict", spec.loc),
+                                         ("no deadlock", "deadlock", spec.loc),
+                                         ("no timelock", "timelock", spec.loc)]
     props += [(p.name, p.kind, p.loc) for p in spec.properties]
     try:
         alts: list[Alt] = lower(spec.task, LowerCtx(opts.dt, env_never=never))
-        encs = [encode(a, i, list(spec.assumptions), opts.dt) for i, a in enumerate(alts)]
+        encs = [encode(a, i, list(spec.assumptions), opts.dt, external)
+                for i, a in enumerate(alts)]
+    except Timelock as e:
+        return [c.timelocked(e) if kind == "timelock" else c.result(
+            name, kind, "UNKNOWN", f"cannot be lowered: {e.render()}", t0, loc,
+            engine="lowering") for name, kind, loc in props]
     except Unsupported as e:
         return [c.result(name, kind, "UNKNOWN", f"cannot be lowered: {e.render()}", t0, loc,
                          engine="lowering") for name, kind, loc in props]
-    out = [c.conflicts(encs)]
+    out = [c.conflicts(encs), c.deadlock(encs, external), c.timelock(encs)]
     for p in spec.properties:
         if isinstance(p, Deadline):
             out.append(c.deadline(p, encs))

@@ -27,7 +27,7 @@ import z3
 from checker.ir import Alt, Both, Instant, Phase, Race, Seq
 from frob_spec.properties import Assumption, NotBefore, OccursWithin
 
-__all__ = ["Active", "Encoding", "encode", "overlap", "parallel"]
+__all__ = ["Active", "Encoding", "encode", "executed", "overlap", "parallel"]
 
 
 @dataclass
@@ -48,6 +48,13 @@ class Encoding:
     constraints: list[z3.BoolRef] = field(default_factory=list)
     actives: list[Active] = field(default_factory=list)
     end: z3.ArithRef | None = None
+
+    def sends(self, topic: str) -> list[Active]:
+        return [a for a in self.actives if isinstance(a.item, Instant) and a.item.topic == topic]
+
+    def receives(self, topic: str) -> list[Active]:
+        return [a for a in self.actives
+                if isinstance(a.item, Phase) and a.item.topic == topic and a.item.ends]
 
     def formula(self) -> z3.BoolRef:
         return z3.And(*self.constraints) if self.constraints else z3.BoolVal(True)
@@ -150,15 +157,42 @@ class _Encoder:
         return e
 
 
-def encode(alt: Alt, index: int, assumptions: list[Assumption], dt: float) -> Encoding:
-    """The constraints of one alternative, started at tick 0."""
+def encode(alt: Alt, index: int, assumptions: list[Assumption], dt: float,
+           external_messages: bool = False) -> Encoding:
+    """The constraints of one alternative, started at tick 0.
+
+    A ``receive`` that ends takes a message sent on an earlier tick by some
+    ``send`` of the same alternative that is executed (not cut off); with
+    ``external_messages`` (the robot has Messages) one may also come from outside.
+    """
     by_event: dict[str, list[Assumption]] = {}
     for a in assumptions:
         by_event.setdefault(a.event, []).append(a)
     en = _Encoder(alt, index, by_event, dt)
     start = z3.IntVal(0)
     en.enc.end = en.walk(alt.node, start, [], ())
+    if not external_messages:
+        topics = {a.item.topic for a in en.enc.actives if a.item.topic is not None}
+        for topic in sorted(topics):
+            senders = en.enc.sends(topic)
+            for r in en.enc.receives(topic):
+                assert r.end is not None
+                en.add(z3.Or(*[z3.And(executed(s), s.start + 1 <= r.end) for s in senders])
+                       if senders else z3.BoolVal(False))
+            # a receive waits for ever only if every message on its topic went to another
+            if any(_blocked_for_ever(a) and a.item.topic == topic for a in en.enc.actives):
+                sent = z3.Sum([z3.If(executed(s), 1, 0) for s in senders] or [z3.IntVal(0)])
+                en.add(sent <= len(en.enc.receives(topic)))
     return en.enc
+
+
+def _blocked_for_ever(a: Active) -> bool:
+    return isinstance(a.item, Phase) and a.item.blocked is not None and a.stop is None
+
+
+def executed(a: Active) -> z3.BoolRef:
+    """The occurrence happens at all (it is not cut off before it starts)."""
+    return a.start < a.stop if a.stop is not None else z3.BoolVal(True)
 
 
 def parallel(a: Active, b: Active) -> bool:

@@ -50,6 +50,8 @@ class Phase:
     env: str | None = None
     why: str = ""
     data: bool = False  # the window depends on a data value the checker does not track
+    blocked: str | None = None  # why a wait can never end (a deadlock if it is reached)
+    topic: str | None = None  # for ``receive``: the topic it takes a message from
 
 
 @dataclass(frozen=True, eq=False)
@@ -60,6 +62,7 @@ class Instant:
     loc: SourceLoc
     resources: frozenset[str]
     effectors: tuple[str, ...]
+    topic: str | None = None  # for ``send``: the topic it sends on
 
 
 @dataclass(frozen=True, eq=False)

@@ -32,11 +32,15 @@ from frob_spec.explore import Unknown, requirements
 from frob_spec.source import SourceLoc, attribute_to, is_internal
 from frob_spec.task import TIMED_OUT, Task, TaskException
 
-__all__ = ["Unsupported", "LowerCtx", "lower"]
+__all__ = ["Unsupported", "Timelock", "LowerCtx", "lower"]
 
 
 class Unsupported(FrobError, ValueError):
     """A construct the checker cannot lower (yet); names it and its line."""
+
+
+class Timelock(Unsupported):
+    """A loop that takes no time: time cannot advance past it."""
 
 
 @dataclass
@@ -136,6 +140,12 @@ def _sources(e: Event, ctx: LowerCtx) -> list[EndSource]:
     raise Unsupported(f"the checker cannot lower the event construct {op!r}", e.loc)
 
 
+def _sensor_names(e: Event) -> set[str]:
+    from frob_spec.walk import iter_nodes
+
+    return {n.data for n in iter_nodes(e) if n.op == "sensor" and isinstance(n, Event)}
+
+
 class _Never:
     def decide(self) -> bool:
         raise _Abandon
@@ -164,7 +174,13 @@ def _prim(t: Task, ctx: LowerCtx) -> list[Alt]:
     res, effs = _effects(c)
     srcs = _sources(until, ctx)
     if not srcs:
-        return [Alt(Phase(t.name, t.loc, res, effs, 1, None, False, None, "never ends"), None)]
+        blocked = None
+        if c is None:  # a wait, not a controller meant to run for ever
+            excluded = sorted(_sensor_names(until) & ctx.env_never)
+            blocked = (f"waits for {', '.join(excluded)}, which the assumptions say never "
+                       "occur(s)") if excluded else "waits for an event that never occurs"
+        return [Alt(Phase(t.name, t.loc, res, effs, 1, None, False, None, "never ends",
+                          blocked=blocked), None)]
     bounded = [s.hi for s in srcs if s.hi is not None]
     cap = min(bounded) if bounded else None
     out = []
@@ -303,6 +319,9 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
                 gen.close()
                 return [Alt(Seq(tuple(items), cut=True), None, data or dec.data)]
             value = _rebind(a.result, dec)
+        if spent == 0:
+            raise Timelock(f"{t.name} loops without taking time: it never lets a tick pass",
+                           t.loc, "make the loop wait for something (an event, a timer)")
         raise Unsupported(f"{t.name} runs more than {ctx.max_yields} steps with no bound on "
                           "its time", t.loc, "bound the loop with time_limit(...) or till(...)")
     except (Unsupported, FrobError):
@@ -444,11 +463,31 @@ def _command(t: Task, ctx: LowerCtx) -> list[Alt]:
     return [Alt(Instant(f"{eff.name} := {t.data[1]!r}", t.loc, eff.resources, (eff.name,)), None)]
 
 
+def _send(t: Task, ctx: LowerCtx) -> list[Alt]:
+    topic = str(t.data[0])
+    return [Alt(Instant(f"send({topic})", t.loc, frozenset(), (), topic), None)]
+
+
+def _receive(t: Task, ctx: LowerCtx) -> list[Alt]:
+    """It takes a message (sent earlier) or waits for ever: both ways are alternatives."""
+    topic = t.data
+    name = f"receive({topic})"
+    got = Phase(name, t.loc, frozenset(), (), 1, None, True, f"message:{topic}",
+                f"a message on {topic!r}", topic=topic)
+    stuck = Phase(name, t.loc, frozenset(), (), 1, None, False, None, "no message left for it",
+                  blocked=f"waits for a message on {topic!r} that never comes", topic=topic)
+    return [Alt(got, Unknown(_NO_DECIDER)), Alt(stuck, None)]
+
+
 def _repeat(t: Task, ctx: LowerCtx) -> list[Alt]:
     return _loop(t, ctx, int(t.data))
 
 
 def _forever(t: Task, ctx: LowerCtx) -> list[Alt]:
+    body = lower(t.args[0], ctx.within(None))
+    if all(ends(a.node) and min_ticks(a.node) == 0 for a in body):
+        raise Timelock("forever(...) of a task that takes no time: it never lets a tick pass",
+                       t.loc, "make the loop wait for something (an event, a timer)")
     if ctx.horizon is None:
         raise Unsupported("forever(...) with no enclosing bound on its time", t.loc,
                           "bound it with time_limit(...) or a timed till(...)")
@@ -479,7 +518,8 @@ def _loop(t: Task, ctx: LowerCtx, n: int | None) -> list[Alt]:
                 raise Unsupported(f"more than {ctx.max_paths} ways this loop can go", t.loc)
         if n is None and nxt and all(min_ticks(a.node) == min_ticks(p.node)
                                      for a, p in zip(nxt, paths, strict=False)):
-            raise Unsupported("a loop whose body can take no time", t.loc)
+            raise Timelock("a loop whose body takes no time: it never lets a tick pass", t.loc,
+                           "make the loop wait for something (an event, a timer)")
         paths = nxt
         k += 1
         if k > ctx.max_yields:
@@ -496,7 +536,8 @@ _OPS: dict[str, Any] = {
     "get_state": _instant(lambda t: Unknown(_NO_DECIDER)),
     "set_state": _instant(None),
     "db_set": _instant(None),
-    "send": _instant(None),
+    "send": _send,
+    "receive": _receive,
     "command": _command,
     "till": _till,
     "time_limit": _time_limit,

@@ -102,8 +102,14 @@ approach_spec = spec(
 # UNKNOWN says the checker cannot decide yet, with its reason in the report.
 EXPECTED = {
     ('patrol', 'no effector conflict'): 'PROVEN',
+    ('patrol', 'no deadlock'): 'PROVEN',
+    ('patrol', 'no timelock'): 'PROVEN',
     ('patrol', 'deadline 25s'): 'PROVEN',
     ('patrol_forever', 'no effector conflict'): 'UNKNOWN',
+    ('patrol_forever', 'no deadlock'): 'UNKNOWN',
+    ('patrol_forever', 'no timelock'): 'UNKNOWN',
     ('approach', 'no effector conflict'): 'PROVEN',
+    ('approach', 'no deadlock'): 'PROVEN',
+    ('approach', 'no timelock'): 'PROVEN',
     ('approach', 'approach ends within 40 s'): 'UNKNOWN',
 }

@@ -138,6 +138,10 @@ patrol2_supervised = spec(
 # UNKNOWN says the checker cannot decide yet, with its reason in the report.
 EXPECTED = {
     ('patrol2', 'no effector conflict'): 'UNKNOWN',
+    ('patrol2', 'no deadlock'): 'UNKNOWN',
+    ('patrol2', 'no timelock'): 'UNKNOWN',
     ('patrol2', 'deadline 35s'): 'UNKNOWN',
     ('patrol2_supervised', 'no effector conflict'): 'UNKNOWN',
+    ('patrol2_supervised', 'no deadlock'): 'UNKNOWN',
+    ('patrol2_supervised', 'no timelock'): 'UNKNOWN',
 }

@@ -216,7 +216,15 @@ find_goto = spec(find_and_go(), name="find_goto",
 # UNKNOWN says the checker cannot decide yet, with its reason in the report.
 EXPECTED = {
     ('fsa', 'no effector conflict'): 'UNKNOWN',
+    ('fsa', 'no deadlock'): 'UNKNOWN',
+    ('fsa', 'no timelock'): 'UNKNOWN',
     ('fsa_alt', 'no effector conflict'): 'UNKNOWN',
+    ('fsa_alt', 'no deadlock'): 'UNKNOWN',
+    ('fsa_alt', 'no timelock'): 'UNKNOWN',
     ('fsa_time_limited', 'no effector conflict'): 'UNKNOWN',
+    ('fsa_time_limited', 'no deadlock'): 'UNKNOWN',
+    ('fsa_time_limited', 'no timelock'): 'UNKNOWN',
     ('find_goto', 'no effector conflict'): 'UNKNOWN',
+    ('find_goto', 'no deadlock'): 'UNKNOWN',
+    ('find_goto', 'no timelock'): 'UNKNOWN',
 }

@@ -189,5 +189,9 @@ voting = spec(lift_t(voting_keeper()), name="voting_goalkeeper", robot=ROBOT,
 # UNKNOWN says the checker cannot decide yet, with its reason in the report.
 EXPECTED = {
     ('goalkeeper', 'no effector conflict'): 'PROVEN',
+    ('goalkeeper', 'no deadlock'): 'PROVEN',
+    ('goalkeeper', 'no timelock'): 'PROVEN',
     ('voting_goalkeeper', 'no effector conflict'): 'PROVEN',
+    ('voting_goalkeeper', 'no deadlock'): 'PROVEN',
+    ('voting_goalkeeper', 'no timelock'): 'PROVEN',
 }

@@ -126,9 +126,15 @@ goto_khepera = spec(goto_point_on(KHEPERA, TARGET), name="goto_khepera", robot=K
 # UNKNOWN says the checker cannot decide yet, with its reason in the report.
 EXPECTED = {
     ('goto_pioneer', 'no effector conflict'): 'PROVEN',
+    ('goto_pioneer', 'no deadlock'): 'PROVEN',
+    ('goto_pioneer', 'no timelock'): 'PROVEN',
     ('goto_pioneer', 'deadline 30s'): 'UNKNOWN',
     ('goto_b21', 'no effector conflict'): 'PROVEN',
+    ('goto_b21', 'no deadlock'): 'PROVEN',
+    ('goto_b21', 'no timelock'): 'PROVEN',
     ('goto_b21', 'deadline 30s'): 'UNKNOWN',
     ('goto_khepera', 'no effector conflict'): 'PROVEN',
+    ('goto_khepera', 'no deadlock'): 'PROVEN',
+    ('goto_khepera', 'no timelock'): 'PROVEN',
     ('goto_khepera', 'deadline 30s'): 'UNKNOWN',
 }

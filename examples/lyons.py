@@ -327,9 +327,21 @@ traffic = spec(mk_task(None, holds(lift(len, cars()) >= 3).tag("three cars"), na
 # UNKNOWN says the checker cannot decide yet, with its reason in the report.
 EXPECTED = {
     ('sequential', 'no effector conflict'): 'PROVEN',
+    ('sequential', 'no deadlock'): 'PROVEN',
+    ('sequential', 'no timelock'): 'PROVEN',
     ('concurrent', 'no effector conflict'): 'UNKNOWN',
+    ('concurrent', 'no deadlock'): 'UNKNOWN',
+    ('concurrent', 'no timelock'): 'UNKNOWN',
     ('conditional', 'no effector conflict'): 'PROVEN',
+    ('conditional', 'no deadlock'): 'PROVEN',
+    ('conditional', 'no timelock'): 'PROVEN',
     ('disabling', 'no effector conflict'): 'PROVEN',
+    ('disabling', 'no deadlock'): 'PROVEN',
+    ('disabling', 'no timelock'): 'PROVEN',
     ('mixed_batch', 'no effector conflict'): 'UNKNOWN',
+    ('mixed_batch', 'no deadlock'): 'UNKNOWN',
+    ('mixed_batch', 'no timelock'): 'UNKNOWN',
     ('traffic', 'no effector conflict'): 'PROVEN',
+    ('traffic', 'no deadlock'): 'PROVEN',
+    ('traffic', 'no timelock'): 'PROVEN',
 }

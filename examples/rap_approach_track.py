@@ -126,5 +126,7 @@ approach_track_spec = spec(
 # UNKNOWN says the checker cannot decide yet, with its reason in the report.
 EXPECTED = {
     ('approach_track', 'no effector conflict'): 'UNKNOWN',
+    ('approach_track', 'no deadlock'): 'UNKNOWN',
+    ('approach_track', 'no timelock'): 'UNKNOWN',
     ('approach_track', 'approach and continuation end within 15 s'): 'UNKNOWN',
 }

@@ -163,9 +163,15 @@ drop_off_spec = spec(
 # UNKNOWN says the checker cannot decide yet, with its reason in the report.
 EXPECTED = {
     ('move_object', 'no effector conflict'): 'UNKNOWN',
+    ('move_object', 'no deadlock'): 'UNKNOWN',
+    ('move_object', 'no timelock'): 'UNKNOWN',
     ('move_object', 'deadline 15s'): 'UNKNOWN',
     ('deliver', 'no effector conflict'): 'UNKNOWN',
+    ('deliver', 'no deadlock'): 'UNKNOWN',
+    ('deliver', 'no timelock'): 'UNKNOWN',
     ('deliver', 'deadline 15s'): 'UNKNOWN',
     ('drop_off_object', 'no effector conflict'): 'UNKNOWN',
+    ('drop_off_object', 'no deadlock'): 'UNKNOWN',
+    ('drop_off_object', 'no timelock'): 'UNKNOWN',
     ('drop_off_object', 'deadline 1.5s'): 'UNKNOWN',
 }

@@ -131,5 +131,9 @@ click_beeper = spec(lift_t(click_tones()), name="click_beeper",
 # UNKNOWN says the checker cannot decide yet, with its reason in the report.
 EXPECTED = {
     ('double_click', 'no effector conflict'): 'UNKNOWN',
+    ('double_click', 'no deadlock'): 'UNKNOWN',
+    ('double_click', 'no timelock'): 'UNKNOWN',
     ('click_beeper', 'no effector conflict'): 'PROVEN',
+    ('click_beeper', 'no deadlock'): 'PROVEN',
+    ('click_beeper', 'no timelock'): 'PROVEN',
 }

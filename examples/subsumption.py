@@ -205,5 +205,7 @@ subsumption = spec(
 # UNKNOWN says the checker cannot decide yet, with its reason in the report.
 EXPECTED = {
     ('subsumption', 'no effector conflict'): 'PROVEN',
+    ('subsumption', 'no deadlock'): 'PROVEN',
+    ('subsumption', 'no timelock'): 'PROVEN',
     ('subsumption', 'home within 2 minutes'): 'UNKNOWN',
 }

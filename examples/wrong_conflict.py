@@ -41,4 +41,8 @@ arbitrated = spec(lift_t(arbitrated_controller).till(after(2.0)), name="arbitrat
 EXPECTED = {
     ("goto_with_nudge", "no effector conflict"): "VIOLATED",
     ("arbitrated", "no effector conflict"): "PROVEN",
+    ("goto_with_nudge", "no deadlock"): "PROVEN",
+    ("goto_with_nudge", "no timelock"): "PROVEN",
+    ("arbitrated", "no deadlock"): "PROVEN",
+    ("arbitrated", "no timelock"): "PROVEN",
 }

@@ -36,4 +36,8 @@ EXPECTED = {
     ("patrol_20s", "no effector conflict"): "PROVEN",
     ("patrol_40s", "no effector conflict"): "PROVEN",
     ("patrol_40s", "within 40 s"): "PROVEN",
+    ("patrol_20s", "no deadlock"): "PROVEN",
+    ("patrol_20s", "no timelock"): "PROVEN",
+    ("patrol_40s", "no deadlock"): "PROVEN",
+    ("patrol_40s", "no timelock"): "PROVEN",
 }
