@@ -9,9 +9,11 @@ Exit codes (the same for every subcommand):
 3     a usage or spec error (bad arguments, a spec that fails to load)
 ====  ===========================================================
 
-Subcommands: ``list`` (what the specs need and declare) and ``check`` (prove or
-refute their properties). Errors a user can cause are printed as
-``error: file:line: message`` with a hint, never as a traceback.
+Subcommands: ``list`` (what the specs need and declare), ``check`` (prove or
+refute their properties), ``explain`` (each phase's dwell-time contract and where
+it came from) and ``graph`` (the lowered automaton as DOT, and SVG with Graphviz).
+Errors a user can cause are printed as ``error: file:line: message`` with a hint,
+never as a traceback.
 """
 
 from __future__ import annotations
@@ -75,6 +77,10 @@ def _parser() -> argparse.ArgumentParser:
     ck.add_argument("--expected", action="store_true",
                     help="compare with each module's recorded EXPECTED verdicts: exit 0 if all "
                          "match, 1 if any differs")
+    from checker import explain, graph  # light: they import the lowering only when run
+
+    explain.add_parser(sub)
+    graph.add_parser(sub)
     return p
 
 
@@ -178,6 +184,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help()
         return EXIT_ERROR
     try:
+        if args.command in ("explain", "graph"):
+            return int(args.run(args))
         return _cmd_check(args) if args.command == "check" else _cmd_list(args)
     except FrobError as e:
         print(f"error: {e.render()}", file=sys.stderr)
