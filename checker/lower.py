@@ -50,13 +50,17 @@ class LowerCtx:
     depth: int = 0
     max_paths: int = 512
     max_depth: int = 40
-    max_yields: int = 2000
+    max_yields: int = 500
     env_never: frozenset[str] = frozenset()  # events assumed never to occur
 
     def within(self, horizon: int | None) -> LowerCtx:
         h = self.horizon if horizon is None else (
             horizon if self.horizon is None else min(self.horizon, horizon))
-        return replace(self, horizon=h, depth=self.depth + 1)
+        return replace(self, horizon=h)
+
+    def deeper(self) -> LowerCtx:
+        """Into a task function's body: only these can recurse, so only these count."""
+        return replace(self, depth=self.depth + 1)
 
     def after(self, spent: int) -> LowerCtx:
         return replace(self, horizon=None if self.horizon is None else self.horizon - spent)
@@ -255,7 +259,8 @@ def lower(t: Any, ctx: LowerCtx) -> list[Alt]:
     if not isinstance(t, Task):
         raise Unsupported(f"not a task: {t!r}", None)
     if ctx.depth > ctx.max_depth:
-        raise Unsupported(f"tasks nest deeper than {ctx.max_depth} levels", t.loc,
+        raise Unsupported(f"task functions call each other more than {ctx.max_depth} deep",
+                          t.loc,
                           "unbounded recursion cannot be lowered; use a loop under a time bound")
     if ctx.horizon is not None and ctx.horizon <= 0:
         return [Alt(Seq((), cut=True), None)]
@@ -273,6 +278,7 @@ def _do(t: Task, ctx: LowerCtx) -> list[Alt]:
         return prim
     fn, args, kwargs, name, is_gen, def_loc = t.data
     attrib = t.loc if is_internal(def_loc.file) else None
+    ctx = ctx.deeper()
     if not is_gen:
         with attribute_to(attrib):
             made = fn(*args, **kwargs)

@@ -54,6 +54,8 @@ def replay(spec: Spec, events: dict[str, list[int]], ticks: int, dt: float,
             fed = robot(s)
     except FrobError as e:
         return Replay(False, None, f"the replay stopped: {e.message}", steps)
+    except Exception as e:  # the plant or a spec function choked: no confirmation, no crash
+        return Replay(False, None, f"the replay stopped: {type(e).__name__}: {e}", steps)
     return Replay(False, None, f"the reference semantics did not show it within {ticks} ticks",
                   steps)
 
