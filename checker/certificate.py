@@ -20,8 +20,11 @@ __all__ = ["script", "recheck", "write_atomically"]
 
 def script(formula: z3.BoolRef, comment: str) -> str:
     """The SMT-LIB2 text asserting ``formula``, with ``(check-sat)``; expected: unsat."""
-    s = z3.Solver()
-    s.add(formula)
+    # printed from a fresh context: let-names come from AST ids, so the text would
+    # otherwise depend on whatever else the process holds
+    ctx = z3.Context()
+    s = z3.Solver(ctx=ctx)
+    s.add(formula.translate(ctx))
     head = "".join(f"; {line}\n" for line in comment.splitlines())
     return head + "; expected answer: unsat\n" + s.to_smt2()
 

@@ -55,16 +55,19 @@ class _Checker:
                       reason, time.perf_counter() - t0, source.to_json(), **kw)
 
     # -- solving --------------------------------------------------------------------------------
-    def solve(self, formula: z3.BoolRef) -> tuple[str, z3.ModelRef | None, str]:
-        s = z3.Solver()
+    def solve(self, formula: z3.BoolRef) -> tuple[str, _Model | None, str]:
+        # a fresh context each time: the answer (and the model) must not depend on what
+        # else this process has built, so the same spec always gets the same verdict
+        ctx = z3.Context()
+        s = z3.Solver(ctx=ctx)
         s.set("timeout", max(1, int(self.opts.timeout * 1000)))
-        s.add(formula)
+        s.add(formula.translate(ctx))
         try:
             r = s.check()
         except z3.Z3Exception as e:
             return "unknown", None, f"solver failure: {e}"
         if r == z3.sat:
-            return "sat", s.model(), ""
+            return "sat", _Model(s.model(), ctx), ""
         if r == z3.unsat:
             return "unsat", None, ""
         return "unknown", None, f"solver gave up: {s.reason_unknown()}"
@@ -93,7 +96,7 @@ class _Checker:
                            "(relative to the controller contracts and the assumptions)", t0,
                            source, engine="z3-structural", certificate=str(path))
 
-    def confirm(self, name: str, kind: str, model: z3.ModelRef, enc: Encoding, horizon: int,
+    def confirm(self, name: str, kind: str, model: _Model, enc: Encoding, horizon: int,
                 violated: Any, t0: float, source: Any, what: str) -> Result:
         events = _events(model, enc)
         rep = replay(self.spec, events, horizon, self.opts.dt, violated)
@@ -138,7 +141,7 @@ class _Checker:
         _, model, _ = self.solve(formula)
         assert model is not None
         for e, a, b in pairs:
-            if z3.is_true(model.eval(z3.And(e.formula(), overlap(a, b)), model_completion=True)):
+            if z3.is_true(model.eval(z3.And(e.formula(), overlap(a, b)))):
                 horizon = max(_eval(model, a.start), _eval(model, b.start)) + 2
                 what = (f"{a.item.name} ({a.item.loc.line}) and {b.item.name} "
                         f"({b.item.loc.line}) both drive "
@@ -173,7 +176,7 @@ class _Checker:
         _, model, _ = self.solve(formula)
         assert model is not None
         for e, a, f in cases:
-            if z3.is_true(model.eval(f, model_completion=True)):
+            if z3.is_true(model.eval(f)):
                 label = a.item.name
                 since: list[int] = []
 
@@ -242,7 +245,7 @@ class _Checker:
         _, model, _ = self.solve(z3.Or(*cases))
         assert model is not None
         for e, c in zip(encs, cases, strict=True):
-            if z3.is_true(model.eval(c, model_completion=True)):
+            if z3.is_true(model.eval(c)):
                 r = self.confirm(p.name, "deadline", model, e, n,
                                  lambda s: s.tick >= n and s.status == "running", t0, p.loc,
                                  f"still running at the deadline {p.seconds:g} s")
@@ -283,22 +286,34 @@ class _AnyInputs(dict):  # type: ignore[type-arg]
         return default
 
 
-def _eval(model: z3.ModelRef, x: z3.ArithRef) -> int:
-    v = model.eval(x, model_completion=True)
+class _Model:
+    """A model of a formula solved in its own context; evaluates terms of ours in it."""
+
+    def __init__(self, model: z3.ModelRef, ctx: z3.Context) -> None:
+        self.model, self.ctx = model, ctx
+
+    def eval(self, x: z3.ExprRef) -> z3.ExprRef:
+        return self.model.eval(x.translate(self.ctx), model_completion=True)
+
+
+def _eval(model: _Model, x: z3.ArithRef) -> int:
+    v = model.eval(x)
     return v.as_long() if z3.is_int_value(v) else 0
 
 
-def _events(model: z3.ModelRef, enc: Encoding) -> dict[str, list[int]]:
+def _events(model: _Model, enc: Encoding) -> dict[str, list[int]]:
     """Environment events the witness needs: each waiting phase's end tick."""
     out: dict[str, list[int]] = {}
     for a in enc.actives:
         if isinstance(a.item, Phase) and a.item.env and a.end is not None \
                 and ":" not in a.item.env and "@" not in a.item.env:
-            out.setdefault(a.item.env, []).append(_eval(model, a.end))
+            end = _eval(model, a.end)
+            if a.stop is None or end <= _eval(model, a.stop):  # it really ended (not cut off)
+                out.setdefault(a.item.env, []).append(end)
     return {k: sorted(set(v)) for k, v in out.items()}
 
 
-def _witness(model: z3.ModelRef, enc: Encoding, dt: float) -> list[dict[str, Any]]:
+def _witness(model: _Model, enc: Encoding, dt: float) -> list[dict[str, Any]]:
     rows = []
     for a in enc.actives:
         rows.append({"phase": a.item.name, "line": a.item.loc.line,

@@ -86,14 +86,17 @@ class _Encoder:
         self.add(z3.Or(*[m == x for x in xs]))
         return m
 
-    def walk(self, n: Any, s: z3.ArithRef, cuts: list[z3.ArithRef],
+    def walk(self, n: Any, s: z3.ArithRef, cuts: list[tuple[z3.ArithRef, bool]],
              branch: tuple[tuple[int, int], ...]) -> z3.ArithRef | None:
+        """``cuts``: the ends of the races around ``n`` that ``n`` loses, each with
+        whether ``n`` lies left of the winner."""
         if isinstance(n, Phase):
-            return self.phase(n, s, cuts, branch)
+            return self.phase(n, s, [c for c, _ in cuts], branch)
         if isinstance(n, Instant):
-            stop = s + 1
-            self.enc.actives.append(Active(n, s, s, stop if not cuts else
-                                           self.minimum([stop, *cuts], "stop"), branch))
+            # the evaluator looks at a race's branches left to right, so a command issued
+            # left of the winner on the tick the race ends has already been issued
+            bounds = [s + 1] + [c + 1 if left else c for c, left in cuts]
+            self.enc.actives.append(Active(n, s, s, self.minimum(bounds, "stop"), branch))
             return s
         if isinstance(n, Seq):
             t: z3.ArithRef | None = s
@@ -113,7 +116,7 @@ class _Encoder:
             end = self.var("race_end")
             ends: list[z3.ArithRef | None] = []
             for i, c in enumerate(n.children):
-                inner = cuts if i == n.winner else [*cuts, end]
+                inner = cuts if i == n.winner else [*cuts, (end, i < n.winner)]
                 ends.append(self.walk(c, s, inner, (*branch, (pid, i))))
             we = ends[n.winner]
             assert we is not None, "a race's winner must be able to end"

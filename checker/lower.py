@@ -269,7 +269,10 @@ def lower(t: Any, ctx: LowerCtx) -> list[Alt]:
     if handler is None:
         raise Unsupported(f"the checker cannot lower {op!r} yet", t.loc,
                           "this construct runs in the evaluator; its properties are UNKNOWN")
-    return handler(t, ctx)
+    alts: list[Alt] = handler(t, ctx)
+    if not alts:  # every run must be represented; an empty lowering would drop some
+        raise Unsupported(f"the checker found no way {t.name} can go", t.loc)
+    return alts
 
 
 def _do(t: Task, ctx: LowerCtx) -> list[Alt]:
@@ -417,6 +420,12 @@ def _outer_race(body: list[Alt], waits: list[Alt], ctx: LowerCtx, t: Task,
                                b.data or w.data))
         if not waits:
             out.append(b)
+        elif not ends(b.node) and not any(isinstance(w.node, Phase) and w.node.ends
+                                          for w in waits):
+            # neither can end: both run on for ever (this run must not be dropped)
+            for w in waits:
+                out.append(Alt(Seq((Race((w.node, b.node), -1),), cut=True), None,
+                               b.data or w.data))
     if len(out) > ctx.max_paths:
         raise Unsupported(f"more than {ctx.max_paths} ways this task can go", t.loc)
     return out

@@ -32,11 +32,31 @@ from frob_spec.task import TIMED_OUT, Task, TaskException, as_task
 if TYPE_CHECKING:
     from frob_spec.evaluator import Evaluator
 
-__all__ = ["Inst", "Root", "TASK_OPS", "start_instance"]
+__all__ = ["Inst", "Root", "TASK_OPS", "start_instance", "parallel", "show_branch"]
 
 _NO = NO_EVENT
 
 Write = tuple[Any, Any, "Inst"]  # (effector, value, writer)
+
+# Where an instance sits among the parallel constructs above it: one
+# (parallel instance serial, child) pair per level.
+Branch = tuple[tuple[int, int | str], ...]
+
+
+def parallel(a: Branch, b: Branch) -> bool:
+    """Whether two instances are in different children of one running parallel construct
+    (and so may write at the same tick); otherwise one came after the other."""
+    for (pa, ca), (pb, cb) in zip(a, b, strict=False):
+        if pa != pb:
+            return False
+        if ca != cb:
+            return True
+    return False
+
+
+def show_branch(b: Branch) -> str:
+    """``0.1``: the children taken from the root; ``main`` at the root."""
+    return ".".join(str(c) for _, c in b if c != "body") or "main"
 
 
 class Parent(abc.ABC):
@@ -57,7 +77,7 @@ class Inst(Parent):
     __slots__ = ("ev", "parent", "node", "branch", "started", "done", "depth", "xform", "label",
                  "port")
 
-    def __init__(self, ev: Evaluator, parent: Parent, node: Task, branch: tuple[int | str, ...],
+    def __init__(self, ev: Evaluator, parent: Parent, node: Task, branch: Branch,
                  depth: int, xform: Callable[[Controller], Controller] | None) -> None:
         self.ev = ev
         self.parent = parent
@@ -121,7 +141,7 @@ class Inst(Parent):
     def child_raised(self, child: Inst, exc: TaskException) -> None:
         self.raise_(exc)
 
-    def spawn_child(self, t: Any, branch: tuple[int | str, ...] | None = None,
+    def spawn_child(self, t: Any, branch: Branch | None = None,
                     parent: Parent | None = None) -> Inst:
         """Create and start a child instance of task ``t``."""
         return start_instance(self.ev, parent or self, as_task(t, self.node.loc),
@@ -144,7 +164,7 @@ class Inst(Parent):
         return self.node.loc
 
 
-def start_instance(ev: Evaluator, parent: Parent, t: Task, branch: tuple[int | str, ...],
+def start_instance(ev: Evaluator, parent: Parent, t: Task, branch: Branch,
                    depth: int, xform: Callable[[Controller], Controller] | None) -> Inst:
     cls = TASK_OPS.get(t.op)
     if cls is None:
@@ -806,10 +826,11 @@ class RaceInst(Inst):
 
     def start(self) -> None:
         self.kids: list[Inst] = []
+        sid = self.ev.serial()
         for i, t in enumerate(self.node.args):
             if self.done:
                 break
-            self.kids.append(self.spawn_child(t, (*self.branch, i)))
+            self.kids.append(self.spawn_child(t, (*self.branch, (sid, i))))
 
     def check(self) -> None:
         for ch in list(self.kids):
@@ -842,10 +863,11 @@ class BothInst(Inst):
         self.start_kids(list(self.node.args))
 
     def start_kids(self, tasks: list[Any]) -> None:
+        sid = self.ev.serial()
         for i, t in enumerate(tasks):
             if self.done:
                 return
-            self.kids.append(self.spawn_child(t, (*self.branch, i)))
+            self.kids.append(self.spawn_child(t, (*self.branch, (sid, i))))
         self.maybe_finish()
 
     def maybe_finish(self) -> None:
@@ -1030,12 +1052,13 @@ class _HandlerParent(Parent):
 class ScopeInst(Inst):
     """Owns the tasks spawned inside it; they end when it ends."""
 
-    __slots__ = ("body", "spawned")
+    __slots__ = ("body", "spawned", "sid")
 
     def start(self) -> None:
         self.spawned: dict[str, Inst] = {}
         self.body: Inst | None = None
-        self.body = self.spawn_child(self.node.args[0])
+        self.sid = self.ev.serial()  # the body and each spawned task run side by side
+        self.body = self.spawn_child(self.node.args[0], (*self.branch, (self.sid, "body")))
 
     def add(self, name: str, t: Task, loc: SourceLoc) -> None:
         if name in self.ev.spawned:
@@ -1043,7 +1066,7 @@ class ScopeInst(Inst):
                             "terminate it first, or spawn under another name")
         self.ev.ctx.statuses[name] = "running"
         holder = _SpawnParent(self, name)
-        inst = self.spawn_child(t, (*self.branch, f"spawn:{name}"), parent=holder)
+        inst = self.spawn_child(t, (*self.branch, (self.sid, f"spawn:{name}")), parent=holder)
         holder.inst = inst
         if not inst.done:
             self.spawned[name] = inst

@@ -29,7 +29,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
-from frob_spec._instances import Inst, Root, start_instance
+from frob_spec._instances import Inst, Root, parallel, show_branch, start_instance
 from frob_spec._signals import Ctx, Instantiation
 from frob_spec.behavior import Behavior
 from frob_spec.capabilities import Robot, capability_of_sensor, event_input_names
@@ -172,12 +172,18 @@ class Evaluator:
         self.top: Any = None
         self._instant = 0
         self._version = 0
+        self._serial = 0
         self._config_version = -1
         self._config: tuple[ActiveTask, ...] = ()
 
     # -- services for the instances --------------------------------------------------
     def changed(self) -> None:
         self._version += 1
+
+    def serial(self) -> int:
+        """A fresh number naming one parallel construct's run (for branch paths)."""
+        self._serial += 1
+        return self._serial
 
     def count_instant(self, t: Task) -> None:
         self._instant += 1
@@ -291,7 +297,8 @@ class Evaluator:
         # share the steering), listing every writer involved
         clashing: dict[str, list[tuple[Any, Any, Inst]]] = {}
         for ws in by_resource.values():
-            if len({w[2].branch for w in ws}) > 1:
+            if any(parallel(a[2].branch, b[2].branch) for i, a in enumerate(ws)
+                   for b in ws[i + 1:]):
                 group = clashing.setdefault("+".join(sorted({w[0].name for w in ws})), [])
                 for w in ws:
                     if all(g is not w for g in group):
@@ -301,7 +308,8 @@ class Evaluator:
         for w in writes:
             if any(c is w for c in clashed):
                 rivals = [k for k in kept
-                          if k[2].branch != w[2].branch and k[0].resources & w[0].resources]
+                          if parallel(k[2].branch, w[2].branch)
+                          and k[0].resources & w[0].resources]
                 if rivals:
                     if self.conflict_policy != "last":
                         continue  # the first writer of the resource stands
@@ -339,7 +347,7 @@ class Evaluator:
             parts = [p for p in path if p]
             loc = inst.loc()
             out.append(ActiveTask("/".join(parts), inst.label, loc.file, loc.line,
-                                  ".".join(str(b) for b in inst.branch) or "main"))
+                                  show_branch(inst.branch)))
         self._config = tuple(out)
         return self._config
 
@@ -356,8 +364,7 @@ class Evaluator:
 
 def _writer(inst: Inst) -> str:
     loc = inst.loc()
-    branch = ".".join(str(b) for b in inst.branch) or "main"
-    return f"{inst.label} ({loc.file}:{loc.line}, branch {branch})"
+    return f"{inst.label} ({loc.file}:{loc.line}, branch {show_branch(inst.branch)})"
 
 
 _EVENT_INPUTS = event_input_names()
