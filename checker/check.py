@@ -105,9 +105,13 @@ class _Checker:
             path = self.dir / f"{_slug(name)}.cex.jsonl"
             write_counterexample(path, self.spec, self.opts.dt, rep.steps, what)
             when = (rep.tick or 0) * self.opts.dt
+            at = rep.steps[-1]
+            active = [{"branch": a.branch, "task": a.path, "file": a.file, "line": a.line}
+                      for a in at.active]
             return self.result(name, kind, "VIOLATED", f"{what} at {when:g} s (tick {rep.tick})",
                                t0, source, engine="z3-structural+replay", counterexample=str(path),
-                               details={"witness": witness, "events": events})
+                               details={"witness": witness, "events": events, "active": active,
+                                        "conflicts": [c.to_json() for c in at.conflicts]})
         data = " (the alternative depends on data the checker does not track)" if enc.alt.data \
             else ""
         return self.result(name, kind, "UNKNOWN", f"a candidate counterexample was not confirmed"

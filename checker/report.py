@@ -45,6 +45,11 @@ def table(results: Sequence[Result]) -> str:
         if r.verdict != "PROVEN":
             lines.append(f"    {r.reason}")
             if r.counterexample:
+                for a in r.details.get("active", []):
+                    where = f"{a['file'].rsplit('/', 1)[-1]}:{a['line']}"
+                    lines.append(f"      branch {a['branch']:<8} {a['task']}  ({where})")
+                for ev, ticks in sorted(r.details.get("events", {}).items()):
+                    lines.append(f"      event {ev} at tick(s) {', '.join(map(str, ticks))}")
                 lines.append(f"    counterexample: {r.counterexample}")
     s = summary(results)
     lines.append(f"{s['PROVEN']} proven, {s['VIOLATED']} violated, {s['UNKNOWN']} unknown")

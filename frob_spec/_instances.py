@@ -532,6 +532,8 @@ class DoInst(Inst):
         super().abort()
 
     def path_label(self) -> str:
+        if not self.node.data[4]:
+            return ""  # a plain task function: its task (the child) names itself
         loc = self.yield_loc()
         return f"{self.fn_name}:{loc.line}"
 
