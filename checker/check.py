@@ -11,6 +11,7 @@ checked yet"), never dropped.
 
 from __future__ import annotations
 
+import itertools
 import math
 import re
 import time
@@ -28,7 +29,7 @@ from checker.result import Result
 from checker.witness import replay, write_counterexample
 from frob_spec.errors import InstantaneousLoopError
 from frob_spec.evaluator import Evaluator, Step
-from frob_spec.properties import AtMost, Deadline, Spec
+from frob_spec.properties import AtMost, Deadline, MinSeparation, NotBefore, OccursWithin, Spec
 
 __all__ = ["CheckOptions", "check_spec"]
 
@@ -99,8 +100,14 @@ class _Checker:
     def confirm(self, name: str, kind: str, model: _Model, enc: Encoding, horizon: int,
                 violated: Any, t0: float, source: Any, what: str) -> Result:
         events = _events(model, enc)
-        rep = replay(self.spec, events, horizon, self.opts.dt, violated)
         witness = _witness(model, enc, self.opts.dt)
+        broken = _breaks(events, self.spec.assumptions, self.opts.dt)
+        if broken is not None:
+            return self.result(name, kind, "UNKNOWN", "a candidate counterexample needs an "
+                               f"environment the assumptions exclude ({broken})", t0, source,
+                               engine="z3-structural", details={"witness": witness,
+                                                                "events": events})
+        rep = replay(self.spec, events, horizon, self.opts.dt, violated)
         if rep.reproduced:
             path = self.dir / f"{_slug(name)}.cex.jsonl"
             write_counterexample(path, self.spec, self.opts.dt, rep.steps, what)
@@ -314,7 +321,27 @@ def _events(model: _Model, enc: Encoding) -> dict[str, list[int]]:
             end = _eval(model, a.end)
             if a.stop is None or end <= _eval(model, a.stop):  # it really ended (not cut off)
                 out.setdefault(a.item.env, []).append(end)
+    for event, o in enc.occurrences:  # what the assumptions say occurs
+        out.setdefault(event, []).append(_eval(model, o))
     return {k: sorted(set(v)) for k, v in out.items()}
+
+
+def _breaks(events: dict[str, list[int]], assumptions: Any, dt: float) -> str | None:
+    """The assumption a witness's event schedule breaks, if any (then it is no
+    counterexample: the proof is relative to the assumptions)."""
+    for a in assumptions:
+        ticks = events.get(a.event, [])
+        if isinstance(a, AtMost) and len(ticks) > a.times:
+            return a.describe()
+        if isinstance(a, NotBefore) and any(t * dt < a.seconds - 1e-9 for t in ticks):
+            return a.describe()
+        if isinstance(a, MinSeparation) and any((b - t) * dt < a.seconds - 1e-9
+                                                for t, b in itertools.pairwise(ticks)):
+            return a.describe()
+        if isinstance(a, OccursWithin) and not any(a.lo - 1e-9 <= t * dt <= a.hi + 1e-9
+                                                   for t in ticks):
+            return a.describe()
+    return None
 
 
 def _witness(model: _Model, enc: Encoding, dt: float) -> list[dict[str, Any]]:

@@ -48,6 +48,7 @@ class Encoding:
     constraints: list[z3.BoolRef] = field(default_factory=list)
     actives: list[Active] = field(default_factory=list)
     end: z3.ArithRef | None = None
+    occurrences: list[tuple[str, z3.ArithRef]] = field(default_factory=list)
 
     def sends(self, topic: str) -> list[Active]:
         return [a for a in self.actives if isinstance(a.item, Instant) and a.item.topic == topic]
@@ -68,6 +69,7 @@ class _Encoder:
         self.dt = dt
         self.n = 0
         self.par = 0
+        self.occ: dict[str, list[z3.ArithRef]] = {}
 
     def var(self, what: str) -> z3.ArithRef:
         self.n += 1
@@ -76,6 +78,20 @@ class _Encoder:
 
     def add(self, c: Any) -> None:
         self.enc.constraints.append(c)
+
+    def occurrence(self, event: str) -> list[z3.ArithRef]:
+        """A variable per ``occurs_within`` assumption on ``event``: the tick it occurs at."""
+        if event not in self.occ:
+            vs = []
+            for a in self.assumptions.get(event, []):
+                if isinstance(a, OccursWithin):
+                    o = self.var(f"occ_{event}")
+                    self.add(o >= math.ceil(a.lo / self.dt - 1e-9))
+                    self.add(o <= math.floor(a.hi / self.dt + 1e-9))
+                    vs.append(o)
+            self.occ[event] = vs
+            self.enc.occurrences.extend((event, v) for v in vs)
+        return self.occ[event]
 
     def minimum(self, xs: list[z3.ArithRef], what: str) -> z3.ArithRef:
         if len(xs) == 1:
@@ -122,7 +138,7 @@ class _Encoder:
             assert we is not None, "a race's winner must be able to end"
             self.add(end == we)
             for i, e in enumerate(ends):
-                if i != n.winner and e is not None:
+                if i != n.winner and e is not None and n.ordered:
                     self.add(e > end if i < n.winner else e >= end)
             return end
         if isinstance(n, Both):
@@ -150,10 +166,11 @@ class _Encoder:
             for a in self.assumptions.get(p.env or "", []):
                 if isinstance(a, NotBefore):
                     self.add(e >= math.ceil(a.seconds / self.dt - 1e-9))
-                elif isinstance(a, OccursWithin):
-                    lo = math.ceil(a.lo / self.dt - 1e-9)
-                    hi = math.floor(a.hi / self.dt + 1e-9)
-                    self.add(z3.Implies(s < lo, e <= hi))
+            for ev in sorted(p.waits_on):
+                for o in self.occurrence(ev):
+                    # the assumed occurrence o ends the wait if it comes after its start
+                    # (the first occurrence after the start ends it: none lies in between)
+                    self.add(z3.Implies(s < o, e <= o))
         bounds = ([e] if e is not None else []) + cuts
         stop = self.minimum(bounds, "stop") if bounds else None
         self.enc.actives.append(Active(p, s, e, stop, branch))
@@ -174,6 +191,8 @@ def encode(alt: Alt, index: int, assumptions: list[Assumption], dt: float,
     en = _Encoder(alt, index, by_event, dt)
     start = z3.IntVal(0)
     en.enc.end = en.walk(alt.node, start, [], ())
+    for event in sorted(by_event):  # every assumed occurrence is part of the witness
+        en.occurrence(event)
     if not external_messages:
         topics = {a.item.topic for a in en.enc.actives if a.item.topic is not None}
         for topic in sorted(topics):

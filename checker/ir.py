@@ -51,6 +51,7 @@ class Phase:
     why: str = ""
     data: bool = False  # the window depends on a data value the checker does not track
     blocked: str | None = None  # why a wait can never end (a deadlock if it is reached)
+    waits_on: frozenset[str] = frozenset()  # every environment event that would end it
     topic: str | None = None  # for ``receive``: the topic it takes a message from
 
 
@@ -81,6 +82,7 @@ class Race:
 
     children: tuple[Any, ...]
     winner: int
+    ordered: bool = True  # False: the others may have ended before (an exception aborts them)
 
 
 @dataclass(frozen=True, eq=False)

@@ -32,7 +32,7 @@ from frob_spec.explore import Unknown, requirements
 from frob_spec.source import SourceLoc, attribute_to, is_internal
 from frob_spec.task import TIMED_OUT, Task, TaskException
 
-__all__ = ["Unsupported", "Timelock", "LowerCtx", "lower"]
+__all__ = ["Unsupported", "Timelock", "Raised", "LowerCtx", "lower"]
 
 
 class Unsupported(FrobError, ValueError):
@@ -64,6 +64,13 @@ class LowerCtx:
 
     def after(self, spent: int) -> LowerCtx:
         return replace(self, horizon=None if self.horizon is None else self.horizon - spent)
+
+
+@dataclass(frozen=True)
+class Raised:
+    """The result of a task that ended by raising ``exc`` (TDL's exceptions)."""
+
+    exc: TaskException
 
 
 def _is_unknown(x: Any) -> bool:
@@ -193,7 +200,9 @@ def _prim(t: Task, ctx: LowerCtx) -> list[Alt]:
         lo = max(1, s.lo)
         if hi is not None and hi < lo:
             continue  # another source always ends it first
-        out.append(Alt(Phase(t.name, t.loc, res, effs, lo, hi, True, s.env, s.why), s.value))
+        envs = frozenset(x.env for x in srcs if x.env is not None)
+        out.append(Alt(Phase(t.name, t.loc, res, effs, lo, hi, True, s.env, s.why,
+                             waits_on=envs), s.value))
     return out
 
 
@@ -283,8 +292,11 @@ def _do(t: Task, ctx: LowerCtx) -> list[Alt]:
     attrib = t.loc if is_internal(def_loc.file) else None
     ctx = ctx.deeper()
     if not is_gen:
-        with attribute_to(attrib):
-            made = fn(*args, **kwargs)
+        try:
+            with attribute_to(attrib):
+                made = fn(*args, **kwargs)
+        except TaskException as e:
+            return [Alt(Seq(()), Raised(e))]
         return lower(made, ctx.within(None))
     alts: list[Alt] = []
     pending: list[list[int]] = [[]]
@@ -308,12 +320,15 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
         with attribute_to(attrib):
             gen = fn(*args, **kwargs)
         value: Any = None
+        thrown: TaskException | None = None
         for _ in range(ctx.max_yields):
             try:
                 with attribute_to(attrib):
-                    y = gen.send(value)
+                    y = gen.throw(thrown) if thrown is not None else gen.send(value)
             except StopIteration as stop:
                 return _finish(items, stop.value, data or dec.data, sub.after(spent), t)
+            except TaskException as e:  # raised here, or not caught: the task raises it
+                return [Alt(Seq(tuple(items)), Raised(e), data or dec.data)]
             if not isinstance(y, Task):
                 raise Unsupported(f"{t.name} yields {type(y).__name__}, not a task", t.loc)
             choices = lower(y, sub.after(spent))
@@ -327,6 +342,7 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
             if ctx.horizon is not None and spent >= ctx.horizon:
                 gen.close()
                 return [Alt(Seq(tuple(items), cut=True), None, data or dec.data)]
+            thrown = a.result.exc if isinstance(a.result, Raised) else None
             value = _rebind(a.result, dec)
         if spent == 0:
             raise Timelock(f"{t.name} loops without taking time: it never lets a tick pass",
@@ -335,9 +351,6 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
                           "its time", t.loc, "bound the loop with time_limit(...) or till(...)")
     except (Unsupported, FrobError):
         raise
-    except TaskException as e:
-        raise Unsupported(f"{t.name} raises {type(e).__name__}: task exceptions are not lowered "
-                          "yet", t.loc) from None
     except _Abandon:
         raise Unsupported(f"{t.name} computes with a task result the checker does not track",
                           t.loc) from None
@@ -366,8 +379,8 @@ def _finish(items: list[Any], ret: Any, data: bool, ctx: LowerCtx, t: Task) -> l
 def _then(t: Task, ctx: LowerCtx) -> list[Alt]:
     out = []
     for a in lower(t.args[0], ctx.within(None)):
-        if not ends(a.node):
-            out.append(a)
+        if not ends(a.node) or isinstance(a.result, Raised):
+            out.append(a)  # it never ends, or it raised: no continuation
             continue
         try:
             nxt = t.data(a.result)
@@ -447,14 +460,42 @@ def _race(t: Task, ctx: LowerCtx) -> list[Alt]:
 def _both(t: Task, ctx: LowerCtx) -> list[Alt]:
     out = []
     for combo in _product([lower(c, ctx.within(None)) for c in t.args], ctx, t.loc):
-        out.append(Alt(Both(tuple(a.node for a in combo)), tuple(a.result for a in combo),
-                       _merge_data(combo)))
+        nodes = tuple(a.node for a in combo)
+        raising = [i for i, a in enumerate(combo) if isinstance(a.result, Raised)]
+        if not raising:
+            out.append(Alt(Both(nodes), tuple(a.result for a in combo), _merge_data(combo)))
+        for i in raising:  # the first to raise ends both; the other may have ended before
+            out.append(Alt(Race(nodes, i, ordered=False), combo[i].result, _merge_data(combo)))
+    return out
+
+
+def _fail(t: Task, ctx: LowerCtx) -> list[Alt]:
+    return [Alt(Seq(()), Raised(t.data))]
+
+
+def _catch(t: Task, ctx: LowerCtx) -> list[Alt]:
+    types, handler = t.data
+    out = []
+    for a in lower(t.args[0], ctx.within(None)):
+        if not (isinstance(a.result, Raised) and isinstance(a.result.exc, types)):
+            out.append(a)
+            continue
+        try:
+            h = handler(a.result.exc)
+        except Exception as e:
+            raise Unsupported(f"catch()'s handler could not be applied for checking: {e}",
+                              t.loc) from e
+        for b in lower(h, ctx.within(None).after(min_ticks(a.node))):
+            out.append(Alt(Seq((a.node, b.node)), b.result, a.data or b.data))
     return out
 
 
 def _map(t: Task, ctx: LowerCtx) -> list[Alt]:
     out = []
     for a in lower(t.args[0], ctx.within(None)):
+        if isinstance(a.result, Raised):
+            out.append(a)
+            continue
         try:  # stand-ins support arithmetic and indexing, so most functions apply
             out.append(Alt(a.node, t.data(a.result), a.data))
         except Exception:
@@ -463,7 +504,8 @@ def _map(t: Task, ctx: LowerCtx) -> list[Alt]:
 
 
 def _snapshot(t: Task, ctx: LowerCtx) -> list[Alt]:
-    return [Alt(a.node, (a.result, Unknown(_NO_DECIDER)), a.data)
+    return [a if isinstance(a.result, Raised) else
+            Alt(a.node, (a.result, Unknown(_NO_DECIDER)), a.data)
             for a in lower(t.args[0], ctx.within(None))]
 
 
@@ -525,7 +567,9 @@ def _loop(t: Task, ctx: LowerCtx, n: int | None) -> list[Alt]:
                 continue
             for a in lower(t.args[0], ctx.within(None).after(spent)):
                 node = Seq((*p.node.items, a.node))
-                if not ends(a.node):
+                if isinstance(a.result, Raised):
+                    done.append(Alt(node, a.result, p.data or a.data))  # the loop raises
+                elif not ends(a.node):
                     done.append(Alt(node, None, p.data or a.data))
                 else:
                     nxt.append(Alt(node, [*p.result, a.result], p.data or a.data))
@@ -563,5 +607,7 @@ _OPS: dict[str, Any] = {
     "repeat": _repeat,
     "forever": _forever,
     "scope": lambda t, ctx: lower(t.args[0], ctx.within(None)),
+    "fail": _fail,
+    "catch": _catch,
 }
 
