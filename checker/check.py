@@ -22,7 +22,7 @@ from typing import Any
 import z3
 
 from checker.certificate import recheck, script, write_atomically
-from checker.encode import Active, Encoding, encode, overlap, parallel
+from checker.encode import NEVER, Active, Encoding, encode, overlap, parallel
 from checker.ir import Alt, Phase
 from checker.lower import LowerCtx, Timelock, Unsupported, lower
 from checker.result import Result
@@ -30,6 +30,7 @@ from checker.witness import replay, write_counterexample
 from frob_spec.errors import InstantaneousLoopError
 from frob_spec.evaluator import Evaluator, Step
 from frob_spec.properties import AtMost, Deadline, MinSeparation, NotBefore, OccursWithin, Spec
+from frob_spec.task import Task
 
 __all__ = ["CheckOptions", "check_spec"]
 
@@ -171,12 +172,14 @@ class _Checker:
         for e in encs:
             for a in e.actives:
                 p = a.item
-                if not isinstance(p, Phase) or p.blocked is None or a.stop is not None:
-                    continue  # not a wait that can block, or cut off by a bound around it
+                if not isinstance(p, Phase) or p.blocked is None:
+                    continue  # not a wait that can block
                 if p.topic is not None and external:
                     continue  # a message may always come from outside
-                # the encoding already says no message is left for a receive that waits
-                cases.append((e, a, e.formula()))
+                # the encoding already says no message is left for a receive that waits;
+                # one that something cuts off (a bound, a terminate) is no deadlock
+                uncut = z3.BoolVal(True) if a.stop is None else a.stop >= NEVER
+                cases.append((e, a, z3.And(e.formula(), uncut)))
         formula = z3.Or(*[f for _, _, f in cases]) if cases else z3.BoolVal(False)
         comment = (f"{self.spec.name}: no alternative reaches a wait that can never end "
                    f"({len(cases)} candidate wait(s) over {len(encs)} alternative(s)); a receive "
@@ -365,7 +368,8 @@ def check_spec(spec: Spec, module: str, opts: CheckOptions) -> list[Result]:
                                          ("no timelock", "timelock", spec.loc)]
     props += [(p.name, p.kind, p.loc) for p in spec.properties]
     try:
-        alts: list[Alt] = lower(spec.task, LowerCtx(opts.dt, env_never=never))
+        top = Task("scope", (spec.task,), None, spec.task.loc)  # the run is a scope
+        alts: list[Alt] = lower(top, LowerCtx(opts.dt, env_never=never))
         encs = [encode(a, i, list(spec.assumptions), opts.dt, external)
                 for i, a in enumerate(alts)]
     except Timelock as e:

@@ -24,10 +24,13 @@ from typing import Any
 
 import z3
 
-from checker.ir import Alt, Both, Instant, Phase, Race, Seq
+from checker.ir import Alt, Both, Instant, Phase, Race, Scope, Seq, Spawn, Terminate
 from frob_spec.properties import Assumption, NotBefore, OccursWithin
 
-__all__ = ["Active", "Encoding", "encode", "executed", "overlap", "parallel"]
+__all__ = ["Active", "Encoding", "encode", "executed", "overlap", "parallel", "NEVER"]
+
+
+Branch = tuple[tuple[int, int | str], ...]  # (parallel node, child) from the root
 
 
 @dataclass
@@ -38,7 +41,7 @@ class Active:
     start: z3.ArithRef
     end: z3.ArithRef | None  # natural end; None: never ends by itself
     stop: z3.ArithRef | None  # the tick it stops claiming its resources (None: never)
-    branch: tuple[tuple[int, int], ...]  # (parallel node, child) from the root
+    branch: Branch  # (parallel node, child) from the root
 
 
 @dataclass
@@ -61,6 +64,14 @@ class Encoding:
         return z3.And(*self.constraints) if self.constraints else z3.BoolVal(True)
 
 
+NEVER = z3.IntVal(10**9)  # a tick no run of interest reaches: "not cut"
+
+
+@dataclass
+class _ScopeCtx:
+    spawns: list[tuple[Spawn, z3.ArithRef, z3.BoolRef]] = field(default_factory=list)
+
+
 class _Encoder:
     def __init__(self, alt: Alt, index: int, assumptions: dict[str, list[Assumption]],
                  dt: float) -> None:
@@ -70,6 +81,8 @@ class _Encoder:
         self.n = 0
         self.par = 0
         self.occ: dict[str, list[z3.ArithRef]] = {}
+        self.scopes: list[_ScopeCtx] = []
+        self.terminates: dict[str, list[tuple[z3.ArithRef, z3.BoolRef]]] = {}
 
     def var(self, what: str) -> z3.ArithRef:
         self.n += 1
@@ -103,7 +116,7 @@ class _Encoder:
         return m
 
     def walk(self, n: Any, s: z3.ArithRef, cuts: list[tuple[z3.ArithRef, bool]],
-             branch: tuple[tuple[int, int], ...]) -> z3.ArithRef | None:
+             branch: Branch) -> z3.ArithRef | None:
         """``cuts``: the ends of the races around ``n`` that ``n`` loses, each with
         whether ``n`` lies left of the winner."""
         if isinstance(n, Phase):
@@ -113,6 +126,16 @@ class _Encoder:
             # left of the winner on the tick the race ends has already been issued
             bounds = [s + 1] + [c + 1 if left else c for c, left in cuts]
             self.enc.actives.append(Active(n, s, s, self.minimum(bounds, "stop"), branch))
+            return s
+        if isinstance(n, Scope):
+            return self.scope(n, s, cuts, branch)
+        if isinstance(n, Spawn):
+            if not self.scopes:
+                raise TypeError("a spawn outside any scope")
+            self.scopes[-1].spawns.append((n, s, self.executed_at(s, cuts)))
+            return s
+        if isinstance(n, Terminate):
+            self.terminates.setdefault(n.name, []).append((s, self.executed_at(s, cuts)))
             return s
         if isinstance(n, Seq):
             t: z3.ArithRef | None = s
@@ -155,8 +178,67 @@ class _Encoder:
             return e2
         raise TypeError(f"not an IR node: {n!r}")
 
+    def executed_at(self, s: z3.ArithRef, cuts: list[tuple[z3.ArithRef, bool]]) -> z3.BoolRef:
+        """Whether something that takes no time, at ``s``, happens at all under ``cuts``."""
+        conds = [s < (c + 1 if left else c) for c, left in cuts]
+        return z3.And(*conds) if conds else z3.BoolVal(True)
+
+    def scope(self, n: Scope, s: z3.ArithRef, cuts: list[tuple[z3.ArithRef, bool]],
+              branch: Branch) -> z3.ArithRef | None:
+        """The body, then each task spawned in it, in parallel from its spawn tick until it
+        ends, is terminated, or the body ends (the spawn's own surroundings do not cut it:
+        a spawned task belongs to its scope). With ``raised_by``, that spawned task
+        raises first, which ends the body and the scope at that tick."""
+        self.par += 1
+        pid = self.par
+        ctx = _ScopeCtx()
+        raised = self.var("raise") if n.raised_by is not None else None
+        self.scopes.append(ctx)
+        body_cuts = cuts if raised is None else [*cuts, (raised, False)]
+        end = self.walk(n.body, s, body_cuts, (*branch, (pid, "body")))
+        self.scopes.pop()
+        for sp, at, happened in ctx.spawns:
+            inner = list(cuts)
+            by_body: list[z3.ArithRef] = []
+            if end is not None:
+                by_body.append(end)
+            if sp is n.raised_by:
+                # it raises while the body still runs (the body is looked at first)
+                if end is not None:
+                    self.add(end > raised)
+            elif end is not None:
+                inner.append((end, False))
+            if raised is not None and sp is not n.raised_by:
+                inner.append((raised, False))
+            stopped = self.var(f"term_{sp.name}")  # the first terminate that happens, or never
+            terms = self.terminates_of(sp.name)
+            for t, ok in terms:
+                self.add(z3.Implies(ok, stopped <= t))
+            self.add(z3.Or(stopped == NEVER, *[z3.And(ok, stopped == t) for t, ok in terms]))
+            self.add(stopped <= NEVER)
+            inner.append((stopped, False))
+            not_spawned = self.var(f"nospawn_{sp.name}")  # a spawn cut off never starts it
+            self.add(not_spawned == z3.If(happened, NEVER, at))
+            inner.append((not_spawned, False))
+            e_sp = self.walk(sp.node, at, inner, (*branch, (pid, f"spawn:{sp.name}")))
+            if sp.raises is None or e_sp is None:
+                continue
+            if sp is n.raised_by:
+                self.add(z3.And(happened, e_sp == raised, e_sp < stopped))
+            else:  # this way of it raises: here something must end it first
+                cut = [c for c, _ in inner if c is not not_spawned] + by_body
+                self.add(z3.Or(z3.Not(happened), *[e_sp >= c for c in cut]))
+        if raised is not None:
+            if not any(sp is n.raised_by for sp, _, _ in ctx.spawns):
+                self.add(z3.BoolVal(False))
+            return raised
+        return end
+
+    def terminates_of(self, name: str) -> list[tuple[z3.ArithRef, z3.BoolRef]]:
+        return self.terminates.get(name, [])
+
     def phase(self, p: Phase, s: z3.ArithRef, cuts: list[z3.ArithRef],
-              branch: tuple[tuple[int, int], ...]) -> z3.ArithRef | None:
+              branch: Branch) -> z3.ArithRef | None:
         e: z3.ArithRef | None = None
         if p.ends:
             e = self.var(p.name)
@@ -190,7 +272,9 @@ def encode(alt: Alt, index: int, assumptions: list[Assumption], dt: float,
         by_event.setdefault(a.event, []).append(a)
     en = _Encoder(alt, index, by_event, dt)
     start = z3.IntVal(0)
-    en.enc.end = en.walk(alt.node, start, [], ())
+    # the run is a scope, as in the evaluator
+    top = alt.node if isinstance(alt.node, Scope) else Scope(alt.node)
+    en.enc.end = en.walk(top, start, [], ())
     for event in sorted(by_event):  # every assumed occurrence is part of the witness
         en.occurrence(event)
     if not external_messages:

@@ -19,7 +19,8 @@ from typing import Any
 
 from frob_spec.source import SourceLoc
 
-__all__ = ["Phase", "Instant", "Seq", "Race", "Both", "Node", "Alt", "EndSource",
+__all__ = ["Phase", "Instant", "Seq", "Race", "Both", "Spawn", "Terminate", "Scope", "Node",
+           "Alt", "EndSource",
            "min_ticks", "ends"]
 
 
@@ -92,7 +93,35 @@ class Both:
     children: tuple[Any, ...]
 
 
-Node = Phase | Instant | Seq | Race | Both
+@dataclass(frozen=True, eq=False)
+class Spawn:
+    """RAP's ``spawn``: starts ``node`` in the background, in parallel with the rest of
+    its scope, until it ends, is terminated, or the scope ends. Takes no time."""
+
+    name: str
+    loc: SourceLoc
+    node: Any
+    raises: Any = None  # the Raised result if this way of the spawned task ends by raising
+
+
+@dataclass(frozen=True, eq=False)
+class Terminate:
+    """Ends the spawned task ``name`` (if it runs). Takes no time."""
+
+    name: str
+    loc: SourceLoc
+
+
+@dataclass(frozen=True, eq=False)
+class Scope:
+    """Tasks spawned inside ``body`` end when it ends. ``raised_by``: the spawn whose task
+    raises before the body ends, ending the scope with that exception."""
+
+    body: Any
+    raised_by: Any = None
+
+
+Node = Phase | Instant | Seq | Race | Both | Spawn | Terminate | Scope
 
 
 @dataclass
@@ -103,6 +132,21 @@ class Alt:
     result: Any
     data: bool = False
     notes: list[str] = field(default_factory=list)
+
+
+def spawns_in(n: Any) -> list[Spawn]:
+    """The spawns that belong to a scope whose body is ``n`` (not those of inner scopes)."""
+    out: list[Spawn] = []
+    stack = [n]
+    while stack:
+        x = stack.pop()
+        if isinstance(x, Spawn):
+            out.append(x)
+        elif isinstance(x, Seq):
+            stack.extend(reversed(x.items))
+        elif isinstance(x, (Race, Both)):
+            stack.extend(reversed(x.children))
+    return out
 
 
 def ends(n: Any) -> bool:
@@ -117,6 +161,10 @@ def ends(n: Any) -> bool:
         return ends(n.children[n.winner])
     if isinstance(n, Both):
         return all(ends(c) for c in n.children)
+    if isinstance(n, (Spawn, Terminate)):
+        return True
+    if isinstance(n, Scope):
+        return n.raised_by is not None or ends(n.body)
     raise TypeError(n)
 
 
@@ -132,4 +180,8 @@ def min_ticks(n: Any) -> int:
         return min_ticks(n.children[n.winner])
     if isinstance(n, Both):
         return max((min_ticks(c) for c in n.children), default=0)
+    if isinstance(n, (Spawn, Terminate)):
+        return 0
+    if isinstance(n, Scope):
+        return 0 if n.raised_by is not None else min_ticks(n.body)
     raise TypeError(n)

@@ -22,9 +22,24 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from checker.contracts import contract_of
-from checker.ir import Alt, Both, EndSource, Instant, Phase, Race, Seq, ends, min_ticks
+from checker.ir import (
+    Alt,
+    Both,
+    EndSource,
+    Instant,
+    Phase,
+    Race,
+    Scope,
+    Seq,
+    Spawn,
+    Terminate,
+    ends,
+    min_ticks,
+    spawns_in,
+)
 from frob_spec import primitives
 from frob_spec._signals import ticks_for
+from frob_spec.behavior import Behavior
 from frob_spec.controller import Controller
 from frob_spec.errors import FrobError
 from frob_spec.event import Event, _const
@@ -52,6 +67,7 @@ class LowerCtx:
     max_depth: int = 40
     max_yields: int = 500
     env_never: frozenset[str] = frozenset()  # events assumed never to occur
+    xform: Any = None  # bmap's controller transformation, applied to every primitive
 
     def within(self, horizon: int | None) -> LowerCtx:
         h = self.horizon if horizon is None else (
@@ -182,6 +198,14 @@ def _effects(c: Controller | None) -> tuple[frozenset[str], tuple[str, ...]]:
 
 def _prim(t: Task, ctx: LowerCtx) -> list[Alt]:
     c, until = t.args
+    if c is not None and ctx.xform is not None:
+        try:
+            c = ctx.xform(c)
+        except Exception as e:
+            raise Unsupported(f"bmap's function could not be applied for checking: {e}",
+                              t.loc) from e
+        if not isinstance(c, Controller):
+            raise Unsupported("bmap's function must return a Controller", t.loc)
     res, effs = _effects(c)
     srcs = _sources(until, ctx)
     if not srcs:
@@ -219,8 +243,8 @@ def _has_unknown(x: Any) -> bool:
 def _primitive(t: Task, ctx: LowerCtx) -> list[Alt] | None:
     """A call of a known primitive (turn_to, move ...) becomes one phase with its contract."""
     fn, args, kwargs = t.data[0], t.data[1], t.data[2]
-    if fn not in _PRIMITIVES:
-        return None
+    if fn not in _PRIMITIVES or ctx.xform is not None:
+        return None  # under bmap its controllers change: lower its body instead
     data = _has_unknown(args) or _has_unknown(kwargs)
     contract = None if data else contract_of(t, ctx.dt)
     req = requirements(t)
@@ -469,6 +493,58 @@ def _both(t: Task, ctx: LowerCtx) -> list[Alt]:
     return out
 
 
+def _bmap(t: Task, ctx: LowerCtx) -> list[Alt]:
+    f, outer = t.data, ctx.xform
+    xform = f if outer is None else (lambda c: outer(f(c)))
+    return lower(t.args[0], replace(ctx, xform=xform))
+
+
+def _observed(t: Task) -> Behavior:
+    """What the observing side sees of the other's output: data the checker does not track."""
+    return Behavior("observe", (), None, t.loc)
+
+
+def _till_b(t: Task, ctx: LowerCtx) -> list[Alt]:
+    try:
+        e = t.data(_observed(t))
+    except Exception as ex:
+        raise Unsupported(f"till_b's function could not be applied for checking: {ex}",
+                          t.loc) from ex
+    if not isinstance(e, Event):
+        raise Unsupported("till_b's function must return an event", t.loc)
+    return _till(Task("till", (t.args[0], e), None, t.loc), ctx)
+
+
+def _par_obs(t: Task, ctx: LowerCtx) -> list[Alt]:
+    f, g = t.data
+    try:
+        tasks = (f(_observed(t)), g(_observed(t)))
+    except Exception as ex:
+        raise Unsupported(f"a par_obs function could not be applied for checking: {ex}",
+                          t.loc) from ex
+    return _both(Task("both", tasks, None, t.loc), ctx)
+
+
+def _spawn(t: Task, ctx: LowerCtx) -> list[Alt]:
+    out = []
+    for a in lower(t.args[0], ctx.within(None)):
+        raises = a.result if isinstance(a.result, Raised) else None
+        out.append(Alt(Spawn(str(t.data), t.loc, a.node, raises), None, a.data))
+    return out
+
+
+def _scope(t: Task, ctx: LowerCtx) -> list[Alt]:
+    """The body's ways, and for each spawned task that can raise, the way where it raises
+    before the body ends (the scope then raises it)."""
+    out = []
+    for a in lower(t.args[0], ctx.within(None)):
+        out.append(Alt(Scope(a.node), a.result, a.data))
+        for sp in spawns_in(a.node):
+            if sp.raises is not None:
+                out.append(Alt(Scope(a.node, sp), sp.raises, a.data))
+    return out
+
+
 def _fail(t: Task, ctx: LowerCtx) -> list[Alt]:
     return [Alt(Seq(()), Raised(t.data))]
 
@@ -606,8 +682,13 @@ _OPS: dict[str, Any] = {
     "snapshot": _snapshot,
     "repeat": _repeat,
     "forever": _forever,
-    "scope": lambda t, ctx: lower(t.args[0], ctx.within(None)),
+    "scope": _scope,
+    "spawn": _spawn,
+    "terminate": lambda t, ctx: [Alt(Terminate(str(t.data), t.loc), None)],
     "fail": _fail,
     "catch": _catch,
+    "bmap": _bmap,
+    "till_b": _till_b,
+    "par_obs": _par_obs,
 }
 

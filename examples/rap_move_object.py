@@ -162,16 +162,16 @@ drop_off_spec = spec(
 # The verdicts `frob-check check` gives this spec (tests/checker checks them);
 # UNKNOWN says the checker cannot decide yet, with its reason in the report.
 EXPECTED = {
-    ('move_object', 'no effector conflict'): 'UNKNOWN',
-    ('move_object', 'no deadlock'): 'UNKNOWN',
-    ('move_object', 'no timelock'): 'UNKNOWN',
+    ('move_object', 'no effector conflict'): 'PROVEN',
+    ('move_object', 'no deadlock'): 'PROVEN',
+    ('move_object', 'no timelock'): 'PROVEN',
     ('move_object', 'deadline 15s'): 'UNKNOWN',
-    ('deliver', 'no effector conflict'): 'UNKNOWN',
-    ('deliver', 'no deadlock'): 'UNKNOWN',
-    ('deliver', 'no timelock'): 'UNKNOWN',
+    ('deliver', 'no effector conflict'): 'PROVEN',
+    ('deliver', 'no deadlock'): 'PROVEN',
+    ('deliver', 'no timelock'): 'PROVEN',
     ('deliver', 'deadline 15s'): 'UNKNOWN',
-    ('drop_off_object', 'no effector conflict'): 'UNKNOWN',
-    ('drop_off_object', 'no deadlock'): 'UNKNOWN',
-    ('drop_off_object', 'no timelock'): 'UNKNOWN',
-    ('drop_off_object', 'deadline 1.5s'): 'UNKNOWN',
+    ('drop_off_object', 'no effector conflict'): 'PROVEN',
+    ('drop_off_object', 'no deadlock'): 'PROVEN',
+    ('drop_off_object', 'no timelock'): 'PROVEN',
+    ('drop_off_object', 'deadline 1.5s'): 'PROVEN',
 }
