@@ -27,8 +27,9 @@ from checker.ir import Alt, Phase
 from checker.lower import LowerCtx, Timelock, Unsupported, lower
 from checker.result import Result
 from checker.witness import replay, write_counterexample
-from frob_spec.errors import InstantaneousLoopError
+from frob_spec.errors import InstantaneousLoopError, SpecError
 from frob_spec.evaluator import Evaluator, Step
+from frob_spec.explore import requirements
 from frob_spec.properties import AtMost, Deadline, MinSeparation, NotBefore, OccursWithin, Spec
 from frob_spec.task import Task
 
@@ -357,10 +358,25 @@ def _witness(model: _Model, enc: Encoding, dt: float) -> list[dict[str, Any]]:
     return rows
 
 
+def _check_names(spec: Spec) -> None:
+    """An assumption about an event the task never looks at is a spec error (a typo, or a
+    stale assumption): refuse it with its line, when the task could be explored whole."""
+    req = requirements(spec.task)
+    if not req.complete:
+        return
+    for a in spec.assumptions:
+        if a.event not in req.sensors and a.event != "messages":
+            known = ", ".join(sorted(req.sensors)) or "none"
+            raise SpecError(f"the assumption '{a.describe()}' is about {a.event!r}, which the "
+                            f"task {spec.name!r} never reads", a.loc,
+                            f"the events and inputs it reads: {known}")
+
+
 def check_spec(spec: Spec, module: str, opts: CheckOptions) -> list[Result]:
     """Check every property of ``spec`` (conflict freedom always; declared deadlines)."""
     c = _Checker(spec, module, opts)
     t0 = time.perf_counter()
+    _check_names(spec)
     never = frozenset(a.event for a in spec.assumptions if isinstance(a, AtMost) and a.times == 0)
     external = spec.robot is not None and spec.robot.has("Messages")
     props: list[tuple[str, str, Any]] = [("no effector conflict", "conflict", spec.loc),

@@ -171,3 +171,14 @@ def test_expected_mismatch_exits_1(tmp_path: Path, capsys: pytest.CaptureFixture
                  "EXPECTED = {('w', 'd'): 'VIOLATED', ('w', 'no effector conflict'): 'PROVEN'}\n")
     assert main(["check", str(f), "--expected", "--out", str(tmp_path / "o")]) == 1
     assert "MISMATCH" in capsys.readouterr().out
+
+
+def test_an_assumption_about_an_event_the_task_never_reads_is_refused(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    f = tmp_path / "typo.py"
+    f.write_text("from frob_spec import *\n"
+                 "t = wait(sensor_event('stuck'))\n"
+                 "s = spec(t, name='t', assumptions=[at_most('stuk', 1)])\n")
+    assert main(["check", str(f), "--out", str(tmp_path / "o")]) == 3
+    err = capsys.readouterr().err
+    assert f"{f}:3" in err and "'stuk'" in err and "stuck" in err and "Traceback" not in err
