@@ -404,5 +404,3 @@ def check_spec(spec: Spec, module: str, opts: CheckOptions) -> list[Result]:
                                 "yet (the evaluator monitors them at run time)", t0, p.loc))
     return out
 
-
-_ = Step

@@ -29,7 +29,7 @@ import operator
 from collections.abc import Callable
 from typing import Any
 
-from frob_spec.behavior import Behavior, BehaviorLike, as_behavior
+from frob_spec.behavior import BehaviorLike, as_behavior
 from frob_spec.clock import Clock
 from frob_spec.errors import ClockError, SpecError, SpecTypeError, SymbolicBranchError
 from frob_spec.node import Node
@@ -337,6 +337,3 @@ def message(topic: str | None = None) -> Event:
     """
     return Event("message", (), topic, caller_loc())
 
-
-# An Event is a Node but not a Behavior: keep mypy honest about the union used above.
-_ = Behavior

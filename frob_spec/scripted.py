@@ -25,7 +25,6 @@ from frob_spec.capabilities import event_input_names
 from frob_spec.errors import SpecError
 from frob_spec.evaluator import Evaluator, Step
 from frob_spec.event import Event
-from frob_spec.node import Node
 from frob_spec.walk import iter_nodes
 
 __all__ = ["Scripted", "sample", "run", "Plant"]
@@ -143,5 +142,3 @@ def iter_inputs(script: Scripted, dt: float) -> Iterator[dict[str, Any]]:
         yield script.at(k, k * dt)
         k += 1
 
-
-_ = Node

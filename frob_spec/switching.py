@@ -13,7 +13,6 @@ k is started at k, so its stateful parts count from k.
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from typing import Any
 
 from frob_spec.behavior import Behavior, BehaviorLike, as_behavior
@@ -81,5 +80,3 @@ def step_accum(initial: Any, e: Event) -> Behavior:
     loc = caller_loc()
     return Behavior("step_accum", (_event(e, "step_accum"),), initial, loc)
 
-
-_ = Callable

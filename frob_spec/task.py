@@ -527,5 +527,3 @@ def beep(frequency: float = 440.0, duration: float = 0.2) -> Task:
     """One beep of the buzzer; ends at once."""
     return Task("command", (), (BUZZER, (float(frequency), float(duration))), caller_loc())
 
-
-_ = (Node,)

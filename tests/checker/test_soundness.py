@@ -51,6 +51,7 @@ from frob_spec import (
     time_limit,
     wait,
 )
+from frob_spec.explore import requirements
 from frob_spec.properties import AtMost, Spec
 from frob_spec.trace import read_trace
 
@@ -146,7 +147,9 @@ class Scenario:
         return out
 
     def spec(self, deadlines: list[tuple[int, str]] = ()) -> Spec:  # type: ignore[assignment]
-        return spec(self.task(), name="gen", assumptions=self.assumptions(),
+        t = self.task()
+        reads = requirements(t).sensors  # the checker refuses assumptions on unread events
+        return spec(t, name="gen", assumptions=[a for a in self.assumptions() if a.event in reads],
                     properties=[deadline(n * DT, name) for n, name in deadlines])
 
 
