@@ -8,13 +8,17 @@ come back and are put in spec order, so ``--jobs`` never changes the report.
 from __future__ import annotations
 
 import os
+import sys
 from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from pathlib import Path
 
 from checker.check import CheckOptions, check_spec
 from checker.result import Result
+from frob_spec.errors import FrobError
 from frob_spec.loader import SpecModule, load_path
+from frob_spec.properties import Spec
 
 __all__ = ["check_modules", "Mismatch", "compare_expected"]
 
@@ -35,17 +39,42 @@ def check_modules(modules: list[SpecModule], opts: CheckOptions, jobs: int = 1,
         for i, (m, s) in enumerate(specs, 1):
             if progress:
                 print(f"[{i}/{len(specs)}] {m.name} {s.name}", flush=True,
-                      file=__import__("sys").stderr)
+                      file=sys.stderr)
             out.extend(check_spec(s, m.name, opts))
         return out
+    done: dict[int, list[Result]] = {}
+    broken: list[int] = []
     with ProcessPoolExecutor(max_workers=jobs) as pool:
         futures = [pool.submit(_one, str(m.path), s.name, opts) for m, s in specs]
-        results = []
-        for i, f in enumerate(futures, 1):
-            results.extend(f.result())
+        for i, f in enumerate(futures):
+            try:
+                done[i] = f.result()
+            except FrobError:
+                raise
+            except BrokenProcessPool:
+                broken.append(i)  # a worker died: which spec killed it is found below
+            except Exception as e:
+                done[i] = _crashed(*specs[i], e)
             if progress:
-                print(f"[{i}/{len(specs)}] done", flush=True, file=__import__("sys").stderr)
-        return results
+                print(f"[{i + 1}/{len(specs)}] done", flush=True, file=sys.stderr)
+    for i in broken:  # alone in a process, a crash is this spec's own: contained, UNKNOWN
+        with ProcessPoolExecutor(max_workers=1) as pool:
+            try:
+                done[i] = pool.submit(_one, str(specs[i][0].path), specs[i][1].name,
+                                      opts).result()
+            except FrobError:
+                raise
+            except Exception as e:
+                done[i] = _crashed(*specs[i], e)
+    return [r for i in range(len(specs)) for r in done[i]]
+
+
+def _crashed(m: SpecModule, s: Spec, e: BaseException) -> list[Result]:
+    why = f"the checking process failed ({type(e).__name__}: {e}); nothing is claimed"
+    props = [("no effector conflict", "conflict"), ("no deadlock", "deadlock"),
+             ("no timelock", "timelock")] + [(p.name, p.kind) for p in s.properties]
+    return [Result(m.name, s.name, name, kind, "UNKNOWN", why, 0.0, s.loc.to_json(),
+                   engine="worker") for name, kind in props]
 
 
 @dataclass(frozen=True)

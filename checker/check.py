@@ -50,6 +50,7 @@ def _slug(s: str) -> str:
 class _Checker:
     def __init__(self, spec: Spec, module: str, opts: CheckOptions) -> None:
         self.spec, self.module, self.opts = spec, module, opts
+        self.until = time.perf_counter() + opts.timeout  # each property gets --timeout seconds
         self.dir = opts.out / _slug(module) / _slug(spec.name)
 
     def result(self, prop: str, kind: str, verdict: str, reason: str, t0: float,
@@ -57,13 +58,20 @@ class _Checker:
         return Result(self.module, self.spec.name, prop, kind, verdict,  # type: ignore[arg-type]
                       reason, time.perf_counter() - t0, source.to_json(), **kw)
 
+    def left(self) -> float:
+        """Seconds left of the current property's budget."""
+        return self.until - time.perf_counter()
+
     # -- solving --------------------------------------------------------------------------------
     def solve(self, formula: z3.BoolRef) -> tuple[str, _Model | None, str]:
         # a fresh context each time: the answer (and the model) must not depend on what
         # else this process has built, so the same spec always gets the same verdict
         ctx = z3.Context()
         s = z3.Solver(ctx=ctx)
-        s.set("timeout", max(1, int(self.opts.timeout * 1000)))
+        left = self.left()
+        if left <= 0:
+            return "unknown", None, f"timeout: the property's {self.opts.timeout:g} s ran out"
+        s.set("timeout", max(1, int(left * 1000)))
         s.add(formula.translate(ctx))
         try:
             r = s.check()
@@ -73,7 +81,10 @@ class _Checker:
             return "sat", _Model(s.model(), ctx), ""
         if r == z3.unsat:
             return "unsat", None, ""
-        return "unknown", None, f"solver gave up: {s.reason_unknown()}"
+        why = s.reason_unknown()
+        if "timeout" in why or "canceled" in why:
+            return "unknown", None, f"timeout: the property's {self.opts.timeout:g} s ran out"
+        return "unknown", None, f"solver gave up: {why}"
 
     def prove(self, name: str, kind: str, formula: z3.BoolRef, comment: str, t0: float,
               source: Any, encs: list[Encoding]) -> Result | None:
@@ -87,7 +98,7 @@ class _Checker:
         text = script(formula, comment)
         path = self.dir / f"{_slug(name)}.smt2"
         write_atomically(path, text)
-        ok, said = recheck(text, self.opts.timeout)
+        ok, said = recheck(text, max(1.0, self.left()))
         if not ok:
             return self.result(name, kind, "UNKNOWN", f"certificate re-check failed: {said}", t0,
                                source, engine="z3-structural", certificate=str(path))
@@ -130,6 +141,7 @@ class _Checker:
     # -- properties -------------------------------------------------------------------------------
     def conflicts(self, encs: list[Encoding]) -> Result:
         t0 = time.perf_counter()
+        self.until = t0 + self.opts.timeout
         name = "no effector conflict"
         cases: list[z3.BoolRef] = []
         pairs: list[tuple[Encoding, Active, Active]] = []
@@ -168,6 +180,7 @@ class _Checker:
         """No reachable wait that can never end: a message nobody is left to send, an
         event the assumptions exclude."""
         t0 = time.perf_counter()
+        self.until = t0 + self.opts.timeout
         name = "no deadlock"
         cases: list[tuple[Encoding, Active, z3.BoolRef]] = []
         for e in encs:
@@ -216,6 +229,7 @@ class _Checker:
         """Time can always advance: every phase takes at least a tick, and the lowering
         found every chain of instantaneous tasks finite."""
         t0 = time.perf_counter()
+        self.until = t0 + self.opts.timeout
         cases = [z3.And(e.formula(), z3.Or(*[a.end <= a.start for a in e.actives
                                              if isinstance(a.item, Phase) and a.end is not None]))
                  for e in encs if any(isinstance(a.item, Phase) and a.end is not None
@@ -248,6 +262,7 @@ class _Checker:
 
     def deadline(self, p: Deadline, encs: list[Encoding]) -> Result:
         t0 = time.perf_counter()
+        self.until = t0 + self.opts.timeout
         n = math.floor(p.seconds / self.opts.dt + 1e-9)
         cases = [z3.And(e.formula(), e.end > n) if e.end is not None else e.formula()
                  for e in encs]
@@ -276,7 +291,9 @@ class _Checker:
             if e.end is None:
                 return None
             o = z3.Optimize()
-            o.set("timeout", max(1, int(self.opts.timeout * 1000)))
+            if self.left() <= 0:
+                return None
+            o.set("timeout", max(1, int(self.left() * 1000)))
             o.add(e.formula())
             h = o.maximize(e.end)
             r = o.check()

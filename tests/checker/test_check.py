@@ -182,3 +182,29 @@ def test_an_assumption_about_an_event_the_task_never_reads_is_refused(
     assert main(["check", str(f), "--out", str(tmp_path / "o")]) == 3
     err = capsys.readouterr().err
     assert f"{f}:3" in err and "'stuk'" in err and "stuck" in err and "Traceback" not in err
+
+
+def test_a_timeout_is_unknown_never_proven(tmp_path: Path) -> None:
+    t = both(lift_t(wheels()).till(after(0.5)), wait(after(0.6)).then(lambda _: lift_t(wheels())
+                                                                        .till(after(0.1))))
+    rs = check_spec(spec(t, name="t", properties=[deadline(1, "d")]), "t",
+                    CheckOptions(out=tmp_path, timeout=1e-6))
+    for r in rs:
+        assert r.verdict == "UNKNOWN", r
+        assert "timeout" in r.reason
+
+
+def test_a_crashed_worker_is_contained(tmp_path: Path) -> None:
+    from checker.batch import check_modules
+    from frob_spec.loader import load_paths
+
+    f = tmp_path / "crash.py"
+    f.write_text("import os\nfrom frob_spec import *\n"
+                 "@task\ndef dies():\n    os._exit(7)  # as a crashing solver would\n"
+                 "a = spec(dies(), name='dies')\n"
+                 "b = spec(wait(after(1)), name='fine', properties=[deadline(2, 'd')])\n")
+    rs = check_modules(load_paths([str(f)]), CheckOptions(out=tmp_path / "o"), jobs=2)
+    by = {(r.task, r.property): r for r in rs}
+    assert by[("dies", "no effector conflict")].verdict == "UNKNOWN"
+    assert "process failed" in by[("dies", "no effector conflict")].reason
+    assert by[("fine", "d")].verdict == "PROVEN"  # the crash costs only its own verdicts
