@@ -284,6 +284,20 @@ class _Checker:
         return self.result(p.name, "deadline", "UNKNOWN", "the solver's model matched no case",
                            t0, p.loc)
 
+    def idle_limits(self, encs: list[Encoding], limits: dict[Any, list[Phase]]
+                    ) -> list[dict[str, Any]]:
+        """Time limits that can never fire: in no possible run does the limit end its race."""
+        out = []
+        for (file, line), phases in sorted(limits.items()):
+            ids = {id(p) for p in phases}
+            fires = [e for e in encs if any(id(w) in ids for w in e.winners)]
+            self.until = time.perf_counter() + self.opts.timeout
+            if any(self.solve(e.formula())[0] != "unsat" for e in fires):
+                continue  # it can fire (or we cannot tell): no warning
+            out.append({"message": f"{phases[0].name} can never fire: the task inside always "
+                        "ends first", "source": {"file": file, "line": line}})
+        return out
+
     def wcet(self, encs: list[Encoding]) -> float | None:
         """The exact worst-case duration in seconds (None: unbounded or never ends)."""
         worst = 0
@@ -402,7 +416,8 @@ def check_spec(spec: Spec, module: str, opts: CheckOptions) -> list[Result]:
     props += [(p.name, p.kind, p.loc) for p in spec.properties]
     try:
         top = Task("scope", (spec.task,), None, spec.task.loc)  # the run is a scope
-        alts: list[Alt] = lower(top, LowerCtx(opts.dt, env_never=never))
+        lctx = LowerCtx(opts.dt, env_never=never)
+        alts: list[Alt] = lower(top, lctx)
         encs = [encode(a, i, list(spec.assumptions), opts.dt, external)
                 for i, a in enumerate(alts)]
     except Timelock as e:
@@ -413,6 +428,11 @@ def check_spec(spec: Spec, module: str, opts: CheckOptions) -> list[Result]:
         return [c.result(name, kind, "UNKNOWN", f"cannot be lowered: {e.render()}", t0, loc,
                          engine="lowering") for name, kind, loc in props]
     out = [c.conflicts(encs), c.deadlock(encs, external), c.timelock(encs)]
+    warnings = [{"message": m, "source": loc.to_json()}
+                for loc, m in lctx.notes.get("warnings", [])]
+    warnings += c.idle_limits(encs, lctx.notes.get("limits", {}))
+    if warnings:
+        out[0].details["warnings"] = warnings
     for p in spec.properties:
         if isinstance(p, Deadline):
             out.append(c.deadline(p, encs))

@@ -52,6 +52,7 @@ class Encoding:
     actives: list[Active] = field(default_factory=list)
     end: z3.ArithRef | None = None
     occurrences: list[tuple[str, z3.ArithRef]] = field(default_factory=list)
+    winners: list[Any] = field(default_factory=list)  # what ends each race walked
 
     def sends(self, topic: str) -> list[Active]:
         return [a for a in self.actives if isinstance(a.item, Instant) and a.item.topic == topic]
@@ -160,6 +161,7 @@ class _Encoder:
             we = ends[n.winner]
             assert we is not None, "a race's winner must be able to end"
             self.add(end == we)
+            self.enc.winners.append(n.children[n.winner])
             for i, e in enumerate(ends):
                 if i != n.winner and e is not None and n.ordered:
                     self.add(e > end if i < n.winner else e >= end)

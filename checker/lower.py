@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterator
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from checker.contracts import contract_of
@@ -68,6 +68,7 @@ class LowerCtx:
     max_yields: int = 500
     env_never: frozenset[str] = frozenset()  # events assumed never to occur
     xform: Any = None  # bmap's controller transformation, applied to every primitive
+    notes: dict[str, Any] = field(default_factory=dict)  # shared: what lowering noticed
 
     def within(self, horizon: int | None) -> LowerCtx:
         h = self.horizon if horizon is None else (
@@ -474,6 +475,7 @@ def _time_limit(t: Task, ctx: LowerCtx) -> list[Alt]:
     body = lower(t.args[0], ctx.within(n))
     limit = Phase(f"time_limit({seconds:g})", t.loc, frozenset(), (), n, n, True, None,
                   f"time limit {seconds:g} s")
+    ctx.notes.setdefault("limits", {}).setdefault((t.loc.file, t.loc.line), []).append(limit)
     return _outer_race(body, [Alt(limit, None)], ctx, t, None if unit else TIMED_OUT, unit)
 
 
@@ -552,7 +554,12 @@ def _fail(t: Task, ctx: LowerCtx) -> list[Alt]:
 def _catch(t: Task, ctx: LowerCtx) -> list[Alt]:
     types, handler = t.data
     out = []
-    for a in lower(t.args[0], ctx.within(None)):
+    body = lower(t.args[0], ctx.within(None))
+    if not any(isinstance(a.result, Raised) and isinstance(a.result.exc, types) for a in body):
+        names = ", ".join(ty.__name__ for ty in types)
+        ctx.notes.setdefault("warnings", []).append(
+            (t.loc, f"the handler for {names} can never run: nothing inside raises it"))
+    for a in body:
         if not (isinstance(a.result, Raised) and isinstance(a.result.exc, types)):
             out.append(a)
             continue

@@ -51,6 +51,10 @@ def table(results: Sequence[Result]) -> str:
                 for ev, ticks in sorted(r.details.get("events", {}).items()):
                     lines.append(f"      event {ev} at tick(s) {', '.join(map(str, ticks))}")
                 lines.append(f"    counterexample: {r.counterexample}")
+    for r in results:
+        for w in r.details.get("warnings", []):
+            where = f"{w['source']['file'].rsplit('/', 1)[-1]}:{w['source']['line']}"
+            lines.append(f"warning: {r.spec} {r.task}: {w['message']} ({where})")
     s = summary(results)
     lines.append(f"{s['PROVEN']} proven, {s['VIOLATED']} violated, {s['UNKNOWN']} unknown")
     return "\n".join(lines)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import sys
 from pathlib import Path
 
 import jsonschema
@@ -208,3 +209,22 @@ def test_a_crashed_worker_is_contained(tmp_path: Path) -> None:
     assert by[("dies", "no effector conflict")].verdict == "UNKNOWN"
     assert "process failed" in by[("dies", "no effector conflict")].reason
     assert by[("fine", "d")].verdict == "PROVEN"  # the crash costs only its own verdicts
+
+
+def test_limits_that_never_fire_and_handlers_that_never_run_are_warned_about(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from frob_spec import TaskException, catch, time_limit
+
+    class Oops(TaskException):
+        """Never raised."""
+
+    t = catch(time_limit(5, wait(after(1))), Oops, lambda e: wait(after(1)))
+    here = sys._getframe().f_lineno - 1
+    rs = check_spec(spec(t, name="w"), "w", CheckOptions(out=tmp_path))
+    warnings = rs[0].details["warnings"]
+    assert {w["source"]["line"] for w in warnings} == {here}
+    texts = " / ".join(w["message"] for w in warnings)
+    assert "time_limit(5) can never fire" in texts and "Oops can never run" in texts
+    t2 = time_limit(1, wait(after(5)))
+    assert "warnings" not in check_spec(spec(t2, name="f"), "f", CheckOptions(out=tmp_path))[
+        0].details
