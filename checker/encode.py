@@ -24,7 +24,7 @@ from typing import Any
 
 import z3
 
-from checker.ir import Alt, Both, Instant, Phase, Race, Scope, Seq, Spawn, Terminate
+from checker.ir import Alt, Both, Instant, Loop, Phase, Race, Scope, Seq, Spawn, Terminate
 from frob_spec.properties import Assumption, NotBefore, OccursWithin
 
 __all__ = ["Active", "Encoding", "encode", "executed", "overlap", "parallel", "NEVER"]
@@ -130,6 +130,13 @@ class _Encoder:
             return s
         if isinstance(n, Scope):
             return self.scope(n, s, cuts, branch)
+        if isinstance(n, Loop):
+            # some iteration, begun at any tick from the loop's start on: each real
+            # iteration is one such assignment, and iterations never overlap each other
+            k = self.var("iteration")
+            self.add(k >= s)
+            e_it = self.walk(n.body, k, cuts, branch)
+            return e_it if n.final else None
         if isinstance(n, Spawn):
             if not self.scopes:
                 raise TypeError("a spawn outside any scope")

@@ -109,8 +109,29 @@ class _Builder:
 
     # -- the series-parallel IR, compositionally ---------------------------------------------
     def frag(self, n: Any, alt: int, clock: str) -> _Frag:
-        from checker.ir import Both, Instant, Phase, Race, Seq
+        from checker.ir import Both, Instant, Loop, Phase, Race, Scope, Seq, Spawn, Terminate
 
+        if isinstance(n, Scope):
+            return self.frag(n.body, alt, clock)
+        if isinstance(n, Loop):  # the body, with a back edge: it starts again when it ends
+            f = self.frag(n.body, alt, clock)
+            if f.ends and f.exit is not None and f.entry is not None:
+                self.edge(f.exit, f.entry, "loop", label="again")
+            return _Frag(f.entry, f.exit if n.final else None, n.final, f.located)
+        if isinstance(n, Spawn):  # a side branch that does not delay what follows
+            self.k += 1
+            nid = self.node(alt, "spawn", f"spawn {n.name}", n.loc.line, shown_file(n.loc.file),
+                            clock=clock, reset=clock, invariant=f"{clock} <= 0",
+                            guard=f"{clock} >= 0")
+            f = self.frag(n.node, alt, f"x{self.k}_spawn")
+            if f.entry is not None:
+                self.edge(nid, f.entry, "fork", f"spawn_{n.name}")
+            return _Frag(nid, nid, True, [nid, *f.located])
+        if isinstance(n, Terminate):
+            nid = self.node(alt, "terminate", f"terminate {n.name}", n.loc.line,
+                            shown_file(n.loc.file), clock=clock, reset=clock,
+                            invariant=f"{clock} <= 0", guard=f"{clock} >= 0")
+            return _Frag(nid, nid, True, [nid])
         if isinstance(n, Phase):
             nid = self.node(
                 alt, "phase", n.name, n.loc.line, shown_file(n.loc.file),
@@ -222,9 +243,10 @@ def _q(s: Any) -> str:
 
 _SHAPES = {"phase": "box", "command": "box", "fork": "diamond", "join": "diamond",
            "race": "diamond", "race_end": "diamond", "initial": "circle",
-           "final": "doublecircle"}
+           "final": "doublecircle", "spawn": "invhouse", "terminate": "house"}
 _STYLES = {"phase": "rounded", "command": "dashed", "seq": "solid", "fork": "bold",
-           "join": "bold", "win": "bold", "abort": "dashed", "choice": "dotted", "end": "solid"}
+           "join": "bold", "win": "bold", "abort": "dashed", "choice": "dotted", "end": "solid",
+           "loop": "bold"}
 
 
 def _node_label(d: dict[str, Any]) -> str:

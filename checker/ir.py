@@ -19,7 +19,8 @@ from typing import Any
 
 from frob_spec.source import SourceLoc
 
-__all__ = ["Phase", "Instant", "Seq", "Race", "Both", "Spawn", "Terminate", "Scope", "Node",
+__all__ = ["Phase", "Instant", "Seq", "Race", "Both", "Spawn", "Terminate", "Scope", "Loop",
+           "Node",
            "Alt", "EndSource",
            "min_ticks", "ends"]
 
@@ -121,7 +122,18 @@ class Scope:
     raised_by: Any = None
 
 
-Node = Phase | Instant | Seq | Race | Both | Spawn | Terminate | Scope
+@dataclass(frozen=True, eq=False)
+class Loop:
+    """``forever(body)`` with no bound on its time: one iteration of ``body`` at a time no
+    earlier than the loop's start, standing for every iteration (they follow one another,
+    so they never overlap each other). Never ends, unless ``final``: this iteration is the
+    last one (it raises), and the loop ends with it."""
+
+    body: Any
+    final: bool = False
+
+
+Node = Phase | Instant | Seq | Race | Both | Spawn | Terminate | Scope | Loop
 
 
 @dataclass
@@ -146,6 +158,8 @@ def spawns_in(n: Any) -> list[Spawn]:
             stack.extend(reversed(x.items))
         elif isinstance(x, (Race, Both)):
             stack.extend(reversed(x.children))
+        elif isinstance(x, Loop):
+            stack.append(x.body)
     return out
 
 
@@ -165,6 +179,8 @@ def ends(n: Any) -> bool:
         return True
     if isinstance(n, Scope):
         return n.raised_by is not None or ends(n.body)
+    if isinstance(n, Loop):
+        return n.final
     raise TypeError(n)
 
 
@@ -184,4 +200,6 @@ def min_ticks(n: Any) -> int:
         return 0
     if isinstance(n, Scope):
         return 0 if n.raised_by is not None else min_ticks(n.body)
+    if isinstance(n, Loop):
+        return min_ticks(n.body)
     raise TypeError(n)

@@ -27,6 +27,7 @@ from checker.ir import (
     Both,
     EndSource,
     Instant,
+    Loop,
     Phase,
     Race,
     Scope,
@@ -629,9 +630,38 @@ def _forever(t: Task, ctx: LowerCtx) -> list[Alt]:
         raise Timelock("forever(...) of a task that takes no time: it never lets a tick pass",
                        t.loc, "make the loop wait for something (an event, a timer)")
     if ctx.horizon is None:
-        raise Unsupported("forever(...) with no enclosing bound on its time", t.loc,
-                          "bound it with time_limit(...) or a timed till(...)")
+        return _summary(t, body)
     return _loop(t, ctx, None)
+
+
+def _summary(t: Task, body: list[Alt]) -> list[Alt]:
+    """An unbounded ``forever``: one alternative per way an iteration can go."""
+    out = []
+    for a in body:
+        if _has_messages_or_spawns(a.node):
+            raise Unsupported("forever(...) whose body sends, receives or spawns, with no bound "
+                              "on its time: one iteration cannot stand for all of them", t.loc,
+                              "bound it with time_limit(...) or a timed till(...)")
+        # an iteration that raises is the last one: the loop raises when it does
+        final = isinstance(a.result, Raised)
+        out.append(Alt(Loop(a.node, final), a.result if final else None, a.data))
+    return out
+
+
+def _has_messages_or_spawns(n: Any) -> bool:
+    stack = [n]
+    while stack:
+        x = stack.pop()
+        if isinstance(x, (Spawn, Terminate, Scope)) or (
+                isinstance(x, (Instant, Phase)) and x.topic is not None):
+            return True
+        if isinstance(x, Seq):
+            stack.extend(x.items)
+        elif isinstance(x, (Race, Both)):
+            stack.extend(x.children)
+        elif isinstance(x, Loop):
+            stack.append(x.body)
+    return False
 
 
 def _loop(t: Task, ctx: LowerCtx, n: int | None) -> list[Alt]:

@@ -1,0 +1,73 @@
+"""Unbounded forever(): one iteration stands for all; sound, and exact inside an iteration."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from checker.check import CheckOptions, check_spec
+from frob_spec import (
+    CAMERA,
+    Controller,
+    HeadingControl,
+    TaskException,
+    WheelControl,
+    after,
+    both,
+    deadline,
+    fail,
+    forever,
+    lift_t,
+    receive,
+    sensor_event,
+    spec,
+    wait,
+)
+
+S = HeadingControl.set_speed(0.3)
+W = WheelControl.set_wheel_speeds((0.2, 0.2))
+
+
+def results(t: Any, tmp_path: Path, **kw: Any) -> dict[str, Any]:
+    return {r.property: r for r in check_spec(spec(t, name="t", **kw), "t",
+                                              CheckOptions(out=tmp_path))}
+
+
+def blink() -> Any:
+    return forever(lift_t(S).till(after(1)).then(lambda _: wait(after(1))))
+
+
+def test_a_loop_beside_a_disjoint_writer_is_proven(tmp_path: Path) -> None:
+    r = results(both(blink(), lift_t(Controller({CAMERA: True})).till(after(3))), tmp_path)
+    assert r["no effector conflict"].verdict == "PROVEN"
+
+
+def test_a_conflict_inside_an_iteration_is_found(tmp_path: Path) -> None:
+    t = forever(both(lift_t(S).till(after(1)), lift_t(W).till(after(1))))
+    assert results(t, tmp_path)["no effector conflict"].verdict == "VIOLATED"
+
+
+def test_a_loop_beside_a_rival_is_never_proven(tmp_path: Path) -> None:
+    # the rival drives in a gap of the loop: free of conflicts, but the summary cannot tell
+    t = both(blink(), wait(after(5)).then(lambda _: lift_t(W).till(after(0.5))))
+    assert results(t, tmp_path)["no effector conflict"].verdict == "UNKNOWN"
+    # and where they do meet, the conflict is confirmed
+    t2 = both(blink(), wait(after(4.5)).then(lambda _: lift_t(W).till(after(0.6))))
+    assert results(t2, tmp_path)["no effector conflict"].verdict == "VIOLATED"
+
+
+def test_a_loop_never_ends_unless_it_raises(tmp_path: Path) -> None:
+    assert results(blink(), tmp_path, properties=[deadline(10, "d")])["d"].verdict == "VIOLATED"
+
+    class Stop(TaskException):
+        """Ends the loop."""
+
+    go = sensor_event("go")
+    t = forever(wait(go).then(lambda _: fail(Stop())))
+    r = results(t, tmp_path, properties=[deadline(10, "d")])
+    assert r["d"].verdict == "VIOLATED"  # go may never come
+
+
+def test_loops_over_messages_are_refused(tmp_path: Path) -> None:
+    r = results(forever(receive("tick")), tmp_path)["no deadlock"]
+    assert r.verdict == "UNKNOWN" and "one iteration cannot stand for all" in r.reason
