@@ -131,8 +131,10 @@ class _Explorer:
     def __init__(self, req: Requirements, max_runs: int, max_yields: int, max_depth: int) -> None:
         self.req = req
         self.max_runs, self.max_yields, self.max_depth = max_runs, max_yields, max_depth
-        self.seen_calls: set[tuple[int, str]] = set()
-        self.seen_nodes: set[int] = set()
+        # keyed by id, holding the objects: ids of freed objects are reused, and a task
+        # built during one replay must not be mistaken for another built later
+        self.seen_calls: dict[tuple[int, str], Any] = {}
+        self.seen_nodes: dict[int, Task] = {}
 
     def signals(self, *roots: Any) -> None:
         for n in iter_nodes(*roots):
@@ -157,7 +159,7 @@ class _Explorer:
             return
         if id(t) in self.seen_nodes:
             return
-        self.seen_nodes.add(id(t))
+        self.seen_nodes[id(t)] = t
         if depth > self.max_depth:
             self.req.incomplete(f"nesting deeper than {self.max_depth} was not explored")
             return
@@ -201,10 +203,10 @@ class _Explorer:
     def do(self, t: Task, depth: int) -> None:
         fn, args, kwargs, name, is_gen, def_loc = t.data
         self.req.tasks.setdefault(name, def_loc)
-        key = (id(fn), repr((args, sorted(kwargs.items())))[:200])
+        key = (id(fn), repr((args, sorted(kwargs.items()))))
         if key in self.seen_calls:
             return
-        self.seen_calls.add(key)
+        self.seen_calls[key] = fn
         if not is_gen:
             self.task(self.call(fn, *args, **kwargs), depth + 1)
             return

@@ -120,3 +120,21 @@ def test_console_script_exit_codes_without_traceback(tmp_path: Path) -> None:
     assert r.returncode == EXIT_ERROR
     assert "Traceback" not in r.stderr
     assert f"{f}:2" in r.stderr
+
+
+def test_exploration_is_not_fooled_by_reused_object_ids() -> None:
+    from typing import Any
+
+    from frob_spec import requirements, sensor_event, task, wait
+
+    def job(i: int) -> Any:
+        @task
+        def body() -> Any:
+            yield wait(sensor_event(f"go{i}"))  # a new task each replay, freed after it
+
+        return body()
+
+    from frob_spec import both
+
+    t = both(both(job(0), job(1)), both(job(2), job(3)))
+    assert requirements(t).sensors == {"go0", "go1", "go2", "go3"}
