@@ -25,6 +25,10 @@ __all__ = ["check_modules", "Mismatch", "compare_expected"]
 
 def _one(path: str, name: str, opts: CheckOptions) -> list[Result]:
     os.environ.setdefault("PYTHONHASHSEED", "0")
+    # whatever a solver prints from C++ (assertion messages) must not mix into the report:
+    # results travel back by pipe, so the worker's own stdout can go
+    null = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(null, 1)
     m = load_path(Path(path))
     s = next(s for s in m.specs if s.name == name)
     return check_spec(s, m.name, opts)

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections.abc import Sequence
 from typing import Any, NoReturn
@@ -72,8 +73,10 @@ def _parser() -> argparse.ArgumentParser:
                     help="seconds per solver call (default 30); a timeout is UNKNOWN")
     ck.add_argument("--dt", metavar="S", type=float, default=0.01,
                     help="the tick the specs run at (default 0.01 s)")
-    ck.add_argument("--jobs", metavar="N", type=int, default=1,
-                    help="check specs in N parallel processes (default 1)")
+    ck.add_argument("--jobs", metavar="N", type=int, default=min(4, os.cpu_count() or 1),
+                    help="check specs in N worker processes, which also contains a solver "
+                         "crash to its own spec (default: the number of cores, at most 4; "
+                         "1 checks in this process)")
     ck.add_argument("--expected", action="store_true",
                     help="compare with each module's recorded EXPECTED verdicts: exit 0 if all "
                          "match, 1 if any differs")
