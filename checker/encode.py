@@ -24,7 +24,19 @@ from typing import Any
 
 import z3
 
-from checker.ir import Alt, Both, Instant, Loop, Phase, Race, Scope, Seq, Spawn, Terminate
+from checker.ir import (
+    Alt,
+    Both,
+    Instant,
+    Iter,
+    Loop,
+    Phase,
+    Race,
+    Scope,
+    Seq,
+    Spawn,
+    Terminate,
+)
 from frob_spec.properties import Assumption, NotBefore, OccursWithin
 
 __all__ = ["Active", "Encoding", "encode", "executed", "overlap", "parallel", "NEVER"]
@@ -130,6 +142,14 @@ class _Encoder:
             return s
         if isinstance(n, Scope):
             return self.scope(n, s, cuts, branch)
+        if isinstance(n, Iter):
+            k = self.var("round")
+            self.add(k >= s)
+            e_it = self.walk(n.body, k, cuts, branch)
+            after = self.var("after_rounds")
+            if e_it is not None:
+                self.add(after >= e_it)
+            return after
         if isinstance(n, Loop):
             # some iteration, begun at any tick from the loop's start on: each real
             # iteration is one such assignment, and iterations never overlap each other

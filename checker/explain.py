@@ -105,7 +105,7 @@ class PhaseInfo:
 
 def _walk(n: Any) -> list[Any]:
     """The phases and instants of an IR term, in the order they are written."""
-    from checker.ir import Both, Instant, Loop, Phase, Race, Scope, Seq, Spawn, Terminate
+    from checker.ir import Both, Instant, Iter, Loop, Phase, Race, Scope, Seq, Spawn, Terminate
 
     if isinstance(n, (Phase, Instant)):
         return [n]
@@ -113,7 +113,7 @@ def _walk(n: Any) -> list[Any]:
         return [x for i in n.items for x in _walk(i)]
     if isinstance(n, (Race, Both)):
         return [x for c in n.children for x in _walk(c)]
-    if isinstance(n, (Scope, Loop)):
+    if isinstance(n, (Scope, Loop, Iter)):
         return _walk(n.body)
     if isinstance(n, Spawn):
         return _walk(n.node)

@@ -109,15 +109,27 @@ class _Builder:
 
     # -- the series-parallel IR, compositionally ---------------------------------------------
     def frag(self, n: Any, alt: int, clock: str) -> _Frag:
-        from checker.ir import Both, Instant, Loop, Phase, Race, Scope, Seq, Spawn, Terminate
+        from checker.ir import (
+            Both,
+            Instant,
+            Iter,
+            Loop,
+            Phase,
+            Race,
+            Scope,
+            Seq,
+            Spawn,
+            Terminate,
+        )
 
         if isinstance(n, Scope):
             return self.frag(n.body, alt, clock)
-        if isinstance(n, Loop):  # the body, with a back edge: it starts again when it ends
+        if isinstance(n, (Loop, Iter)):  # the body, with a back edge: it goes round again
             f = self.frag(n.body, alt, clock)
             if f.ends and f.exit is not None and f.entry is not None:
                 self.edge(f.exit, f.entry, "loop", label="again")
-            return _Frag(f.entry, f.exit if n.final else None, n.final, f.located)
+            ends = isinstance(n, Iter) or n.final
+            return _Frag(f.entry, f.exit if ends else None, ends, f.located)
         if isinstance(n, Spawn):  # a side branch that does not delay what follows
             self.k += 1
             nid = self.node(alt, "spawn", f"spawn {n.name}", n.loc.line, shown_file(n.loc.file),

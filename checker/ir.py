@@ -20,7 +20,7 @@ from typing import Any
 from frob_spec.source import SourceLoc
 
 __all__ = ["Phase", "Instant", "Seq", "Race", "Both", "Spawn", "Terminate", "Scope", "Loop",
-           "Node",
+           "Iter", "Node",
            "Alt", "EndSource",
            "min_ticks", "ends"]
 
@@ -133,7 +133,16 @@ class Loop:
     final: bool = False
 
 
-Node = Phase | Instant | Seq | Race | Both | Spawn | Terminate | Scope | Loop
+@dataclass(frozen=True, eq=False)
+class Iter:
+    """Some iterations of a self-recursive task before it goes on: one iteration of
+    ``body`` at any tick from the start on, and what follows starts any time after it
+    ends (the other iterations fill the gap, one after the other)."""
+
+    body: Any
+
+
+Node = Phase | Instant | Seq | Race | Both | Spawn | Terminate | Scope | Loop | Iter
 
 
 @dataclass
@@ -158,7 +167,7 @@ def spawns_in(n: Any) -> list[Spawn]:
             stack.extend(reversed(x.items))
         elif isinstance(x, (Race, Both)):
             stack.extend(reversed(x.children))
-        elif isinstance(x, Loop):
+        elif isinstance(x, (Loop, Iter)):
             stack.append(x.body)
     return out
 
@@ -181,6 +190,8 @@ def ends(n: Any) -> bool:
         return n.raised_by is not None or ends(n.body)
     if isinstance(n, Loop):
         return n.final
+    if isinstance(n, Iter):
+        return True
     raise TypeError(n)
 
 
@@ -200,6 +211,6 @@ def min_ticks(n: Any) -> int:
         return 0
     if isinstance(n, Scope):
         return 0 if n.raised_by is not None else min_ticks(n.body)
-    if isinstance(n, Loop):
+    if isinstance(n, (Loop, Iter)):
         return min_ticks(n.body)
     raise TypeError(n)

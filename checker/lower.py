@@ -27,6 +27,7 @@ from checker.ir import (
     Both,
     EndSource,
     Instant,
+    Iter,
     Loop,
     Phase,
     Race,
@@ -70,6 +71,7 @@ class LowerCtx:
     env_never: frozenset[str] = frozenset()  # events assumed never to occur
     xform: Any = None  # bmap's controller transformation, applied to every primitive
     notes: dict[str, Any] = field(default_factory=dict)  # shared: what lowering noticed
+    chain: tuple[Task, ...] = ()  # the task-function calls whose result this one's result is
 
     def within(self, horizon: int | None) -> LowerCtx:
         h = self.horizon if horizon is None else (
@@ -300,6 +302,8 @@ def lower(t: Any, ctx: LowerCtx) -> list[Alt]:
     if ctx.horizon is not None and ctx.horizon <= 0:
         return [Alt(Seq((), cut=True), None)]
     op = t.op
+    if op != "do" and ctx.chain:
+        ctx = replace(ctx, chain=())  # only a call in tail position continues a chain
     handler = _OPS.get(op)
     if handler is None:
         raise Unsupported(f"the checker cannot lower {op!r} yet", t.loc,
@@ -323,7 +327,8 @@ def _do(t: Task, ctx: LowerCtx) -> list[Alt]:
                 made = fn(*args, **kwargs)
         except TaskException as e:
             return [Alt(Seq(()), Raised(e))]
-        return lower(made, ctx.within(None))
+        return _finish([], made, False, ctx, t) if isinstance(made, Task) else \
+            lower(made, ctx)
     alts: list[Alt] = []
     pending: list[list[int]] = [[]]
     while pending:
@@ -333,7 +338,29 @@ def _do(t: Task, ctx: LowerCtx) -> list[Alt]:
             raise Unsupported(f"more than {ctx.max_paths} ways {name} can go", t.loc,
                               "split the task, or bound its loops with time_limit")
         pending.extend(dec.forks())
-    return alts
+    backs = [a for a in alts if isinstance(a.result, _LoopBack) and a.result.target is t]
+    if not backs:
+        return alts
+    return _self_loop(t, backs, [a for a in alts if a not in backs])
+
+
+def _self_loop(t: Task, backs: list[Alt], exits: list[Alt]) -> list[Alt]:
+    """A task that calls itself again: it goes on some way after any number of rounds
+    (or none), or goes round for ever."""
+    for b in backs:
+        if min_ticks(b.node) == 0:
+            raise Timelock(f"{t.name} can call itself again without taking time", t.loc,
+                           "make each round wait for something (an event, a timer)")
+        if _has_messages_or_spawns(b.node):
+            raise Unsupported(f"{t.name} calls itself again after sending, receiving or "
+                              "spawning: one round cannot stand for all of them", t.loc,
+                              "bound it with time_limit(...) or a timed till(...)")
+    out = list(exits)
+    for x in exits:
+        for b in backs:
+            out.append(Alt(Seq((Iter(b.node), x.node)), x.result, x.data or b.data))
+    out.extend(Alt(Loop(b.node), None, b.data) for b in backs)
+    return out
 
 
 def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerCtx,
@@ -341,7 +368,7 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
     items: list[Any] = []
     data = False
     spent = 0
-    sub = ctx.within(None)
+    sub = replace(ctx, chain=())  # what it yields is not in tail position
     try:
         with attribute_to(attrib):
             gen = fn(*args, **kwargs)
@@ -352,7 +379,7 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
                 with attribute_to(attrib):
                     y = gen.throw(thrown) if thrown is not None else gen.send(value)
             except StopIteration as stop:
-                return _finish(items, stop.value, data or dec.data, sub.after(spent), t)
+                return _finish(items, stop.value, data or dec.data, ctx.after(spent), t)
             except TaskException as e:  # raised here, or not caught: the task raises it
                 return [Alt(Seq(tuple(items)), Raised(e), data or dec.data)]
             if not isinstance(y, Task):
@@ -396,8 +423,35 @@ def _rebind(x: Any, dec: _Decider) -> Any:
     return x
 
 
+@dataclass(frozen=True, eq=False)
+class _LoopBack:
+    """The result of a way a task goes that ends by calling ``target`` again, the same call
+    it came from (``return t()``, directly or through other tail calls)."""
+
+    target: Task
+
+
+def _safe_eq(a: Any, b: Any) -> bool:
+    try:
+        return bool(a == b)
+    except Exception:  # behaviors compare to behaviors, not to bools
+        return a is b
+
+
+def _same_call(ret: Task, t: Task) -> bool:
+    return ret.op == "do" and ret.data[0] is t.data[0] and _safe_eq(ret.data[1], t.data[1]) \
+        and _safe_eq(ret.data[2], t.data[2])
+
+
 def _finish(items: list[Any], ret: Any, data: bool, ctx: LowerCtx, t: Task) -> list[Alt]:
+    if isinstance(ret, Task) and ctx.horizon is None:
+        for c in (*ctx.chain, t):
+            if _same_call(ret, c):
+                # the same call again, in tail position: it starts over in the same state (a
+                # task function's behaviour depends on its arguments and the results it gets)
+                return [Alt(Seq(tuple(items)), _LoopBack(c), data)]
     if isinstance(ret, Task):
+        ctx = replace(ctx, chain=(*ctx.chain, t))
         return [Alt(Seq((*items, a.node)), a.result, data or a.data) for a in lower(ret, ctx)]
     return [Alt(Seq(tuple(items)), ret, data)]
 

@@ -407,21 +407,27 @@ class DoInst(Inst):
 
     def become(self, t: Any) -> None:
         """Tail position: this instance's result is ``t``'s."""
-        self.gen = None
         t = as_task(t, self.node.loc, "a task returned by a task function")
-        if t.op == "do" and t.data[4]:  # a generator: adopt it, keeping the depth constant
-            fn, args, kwargs, name, _, def_loc = t.data
-            self.node, self.fn_name, self.def_loc, self.label = t, name, def_loc, name
-            try:
-                with attribute_to(self.attribution()):
-                    self.gen = fn(*args, **kwargs)
-            except Exception as e:
-                raise SpecError(f"task {name} raised {type(e).__name__}: {e}", t.loc) from e
-            self.ev.count_instant(t)
+        if self.adopt(t):
             self.advance(False, None)
             return
+        self.gen = None
         self.run_child(t)
         self.drain()
+
+    def adopt(self, t: Task) -> bool:
+        """A generator in tail position runs in this instance, keeping the depth constant."""
+        if not (t.op == "do" and t.data[4]):
+            return False
+        fn, args, kwargs, name, _, def_loc = t.data
+        self.node, self.fn_name, self.def_loc, self.label = t, name, def_loc, name
+        try:
+            with attribute_to(self.attribution()):
+                self.gen = fn(*args, **kwargs)
+        except Exception as e:
+            raise SpecError(f"task {name} raised {type(e).__name__}: {e}", t.loc) from e
+        self.ev.count_instant(t)
+        return True
 
     def attribution(self) -> SourceLoc | None:
         """For frob_spec's own task generators, the spec line that asked for the task."""
@@ -461,6 +467,9 @@ class DoInst(Inst):
                 with attribute_to(self.attribution()):
                     y = gen.throw(value) if raised else gen.send(value)  # type: ignore[union-attr]
             except StopIteration as stop:
+                if isinstance(stop.value, Task) and self.adopt(stop.value):
+                    gen, raised, value = self.gen, False, None  # a loop, not a recursion
+                    continue
                 if isinstance(stop.value, Task):
                     self.become(stop.value)
                 else:

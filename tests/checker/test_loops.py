@@ -71,3 +71,56 @@ def test_a_loop_never_ends_unless_it_raises(tmp_path: Path) -> None:
 def test_loops_over_messages_are_refused(tmp_path: Path) -> None:
     r = results(forever(receive("tick")), tmp_path)["no deadlock"]
     assert r.verdict == "UNKNOWN" and "one iteration cannot stand for all" in r.reason
+
+
+# -- a task that calls itself again: ``return t()`` ---------------------------------------------
+
+def test_self_recursion_is_a_loop_checked_round_by_round(tmp_path: Path) -> None:
+    from frob_spec import task
+
+    go = sensor_event("go")
+
+    @task
+    def rounds() -> Any:
+        x = yield lift_t(S).till(after(1).tag("again") | go.tag("stop"))
+        if x == "again":
+            return rounds()  # the same call: one more round
+        yield lift_t(W).till(after(0.5))  # after the last round
+
+    r = results(rounds(), tmp_path, properties=[deadline(3, "d")])
+    assert r["no effector conflict"].verdict == "PROVEN"
+    assert r["no timelock"].verdict == "PROVEN"
+    assert r["d"].verdict == "VIOLATED"  # go may never come
+    # beside a rival that drives while rounds may run, the conflict is found
+    r2 = results(both(rounds(), lift_t(W).till(after(0.3))), tmp_path)
+    assert r2["no effector conflict"].verdict == "VIOLATED"
+
+
+def test_indirect_tail_recursion_is_a_loop_too(tmp_path: Path) -> None:
+    from frob_spec import task
+
+    @task
+    def ping() -> Any:
+        yield lift_t(S).till(after(1))
+        return pong()
+
+    @task
+    def pong() -> Any:
+        yield wait(after(1))
+        return ping()
+
+    r = results(ping(), tmp_path)
+    assert r["no effector conflict"].verdict == "PROVEN"
+    assert r["no deadlock"].verdict == "PROVEN"
+
+
+def test_recursion_without_time_is_a_timelock(tmp_path: Path) -> None:
+    from frob_spec import set_state, task
+
+    @task
+    def spin() -> Any:
+        yield set_state(lambda s: s)
+        return spin()
+
+    r = results(spin(), tmp_path)["no timelock"]
+    assert r.verdict == "VIOLATED" and "instantaneous loop" in r.reason
