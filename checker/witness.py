@@ -32,6 +32,13 @@ class Replay:
     steps: list[Step]
 
 
+# What the replay robot reads where the kinematic robot has no sensor of its own: open
+# floor, nothing in view, a full battery. A witness that needs other readings is not
+# confirmed (UNKNOWN), never assumed.
+QUIET_WORLD: dict[str, Any] = {"sonars": (10.0,) * 8, "targets": (), "ball": None, "door": None,
+                               "battery": 1.0}
+
+
 def replay(spec: Spec, events: dict[str, list[int]], ticks: int, dt: float,
            violated: Callable[[Step], bool]) -> Replay:
     """Run ``spec`` for up to ``ticks`` with ``events`` (name -> ticks it occurs at)."""
@@ -45,7 +52,7 @@ def replay(spec: Spec, events: dict[str, list[int]], ticks: int, dt: float,
     steps: list[Step] = []
     try:
         for k in range(ticks + 1):
-            s = ev.step({**fed, **at.get(k, {})})
+            s = ev.step({**QUIET_WORLD, **fed, **at.get(k, {})})
             steps.append(s)
             if violated(s):
                 return Replay(True, k, "", steps)
