@@ -153,6 +153,7 @@ class Alt:
     result: Any
     data: bool = False
     notes: list[str] = field(default_factory=list)
+    visits: dict[Any, int] | None = None  # a generator path: its loop states, by item index
 
 
 def spawns_in(n: Any) -> list[Spawn]:

@@ -16,6 +16,8 @@ its spec line; nothing is dropped silently.
 
 from __future__ import annotations
 
+import dis
+import functools
 import math
 from collections.abc import Iterator
 from dataclasses import dataclass, field, replace
@@ -46,6 +48,7 @@ from frob_spec.controller import Controller
 from frob_spec.errors import FrobError
 from frob_spec.event import Event, _const
 from frob_spec.explore import Unknown, requirements
+from frob_spec.node import Node
 from frob_spec.source import SourceLoc, attribute_to, is_internal
 from frob_spec.task import TIMED_OUT, Task, TaskException
 
@@ -338,10 +341,52 @@ def _do(t: Task, ctx: LowerCtx) -> list[Alt]:
             raise Unsupported(f"more than {ctx.max_paths} ways {name} can go", t.loc,
                               "split the task, or bound its loops with time_limit")
         pending.extend(dec.forks())
+    alts = _generator_loops(t, alts)
     backs = [a for a in alts if isinstance(a.result, _LoopBack) and a.result.target is t]
     if not backs:
         return alts
     return _self_loop(t, backs, [a for a in alts if a not in backs])
+
+
+def _visited(a: Alt, visits: dict[Any, int]) -> Alt:
+    a.visits = visits
+    return a
+
+
+def _generator_loops(t: Task, alts: list[Alt]) -> list[Alt]:
+    """A generator that came back to an earlier state (same place, equal locals) loops: the
+    items since then are one round. Every path through that state may go round any number of
+    times there; a path that came back goes round for ever."""
+    loops = [a for a in alts if isinstance(a.result, _LoopAt)]
+    if not loops:
+        return alts
+    keys = {id(a.result.key): a.result.key for a in loops}
+    if len({repr(k) for k in keys.values()}) > 1:
+        raise Unsupported(f"{t.name} has more than one unbounded loop", t.loc,
+                          "bound them with time_limit(...) or a timed till(...)")
+    key = loops[0].result.key
+    rounds = [Seq(a.node.items[a.result.index:]) for a in loops]
+    for r in rounds:
+        if min_ticks(r) == 0:
+            raise Timelock(f"{t.name} loops without taking time: it never lets a tick pass",
+                           t.loc, "make the loop wait for something (an event, a timer)")
+        if _has_messages_or_spawns(r):
+            raise Unsupported(f"{t.name} loops over sending, receiving or spawning with no "
+                              "bound on its time: one round cannot stand for all of them",
+                              t.loc, "bound it with time_limit(...) or a timed till(...)")
+    out: list[Alt] = []
+    for a in alts:
+        if isinstance(a.result, _LoopAt):
+            j = a.result.index
+            out.extend(Alt(Seq((*a.node.items[:j], Loop(r))), None, a.data) for r in rounds)
+            continue
+        out.append(a)
+        at = (a.visits or {}).get(key)
+        if at is not None and isinstance(a.node, Seq):
+            items = a.node.items
+            out.extend(Alt(Seq((*items[:at], Iter(r), *items[at:]), a.node.cut), a.result,
+                           a.data) for r in rounds)
+    return out
 
 
 def _self_loop(t: Task, backs: list[Alt], exits: list[Alt]) -> list[Alt]:
@@ -374,16 +419,27 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
             gen = fn(*args, **kwargs)
         value: Any = None
         thrown: TaskException | None = None
+        visits: dict[Any, int] = {}
+        keep: list[Any] = []
         for _ in range(ctx.max_yields):
             try:
                 with attribute_to(attrib):
                     y = gen.throw(thrown) if thrown is not None else gen.send(value)
             except StopIteration as stop:
-                return _finish(items, stop.value, data or dec.data, ctx.after(spent), t)
+                return [_visited(a, visits) for a in
+                        _finish(items, stop.value, data or dec.data, ctx.after(spent), t)]
             except TaskException as e:  # raised here, or not caught: the task raises it
-                return [Alt(Seq(tuple(items)), Raised(e), data or dec.data)]
+                return [Alt(Seq(tuple(items)), Raised(e), data or dec.data, visits=visits)]
             if not isinstance(y, Task):
                 raise Unsupported(f"{t.name} yields {type(y).__name__}, not a task", t.loc)
+            if ctx.horizon is None:
+                key = _state_key(gen, keep)
+                if key is not None and key in visits:  # back where it was: a loop
+                    gen.close()
+                    return [Alt(Seq(tuple(items)), _LoopAt(key, visits[key]), data or dec.data,
+                                visits=visits)]
+                if key is not None:
+                    visits[key] = len(items)
             choices = lower(y, sub.after(spent))
             a = choices[dec.choose(len(choices))]
             items.append(a.node)
@@ -391,7 +447,7 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
             spent += min_ticks(a.node)
             if not ends(a.node):
                 gen.close()
-                return [Alt(Seq(tuple(items)), None, data or dec.data)]
+                return [Alt(Seq(tuple(items)), None, data or dec.data, visits=visits)]
             if ctx.horizon is not None and spent >= ctx.horizon:
                 gen.close()
                 return [Alt(Seq(tuple(items), cut=True), None, data or dec.data)]
@@ -410,6 +466,70 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
     except Exception as e:
         raise Unsupported(f"{t.name} could not be replayed for checking ({type(e).__name__}: "
                           f"{e})", t.loc) from e
+
+
+@dataclass(frozen=True, eq=False)
+class _LoopAt:
+    """A generator path that came back to a state it was in before ``index`` items ago."""
+
+    key: Any
+    index: int
+
+
+class _NoKey(Exception):
+    """A local the checker cannot compare: no loop is recognised."""
+
+
+_UNTRACKED = ("untracked",)
+
+
+def _freeze(v: Any, keep: list[Any], depth: int = 0) -> Any:
+    """A value-comparable image of a local. Objects compared by identity are kept alive, so
+    an id is never reused while the replay runs."""
+    if depth > 8:
+        raise _NoKey
+    if v is None or isinstance(v, (bool, int, float, str, bytes)):
+        return (type(v).__name__, v)
+    if isinstance(v, Unknown):
+        return _UNTRACKED  # any value: both replays branch on it the same way
+    if isinstance(v, (tuple, list)):
+        return (type(v).__name__, tuple(_freeze(x, keep, depth + 1) for x in v))
+    if isinstance(v, dict):
+        return ("dict", tuple(sorted((repr(k), _freeze(x, keep, depth + 1))
+                                     for k, x in v.items())))
+    if isinstance(v, Node):
+        return ("node", v.op, v.loc.file, v.loc.line, _freeze(v.args, keep, depth + 1),
+                _freeze(v.data, keep, depth + 1) if not callable(v.data) else _ident(v.data, keep))
+    if callable(v) or isinstance(v, (Controller, Raised)) or hasattr(v, "__dataclass_fields__"):
+        return _ident(v, keep)
+    raise _NoKey
+
+
+def _ident(v: Any, keep: list[Any]) -> Any:
+    keep.append(v)
+    return ("id", id(v))
+
+
+_HIDDEN_STATE = frozenset({"FOR_ITER", "SEND", "GET_YIELD_FROM_ITER", "BEFORE_WITH",
+                           "SETUP_WITH", "GET_ITER"})
+
+
+@functools.cache
+def _locals_are_the_state(code: Any) -> bool:
+    """Whether a generator's locals are all its state: no ``for`` loop, ``yield from`` or
+    ``with`` keeps an iterator or a context manager on its stack, out of sight."""
+    return not any(ins.opname in _HIDDEN_STATE for ins in dis.get_instructions(code))
+
+
+def _state_key(gen: Any, keep: list[Any]) -> Any:
+    frame = gen.gi_frame
+    if frame is None or not _locals_are_the_state(frame.f_code):
+        return None
+    try:
+        return (frame.f_lasti, tuple(sorted((k, _freeze(v, keep))
+                                            for k, v in frame.f_locals.items())))
+    except _NoKey:
+        return None
 
 
 def _rebind(x: Any, dec: _Decider) -> Any:

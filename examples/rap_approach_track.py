@@ -125,8 +125,8 @@ approach_track_spec = spec(
 # The verdicts `frob-check check` gives this spec (tests/checker checks them);
 # UNKNOWN says the checker cannot decide yet, with its reason in the report.
 EXPECTED = {
-    ('approach_track', 'no effector conflict'): 'UNKNOWN',
-    ('approach_track', 'no deadlock'): 'UNKNOWN',
-    ('approach_track', 'no timelock'): 'UNKNOWN',
+    ('approach_track', 'no effector conflict'): 'PROVEN',
+    ('approach_track', 'no deadlock'): 'PROVEN',
+    ('approach_track', 'no timelock'): 'PROVEN',
     ('approach_track', 'approach and continuation end within 15 s'): 'UNKNOWN',
 }

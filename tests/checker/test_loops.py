@@ -124,3 +124,38 @@ def test_recursion_without_time_is_a_timelock(tmp_path: Path) -> None:
 
     r = results(spin(), tmp_path)["no timelock"]
     assert r.verdict == "VIOLATED" and "instantaneous loop" in r.reason
+
+
+# -- while loops in task generators ---------------------------------------------------------
+
+def test_a_while_loop_that_comes_back_to_the_same_state_is_a_loop(tmp_path: Path) -> None:
+    from frob_spec import task
+
+    @task
+    def blink_forever() -> Any:
+        while True:
+            yield lift_t(S).till(after(1))
+            yield wait(after(1))
+
+    r = results(both(blink_forever(), lift_t(Controller({CAMERA: True})).till(after(3))),
+                tmp_path)
+    assert r["no effector conflict"].verdict == "PROVEN"
+    t2 = both(blink_forever(), lift_t(W).till(after(0.3)))
+    assert results(t2, tmp_path)["no effector conflict"].verdict == "VIOLATED"
+
+
+def test_a_for_loop_over_repeated_values_is_not_taken_for_an_endless_loop(
+        tmp_path: Path) -> None:
+    from frob_spec import task
+
+    a, b = lift_t(S).till(after(1)), lift_t(W).till(after(1))
+
+    @task
+    def steps() -> Any:
+        # the same local twice, but the loop's iterator moves on (not `yield from`: results
+        # are sent back into the generator, which a list iterator cannot take)
+        for x in [a, a, b]:  # noqa: UP028
+            yield x
+
+    t = both(steps(), wait(after(2.5)).then(lambda _: lift_t(W).till(after(1))))
+    assert results(t, tmp_path)["no effector conflict"].verdict == "VIOLATED"  # b meets it
