@@ -87,13 +87,15 @@ class _Checker:
         return "unknown", None, f"solver gave up: {why}"
 
     def prove(self, name: str, kind: str, formula: z3.BoolRef, comment: str, t0: float,
-              source: Any, encs: list[Encoding]) -> Result | None:
-        """PROVEN with a re-checked certificate if ``formula`` (the violation) is unsat."""
-        verdict, _, why = self.solve(formula)
+              source: Any, encs: list[Encoding]) -> Result | _Model:
+        """PROVEN with a re-checked certificate if ``formula`` (the violation) is unsat;
+        otherwise the solver's model of a candidate violation, for confirmation."""
+        verdict, model, why = self.solve(formula)
         if verdict == "unknown":
             return self.result(name, kind, "UNKNOWN", why, t0, source, engine="z3-structural")
         if verdict == "sat":
-            return None
+            assert model is not None
+            return model
         vac, _, _ = self.solve(z3.Or(*[e.formula() for e in encs]))
         text = script(formula, comment)
         path = self.dir / f"{_slug(name)}.smt2"
@@ -160,11 +162,9 @@ class _Checker:
         comment = (f"{self.spec.name}: no two phases in different parallel branches that drive "
                    f"one actuator are active on a common tick ({n_pairs} candidate pair(s) over "
                    f"{len(encs)} alternative(s))")
-        proven = self.prove(name, "conflict", formula, comment, t0, self.spec.loc, encs)
-        if proven is not None:
-            return proven
-        _, model, _ = self.solve(formula)
-        assert model is not None
+        model = self.prove(name, "conflict", formula, comment, t0, self.spec.loc, encs)
+        if isinstance(model, Result):
+            return model
         for e, a, b in pairs:
             if z3.is_true(model.eval(z3.And(e.formula(), overlap(a, b)))):
                 horizon = max(_eval(model, a.start), _eval(model, b.start)) + 2
@@ -198,11 +198,9 @@ class _Checker:
         comment = (f"{self.spec.name}: no alternative reaches a wait that can never end "
                    f"({len(cases)} candidate wait(s) over {len(encs)} alternative(s)); a receive "
                    "blocks only if every message on its topic was taken by another")
-        proven = self.prove(name, "deadlock", formula, comment, t0, self.spec.loc, encs)
-        if proven is not None:
-            return proven
-        _, model, _ = self.solve(formula)
-        assert model is not None
+        model = self.prove(name, "deadlock", formula, comment, t0, self.spec.loc, encs)
+        if isinstance(model, Result):
+            return model
         for e, a, f in cases:
             if z3.is_true(model.eval(f)):
                 label = a.item.name
@@ -238,7 +236,7 @@ class _Checker:
                    "terminated on every alternative) and no phase ends on the tick it starts")
         r = self.prove("no timelock", "timelock", z3.Or(*cases) if cases else z3.BoolVal(False),
                        comment, t0, self.spec.loc, encs)
-        return r if r is not None else self.result(
+        return r if isinstance(r, Result) else self.result(
             "no timelock", "timelock", "UNKNOWN", "a phase can end on its start tick", t0,
             self.spec.loc)
 
@@ -268,12 +266,10 @@ class _Checker:
                  for e in encs]
         comment = f"{self.spec.name}: every way the task can go ends by tick {n} ({p.seconds:g} s)"
         wcet = self.wcet(encs)
-        proven = self.prove(p.name, "deadline", z3.Or(*cases), comment, t0, p.loc, encs)
-        if proven is not None:
-            proven.details["worst_case_seconds"] = wcet
-            return proven
-        _, model, _ = self.solve(z3.Or(*cases))
-        assert model is not None
+        model = self.prove(p.name, "deadline", z3.Or(*cases), comment, t0, p.loc, encs)
+        if isinstance(model, Result):
+            model.details["worst_case_seconds"] = wcet
+            return model
         for e, c in zip(encs, cases, strict=True):
             if z3.is_true(model.eval(c)):
                 r = self.confirm(p.name, "deadline", model, e, n,
