@@ -51,12 +51,19 @@ class _Checker:
     def __init__(self, spec: Spec, module: str, opts: CheckOptions) -> None:
         self.spec, self.module, self.opts = spec, module, opts
         self.until = time.perf_counter() + opts.timeout  # each property gets --timeout seconds
+        self._vacuity: str | None = None
         self.dir = opts.out / _slug(module) / _slug(spec.name)
 
     def result(self, prop: str, kind: str, verdict: str, reason: str, t0: float,
                source: Any, **kw: Any) -> Result:
         return Result(self.module, self.spec.name, prop, kind, verdict,  # type: ignore[arg-type]
                       reason, time.perf_counter() - t0, source.to_json(), **kw)
+
+    def vacuity(self, encs: list[Encoding]) -> str:
+        """Whether any run at all satisfies the contracts and assumptions (once per spec)."""
+        if self._vacuity is None:
+            self._vacuity = self.solve(z3.Or(*[e.formula() for e in encs]))[0]
+        return self._vacuity
 
     def left(self) -> float:
         """Seconds left of the current property's budget."""
@@ -96,7 +103,7 @@ class _Checker:
         if verdict == "sat":
             assert model is not None
             return model
-        vac, _, _ = self.solve(z3.Or(*[e.formula() for e in encs]))
+        vac = self.vacuity(encs)
         text = script(formula, comment)
         path = self.dir / f"{_slug(name)}.smt2"
         write_atomically(path, text)
@@ -104,6 +111,11 @@ class _Checker:
         if not ok:
             return self.result(name, kind, "UNKNOWN", f"certificate re-check failed: {said}", t0,
                                source, engine="z3-structural", certificate=str(path))
+        if vac == "unknown":
+            return self.result(name, kind, "UNKNOWN", "the solver could not show that any run "
+                               "satisfies the contracts and assumptions, so the proof may be "
+                               "vacuous", t0, source, engine="z3-structural",
+                               certificate=str(path))
         if vac == "unsat":
             return self.result(name, kind, "UNKNOWN", "vacuous: the contracts and assumptions "
                                "allow no run at all, so the proof says nothing", t0, source,
@@ -201,8 +213,14 @@ class _Checker:
         model = self.prove(name, "deadlock", formula, comment, t0, self.spec.loc, encs)
         if isinstance(model, Result):
             return model
+        cases.sort(key=lambda c: not getattr(c[1].item, "confirmable", True))  # confirmable first
         for e, a, f in cases:
             if z3.is_true(model.eval(f)):
+                assert isinstance(a.item, Phase)
+                if not a.item.confirmable:
+                    return self.result(name, "deadlock", "UNKNOWN", f"{a.item.name} (line "
+                                       f"{a.item.loc.line}) {a.item.blocked}: not confirmed",
+                                       t0, a.item.loc, engine="z3-structural")
                 label = a.item.name
                 since: list[int] = []
 
@@ -228,10 +246,11 @@ class _Checker:
         found every chain of instantaneous tasks finite."""
         t0 = time.perf_counter()
         self.until = t0 + self.opts.timeout
-        cases = [z3.And(e.formula(), z3.Or(*[a.end <= a.start for a in e.actives
-                                             if isinstance(a.item, Phase) and a.end is not None]))
-                 for e in encs if any(isinstance(a.item, Phase) and a.end is not None
-                                      for a in e.actives)]
+        # every phase takes at least its lower bound, which the lowering makes >= 1 tick:
+        # that alone (each phase's own window) rules out a phase ending where it starts
+        cases = [z3.And(a.end >= a.start + a.item.lo, a.end <= a.start)
+                 for e in encs for a in e.actives
+                 if isinstance(a.item, Phase) and a.end is not None]
         comment = (f"{self.spec.name}: every chain of instantaneous tasks is finite (the lowering "
                    "terminated on every alternative) and no phase ends on the tick it starts")
         r = self.prove("no timelock", "timelock", z3.Or(*cases) if cases else z3.BoolVal(False),

@@ -30,10 +30,12 @@ from checker.ir import (
     Instant,
     Iter,
     Loop,
+    Named,
     Phase,
     Race,
     Scope,
     Seq,
+    Signal,
     Spawn,
     Terminate,
 )
@@ -95,6 +97,7 @@ class _Encoder:
         self.par = 0
         self.occ: dict[str, list[z3.ArithRef]] = {}
         self.scopes: list[_ScopeCtx] = []
+        self.interrupted: set[str] = set()  # named tasks something may interrupt
         self.terminates: dict[str, list[tuple[z3.ArithRef, z3.BoolRef]]] = {}
 
     def var(self, what: str) -> z3.ArithRef:
@@ -142,6 +145,10 @@ class _Encoder:
             return s
         if isinstance(n, Scope):
             return self.scope(n, s, cuts, branch)
+        if isinstance(n, Signal):
+            return s
+        if isinstance(n, Named):
+            return self.named(n, s, cuts, branch)
         if isinstance(n, Iter):
             k = self.var("round")
             self.add(k >= s)
@@ -263,6 +270,35 @@ class _Encoder:
             return raised
         return end
 
+    def named(self, n: Named, s: z3.ArithRef, cuts: list[tuple[z3.ArithRef, bool]],
+              branch: Branch) -> z3.ArithRef | None:
+        """Exact when nothing interrupts it. When something may (an ``interrupt`` of this
+        name anywhere in the run), over-approximated: the body runs from the start until an
+        interrupt (or to its end); its handlers, and the body again, may run at any later
+        time; it may stay suspended for ever; and it ends at some time after its start."""
+        if n.name not in self.interrupted:
+            return self.walk(n.body, s, cuts, branch)
+        first_cut = self.var(f"interrupt_{n.name}")
+        self.add(first_cut >= s)
+        self.add(first_cut <= NEVER)
+        self.walk(n.body, s, [*cuts, (first_cut, False)], branch)
+        for part in (*n.handlers, n.body):  # any of them again, at any time
+            k = self.var(f"again_{n.name}")
+            stop = self.var(f"stop_{n.name}")
+            self.add(k >= s)
+            self.add(stop >= k)
+            self.add(stop <= NEVER)
+            self.walk(part, k, [*cuts, (stop, False)], branch)
+        k = self.var(f"suspended_{n.name}")
+        self.add(k >= s)
+        wait = Phase(n.name, n.loc, frozenset(), (), 1, None, False, None, "suspended",
+                     blocked=f"may stay suspended for ever (no resume of {n.name!r} follows)",
+                     confirmable=False)
+        self.phase(wait, k, [c for c, _ in cuts], branch)
+        end = self.var(f"end_{n.name}")
+        self.add(end >= s)
+        return end
+
     def terminates_of(self, name: str) -> list[tuple[z3.ArithRef, z3.BoolRef]]:
         return self.terminates.get(name, [])
 
@@ -300,6 +336,7 @@ def encode(alt: Alt, index: int, assumptions: list[Assumption], dt: float,
     for a in assumptions:
         by_event.setdefault(a.event, []).append(a)
     en = _Encoder(alt, index, by_event, dt)
+    en.interrupted = _interrupted(alt.node)
     start = z3.IntVal(0)
     # the run is a scope, as in the evaluator
     top = alt.node if isinstance(alt.node, Scope) else Scope(alt.node)
@@ -323,6 +360,28 @@ def encode(alt: Alt, index: int, assumptions: list[Assumption], dt: float,
 
 def _blocked_for_ever(a: Active) -> bool:
     return isinstance(a.item, Phase) and a.item.blocked is not None and a.stop is None
+
+
+def _interrupted(n: Any) -> set[str]:
+    """The names of the ``interrupt`` signals anywhere in an alternative."""
+    out: set[str] = set()
+    stack = [n]
+    while stack:
+        x = stack.pop()
+        if isinstance(x, Signal) and x.kind == "interrupt":
+            out.add(x.name)
+        elif isinstance(x, Seq):
+            stack.extend(x.items)
+        elif isinstance(x, (Race, Both)):
+            stack.extend(x.children)
+        elif isinstance(x, (Scope, Loop, Iter)):
+            stack.append(x.body)
+        elif isinstance(x, Spawn):
+            stack.append(x.node)
+        elif isinstance(x, Named):
+            stack.append(x.body)
+            stack.extend(x.handlers)
+    return out
 
 
 def executed(a: Active) -> z3.BoolRef:

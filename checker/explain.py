@@ -105,7 +105,20 @@ class PhaseInfo:
 
 def _walk(n: Any) -> list[Any]:
     """The phases and instants of an IR term, in the order they are written."""
-    from checker.ir import Both, Instant, Iter, Loop, Phase, Race, Scope, Seq, Spawn, Terminate
+    from checker.ir import (
+        Both,
+        Instant,
+        Iter,
+        Loop,
+        Named,
+        Phase,
+        Race,
+        Scope,
+        Seq,
+        Signal,
+        Spawn,
+        Terminate,
+    )
 
     if isinstance(n, (Phase, Instant)):
         return [n]
@@ -117,8 +130,10 @@ def _walk(n: Any) -> list[Any]:
         return _walk(n.body)
     if isinstance(n, Spawn):
         return _walk(n.node)
-    if isinstance(n, Terminate):
+    if isinstance(n, (Terminate, Signal)):
         return []
+    if isinstance(n, Named):
+        return [*_walk(n.body), *(x for h in n.handlers for x in _walk(h))]
     raise TypeError(n)
 
 

@@ -114,10 +114,12 @@ class _Builder:
             Instant,
             Iter,
             Loop,
+            Named,
             Phase,
             Race,
             Scope,
             Seq,
+            Signal,
             Spawn,
             Terminate,
         )
@@ -139,6 +141,13 @@ class _Builder:
             if f.entry is not None:
                 self.edge(nid, f.entry, "fork", f"spawn_{n.name}")
             return _Frag(nid, nid, True, [nid, *f.located])
+        if isinstance(n, Named):  # its body; the handlers run only when interrupted
+            return self.frag(n.body, alt, clock)
+        if isinstance(n, Signal):
+            nid = self.node(alt, "terminate", f"{n.kind} {n.name}", n.loc.line,
+                            shown_file(n.loc.file), clock=clock, reset=clock,
+                            invariant=f"{clock} <= 0", guard=f"{clock} >= 0")
+            return _Frag(nid, nid, True, [nid])
         if isinstance(n, Terminate):
             nid = self.node(alt, "terminate", f"terminate {n.name}", n.loc.line,
                             shown_file(n.loc.file), clock=clock, reset=clock,

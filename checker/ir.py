@@ -20,7 +20,7 @@ from typing import Any
 from frob_spec.source import SourceLoc
 
 __all__ = ["Phase", "Instant", "Seq", "Race", "Both", "Spawn", "Terminate", "Scope", "Loop",
-           "Iter", "Node",
+           "Iter", "Named", "Signal", "Node",
            "Alt", "EndSource",
            "min_ticks", "ends"]
 
@@ -54,6 +54,7 @@ class Phase:
     data: bool = False  # the window depends on a data value the checker does not track
     blocked: str | None = None  # why a wait can never end (a deadlock if it is reached)
     waits_on: frozenset[str] = frozenset()  # every environment event that would end it
+    confirmable: bool = True  # False: a blocked wait a replay cannot show (a suspension)
     topic: str | None = None  # for ``receive``: the topic it takes a message from
 
 
@@ -142,7 +143,28 @@ class Iter:
     body: Any
 
 
-Node = Phase | Instant | Seq | Race | Both | Spawn | Terminate | Scope | Loop | Iter
+@dataclass(frozen=True, eq=False)
+class Named:
+    """Colbert's named task: ``body``, which ``interrupt(name)`` may stop (its handlers
+    run, it is suspended) and ``resume(name)`` may start again."""
+
+    name: str
+    loc: SourceLoc
+    body: Any
+    handlers: tuple[Any, ...]  # every way on_interrupt and on_resume can go
+
+
+@dataclass(frozen=True, eq=False)
+class Signal:
+    """``interrupt(name)`` or ``resume(name)``: takes no time."""
+
+    kind: str
+    name: str
+    loc: SourceLoc
+
+
+Node = (Phase | Instant | Seq | Race | Both | Spawn | Terminate | Scope | Loop | Iter | Named
+        | Signal)
 
 
 @dataclass
@@ -170,6 +192,9 @@ def spawns_in(n: Any) -> list[Spawn]:
             stack.extend(reversed(x.children))
         elif isinstance(x, (Loop, Iter)):
             stack.append(x.body)
+        elif isinstance(x, Named):
+            stack.append(x.body)
+            stack.extend(x.handlers)
     return out
 
 
@@ -191,8 +216,10 @@ def ends(n: Any) -> bool:
         return n.raised_by is not None or ends(n.body)
     if isinstance(n, Loop):
         return n.final
-    if isinstance(n, Iter):
+    if isinstance(n, (Iter, Signal)):
         return True
+    if isinstance(n, Named):
+        return ends(n.body)
     raise TypeError(n)
 
 
@@ -212,6 +239,8 @@ def min_ticks(n: Any) -> int:
         return 0
     if isinstance(n, Scope):
         return 0 if n.raised_by is not None else min_ticks(n.body)
-    if isinstance(n, (Loop, Iter)):
+    if isinstance(n, (Loop, Iter, Named)):
         return min_ticks(n.body)
+    if isinstance(n, Signal):
+        return 0
     raise TypeError(n)

@@ -31,10 +31,12 @@ from checker.ir import (
     Instant,
     Iter,
     Loop,
+    Named,
     Phase,
     Race,
     Scope,
     Seq,
+    Signal,
     Spawn,
     Terminate,
     ends,
@@ -360,32 +362,36 @@ def _generator_loops(t: Task, alts: list[Alt]) -> list[Alt]:
     loops = [a for a in alts if isinstance(a.result, _LoopAt)]
     if not loops:
         return alts
-    keys = {id(a.result.key): a.result.key for a in loops}
-    if len({repr(k) for k in keys.values()}) > 1:
-        raise Unsupported(f"{t.name} has more than one unbounded loop", t.loc,
-                          "bound them with time_limit(...) or a timed till(...)")
-    key = loops[0].result.key
-    rounds = [Seq(a.node.items[a.result.index:]) for a in loops]
-    for r in rounds:
-        if min_ticks(r) == 0:
-            raise Timelock(f"{t.name} loops without taking time: it never lets a tick pass",
-                           t.loc, "make the loop wait for something (an event, a timer)")
-        if _has_messages_or_spawns(r):
-            raise Unsupported(f"{t.name} loops over sending, receiving or spawning with no "
-                              "bound on its time: one round cannot stand for all of them",
-                              t.loc, "bound it with time_limit(...) or a timed till(...)")
+    rounds: dict[Any, list[Seq]] = {}  # loop state -> the ways one round from it can go
+    for a in loops:
+        rounds.setdefault(a.result.key, []).append(Seq(a.node.items[a.result.index:]))
+    for rs in rounds.values():
+        for r in rs:
+            if min_ticks(r) == 0:
+                raise Timelock(f"{t.name} loops without taking time: it never lets a tick pass",
+                               t.loc, "make the loop wait for something (an event, a timer)")
+            if _has_messages_or_spawns(r):
+                raise Unsupported(f"{t.name} loops over sending, receiving or spawning with no "
+                                  "bound on its time: one round cannot stand for all of them",
+                                  t.loc, "bound it with time_limit(...) or a timed till(...)")
     out: list[Alt] = []
     for a in alts:
         if isinstance(a.result, _LoopAt):
             j = a.result.index
-            out.extend(Alt(Seq((*a.node.items[:j], Loop(r))), None, a.data) for r in rounds)
+            out.extend(Alt(Seq((*a.node.items[:j], Loop(r))), None, a.data)
+                       for r in rounds[a.result.key])
             continue
         out.append(a)
-        at = (a.visits or {}).get(key)
-        if at is not None and isinstance(a.node, Seq):
-            items = a.node.items
-            out.extend(Alt(Seq((*items[:at], Iter(r), *items[at:]), a.node.cut), a.result,
-                           a.data) for r in rounds)
+        if not isinstance(a.node, Seq):
+            continue
+        items = a.node.items
+        # more rounds at one loop state per alternative: each phase of a run with more rounds
+        # elsewhere too is still placed at its own time by some alternative (starts after a
+        # round are free), and rounds share nothing with parallel branches but timing
+        for key, at in (a.visits or {}).items():
+            for r in rounds.get(key, ()):
+                out.append(Alt(Seq((*items[:at], Iter(r), *items[at:]), a.node.cut), a.result,
+                               a.data))
     return out
 
 
@@ -722,6 +728,20 @@ def _scope(t: Task, ctx: LowerCtx) -> list[Alt]:
     return out
 
 
+def _named(t: Task, ctx: LowerCtx) -> list[Alt]:
+    name = str(t.data[0])
+    handlers: list[Any] = []
+    for h in t.args[1:]:
+        if h is None:
+            continue
+        for a in lower(h, ctx.within(None)):
+            if isinstance(a.result, Raised):
+                raise Unsupported(f"a handler of {name!r} can raise: not lowered yet", t.loc)
+            handlers.append(a.node)
+    return [Alt(Named(name, t.loc, a.node, tuple(handlers)), a.result, a.data)
+            for a in lower(t.args[0], ctx.within(None))]
+
+
 def _fail(t: Task, ctx: LowerCtx) -> list[Alt]:
     return [Alt(Seq(()), Raised(t.data))]
 
@@ -897,6 +917,9 @@ _OPS: dict[str, Any] = {
     "spawn": _spawn,
     "terminate": lambda t, ctx: [Alt(Terminate(str(t.data), t.loc), None)],
     "fail": _fail,
+    "named": _named,
+    "interrupt": lambda t, ctx: [Alt(Signal("interrupt", str(t.data), t.loc), None)],
+    "resume": lambda t, ctx: [Alt(Signal("resume", str(t.data), t.loc), None)],
     "catch": _catch,
     "bmap": _bmap,
     "till_b": _till_b,

@@ -137,11 +137,11 @@ patrol2_supervised = spec(
 # The verdicts `frob-check check` gives this spec (tests/checker checks them);
 # UNKNOWN says the checker cannot decide yet, with its reason in the report.
 EXPECTED = {
-    ('patrol2', 'no effector conflict'): 'UNKNOWN',
-    ('patrol2', 'no deadlock'): 'UNKNOWN',
-    ('patrol2', 'no timelock'): 'UNKNOWN',
+    ('patrol2', 'no effector conflict'): 'PROVEN',
+    ('patrol2', 'no deadlock'): 'PROVEN',
+    ('patrol2', 'no timelock'): 'PROVEN',
     ('patrol2', 'deadline 35s'): 'UNKNOWN',
-    ('patrol2_supervised', 'no effector conflict'): 'UNKNOWN',
+    ('patrol2_supervised', 'no effector conflict'): 'PROVEN',
     ('patrol2_supervised', 'no deadlock'): 'UNKNOWN',
-    ('patrol2_supervised', 'no timelock'): 'UNKNOWN',
+    ('patrol2_supervised', 'no timelock'): 'PROVEN',
 }
