@@ -30,6 +30,7 @@ from checker.ir import (
     Instant,
     Iter,
     Loop,
+    Maintain,
     Named,
     Phase,
     Race,
@@ -39,6 +40,7 @@ from checker.ir import (
     Spawn,
     Terminate,
 )
+from checker.ir import ends as _ends_ir
 from frob_spec.properties import Assumption, NotBefore, OccursWithin
 
 __all__ = ["Active", "Encoding", "encode", "executed", "overlap", "parallel", "NEVER"]
@@ -149,6 +151,8 @@ class _Encoder:
             return s
         if isinstance(n, Named):
             return self.named(n, s, cuts, branch)
+        if isinstance(n, Maintain):
+            return self.maintain(n, s, cuts, branch)
         if isinstance(n, Iter):
             k = self.var("round")
             self.add(k >= s)
@@ -299,6 +303,27 @@ class _Encoder:
         self.add(end >= s)
         return end
 
+    def maintain(self, n: Maintain, s: z3.ArithRef, cuts: list[tuple[z3.ArithRef, bool]],
+                 branch: Branch) -> z3.ArithRef | None:
+        """Over-approximated: the body as it runs when never frozen (exact among its own
+        parallel parts, whose clocks a freeze stops together), the body again shifted to
+        any later start (a freeze delays what follows it; a delayed phase lies within the
+        shifted copy), a restoring task at any time, and the end at some time after the
+        start (the end is unbounded: nothing says how often the condition fails)."""
+        self.walk(n.body, s, cuts, branch)
+        for part in (n.body, *n.restores):
+            k = self.var("maintain_at")
+            stop = self.var("maintain_stop")
+            self.add(k >= s)
+            self.add(stop >= k)
+            self.add(stop <= NEVER)
+            self.walk(part, k, [*cuts, (stop, False)], branch)
+        if not _ends_ir(n.body):
+            return None
+        end = self.var("maintain_end")
+        self.add(end >= s)
+        return end
+
     def terminates_of(self, name: str) -> list[tuple[z3.ArithRef, z3.BoolRef]]:
         return self.terminates.get(name, [])
 
@@ -381,6 +406,9 @@ def _interrupted(n: Any) -> set[str]:
         elif isinstance(x, Named):
             stack.append(x.body)
             stack.extend(x.handlers)
+        elif isinstance(x, Maintain):
+            stack.append(x.body)
+            stack.extend(x.restores)
     return out
 
 

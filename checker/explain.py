@@ -110,6 +110,7 @@ def _walk(n: Any) -> list[Any]:
         Instant,
         Iter,
         Loop,
+        Maintain,
         Named,
         Phase,
         Race,
@@ -134,6 +135,8 @@ def _walk(n: Any) -> list[Any]:
         return []
     if isinstance(n, Named):
         return [*_walk(n.body), *(x for h in n.handlers for x in _walk(h))]
+    if isinstance(n, Maintain):
+        return [*_walk(n.body), *(x for r in n.restores for x in _walk(r))]
     raise TypeError(n)
 
 

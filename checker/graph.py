@@ -114,6 +114,7 @@ class _Builder:
             Instant,
             Iter,
             Loop,
+            Maintain,
             Named,
             Phase,
             Race,
@@ -141,7 +142,7 @@ class _Builder:
             if f.entry is not None:
                 self.edge(nid, f.entry, "fork", f"spawn_{n.name}")
             return _Frag(nid, nid, True, [nid, *f.located])
-        if isinstance(n, Named):  # its body; the handlers run only when interrupted
+        if isinstance(n, (Named, Maintain)):  # the body; the others run only when called on
             return self.frag(n.body, alt, clock)
         if isinstance(n, Signal):
             nid = self.node(alt, "terminate", f"{n.kind} {n.name}", n.loc.line,

@@ -20,7 +20,7 @@ from typing import Any
 from frob_spec.source import SourceLoc
 
 __all__ = ["Phase", "Instant", "Seq", "Race", "Both", "Spawn", "Terminate", "Scope", "Loop",
-           "Iter", "Named", "Signal", "Node",
+           "Iter", "Named", "Maintain", "Signal", "Node",
            "Alt", "EndSource",
            "min_ticks", "ends"]
 
@@ -155,6 +155,16 @@ class Named:
 
 
 @dataclass(frozen=True, eq=False)
+class Maintain:
+    """PRS's ``maintain``: ``body`` runs, frozen whenever its condition fails while one way
+    of ``restore`` runs; the freezes fall at times the checker does not know."""
+
+    loc: SourceLoc
+    body: Any
+    restores: tuple[Any, ...]
+
+
+@dataclass(frozen=True, eq=False)
 class Signal:
     """``interrupt(name)`` or ``resume(name)``: takes no time."""
 
@@ -164,7 +174,7 @@ class Signal:
 
 
 Node = (Phase | Instant | Seq | Race | Both | Spawn | Terminate | Scope | Loop | Iter | Named
-        | Signal)
+        | Maintain | Signal)
 
 
 @dataclass
@@ -195,6 +205,9 @@ def spawns_in(n: Any) -> list[Spawn]:
         elif isinstance(x, Named):
             stack.append(x.body)
             stack.extend(x.handlers)
+        elif isinstance(x, Maintain):
+            stack.append(x.body)
+            stack.extend(x.restores)
     return out
 
 
@@ -218,7 +231,7 @@ def ends(n: Any) -> bool:
         return n.final
     if isinstance(n, (Iter, Signal)):
         return True
-    if isinstance(n, Named):
+    if isinstance(n, (Named, Maintain)):
         return ends(n.body)
     raise TypeError(n)
 
@@ -239,7 +252,7 @@ def min_ticks(n: Any) -> int:
         return 0
     if isinstance(n, Scope):
         return 0 if n.raised_by is not None else min_ticks(n.body)
-    if isinstance(n, (Loop, Iter, Named)):
+    if isinstance(n, (Loop, Iter, Named, Maintain)):
         return min_ticks(n.body)
     if isinstance(n, Signal):
         return 0

@@ -31,6 +31,7 @@ from checker.ir import (
     Instant,
     Iter,
     Loop,
+    Maintain,
     Named,
     Phase,
     Race,
@@ -742,6 +743,16 @@ def _named(t: Task, ctx: LowerCtx) -> list[Alt]:
             for a in lower(t.args[0], ctx.within(None))]
 
 
+def _maintain(t: Task, ctx: LowerCtx) -> list[Alt]:
+    restores = []
+    for a in lower(t.args[1], ctx.within(None)):
+        if isinstance(a.result, Raised):
+            raise Unsupported("a maintain's restoring task can raise: not lowered yet", t.loc)
+        restores.append(a.node)
+    return [Alt(Maintain(t.loc, a.node, tuple(restores)), a.result, a.data)
+            for a in lower(t.args[2], ctx.within(None))]
+
+
 def _fail(t: Task, ctx: LowerCtx) -> list[Alt]:
     return [Alt(Seq(()), Raised(t.data))]
 
@@ -846,7 +857,7 @@ def _has_messages_or_spawns(n: Any) -> bool:
     stack = [n]
     while stack:
         x = stack.pop()
-        if isinstance(x, (Spawn, Terminate, Scope)) or (
+        if isinstance(x, (Spawn, Terminate, Scope, Maintain)) or (
                 isinstance(x, (Instant, Phase)) and x.topic is not None):
             return True
         if isinstance(x, Seq):
@@ -918,6 +929,7 @@ _OPS: dict[str, Any] = {
     "terminate": lambda t, ctx: [Alt(Terminate(str(t.data), t.loc), None)],
     "fail": _fail,
     "named": _named,
+    "maintain": _maintain,
     "interrupt": lambda t, ctx: [Alt(Signal("interrupt", str(t.data), t.loc), None)],
     "resume": lambda t, ctx: [Alt(Signal("resume", str(t.data), t.loc), None)],
     "catch": _catch,

@@ -206,19 +206,24 @@ def test_explain_says_never_ends(tmp_path: Path, capsys: pytest.CaptureFixture[s
 def test_explain_unsupported_exits_2_naming_the_construct(
         tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     p = write_spec(tmp_path, """
-        from frob_spec import WHEELS, Controller, after, maintain, lift_t, spec, true_b
-        step = lift_t(Controller({WHEELS: (0.1, 0.1)}, name="w")).till(after(1))
-        s = spec(maintain(true_b(), step, step), name="endless")
+        from frob_spec import WHEELS, Controller, after, lift_t, spec, task
+        @task
+        def counting():
+            n = 0
+            while True:  # the counter changes: no state comes back, no bound on its time
+                n += 1
+                yield lift_t(Controller({WHEELS: (0.1, 0.1)}, name="w")).till(after(1))
+        s = spec(counting(), name="endless")
     """)
     assert main(["explain", f"{p}:endless"]) == 2
     out = capsys.readouterr().out
-    assert "cannot be lowered" in out and "maintain" in out and f"{p.name}:4:" in out
+    assert "cannot be lowered" in out and "no bound on its time" in out and f"{p.name}:" in out
     assert main(["explain", f"{p}:endless", "--json"]) == 2
     d = json.loads(capsys.readouterr().out)
-    assert d["lowered"] is False and "maintain" in d["unsupported"]["message"]
-    assert d["unsupported"]["line"] == 4
+    assert d["lowered"] is False and "no bound on its time" in d["unsupported"]["message"]
+    assert d["unsupported"]["line"] == 9  # the spec line that calls it
     assert main(["graph", f"{p}:endless", "--out", str(tmp_path / "g")]) == 2
-    assert "maintain" in capsys.readouterr().out
+    assert "no bound on its time" in capsys.readouterr().out
     assert not (tmp_path / "g").exists()
 
 

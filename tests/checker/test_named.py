@@ -53,3 +53,16 @@ def test_a_rival_of_an_interrupted_task_is_never_proven_safe(tmp_path: Path) -> 
              wait(after(1)).then(lambda _: interrupt("patrol"))
              .then(lambda _: lift_t(W).till(after(0.5))).then(lambda _: resume("patrol")))
     assert results(t, tmp_path)["no effector conflict"].verdict != "PROVEN"
+
+
+def test_maintain_over_approximates_its_freezes(tmp_path: Path) -> None:
+    from frob_spec import Battery, HeadingControl, maintain
+
+    charge = lift_t(CAM).till(after(1))  # the restoring task: the camera only, for the test
+    body = lift_t(HeadingControl.set_speed(0.2)).till(after(2))
+    t = maintain(Battery.level > 0.2, charge, body)
+    r = results(t, tmp_path, properties=[deadline(5, "d")])
+    assert r["no effector conflict"].verdict == "PROVEN"
+    assert r["d"].verdict != "PROVEN"  # how often the battery runs low is not bounded
+    rival = both(t, lift_t(CAM).till(after(0.5)))  # the restoring task may use the camera
+    assert results(rival, tmp_path)["no effector conflict"].verdict != "PROVEN"
