@@ -184,12 +184,14 @@ def _sensor_names(e: Event) -> set[str]:
 
 
 class _Never:
+    """The decider of stand-ins that must not be branched on (an event's raw value)."""
+
     def decide(self) -> bool:
         raise _Abandon
 
 
 class _Abandon(Exception):
-    pass
+    """The replay branched on a value it cannot fork on: this path cannot be lowered."""
 
 
 _NO_DECIDER = _Never()
