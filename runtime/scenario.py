@@ -57,7 +57,7 @@ import math
 import os
 import re
 import tomllib
-from collections.abc import Iterable, Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Protocol
@@ -182,13 +182,14 @@ class WorldAction:
 
 
 class _NamedWorld(Protocol):
-    """What a scenario checks its names against: the world's doors and movable objects."""
+    """What a scenario checks its names against: the world's doors and movable objects
+    (:class:`runtime.world.World` is one)."""
 
     @property
-    def door_names(self) -> Iterable[str]: ...
+    def doors(self) -> Sequence[Any]: ...
 
     @property
-    def object_names(self) -> Iterable[str]: ...
+    def objects(self) -> Sequence[Any]: ...
 
 
 # ---------------------------------------------------------------------------
@@ -235,8 +236,7 @@ class Scenario:
 
     def __post_init__(self) -> None:
         if not (isinstance(self.dt, int | float) and math.isfinite(self.dt) and self.dt > 0):
-            raise ScenarioError(f"dt must be a positive number of seconds, got {self.dt!r}",
-                                SourceLoc(self.path, 0))
+            raise _fail(self.path, "", f"dt must be a positive number of seconds, got {self.dt!r}")
         self._schedule()
 
     def _schedule(self) -> None:
@@ -278,8 +278,7 @@ class Scenario:
         object.__setattr__(self, "_spans", tuple(spans))
 
     def _error(self, entry: str, message: str, hint: str | None = None) -> ScenarioError:
-        return ScenarioError(f"{entry}: {message}", SourceLoc(self.path, _entry_line(self.path,
-                                                                                     entry)), hint)
+        return _fail(self.path, entry, message, hint)
 
     def with_dt(self, dt: float) -> Scenario:
         """The same entries scheduled at tick length ``dt``."""
@@ -315,7 +314,8 @@ class Scenario:
         ScenarioError
             Naming the entry, the unknown name and the names the world has.
         """
-        known = {"door": sorted(world.door_names), "object": sorted(world.object_names)}
+        known = {"door": sorted(d.name for d in world.doors),
+                 "object": sorted(o.name for o in world.objects)}
         for a in self.actions:
             kind = _NAME_KIND.get(a.action)
             if kind is None:
@@ -354,23 +354,22 @@ def load_scenario(path: str | os.PathLike[str], *, dt: float = 0.01,
     """
     name = os.fspath(path)
     p = Path(name)
-    where = SourceLoc(name, 0)
     try:
         raw = p.read_bytes()
     except OSError as e:
-        raise ScenarioError(f"cannot read scenario file: {e.strerror or e}", where) from e
+        raise _fail(name, "", f"cannot read scenario file: {e.strerror or e}") from e
     if p.suffix == ".toml":
         try:
             data: Any = tomllib.loads(raw.decode("utf-8"))
         except (UnicodeDecodeError, tomllib.TOMLDecodeError) as e:
-            raise ScenarioError(f"not valid TOML: {e}", where) from None
+            raise _fail(name, "", f"not valid TOML: {e}") from None
     elif p.suffix == ".json":
         try:
             data = json.loads(raw, object_pairs_hook=_no_duplicate_keys)
         except ValueError as e:
-            raise ScenarioError(f"not valid JSON: {e}", where) from None
+            raise _fail(name, "", f"not valid JSON: {e}") from None
     else:
-        raise ScenarioError(f"a scenario file ends in .toml or .json, not {p.suffix!r}", where)
+        raise _fail(name, "", f"a scenario file ends in .toml or .json, not {p.suffix!r}")
     scenario = parse_scenario(data, path=name, dt=dt)
     if world is not None:
         scenario.check_world(world)
@@ -404,8 +403,13 @@ def parse_scenario(data: Any, *, path: str = "<scenario>", dt: float = 0.01) -> 
 
 
 def _fail(path: str, entry: str, message: str, hint: str | None = None) -> ScenarioError:
-    return ScenarioError(f"{entry}: {message}" if entry else message,
-                         SourceLoc(path, _entry_line(path, entry)), hint)
+    """``file:line: entry: message`` when the entry's line is known, else ``file: entry: ...``
+    (the form world files use)."""
+    text = f"{entry}: {message}" if entry else message
+    line = _entry_line(path, entry)
+    if line:
+        return ScenarioError(text, SourceLoc(path, line), hint)
+    return ScenarioError(f"{path}: {text}", None, hint)
 
 
 def _check_schema(data: Any, path: str) -> None:

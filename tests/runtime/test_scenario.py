@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -65,9 +66,14 @@ y = 2.5
 """
 
 
+@dataclass
+class _Named:
+    name: str
+
+
 class _World:
-    door_names = ("lab", "office")
-    object_names = ("cup",)
+    doors = (_Named("office"), _Named("lab"))
+    objects = (_Named("cup"),)
 
 
 def write(tmp_path: Path, text: str, name: str = "s.toml") -> Path:
