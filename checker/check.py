@@ -25,12 +25,22 @@ from checker.certificate import recheck, script, write_atomically
 from checker.encode import NEVER, Active, Encoding, encode, overlap, parallel
 from checker.ir import Alt, Phase
 from checker.lower import LowerCtx, Timelock, Unsupported, lower
+from checker.predicate import Translation, translate
 from checker.result import Result
 from checker.witness import replay, write_counterexample
 from frob_spec.errors import InstantaneousLoopError, SpecError
 from frob_spec.evaluator import Evaluator, Step
 from frob_spec.explore import requirements
-from frob_spec.properties import AtMost, Deadline, MinSeparation, NotBefore, OccursWithin, Spec
+from frob_spec.properties import (
+    Always,
+    AtMost,
+    Deadline,
+    MinSeparation,
+    Never,
+    NotBefore,
+    OccursWithin,
+    Spec,
+)
 from frob_spec.task import Task
 
 __all__ = ["CheckOptions", "check_spec"]
@@ -125,7 +135,8 @@ class _Checker:
                            source, engine="z3-structural", certificate=str(path))
 
     def confirm(self, name: str, kind: str, model: _Model, enc: Encoding, horizon: int,
-                violated: Any, t0: float, source: Any, what: str) -> Result:
+                violated: Any, t0: float, source: Any, what: str,
+                readings: dict[int, dict[str, Any]] | None = None, why: str = "") -> Result:
         events = _events(model, enc)
         witness = _witness(model, enc, self.opts.dt)
         broken = _breaks(events, self.spec.assumptions, self.opts.dt)
@@ -134,7 +145,7 @@ class _Checker:
                                f"environment the assumptions exclude ({broken})", t0, source,
                                engine="z3-structural", details={"witness": witness,
                                                                 "events": events})
-        rep = replay(self.spec, events, horizon, self.opts.dt, violated)
+        rep = replay(self.spec, events, horizon, self.opts.dt, violated, readings)
         if rep.reproduced:
             path = self.dir / f"{_slug(name)}.cex.jsonl"
             write_counterexample(path, self.spec, self.opts.dt, rep.steps, what)
@@ -149,7 +160,7 @@ class _Checker:
         data = " (the alternative depends on data the checker does not track)" if enc.alt.data \
             else ""
         return self.result(name, kind, "UNKNOWN", f"a candidate counterexample was not confirmed"
-                           f"{data}: {rep.why}", t0, source, engine="z3-structural+replay",
+                           f"{data}{why}: {rep.why}", t0, source, engine="z3-structural+replay",
                            details={"witness": witness, "events": events})
 
     # -- properties -------------------------------------------------------------------------------
@@ -299,6 +310,41 @@ class _Checker:
         return self.result(p.name, "deadline", "UNKNOWN", "the solver's model matched no case",
                            t0, p.loc)
 
+    def state_property(self, p: Always | Never, encs: list[Encoding]) -> Result:
+        """``always`` / ``never_``: no tick of any run (from the start to the task's end)
+        on which the predicate is false / true."""
+        t0 = time.perf_counter()
+        self.until = t0 + self.opts.timeout
+        cases: list[tuple[Encoding, z3.ArithRef, Translation, z3.BoolRef]] = []
+        for e in encs:
+            at = z3.Int(f"at!{e.index}")
+            tr = translate(p.predicate, e, at, f"p{e.index}")
+            bad = tr.formula if isinstance(p, Never) else z3.Not(tr.formula)
+            within = [at >= 0] + ([at <= e.end] if e.end is not None else [])
+            cases.append((e, at, tr, z3.And(e.formula(), *within, bad)))
+        free = sorted({f for _, _, tr, _ in cases for f in tr.free})
+        hedge = f" (taking {', '.join(free)} as any value)" if free else ""
+        comment = (f"{self.spec.name}: on no tick of any run is {p.describe()!r} broken{hedge}")
+        model = self.prove(p.name, p.kind, z3.Or(*[c for *_, c in cases]), comment, t0, p.loc,
+                           encs)
+        if isinstance(model, Result):
+            if free:
+                model.details["free"] = free
+            return model
+        for e, at, tr, c in cases:
+            if z3.is_true(model.eval(c)):
+                k = _eval(model, at)
+                readings = {k: {name: _real_value(model, r) for name, r in tr.sensors.items()}}
+                why = (f" (the predicate reads {', '.join(free)}, which the checker does not "
+                       "track)") if free else ""
+                broken = "its predicate holds" if isinstance(p, Never) else \
+                    "its predicate is false"
+                return self.confirm(p.name, p.kind, model, e, k + 1,
+                                    lambda s: p.name in s.violations, t0, p.loc,
+                                    f"{p.kind} {p.name!r} is broken: {broken}", readings, why)
+        return self.result(p.name, p.kind, "UNKNOWN", "the solver's model matched no case",
+                           t0, p.loc)
+
     def idle_limits(self, encs: list[Encoding], limits: dict[Any, list[Phase]]
                     ) -> list[dict[str, Any]]:
         """Time limits that can never fire: in no possible run does the limit end its race."""
@@ -360,6 +406,13 @@ class _Model:
 def _eval(model: _Model, x: z3.ArithRef) -> int:
     v = model.eval(x)
     return v.as_long() if z3.is_int_value(v) else 0
+
+
+def _real_value(model: _Model, x: z3.ArithRef) -> float:
+    v = model.eval(x)
+    if z3.is_rational_value(v):
+        return float(v.numerator_as_long()) / float(v.denominator_as_long())
+    return 0.0  # unconstrained by the model: any reading does
 
 
 def _events(model: _Model, enc: Encoding) -> dict[str, list[int]]:
@@ -451,8 +504,10 @@ def check_spec(spec: Spec, module: str, opts: CheckOptions) -> list[Result]:
     for p in spec.properties:
         if isinstance(p, Deadline):
             out.append(c.deadline(p, encs))
+        elif isinstance(p, (Always, Never)):
+            out.append(c.state_property(p, encs))
         else:
-            out.append(c.result(p.name, p.kind, "UNKNOWN", f"{p.kind} properties are not checked "
-                                "yet (the evaluator monitors them at run time)", t0, p.loc))
+            out.append(c.result(p.name, p.kind, "UNKNOWN", f"{p.kind} properties are not checked",
+                                t0, p.loc))
     return out
 

@@ -40,11 +40,14 @@ QUIET_WORLD: dict[str, Any] = {"sonars": (10.0,) * 8, "targets": (), "ball": Non
 
 
 def replay(spec: Spec, events: dict[str, list[int]], ticks: int, dt: float,
-           violated: Callable[[Step], bool]) -> Replay:
-    """Run ``spec`` for up to ``ticks`` with ``events`` (name -> ticks it occurs at)."""
+           violated: Callable[[Step], bool],
+           readings: dict[int, dict[str, Any]] | None = None) -> Replay:
+    """Run ``spec`` for up to ``ticks`` with ``events`` (name -> ticks it occurs at) and
+    ``readings`` (tick -> sensor values that override the robot's on that tick); the
+    spec's ``always`` / ``never_`` monitors run, so a step's violations can be looked at."""
     robot = KinematicRobot(dt=dt)
-    ev = Evaluator(spec.task, dt=dt)
-    at: dict[int, dict[str, Any]] = {}
+    ev = Evaluator(spec.task, dt=dt, monitors=spec.monitors())
+    at: dict[int, dict[str, Any]] = {k: dict(v) for k, v in (readings or {}).items()}
     for name, ts in events.items():
         for t in ts:
             at.setdefault(t, {})[name] = True

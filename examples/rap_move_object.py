@@ -26,6 +26,9 @@ from __future__ import annotations
 from typing import Any
 
 from frob_spec import (
+    GRIPPER,
+    HEADING,
+    SPEED,
     Gripper,
     GripperState,
     HeadingControl,
@@ -36,6 +39,7 @@ from frob_spec import (
     TaskException,
     after,
     catch,
+    commanding,
     db,
     db_set,
     deadline,
@@ -43,6 +47,7 @@ from frob_spec import (
     holds,
     is_running,
     mk_task,
+    never_,
     say,
     scope,
     snapshot_now,
@@ -145,14 +150,18 @@ def deliver(container: tuple[float, float]) -> Task:
 
 ROBOT = Robot("pioneer", [Odometry, HeadingControl, Gripper, GripperState, Speaker])
 
+# grasping or letting go while the base is driving would drop or drag the object
+GRIP_STANDING = never_(commanding(GRIPPER) & (commanding(HEADING) | commanding(SPEED)),
+                       "the gripper acts only while the base stands")
+
 move_object_spec = spec(
     move_object(CONTAINER), name="move_object", robot=ROBOT,
-    properties=[deadline(15)],
+    properties=[deadline(15), GRIP_STANDING],
     description="pick up, carry to the container and drop off, monitoring the hand; "
                 "fails with LostObject if the gripper loses the object")
 
 deliver_spec = spec(
-    deliver(CONTAINER), name="deliver", robot=ROBOT, properties=[deadline(15)],
+    deliver(CONTAINER), name="deliver", robot=ROBOT, properties=[deadline(15), GRIP_STANDING],
     description="move_object, saying so when the object is lost")
 
 drop_off_spec = spec(
@@ -162,6 +171,8 @@ drop_off_spec = spec(
 # The verdicts `frob-check check` gives this spec (tests/checker checks them);
 # UNKNOWN says the checker cannot decide yet, with its reason in the report.
 EXPECTED = {
+    ("move_object", "the gripper acts only while the base stands"): "PROVEN",
+    ("deliver", "the gripper acts only while the base stands"): "PROVEN",
     ('move_object', 'no effector conflict'): 'PROVEN',
     ('move_object', 'no deadlock'): 'PROVEN',
     ('move_object', 'no timelock'): 'PROVEN',

@@ -92,6 +92,7 @@ from frob_spec.properties import (
     always,
     at_most,
     commanded,
+    commanding,
     deadline,
     min_separation,
     never_,
@@ -172,8 +173,8 @@ __all__ = [
     # arbitration (sec. 4.3, 4.4)
     "Stimulus", "with_priority", "subsumes", "Situation", "situation", "vote",
     # properties and assumptions
-    "Spec", "spec", "deadline", "always", "never_", "commanded", "at_most", "not_before",
-    "min_separation", "occurs_within",
+    "Spec", "spec", "deadline", "always", "never_", "commanded", "commanding", "at_most",
+    "not_before", "min_separation", "occurs_within",
     # the reference semantics
     "Evaluator", "Step", "ActiveTask", "Conflict", "ConflictError", "Scripted", "sample", "run",
     "Requirements", "requirements",

@@ -345,6 +345,16 @@ class _Commanded:
         return self.c.outputs.get(self.name, self.default)
 
 
+class _Commanding:
+    __slots__ = ("c", "name")
+
+    def __init__(self, c: Ctx, name: str) -> None:
+        self.c, self.name = c, name
+
+    def get(self) -> bool:
+        return self.name in self.c.outputs
+
+
 class _Fix(_R):
     """A behavior defined in terms of itself; its self-reference sees the last tick."""
 
@@ -691,6 +701,7 @@ _BEHAVIOR_OPS: dict[str, Callable[[Instantiation, Any], Any]] = {
     "db": lambda i, b: _Db(i.c, b.data[0], b.data[1]),
     "status": lambda i, b: _Status(i.c, b.data),
     "commanded": lambda i, b: _Commanded(i.c, b.data[0], b.data[1]),
+    "commanding": lambda i, b: _Commanding(i.c, b.data),
     "observe": lambda i, b: _Observe(b.data),
     "fix": _fix,
 }

@@ -42,6 +42,7 @@ __all__ = [
     "min_separation",
     "occurs_within",
     "commanded",
+    "commanding",
     "Spec",
     "spec",
 ]
@@ -132,6 +133,18 @@ def commanded(effector: Effector, default: Any = None) -> Behavior:
     if not isinstance(effector, Effector):
         raise SpecTypeError(f"commanded() needs an effector, got {effector!r}", loc)
     return Behavior("commanded", (), (effector.name, default), loc)
+
+
+def commanding(effector: Effector) -> Behavior:
+    """Whether some active task writes ``effector`` at this tick (after arbitration).
+
+    Unlike ``commanded(e) != None`` this does not depend on the value written, so
+    the checker can decide it from which tasks are active.
+    """
+    loc = caller_loc()
+    if not isinstance(effector, Effector):
+        raise SpecTypeError(f"commanding() needs an effector, got {effector!r}", loc)
+    return Behavior("commanding", (), effector.name, loc)
 
 
 # -- assumptions -----------------------------------------------------------------------
