@@ -5,9 +5,13 @@ A trace file holds one JSON object per line:
 * first a ``header`` record: the format name and version, the task that was run
   (module, name, file and line), its parameters, the hash of the spec, the tick
   period ``dt``, the robot (name, sensors, effectors) and the version of the tool;
+  a run in a simulated world adds, optionally, the ``world`` and ``scenario``
+  files it ran with and the ``seed``;
 * then one ``tick`` record per tick, with consecutive tick numbers: the inputs
   read, the outputs written, the events, the active tasks, the effector
   conflicts, and the status (``running``, ``done`` or ``failed``) and result;
+  optionally ``world``, the simulated plant's physical state at the tick
+  (the robot's ``pose``, speeds, sonar hits, objects);
 * last an ``end`` record: how many ticks there were, the final status (``done``,
   ``failed`` or ``stopped``), the result and why the run ended. Its presence
   marks the trace complete; a trace without it was cut short.
@@ -96,6 +100,8 @@ _DUMP_OPTIONS: dict[str, Any] = {
 _HEADER_KEYS = frozenset(
     {"type", "format", "version", "spec", "parameters", "spec_hash", "dt", "robot", "tool_version"}
 )
+# optional: what a physics run adds (the world and scenario files, the seed)
+_HEADER_OPTIONAL = frozenset({"world", "scenario", "seed"})
 _TICK_KEYS = frozenset(
     {
         "type",
@@ -110,6 +116,8 @@ _TICK_KEYS = frozenset(
         "result",
     }
 )
+# optional: the plant's physical state when the tick's inputs were read (a physics run)
+_TICK_OPTIONAL = frozenset({"world"})
 _END_KEYS = frozenset({"type", "ticks", "status", "result", "reason"})
 _ACTIVE_KEYS = frozenset({"path", "task", "file", "line", "branch"})
 _CONFLICT_KEYS = frozenset({"effector", "writers", "chosen"})
@@ -337,8 +345,10 @@ def _is_number(x: object) -> bool:
 
 
 def _tick_problem(rec: dict[str, JsonValue]) -> str | None:
-    if rec.keys() != _TICK_KEYS:
-        return _keys_problem("the tick record", rec, _TICK_KEYS)
+    if rec.keys() != _TICK_KEYS and not _TICK_KEYS <= rec.keys() <= _TICK_KEYS | _TICK_OPTIONAL:
+        return _keys_problem("the tick record", rec, _TICK_KEYS, _TICK_OPTIONAL)
+    if "world" in rec and type(rec["world"]) is not dict:
+        return f"'world' must be an object, not {_type_name(rec['world'])}"
     if rec["type"] != "tick":
         return f"a tick record has type 'tick', not {rec['type']!r}"
     tick = rec["tick"]
@@ -376,11 +386,12 @@ def _tick_problem(rec: dict[str, JsonValue]) -> str | None:
     return None
 
 
-def _keys_problem(what: str, got: object, want: frozenset[str]) -> str:
+def _keys_problem(what: str, got: object, want: frozenset[str],
+                  optional: frozenset[str] = frozenset()) -> str:
     if not isinstance(got, dict):
         return f"{what} must be an object, not {_type_name(got)}"
     missing = sorted(want - got.keys())
-    extra = sorted(got.keys() - want)
+    extra = sorted(got.keys() - want - optional)
     parts = []
     if missing:
         parts.append(f"lacks {', '.join(missing)}")
@@ -436,9 +447,11 @@ class TraceWriter:
                 loc=SourceLoc(self.path, 1),
             )
         problem = _schema_problem(record)
-        if problem is not None or record.keys() != _HEADER_KEYS:
+        known = _HEADER_KEYS | _HEADER_OPTIONAL
+        if problem is not None or not _HEADER_KEYS <= record.keys() <= known:
+            keys = _keys_problem("the header", record, _HEADER_KEYS, _HEADER_OPTIONAL)
             raise TraceError(
-                f"bad trace header: {problem or _keys_problem('the header', record, _HEADER_KEYS)}",
+                f"bad trace header: {problem or keys}",
                 loc=SourceLoc(self.path, 1),
             )
         self.header: dict[str, JsonValue] = record
