@@ -193,6 +193,7 @@ class Camera:
         self.space = space
         self.half_fov = params.camera_fov / 2.0
         self.range = params.camera_range
+        self.near = params.radius  # nearer than this a thing is under the robot: any bearing
         self.on = True
         self.failed = False
 
@@ -206,7 +207,7 @@ class Camera:
         if d > self.range:
             return None
         b = angle_diff(math.degrees(math.atan2(py - y, px - x)), heading) if d > 0 else 0.0
-        if abs(b) > self.half_fov:
+        if abs(b) > self.half_fov and d > self.near:
             return None
         if d > 0 and self.space.segment_query_first((x, y), (px, py), 0.0,
                                                     OCCLUSION_FILTER) is not None:
