@@ -11,7 +11,9 @@ Exit codes (the same for every subcommand):
 
 Subcommands: ``list`` (what the specs need and declare), ``check`` (prove or
 refute their properties), ``explain`` (each phase's dwell-time contract and where
-it came from) and ``graph`` (the lowered automaton as DOT, and SVG with Graphviz).
+it came from), ``graph`` (the lowered automaton as DOT, and SVG with Graphviz) and
+``run`` (execute one spec in a physics world: 0 the task ended done, 1 it failed,
+faulted or conflicted, 2 the duration limit came first).
 Errors a user can cause are printed as ``error: file:line: message`` with a hint,
 never as a traceback.
 """
@@ -81,9 +83,11 @@ def _parser() -> argparse.ArgumentParser:
                     help="compare with each module's recorded EXPECTED verdicts: exit 0 if all "
                          "match, 1 if any differs")
     from checker import explain, graph  # light: they import the lowering only when run
+    from checker import run as run_command  # light: it imports the runtime only when run
 
     explain.add_parser(sub)
     graph.add_parser(sub)
+    run_command.add_parser(sub)
     return p
 
 
@@ -187,7 +191,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help()
         return EXIT_ERROR
     try:
-        if args.command in ("explain", "graph"):
+        if args.command in ("explain", "graph", "run"):
             return int(args.run(args))
         return _cmd_check(args) if args.command == "check" else _cmd_list(args)
     except FrobError as e:

@@ -1,0 +1,148 @@
+"""``frob-check run SPEC[:TASK] --world W``: run one spec on the physics runtime.
+
+Prints how the run ended, the task's result, the simulated duration and ticks, the
+effector conflicts and the real-time factor; writes the trace and the pictures when
+asked. Exit codes, as for the other subcommands: 0 the task ended done; 1 it failed,
+the plant faulted or (under ``--policy error``) two writers hit one effector; 2 the
+duration limit came first, so nothing was decided; 3 a usage, spec, world or
+scenario error.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from typing import Any
+
+from frob_spec.errors import SpecError
+
+__all__ = ["add_parser", "run", "exit_code", "DEFAULT_DURATION"]
+
+EXIT_OK = 0
+EXIT_FAILED = 1
+EXIT_UNDECIDED = 2
+
+DEFAULT_DURATION = 300.0
+"""Simulated seconds a run lasts at most unless ``--duration`` says otherwise."""
+
+
+def add_parser(sub: Any) -> None:
+    """Register ``run`` with the CLI's subparsers."""
+    rp = sub.add_parser(
+        "run", help="run a spec in a physics world and record what happened",
+        description="Run one spec on the pymunk runtime in a world, optionally with a scenario "
+                    "of scripted events, and print how it ended. Exit 0 if the task ended done, "
+                    "1 if it failed, faulted or conflicted, 2 if the duration limit came first, "
+                    "3 for a usage, spec, world or scenario error.")
+    rp.add_argument("target", metavar="SPEC[:TASK]",
+                    help="a spec file and a spec name in it (the name may be left out when "
+                         "the file declares one spec)")
+    rp.add_argument("--world", metavar="W", required=True, help="the world file (.toml or .json)")
+    rp.add_argument("--scenario", metavar="S", help="a scenario file (.toml or .json)")
+    rp.add_argument("--duration", metavar="T", type=float, default=DEFAULT_DURATION,
+                    help=f"stop after T simulated seconds (default {DEFAULT_DURATION:g})")
+    rp.add_argument("--seed", metavar="N", type=int, default=0,
+                    help="seed of the sensor noise (default 0)")
+    rp.add_argument("--dt", metavar="DT", type=float, default=0.01,
+                    help="the tick in seconds (default 0.01)")
+    rp.add_argument("--trace", metavar="FILE", help="write the trace (JSON Lines) to FILE")
+    rp.add_argument("--plot", metavar="FILE", help="draw the trajectory over the world (PNG)")
+    rp.add_argument("--timeline", metavar="FILE",
+                    help="draw the active tasks, effector claims and events over time (PNG)")
+    rp.add_argument("--policy", choices=("error", "first", "last"), default="error",
+                    help="on two writers of one effector: stop (error, default), or keep the "
+                         "first or the last writer and go on")
+    rp.add_argument("--realtime", action="store_true",
+                    help="pace the run to the wall clock instead of running as fast as it can")
+    rp.set_defaults(run=run)
+
+
+def exit_code(ending: str) -> int:
+    """The exit code for a run's ending."""
+    if ending == "done":
+        return EXIT_OK
+    if ending == "duration":
+        return EXIT_UNDECIDED
+    return EXIT_FAILED
+
+
+def run(args: argparse.Namespace) -> int:
+    """The ``run`` command; returns the exit code."""
+    from checker.explain import resolve
+
+    for name in ("dt", "duration"):
+        v = getattr(args, name)
+        if not (math.isfinite(v) and (v > 0 if name == "dt" else v >= 0)):
+            raise SpecError(f"--{name} must be a {'positive' if name == 'dt' else 'non-negative'}"
+                            f" finite number of seconds, got {v:g}")
+    spec = resolve(args.target)
+    from runtime.executor import run as execute
+    from runtime.world import load_world
+
+    world = load_world(args.world)
+    result = execute(spec, world, args.scenario, dt=args.dt, duration=args.duration,
+                     seed=args.seed, trace=args.trace, conflict_policy=args.policy,
+                     realtime=args.realtime, keep_steps=bool(args.plot or args.timeline))
+    pictures: list[tuple[str, str]] = []
+    if args.plot or args.timeline:
+        from frob_spec.trace import read_trace
+        from runtime.plots import plot_timeline, plot_trajectory
+
+        trace = result.trace if result.trace is not None else read_trace(args.trace)
+        if args.plot:
+            plot_trajectory(trace, world, args.plot)
+            pictures.append(("plot", args.plot))
+        if args.timeline:
+            plot_timeline(trace, args.timeline)
+            pictures.append(("timeline", args.timeline))
+    _summary(args, spec.name, result, pictures)
+    return exit_code(result.ending)
+
+
+def _summary(args: argparse.Namespace, name: str, r: Any, pictures: list[tuple[str, str]]
+             ) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    style = {"done": "green", "duration": "yellow"}.get(r.ending, "red")
+    console = Console(highlight=False, soft_wrap=True)
+    console.print(f"run [bold]{name}[/bold] in {args.world}"
+                  + (f" with {args.scenario}" if args.scenario else "")
+                  + f" (seed {args.seed}, dt {args.dt:g} s)")
+    grid = Table.grid(padding=(0, 2))
+    grid.add_column(style="bold")
+    grid.add_column()
+    # the reason starts with the ending's name, shown in colour before it
+    detail = r.reason.split(": ", 1)[1] if r.reason.startswith(f"{r.ending}: ") else r.reason
+    grid.add_row("ended", f"[{style}]{r.ending}[/{style}]  {_escape(detail)}")
+    grid.add_row("result", _escape(repr(r.result)))
+    factor = "inf" if math.isinf(r.realtime_factor) else f"{r.realtime_factor:,.0f}"
+    grid.add_row("duration", f"{r.duration:.2f} s simulated in {r.ticks} ticks, "
+                             f"{r.wall_seconds:.2f} s wall ({factor}x real time)")
+    if r.conflicts:
+        tick, c = r.first_conflict
+        grid.add_row("conflicts", f"[red]{r.conflicts} tick(s)[/red], first at tick {tick}: "
+                                  f"{_escape(c.effector)} written by "
+                                  + _escape(" and ".join(c.writers)))
+    else:
+        grid.add_row("conflicts", "none")
+    for monitor, tick in sorted(r.violations.items()):
+        grid.add_row("violated", f"[red]{_escape(monitor)}[/red] from tick {tick}")
+    if args.trace:
+        grid.add_row("trace", _escape(args.trace))
+    for kind, path in pictures:
+        grid.add_row(kind, _escape(path))
+    console.print(grid)
+
+
+def _escape(text: str) -> str:
+    from rich.markup import escape
+
+    return escape(text)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    from checker.cli import main
+
+    sys.exit(main(["run", *sys.argv[1:]]))
