@@ -349,7 +349,8 @@ class _Loop:
                 self.live(step, snap or {})
             if ev.done:
                 self.ending = "done" if ev.status == "done" else "failed"
-                self.reason = f"{self.ending}: the task {ev.status} at t = {t:g} s"
+                self.reason = (f"done: the task finished at t = {t:g} s" if ev.status == "done"
+                               else f"failed: the task failed at t = {t:g} s")
                 return
             if step.conflicts and self.policy == "error":
                 c = step.conflicts[0]

@@ -380,7 +380,7 @@ def plot_trajectory(trace: TraceLike, world: World, path: str | os.PathLike[str]
     fig, ax = _figure(7.0, 7.0)
     _draw_world(ax, world)
     if data.sonar_hits:
-        ax.scatter([h[0] for h in data.sonar_hits], [h[1] for h in data.sonar_hits], s=2,
+        ax.scatter([h[0] for h in data.sonar_hits], [h[1] for h in data.sonar_hits], s=5,
                    color="tab:cyan", alpha=0.5, zorder=4, label="sonar hits", linewidths=0)
     if data.xs:
         ax.plot(data.xs, data.ys, color="tab:blue", linewidth=1.2, zorder=5, label="path")

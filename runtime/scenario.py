@@ -13,8 +13,9 @@ with three lists of timed entries:
     (``until`` left out: to the end of the run), e.g. ``front = 0.3`` from 2 s to 3 s.
 ``actions``
     world changes the plant performs (:meth:`runtime.plant.PhysicsPlant.act`):
-    ``open_door`` / ``close_door`` (``name``), ``remove`` (``name``), ``place``
-    (``name``, ``x``, ``y``), ``camera_fail`` and ``stick`` (``on``).
+    ``open_door`` / ``close_door`` (``name`` of a door), ``remove`` (``name`` of an
+    object or target), ``place`` (``name``, ``x``, ``y``), ``camera_fail`` and
+    ``stick`` (``on``).
 
 For example::
 
@@ -93,6 +94,7 @@ ACTIONS: Mapping[str, Mapping[str, type]] = {
 """The world actions and the arguments each takes (passed to ``plant.act`` as keywords)."""
 
 # which kind of world name each action's ``name`` must be
+# (targets count as objects: a landmark can be removed or moved too)
 _NAME_KIND = {"open_door": "door", "close_door": "door", "remove": "object", "place": "object"}
 
 _EVENTS = event_input_names()
@@ -182,14 +184,17 @@ class WorldAction:
 
 
 class _NamedWorld(Protocol):
-    """What a scenario checks its names against: the world's doors and movable objects
-    (:class:`runtime.world.World` is one)."""
+    """What a scenario checks its names against: the world's doors, movable objects and
+    targets (:class:`runtime.world.World` is one)."""
 
     @property
     def doors(self) -> Sequence[Any]: ...
 
     @property
     def objects(self) -> Sequence[Any]: ...
+
+    @property
+    def targets(self) -> Sequence[Any]: ...
 
 
 # ---------------------------------------------------------------------------
@@ -315,7 +320,8 @@ class Scenario:
             Naming the entry, the unknown name and the names the world has.
         """
         known = {"door": sorted(d.name for d in world.doors),
-                 "object": sorted(o.name for o in world.objects)}
+                 "object": sorted([*(o.name for o in world.objects),
+                                   *(t.name for t in world.targets)])}
         for a in self.actions:
             kind = _NAME_KIND.get(a.action)
             if kind is None:

@@ -74,6 +74,7 @@ class _Named:
 class _World:
     doors = (_Named("office"), _Named("lab"))
     objects = (_Named("cup"),)
+    targets = (_Named("flag"),)
 
 
 def write(tmp_path: Path, text: str, name: str = "s.toml") -> Path:
@@ -228,6 +229,13 @@ def test_unknown_world_names_are_refused(tmp_path: Path) -> None:
     load_scenario(p)  # fine without a world to check against
     with pytest.raises(ScenarioError, match=r"door 'garage'.*\n.*lab, office"):
         load_scenario(p, world=_World())
+    moved = parse_scenario({"version": 1, "actions": [
+        {"time": 1, "action": "place", "name": "flag", "x": 0, "y": 0},
+        {"time": 2, "action": "remove", "name": "cup"}]})
+    moved.check_world(_World())  # objects and targets may be moved and removed
+    with pytest.raises(ScenarioError, match=r"object 'lab'.*\n.*cup, flag"):
+        parse_scenario({"version": 1, "actions": [
+            {"time": 1, "action": "remove", "name": "lab"}]}).check_world(_World())
 
 
 def test_files_that_cannot_be_read_or_parsed(tmp_path: Path) -> None:
