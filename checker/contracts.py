@@ -20,6 +20,26 @@ The derivation, for a loop that drives an error ``e`` to a tolerance:
   end faster than the linear model would be, the upper limit makes the start
   slower; the sum of the phases is exact for the continuous loop).
 
+Acceleration phase (optional; a plant whose speed cannot jump, such as the
+physics robot of :mod:`runtime`): with ``accel`` (m/s^2) and ``turn_accel``
+(deg/s^2) given, the plant changes its speed / turn rate by at most that much
+per second; without them (the default) the plant follows every command at once,
+as the kinematic robot does.
+
+* ``move`` and ``goto_point``'s drive: the plant reaches the commanded speed
+  within ``upper / accel`` of the start; from then on it follows the speed law,
+  whose own slowing down ``k * upper`` must not exceed ``accel`` (otherwise no
+  bound). The remaining error is then at most the initial one, so
+  ``upper / accel`` is added to ``hi``.
+* the heading loop of such a plant brakes at ``turn_accel / 2``:
+  ``w = min(rate, k e, sqrt(turn_accel * e))``. Spinning up costs at most
+  ``rate / turn_accel``; the braking curve costs at most ``rate / turn_accel``
+  more (``integral of max(0, 1/sqrt(turn_accel e) - 1/rate) de``), so
+  ``2 rate / turn_accel`` is added to ``hi``. ``goto_point``'s align phase uses
+  the braked rate ``min(rate, sqrt(turn_accel e))`` in place of ``rate``.
+
+Lower bounds are unchanged: a plant that is slower to start is not faster.
+
 The evaluator samples the loop every ``dt`` with the command held over the tick
 (forward Euler). The clamped command is monotone in ``e`` and ``k dt <= 1``, so
 the sampled error never lags the continuous one; the task ends on the first
@@ -245,13 +265,15 @@ def _fmt(x: float) -> str:
 
 
 def turn_to_contract(rate: float, tol: float, dt: float = 0.01, max_error: float = 180.0,
-                     min_error: float = 0.0, name: str = "turn_to") -> Contract:
+                     min_error: float = 0.0, name: str = "turn_to", *,
+                     turn_accel: float | None = None) -> Contract:
     """Contract of ``turn_to`` at ``rate`` deg/s to within ``tol`` deg.
 
     The heading loop of the plant is a P-loop of gain ``1/dt`` saturated at
     ``rate``. ``max_error`` bounds the initial heading error (180 deg when the
     start heading is unknown); ``min_error`` (0 when unknown) gives the lower
-    bound: the error shrinks by at most ``rate`` deg/s.
+    bound: the error shrinks by at most ``rate`` deg/s. ``turn_accel`` (deg/s^2):
+    the plant's angular acceleration limit (see the module docstring).
     """
     k = 1.0 / dt
     e_max = min(abs(float(max_error)), 180.0)
@@ -264,16 +286,41 @@ def turn_to_contract(rate: float, tol: float, dt: float = 0.01, max_error: float
         return Contract(dt, None, f"{head}: |error| < {_fmt(tol)} deg never holds")
     p = _phases(e_max, k, rate, tol, 0.0)
     assert p is not None  # tol > 0: the linear phase ends
-    hi = max(dt, p.total + TICK_SLACK * dt)
+    spin = _spin_cost(rate, turn_accel)
+    if spin is None:
+        return Contract(dt, None, f"{head}: turn acceleration must be > 0")
+    hi = max(dt, p.total + spin + TICK_SLACK * dt)
+    extra = f" + {spin:.2f} s spin-up and braking" if spin else ""
     return Contract(lo, hi, f"{head}: worst initial error {_fmt(e_max)} deg -> "
-                            f"{p.slew:.2f} s slew + {p.linear:.2f} s settle + {TICK_SLACK} ticks")
+                            f"{p.slew:.2f} s slew + {p.linear:.2f} s settle{extra} + "
+                            f"{TICK_SLACK} ticks")
 
 
-def turn_contract(delta: float, rate: float, tol: float, dt: float = 0.01) -> Contract:
+def _spin_cost(rate: float, turn_accel: float | None) -> float | None:
+    """What spinning up to ``rate`` and braking at ``turn_accel / 2`` add (None: bad limit)."""
+    if turn_accel is None:
+        return 0.0
+    if not turn_accel > 0:
+        return None
+    return 2.0 * rate / turn_accel
+
+
+def _ramp_cost(k: float, upper: float, accel: float | None) -> float | None:
+    """What reaching speed ``upper`` at ``accel`` adds; None when the plant cannot follow
+    the speed law's own deceleration ``k * upper``."""
+    if accel is None:
+        return 0.0
+    if not accel > 0 or k * upper > accel:
+        return None
+    return upper / accel
+
+
+def turn_contract(delta: float, rate: float, tol: float, dt: float = 0.01, *,
+                  turn_accel: float | None = None) -> Contract:
     """Contract of ``turn(delta)``: the initial error is ``delta`` wrapped into [-180, 180)."""
     e0 = abs(primitives.angle_diff(float(delta), 0.0))
     return turn_to_contract(rate, tol, dt, max_error=e0, min_error=e0,
-                            name=f"turn({_fmt(float(delta))})")
+                            name=f"turn({_fmt(float(delta))})", turn_accel=turn_accel)
 
 
 def _speeds(speed: float, max_speed: float) -> tuple[float, float]:
@@ -283,11 +330,12 @@ def _speeds(speed: float, max_speed: float) -> tuple[float, float]:
 
 
 def move_contract(dist: float, speed: float, tol: float, dt: float = 0.01,
-                  max_speed: float = 1.0) -> Contract:
+                  max_speed: float = 1.0, *, accel: float | None = None) -> Contract:
     """Contract of ``move(dist, speed, tol)`` on a plant clamping speed to ``max_speed``.
 
     The remaining distance follows a P-loop of gain 2/s saturated above at
-    ``min(speed, max_speed)`` and below at 0.05 m/s.
+    ``min(speed, max_speed)`` and below at 0.05 m/s. ``accel`` (m/s^2): the
+    plant's acceleration limit (see the module docstring).
     """
     goal = abs(float(dist))
     head = f"move({_fmt(float(dist))}): P-loop k={_fmt(MOVE_GAIN)}/s"
@@ -299,9 +347,14 @@ def move_contract(dist: float, speed: float, tol: float, dt: float = 0.01,
     p = _phases(goal, MOVE_GAIN, upper, tol, lower)
     if p is None:  # unreachable with lower > 0; kept for a zero floor
         return Contract(dt, None, f"{head}: never within tol {_fmt(tol)} m")
-    hi = max(dt, p.total + TICK_SLACK * dt)
+    ramp = _ramp_cost(MOVE_GAIN, upper, accel)
+    if ramp is None:
+        return Contract(dt, None, f"{head}: the plant's acceleration {accel!r} m/s^2 cannot "
+                                  f"follow the speed law's slowing down")
+    hi = max(dt, p.total + ramp + TICK_SLACK * dt)
+    extra = f" + {ramp:.2f} s speeding up" if ramp else ""
     return Contract(lo, hi, f"{head}: {_fmt(goal)} m -> {p.slew:.2f} s slew + "
-                            f"{p.linear:.2f} s settle + {p.floor:.2f} s at the floor + "
+                            f"{p.linear:.2f} s settle + {p.floor:.2f} s at the floor{extra} + "
                             f"{TICK_SLACK} ticks")
 
 
@@ -313,7 +366,8 @@ def _upper_integral(f: Callable[[float], float], a: float, b: float, n: int = 20
 
 def goto_point_contract(distance_bound: float | None, speed: float, tol: float,
                         dt: float = 0.01, max_speed: float = 1.0, rate: float = TURN_RATE,
-                        max_error: float = 180.0) -> Contract:
+                        max_error: float = 180.0, *, accel: float | None = None,
+                        turn_accel: float | None = None) -> Contract:
     """Contract of ``goto_point(p, speed, tol)`` started at most ``distance_bound`` m from ``p``.
 
     Phases: turn on the spot until the heading error is at most 45 deg (speed 0);
@@ -325,7 +379,8 @@ def goto_point_contract(distance_bound: float | None, speed: float, tol: float,
     i.e. the distance P-loop of gain 1.5/s with every speed scaled by
     ``cos(e1)``. ``e1`` is chosen to make the bound least. ``hi`` is ``None``
     without a start distance bound, or when the turn rate cannot out-turn the
-    bearing drift (the robot could circle the point).
+    bearing drift (the robot could circle the point). ``accel`` and
+    ``turn_accel``: the plant's acceleration limits (see the module docstring).
     """
     head = f"goto_point: steer at {_fmt(rate)} deg/s, drive within {_fmt(GOTO_DRIVE_ANGLE)} deg"
     if distance_bound is None:
@@ -350,6 +405,17 @@ def goto_point_contract(distance_bound: float | None, speed: float, tol: float,
         return Contract(dt, None, f"{head}: bearing drift up to {g * math.sin(drive):.0f} deg/s "
                                   f"is not below the turn rate; the robot may circle the point")
     turn = max(0.0, min(abs(max_error), 180.0) - GOTO_DRIVE_ANGLE) / rate
+    spin = _spin_cost(rate, turn_accel)
+    ramp = _ramp_cost(GOTO_GAIN, upper, accel)
+    if spin is None or ramp is None:
+        return Contract(dt, None, f"{head}: the plant's acceleration limits cannot follow "
+                                  f"the loops")
+
+    def braked(e: float) -> float:  # deg/s: the heading loop's rate at error e (rad)
+        if turn_accel is None:
+            return rate
+        return min(rate, math.sqrt(turn_accel * math.degrees(e)))
+
     rate_per_rad = math.degrees(1.0)
     best: tuple[float, float, float, _Phases] | None = None
     e1_min = math.radians(2.0 * (rate + g) * dt)  # the sampled loop's own jitter
@@ -357,22 +423,28 @@ def goto_point_contract(distance_bound: float | None, speed: float, tol: float,
         e1 = max(e1_min, math.radians(float(i)))
         if e1 >= drive:
             break
-        align = _upper_integral(lambda e: rate_per_rad / (rate - g * math.sin(e)), e1, drive)
+        if braked(e1) <= g * math.sin(e1):  # braking near e1 could not out-turn the drift
+            continue
+        align = _upper_integral(lambda e: rate_per_rad / (braked(e) - g * math.sin(e)), e1,
+                                drive)
         c = math.cos(e1)
         # the search uses the formula; the chosen e1 is cross-checked with step_info below
         p = _phases(float(distance_bound), GOTO_GAIN * c, upper * c, tol, lower * c, False)
         assert p is not None  # lower > 0
         if best is None or align + p.total < best[0] + best[3].total:
             best = (align, e1, c, p)
-    assert best is not None
+    if best is None:
+        return Contract(dt, None, f"{head}: the braked heading loop cannot out-turn the "
+                                  f"bearing drift")
     align, e1, c, _ = best
     p = _phases(float(distance_bound), GOTO_GAIN * c, upper * c, tol, lower * c)
     assert p is not None
     # one tick more than the other loops: the switch to driving is itself sampled
-    hi = turn + align + p.total + (TICK_SLACK + 1) * dt
+    hi = turn + align + p.total + spin + ramp + (TICK_SLACK + 1) * dt
+    extra = f" + {spin + ramp:.2f} s accelerating" if spin or ramp else ""
     return Contract(dt, hi, f"{head}: start within {_fmt(float(distance_bound))} m -> "
                             f"{turn:.2f} s turn + {align:.2f} s align to "
-                            f"{math.degrees(e1):.0f} deg + {p.total:.2f} s drive + "
+                            f"{math.degrees(e1):.0f} deg + {p.total:.2f} s drive{extra} + "
                             f"{TICK_SLACK + 1} ticks")
 
 
@@ -392,13 +464,16 @@ def _num(x: Any) -> float | None:
 
 
 def contract_of(t: Task, dt: float = 0.01, *, max_speed: float = 1.0,
-                start_distance_bound: float | None = None) -> Contract | None:
+                start_distance_bound: float | None = None, accel: float | None = None,
+                turn_accel: float | None = None) -> Contract | None:
     """The derived contract of a call of a primitive (turn_to, turn, move, goto_point).
 
     Arguments the call leaves out take the primitive's defaults. ``None`` for
     any other task. ``max_speed`` is the plant's speed clamp;
     ``start_distance_bound`` bounds how far from its point a ``goto_point``
-    starts (without it, its time is unbounded).
+    starts (without it, its time is unbounded). ``accel`` (m/s^2) and
+    ``turn_accel`` (deg/s^2) are the plant's acceleration limits (``None``: it
+    follows commands at once, as the kinematic robot does).
 
     >>> from frob_spec.primitives import move
     >>> c = contract_of(move(1.0))
@@ -425,15 +500,17 @@ def contract_of(t: Task, dt: float = 0.01, *, max_speed: float = 1.0,
         return Contract(dt, None, f"{kind}: {', '.join(unknown)} not a constant number, "
                                   f"no bound on the time")
     if kind == "turn_to":  # the start heading is unknown: any error up to 180 deg
-        return turn_to_contract(cast(float, nums["rate"]), cast(float, nums["tol"]), dt)
+        return turn_to_contract(cast(float, nums["rate"]), cast(float, nums["tol"]), dt,
+                                turn_accel=turn_accel)
     if kind == "turn":
         if nums["delta"] is None:  # relative to an unknown heading by an unknown angle
             return turn_to_contract(cast(float, nums["rate"]), cast(float, nums["tol"]), dt,
-                                    name="turn")
+                                    name="turn", turn_accel=turn_accel)
         return turn_contract(nums["delta"], cast(float, nums["rate"]),
-                             cast(float, nums["tol"]), dt)
+                             cast(float, nums["tol"]), dt, turn_accel=turn_accel)
     if kind == "move":
         return move_contract(cast(float, nums["dist"]), cast(float, nums["speed"]),
-                             cast(float, nums["tol"]), dt, max_speed)
+                             cast(float, nums["tol"]), dt, max_speed, accel=accel)
     return goto_point_contract(start_distance_bound, cast(float, nums["speed"]),
-                               cast(float, nums["tol"]), dt, max_speed)
+                               cast(float, nums["tol"]), dt, max_speed, accel=accel,
+                               turn_accel=turn_accel)
