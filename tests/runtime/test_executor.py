@@ -52,7 +52,13 @@ def example(file: str, name: str) -> Any:
 
 
 def go(target: Any, **kw: Any) -> RunResult:
-    w = kw.pop("world", None) or world()
+    """Run on the physics plant (the default)."""
+    return run(target, kw.pop("world", None) or world(), **kw)
+
+
+def go_kinematic(target: Any, **kw: Any) -> RunResult:
+    """Run on the kinematic plant: exact motion, and no walls to stop a runaway."""
+    w = world()
     return run(target, w, plant=KinematicPlant(w, dt=kw.get("dt", 0.01)), **kw)
 
 
@@ -99,7 +105,8 @@ def test_a_failing_task_ends_failed() -> None:
 
 def test_leaving_the_world_is_a_fault() -> None:
     drive = lift_t(HeadingControl.set_speed(1.0))  # straight on, never stops
-    r = go(spec(drive, name="runaway", robot=Robot("r", [HeadingControl])), duration=60)
+    r = go_kinematic(spec(drive, name="runaway", robot=Robot("r", [HeadingControl])),
+                     duration=60)
     assert r.ending == "fault" and "left the world" in r.reason
     # the room ends at x = 3 m: the fault comes within a tick of reaching it at 1 m/s
     assert r.duration == pytest.approx(3.0, abs=0.02)
@@ -232,16 +239,19 @@ def test_monitor_violations_are_reported_with_their_first_tick() -> None:
     drive = lift_t(HeadingControl.set_speed(1.0))
     target = spec(drive, name="drive", robot=Robot("r", [HeadingControl, Odometry]),
                   properties=[slow])
-    r = go(target, duration=1.0)
+    r = go_kinematic(target, duration=1.0)
     # at 1 m/s from x = 0 the robot passes 0.5 m at t = 0.5 s
     assert r.violations == {"stays left of 0.5 m": pytest.approx(50, abs=1)}
 
 
+NOISY_WORLD: dict[str, Any] = {
+    **WORLD_DATA, "robot": {"x": 0.0, "y": 0.0, "sonar_noise": 0.02, "odometry_drift": 0.5},
+    "obstacles": [{"shape": "circle", "name": "pillar", "x": 2.2, "y": 0.0, "radius": 0.3}],
+}
+
 _CHILD = textwrap.dedent("""
     import sys
     from pathlib import Path
-    sys.path.insert(0, {here!r})
-    from _kinematic_plant import KinematicPlant
     from frob_spec.loader import load_path
     from runtime.executor import run
     from runtime.scenario import parse_scenario
@@ -249,25 +259,41 @@ _CHILD = textwrap.dedent("""
     w = world_from_data({world!r})
     target = next(s for s in load_path(Path({spec!r})).specs if s.name == "approach")
     scenario = parse_scenario({{"version": 1, "overrides": [
-        {{"sensor": "front", "value": 1.5, "from": 4.0, "until": 4.5}}],
-        "events": [{{"time": 9.0, "event": "stuck"}}]}})
-    r = run(target, w, scenario, plant=KinematicPlant(w), seed=7, duration=20, trace={out!r})
+        {{"sensor": "battery", "value": 0.5, "from": 1.0, "until": 1.5}}],
+        "events": [{{"time": 2.5, "event": "stuck"}}]}})
+    r = run(target, w, scenario, seed={seed}, duration=15, trace={out!r})
     print(r.ending, r.ticks)
 """)
 
 
+def _child_run(tmp_path: Path, name: str, seed: int, hashseed: str) -> bytes:
+    out = tmp_path / f"{name}.jsonl"
+    code = _CHILD.format(world=NOISY_WORLD, spec=str(EXAMPLES / "colbert_patrol.py"),
+                         out=str(out), seed=seed)
+    env = {**os.environ, "PYTHONHASHSEED": hashseed}
+    done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, env=env,
+                          capture_output=True, text=True, check=False)
+    assert done.returncode == 0, done.stderr
+    return out.read_bytes()
+
+
 def test_the_same_run_gives_a_byte_identical_trace_in_other_processes(tmp_path: Path) -> None:
-    outs = []
-    for hashseed in ("1", "2"):
-        out = tmp_path / f"run{hashseed}.jsonl"
-        code = _CHILD.format(here=str(HERE), world=WORLD_DATA,
-                             spec=str(EXAMPLES / "colbert_patrol.py"), out=str(out))
-        env = {**os.environ, "PYTHONHASHSEED": hashseed}
-        done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, env=env,
-                              capture_output=True, text=True, check=False)
-        assert done.returncode == 0, done.stderr
-        outs.append(out.read_bytes())
-    assert outs[0] == outs[1]
-    trace = read_trace(tmp_path / "run1.jsonl")
+    first = _child_run(tmp_path, "a", 7, "1")
+    assert _child_run(tmp_path, "b", 7, "2") == first
+    trace = read_trace(tmp_path / "a.jsonl")
     assert trace.header["seed"] == 7
-    assert any(t["inputs"]["front"] == 1.5 for t in trace.ticks)
+    assert [k for k, t in enumerate(trace.ticks) if t["inputs"]["battery"] == 0.5] == list(
+        range(100, 150))
+    # the scripted stuck event ends the approach (Colbert's stalled-motor check)
+    assert trace.end is not None and trace.end["result"] == "stuck"
+    assert trace.ticks[-1]["tick"] == 250 and "stuck" in trace.ticks[-1]["events"]
+
+
+def test_the_seed_is_what_the_noise_depends_on(tmp_path: Path) -> None:
+    target = example("colbert_patrol.py", "approach")
+    w = world_from_data(NOISY_WORLD)
+    a, b, c = (go(target, world=w, seed=seed, duration=1.0) for seed in (7, 7, 8))
+    assert a.trace is not None and b.trace is not None and c.trace is not None
+    assert a.trace.ticks == b.trace.ticks
+    assert [t["inputs"]["sonars"] for t in a.trace.ticks] != [
+        t["inputs"]["sonars"] for t in c.trace.ticks]
