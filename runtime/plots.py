@@ -291,6 +291,7 @@ def _draw_world(ax: Axes, world: World) -> None:
     from matplotlib.patches import Circle as CirclePatch
     from matplotlib.patches import Polygon, Rectangle
 
+    from runtime.shapes import box_corners
     from runtime.world import Circle
 
     room = world.room
@@ -314,8 +315,8 @@ def _draw_world(ax: Axes, world: World) -> None:
             ax.add_patch(CirclePatch((o.x, o.y), o.radius, facecolor="0.6", edgecolor="0.3",
                                      zorder=2))
         else:
-            ax.add_patch(Polygon(_box_corners(o.x, o.y, o.width, o.height, o.angle),
-                                 closed=True, facecolor="0.6", edgecolor="0.3", zorder=2))
+            ax.add_patch(Polygon(box_corners(o), closed=True, facecolor="0.6",
+                                 edgecolor="0.3", zorder=2))
     for m in world.objects:
         ax.add_patch(CirclePatch((m.x, m.y), m.radius, facecolor="none", edgecolor="tab:orange",
                                  linestyle="--", zorder=3))
@@ -339,13 +340,6 @@ def _draw_world(ax: Axes, world: World) -> None:
     pad = th + 0.2
     ax.set_xlim(x0 - pad, x1 + pad)
     ax.set_ylim(y0 - pad, y1 + pad)
-
-
-def _box_corners(x: float, y: float, w: float, h: float, angle: float
-                 ) -> list[tuple[float, float]]:
-    c, s = math.cos(math.radians(angle)), math.sin(math.radians(angle))
-    return [(x + c * dx - s * dy, y + s * dx + c * dy)
-            for dx, dy in ((-w / 2, -h / 2), (w / 2, -h / 2), (w / 2, h / 2), (-w / 2, h / 2))]
 
 
 def _robot_marker(ax: Axes, pose: tuple[float, float, float], radius: float, color: str,
