@@ -79,6 +79,7 @@ class RobotBody:
         space.add(self.body, self.shape, self.control, self.pivot, self.gear)
         self.left = 0.0  # wheel speeds after the limits, m/s
         self.right = 0.0
+        self.stalled = False  # a scripted motor stall: the wheels are commanded but do not turn
         self._dv = params.max_wheel_accel * dt
         self._vmax = params.max_wheel_speed
 
@@ -92,6 +93,10 @@ class RobotBody:
 
     def drive(self) -> None:
         """Point the control body's velocity along the robot's current heading (each substep)."""
+        if self.stalled:
+            self.control.velocity = (0.0, 0.0)
+            self.control.angular_velocity = 0.0
+            return
         v = (self.left + self.right) / 2.0
         a = self.body.angle
         self.control.velocity = (v * math.cos(a), v * math.sin(a))

@@ -137,7 +137,6 @@ class PhysicsPlant:
         self._wheels: tuple[float, float] | None = None
         self._heading: tuple[float, float] | None = None
         self._speed: float | None = None
-        self._stuck_on = False
         self._events: dict[str, Any] = {}
         self._saw_target = False
         self._fault: str | None = None
@@ -238,8 +237,6 @@ class PhysicsPlant:
         left, right = self._wheel_command()
         robot.command(left, right)
         commanded = (abs(robot.wheel_v) + abs(robot.wheel_w) * robot.radius) * self.dt
-        if self._stuck_on:  # a stalled motor: the command counts, the wheels do not turn
-            robot.left = robot.right = 0.0
         step, sub_dt = self.space.step, self._sub_dt
         for _ in range(self.substeps):
             robot.drive()
@@ -319,11 +316,12 @@ class PhysicsPlant:
                 self._events["camera_problem"] = True
             self.camera.failed = on
         elif action == "stick":
-            self._stuck_on = bool(args["on"])
+            self.robot.stalled = bool(args["on"])
         else:
             raise PlantActionError(f"unknown world action {action!r}",
                                    hint="open_door, close_door, remove, place, camera_fail, "
                                         "stick")
+        self.sonars.read()  # the world changed: the next inputs see it
 
     # ------------------------------------------------------------------ observing
 
