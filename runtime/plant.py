@@ -38,10 +38,11 @@ from runtime.sensors import (
     Bumpers,
     Camera,
     Odometry,
+    RayCaster,
     SonarRing,
     StuckDetector,
 )
-from runtime.shapes import disc_penetration, enclosure, obstacle_shape, segment_shape
+from runtime.shapes import enclosure, obstacle_shape, segment_shape
 from runtime.world import World, load_world
 
 __all__ = ["PhysicsPlant", "PlantActionError", "MAX_SUBSTEP_TRAVEL", "COLLISION_SLOP"]
@@ -140,6 +141,7 @@ class PhysicsPlant:
         self._events: dict[str, Any] = {}
         self._saw_target = False
         self._fault: str | None = None
+        self._probe = RayCaster(space, OCCLUSION_FILTER)
         self.penetration = 0.0
         self.max_penetration = 0.0
         self._inputs: dict[str, Any] | None = None
@@ -257,7 +259,7 @@ class PhysicsPlant:
             self._events["bumped"] = bearing
         self.battery = max(0.0, self.battery - self.dt * (
             _BATTERY_IDLE + _BATTERY_DRIVE * (abs(robot.left) + abs(robot.right))))
-        self.penetration = disc_penetration(self.space, x, y, robot.radius, OCCLUSION_FILTER)
+        self.penetration = self._probe.depth(x, y, robot.radius)
         self.max_penetration = max(self.max_penetration, self.penetration)
         if not self.world.room.contains(x, y, 0.0):
             self._fault = "robot left the world"

@@ -32,10 +32,11 @@ import pymunk
 
 from frob_spec.primitives import angle_diff
 from runtime.body import ROBOT_CATEGORY, STATIC_CATEGORY, RobotBody
+from runtime.shapes import disc_penetration
 from runtime.world import RobotParams
 
-__all__ = ["SonarRing", "Odometry", "StuckDetector", "Bumpers", "Camera", "FRONT_HALF_ANGLE",
-           "SONAR_FILTER", "OCCLUSION_FILTER", "ROBOT_COLLISION_TYPE"]
+__all__ = ["RayCaster", "SonarRing", "Odometry", "StuckDetector", "Bumpers", "Camera",
+           "FRONT_HALF_ANGLE", "SONAR_FILTER", "OCCLUSION_FILTER", "ROBOT_COLLISION_TYPE"]
 
 FRONT_HALF_ANGLE = 15.0  # deg: the sonars that make up ``front``
 ROBOT_COLLISION_TYPE = 1
@@ -44,6 +45,57 @@ ROBOT_COLLISION_TYPE = 1
 SONAR_FILTER = pymunk.ShapeFilter(mask=pymunk.ShapeFilter.ALL_MASKS() ^ ROBOT_CATEGORY)
 # only static bodies (walls, obstacles, closed doors) hide things from the camera
 OCCLUSION_FILTER = pymunk.ShapeFilter(mask=STATIC_CATEGORY)
+
+
+class RayCaster:
+    """``segment_query_first`` for one filter, without pymunk's per-call wrapping.
+
+    A sonar ring casts several rays every tick; pymunk's Python wrapper builds a
+    query-info object, a shape lookup and two vectors per call, five times the
+    cost of the query itself. This calls Chipmunk through pymunk's own cffi
+    binding with one preallocated result, and falls back to the public method
+    if that binding is not there.
+    """
+
+    def __init__(self, space: pymunk.Space, shape_filter: pymunk.ShapeFilter) -> None:
+        self.space = space
+        self.filter = shape_filter
+        try:
+            from pymunk._chipmunk import ffi, lib
+        except ImportError:  # pragma: no cover - another pymunk build
+            self._fast = False
+            return
+        self._fast = True
+        self._null = ffi.NULL
+        self._info = ffi.new("cpSegmentQueryInfo *")
+        self._cfilter = ffi.new("cpShapeFilter *", tuple(shape_filter))[0]
+        self._query = lib.cpSpaceSegmentQueryFirst
+        self._pinfo = ffi.new("cpPointQueryInfo *")
+        self._nearest = lib.cpSpacePointQueryNearest
+
+    def cast(self, start: tuple[float, float],
+             end: tuple[float, float]) -> tuple[float, float, float] | None:
+        """``(alpha, x, y)`` of the first hit along ``start -> end``, or ``None``."""
+        if self._fast:
+            info = self._info
+            # the space's handle is read each call: pymunk may not keep one for its lifetime
+            if self._query(self.space._space, start, end, 0.0, self._cfilter,
+                           info) == self._null:
+                return None
+            return (info.alpha, info.point.x, info.point.y)
+        hit = self.space.segment_query_first(start, end, 0.0, self.filter)
+        return None if hit is None else (hit.alpha, hit.point.x, hit.point.y)
+
+    def depth(self, x: float, y: float, radius: float) -> float:
+        """How deep a disc at ``(x, y)`` reaches into the nearest shape (as
+        :func:`runtime.shapes.disc_penetration`)."""
+        if self._fast:
+            info = self._pinfo
+            if self._nearest(self.space._space, (x, y), radius, self._cfilter,
+                             info) == self._null:
+                return 0.0
+            return max(0.0, radius - info.distance)
+        return disc_penetration(self.space, x, y, radius, self.filter)
 
 
 class SonarRing:
@@ -57,6 +109,7 @@ class SonarRing:
         self.range = params.sonar_range
         self.noise = params.sonar_noise
         self.rng = rng
+        self._rays = RayCaster(space, SONAR_FILTER)
         self._reach = params.radius + params.sonar_range
         self._front = tuple(i for i, a in enumerate(params.sonar_angles)
                             if abs(angle_diff(a, 0.0)) <= FRONT_HALF_ANGLE)
@@ -69,17 +122,17 @@ class SonarRing:
         x, y = body.position
         a0 = body.angle
         reach, radius, rng_max = self._reach, self.robot.radius, self.range
-        query = self.space.segment_query_first
+        cast = self._rays.cast
         out = []
         hits = []
         for a in self.angles:
             ca, sa = math.cos(a0 + a), math.sin(a0 + a)
-            info = query((x, y), (x + reach * ca, y + reach * sa), 0.0, SONAR_FILTER)
-            if info is None:
+            hit = cast((x, y), (x + reach * ca, y + reach * sa))
+            if hit is None:
                 r = rng_max
             else:
-                r = max(0.0, info.alpha * reach - radius)
-                hits.append((info.point.x, info.point.y))
+                r = max(0.0, hit[0] * reach - radius)
+                hits.append((hit[1], hit[2]))
             if self.noise > 0.0:
                 r = min(rng_max, max(0.0, r + self.rng.gauss(0.0, self.noise)))
             out.append(r)
