@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import dis
 import functools
+import inspect
 import math
 from collections.abc import Iterator
 from dataclasses import dataclass, field, replace
@@ -353,6 +354,32 @@ def _do(t: Task, ctx: LowerCtx) -> list[Alt]:
     return _self_loop(t, backs, [a for a in alts if a not in backs])
 
 
+def _lower_yielded(y: Task, ctx: LowerCtx) -> list[Alt]:
+    """``lower`` of a task a generator yields, remembered across the replays of one check:
+    each replay of a generator yields the same subtasks again (equal, not identical), and
+    re-lowering them made the replays quadratic in the ways the subtasks can go."""
+    memo: dict[Any, list[Alt]] = ctx.notes.setdefault("memo", {})
+    keep: list[Any] = ctx.notes.setdefault("memo_keep", [])
+    try:
+        frozen = _freeze(y, keep)
+    except _NoKey:
+        return lower(y, ctx)
+    if _untracked_in(frozen):
+        # a stand-in of this replay inside: lowering it may ask this replay's decider, so
+        # the answer belongs to this replay only
+        return lower(y, ctx)
+    key = (frozen, ctx.horizon, ctx.depth, ctx.env_never, id(ctx.xform))
+    if key not in memo:
+        memo[key] = lower(y, ctx)
+    return memo[key]
+
+
+def _untracked_in(k: Any) -> bool:
+    if k is _UNTRACKED:
+        return True
+    return isinstance(k, tuple) and any(_untracked_in(x) for x in k)
+
+
 def _visited(a: Alt, visits: dict[Any, int]) -> Alt:
     a.visits = visits
     return a
@@ -425,7 +452,9 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
     sub = replace(ctx, chain=())  # what it yields is not in tail position
     try:
         with attribute_to(attrib):
-            gen = fn(*args, **kwargs)
+            # a widened call's stand-in arguments fork this replay when it branches on them
+            gen = fn(*_rebind(tuple(args), dec),
+                     **{k: _rebind(v, dec) for k, v in kwargs.items()})
         value: Any = None
         thrown: TaskException | None = None
         visits: dict[Any, int] = {}
@@ -449,7 +478,7 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
                                 visits=visits)]
                 if key is not None:
                     visits[key] = len(items)
-            choices = lower(y, sub.after(spent))
+            choices = _lower_yielded(y, sub.after(spent))
             a = choices[dec.choose(len(choices))]
             items.append(a.node)
             data = data or a.data
@@ -567,13 +596,70 @@ def _safe_eq(a: Any, b: Any) -> bool:
         return a is b
 
 
+def _same_arg(a: Any, b: Any) -> bool:
+    """Equal, where a stand-in equals any stand-in (a widened argument is any value)."""
+    if _is_unknown(a) or _is_unknown(b):
+        return _is_unknown(a) and _is_unknown(b)
+    if isinstance(a, (tuple, list)) and isinstance(b, (tuple, list)):
+        return type(a) is type(b) and len(a) == len(b) and all(
+            _same_arg(x, y) for x, y in zip(a, b, strict=True))
+    if isinstance(a, dict) and isinstance(b, dict):
+        return a.keys() == b.keys() and all(_same_arg(a[k], b[k]) for k in a)
+    return _safe_eq(a, b)
+
+
+def _bound(t: Task) -> dict[str, Any] | None:
+    """A call's arguments by parameter name, defaults filled in (None: cannot bind)."""
+    try:
+        b = inspect.signature(t.data[0]).bind(*t.data[1], **t.data[2])
+    except (TypeError, ValueError):
+        return None
+    b.apply_defaults()
+    return dict(b.arguments)
+
+
 def _same_call(ret: Task, t: Task) -> bool:
-    return ret.op == "do" and ret.data[0] is t.data[0] and _safe_eq(ret.data[1], t.data[1]) \
-        and _safe_eq(ret.data[2], t.data[2])
+    if ret.op != "do" or ret.data[0] is not t.data[0]:
+        return False
+    a, b = _bound(ret), _bound(t)
+    if a is None or b is None:
+        return _same_arg(ret.data[1], t.data[1]) and _same_arg(ret.data[2], t.data[2])
+    return _same_arg(a, b)
+
+
+# A task function that calls itself in tail position with changing arguments (a counter, an
+# accumulator) is widened: the arguments that changed become stand-ins for any value, so the
+# next call is the same call again and the recursion is summarised as a loop. When whether it
+# recurses depends on data the checker does not track, at once (the depth is unknown anyway);
+# otherwise only this deep, so recursion with a fixed depth is unrolled exactly.
+WIDEN_AFTER = 30
+
+
+def _widened(ret: Task, chain: tuple[Task, ...], data: bool) -> Task | None:
+    if ret.op != "do":
+        return None
+    same = [c for c in chain if c.op == "do" and c.data[0] is ret.data[0]]
+    if len(same) < (1 if data else WIDEN_AFTER):
+        return None
+    now, before = _bound(ret), _bound(same[0])
+    if now is None or before is None or now.keys() != before.keys() or _same_arg(now, before):
+        return None
+    sig = inspect.signature(ret.data[0])
+    if any(p.kind in (p.VAR_POSITIONAL, p.VAR_KEYWORD) for p in sig.parameters.values()):
+        return None
+    wide = {k: v if _same_arg(v, before[k]) else Unknown(_NO_DECIDER) for k, v in now.items()}
+    args = tuple(wide[p.name] for p in sig.parameters.values()
+                 if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD))
+    kwargs = {p.name: wide[p.name] for p in sig.parameters.values() if p.kind == p.KEYWORD_ONLY}
+    return Task("do", ret.args, (ret.data[0], args, kwargs, *ret.data[3:]), ret.loc)
 
 
 def _finish(items: list[Any], ret: Any, data: bool, ctx: LowerCtx, t: Task) -> list[Alt]:
-    if isinstance(ret, Task) and ctx.horizon is None:
+    wide = _widened(ret, (*ctx.chain, t), data) if isinstance(ret, Task) else None
+    if wide is not None:
+        ret, data = wide, True
+    # under a time bound a loop is unrolled exactly, unless it had to be widened
+    if isinstance(ret, Task) and (ctx.horizon is None or wide is not None):
         for c in (*ctx.chain, t):
             if _same_call(ret, c):
                 # the same call again, in tail position: it starts over in the same state (a

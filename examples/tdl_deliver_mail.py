@@ -188,14 +188,14 @@ mail_round_spec = spec(
 # The verdicts `frob-check check` gives this spec (tests/checker checks them);
 # UNKNOWN says the checker cannot decide yet, with its reason in the report.
 EXPECTED = {
-    ('deliver_mail', 'no effector conflict'): 'UNKNOWN',
-    ('deliver_mail', 'no deadlock'): 'UNKNOWN',
-    ('deliver_mail', 'no timelock'): 'UNKNOWN',
-    ('center_on_door', 'no effector conflict'): 'UNKNOWN',
-    ('center_on_door', 'no deadlock'): 'UNKNOWN',
-    ('center_on_door', 'no timelock'): 'UNKNOWN',
-    ('center_on_door', 'deadline 30s'): 'UNKNOWN',
-    ('mail_round', 'no effector conflict'): 'UNKNOWN',
-    ('mail_round', 'no deadlock'): 'UNKNOWN',
-    ('mail_round', 'no timelock'): 'UNKNOWN',
+    ("deliver_mail", "no effector conflict"): "PROVEN",
+    ("deliver_mail", "no deadlock"): "PROVEN",
+    ("deliver_mail", "no timelock"): "PROVEN",
+    ("center_on_door", "no effector conflict"): "PROVEN",
+    ("center_on_door", "no deadlock"): "PROVEN",
+    ("center_on_door", "no timelock"): "PROVEN",
+    ("center_on_door", "deadline 30s"): "PROVEN",
+    ("mail_round", "no effector conflict"): "UNKNOWN",
+    ("mail_round", "no deadlock"): "UNKNOWN",
+    ("mail_round", "no timelock"): "UNKNOWN",
 }

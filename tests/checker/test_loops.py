@@ -159,3 +159,40 @@ def test_a_for_loop_over_repeated_values_is_not_taken_for_an_endless_loop(
 
     t = both(steps(), wait(after(2.5)).then(lambda _: lift_t(W).till(after(1))))
     assert results(t, tmp_path)["no effector conflict"].verdict == "VIOLATED"  # b meets it
+
+
+def test_a_counting_recursion_on_data_is_widened_and_summarised(tmp_path: Path) -> None:
+    from frob_spec import RangeDetection, holds, mk_task, task, time_limit
+
+    @task
+    def steps(n: int = 0) -> Any:
+        # how often it goes round depends on a reading the checker does not track
+        front = RangeDetection.front
+        seen = yield mk_task(None, holds(front > 0).snapshot_(front))
+        if seen < 1:  # the replay's robot sees open floor (10 m): it goes on
+            return n
+        yield lift_t(S).till(after(0.5))
+        return steps(n + 1)
+
+    got = results(both(steps(), lift_t(W).till(after(3))), tmp_path / "a")
+    assert got["no effector conflict"].verdict == "VIOLATED"  # the writers meet in round one
+    bounded = results(time_limit(4, steps()), tmp_path / "b", properties=[deadline(4)])
+    assert bounded["no effector conflict"].verdict == "PROVEN"
+    assert bounded["deadline 4s"].verdict == "PROVEN"
+
+
+def test_a_recursion_of_fixed_depth_is_unrolled_exactly(tmp_path: Path) -> None:
+    from frob_spec import task
+
+    @task
+    def laps(n: int) -> Any:
+        if n == 0:
+            return "done"
+        yield lift_t(S).till(after(1))
+        return laps(n - 1)
+
+    # 6 laps of 1 s: exact, so the deadline flips between 6 s and just under
+    assert results(laps(6), tmp_path / "a", properties=[deadline(6)])["deadline 6s"].verdict \
+        == "PROVEN"
+    assert results(laps(6), tmp_path / "b",
+                   properties=[deadline(5.98)])["deadline 5.98s"].verdict == "VIOLATED"
