@@ -74,6 +74,8 @@ from frob_spec.primitives import TURN_RATE
 from frob_spec.task import Task
 
 __all__ = [
+    "PLANT_ACCEL",
+    "PLANT_TURN_ACCEL",
     "Contract",
     "declared",
     "contract_of",
@@ -91,6 +93,13 @@ __all__ = [
     "MIN_SPEED",
     "GOTO_DRIVE_ANGLE",
 ]
+
+# The acceleration limits of the physics runtime's default robot (wheels that gain at most
+# 4 m/s^2, radius 0.2 m; runtime.controllers.contract_limits, kept equal by a test). The
+# checker derives its contracts with them, so a proof covers the robot the spec runs on,
+# not only the kinematic robot that follows every command at once.
+PLANT_ACCEL = 4.0  # m/s^2
+PLANT_TURN_ACCEL = math.degrees(4.0 / 0.2)  # deg/s^2
 
 TICK_SLACK = 2  # ticks added to every derived upper bound (see the module docstring)
 

@@ -24,7 +24,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field, replace
 from typing import Any
 
-from checker.contracts import contract_of
+from checker.contracts import PLANT_ACCEL, PLANT_TURN_ACCEL, contract_of
 from checker.ir import (
     Alt,
     Both,
@@ -259,7 +259,8 @@ def _primitive(t: Task, ctx: LowerCtx) -> list[Alt] | None:
     if fn not in _PRIMITIVES or ctx.xform is not None:
         return None  # under bmap its controllers change: lower its body instead
     data = _has_unknown(args) or _has_unknown(kwargs)
-    contract = None if data else contract_of(t, ctx.dt)
+    contract = None if data else contract_of(t, ctx.dt, accel=PLANT_ACCEL,
+                                             turn_accel=PLANT_TURN_ACCEL)
     req = requirements(t)
     res: set[str] = set()
     for eff in req.effectors:

@@ -135,3 +135,12 @@ def test_kinematic_contract_is_too_tight_for_the_physics_robot() -> None:
     world = _world(0.0)
     duration, _, _ = _run(turn_to(180.0), world)
     assert not turn_to_contract(TURN_RATE, HEADING_TOL, DT).contains(duration)
+
+
+def test_the_checker_derives_its_contracts_with_the_default_robots_limits() -> None:
+    from checker.contracts import PLANT_ACCEL, PLANT_TURN_ACCEL
+    from runtime.world import RobotParams
+
+    accel, turn_accel = contract_limits(RobotParams())
+    assert PLANT_ACCEL == pytest.approx(accel)
+    assert PLANT_TURN_ACCEL == pytest.approx(turn_accel)
