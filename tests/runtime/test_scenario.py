@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import math
 from dataclasses import dataclass
+from itertools import pairwise
 from pathlib import Path
 from typing import Any
 
@@ -254,3 +255,59 @@ def test_every_capability_event_can_be_scripted() -> None:
     s = parse_scenario({"version": 1, "events": [
         {"time": 0.01 * (i + 1), "event": n} for i, n in enumerate(names)]}, dt=0.01)
     assert [next(iter(s.inputs_at(i + 1, 0))) for i in range(len(names))] == names
+
+
+# ---------------------------------------------------------------------------
+# The scenarios shipped in scenarios/: each with its example, world and outcome
+
+ROOT = Path(__file__).resolve().parents[2]
+SHIPPED = {
+    "signal_double_click.toml": ("signal_click.py", "double_click", "signal_click.toml", None),
+    "patrol2_interrupt.toml": ("colbert_patrol2.py", "patrol2_supervised",
+                               "colbert_patrol2.toml", "succeeded"),
+    "rap_camera_failure.toml": ("rap_approach_track.py", "approach_track",
+                                "rap_approach_track.toml", "gave up"),
+    "rap_lost_target.toml": ("rap_approach_track.py", "approach_track",
+                             "rap_approach_track.toml", "searched"),
+    "approach_stuck.toml": ("colbert_patrol.py", "approach", "colbert_patrol.toml", "stuck"),
+    "tdl_recipient.toml": ("tdl_deliver_mail.py", "deliver_mail", "tdl_deliver_mail.toml", 2),
+}
+
+
+def test_every_shipped_scenario_is_listed_here() -> None:
+    assert sorted(p.name for p in (ROOT / "scenarios").glob("*")) == sorted(SHIPPED)
+
+
+@pytest.mark.parametrize("name", sorted(SHIPPED))
+def test_the_shipped_scenarios_load_against_their_worlds(name: str) -> None:
+    from runtime.world import load_world
+
+    _, _, world, _ = SHIPPED[name]
+    s = load_scenario(ROOT / "scenarios" / name, world=load_world(ROOT / "worlds" / world))
+    assert s.events or s.actions or s.overrides
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(SHIPPED))
+def test_the_shipped_scenarios_give_their_outcomes(name: str) -> None:
+    from frob_spec.loader import load_path
+    from runtime.executor import run
+
+    file, spec_name, world, expected = SHIPPED[name]
+    target = next(s for s in load_path(ROOT / "examples" / file).specs if s.name == spec_name)
+    r = run(target, ROOT / "worlds" / world, ROOT / "scenarios" / name, duration=120)
+    assert r.steps is not None
+    if name == "signal_double_click.toml":
+        sent = [(s.tick, m) for s in r.steps for m in s.events.get("sent", [])]
+        assert sent == [(60, ["click", "DOUBLE"]), (160, ["click", "SINGLE"])]
+        return
+    assert (r.ending, r.result) == ("done", expected)
+    if name == "patrol2_interrupt.toml":
+        # suspended between the key presses at 6 s and 10 s (after finishing the move under
+        # way): nothing is commanded then; after the resume the patrol starts over and
+        # makes the patrols that remained, the interrupted one included: all three
+        idle = [s.tick for s in r.steps[:-1] if not s.outputs]
+        assert idle and min(idle) > 600 and max(idle) < 1000
+        starts = [s.tick for prev, s in pairwise(r.steps) if s.active and prev.active
+                  and s.active[0].task == "turn_to(180)" != prev.active[0].task]
+        assert len([k for k in starts if k >= 1000]) == 3
