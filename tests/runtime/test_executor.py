@@ -297,3 +297,11 @@ def test_the_seed_is_what_the_noise_depends_on(tmp_path: Path) -> None:
     assert a.trace.ticks == b.trace.ticks
     assert [t["inputs"]["sonars"] for t in a.trace.ticks] != [
         t["inputs"]["sonars"] for t in c.trace.ticks]
+
+
+def test_a_realtime_run_records_the_same_trace() -> None:
+    target = example("colbert_patrol.py", "patrol_forever")
+    fast = go(target, duration=0.2)
+    paced = go(target, duration=0.2, realtime=True)
+    assert fast.trace is not None and paced.trace is not None
+    assert paced.trace.ticks == fast.trace.ticks and paced.trace.end == fast.trace.end
