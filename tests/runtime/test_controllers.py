@@ -142,5 +142,5 @@ def test_the_checker_derives_its_contracts_with_the_default_robots_limits() -> N
     from runtime.world import RobotParams
 
     accel, turn_accel = contract_limits(RobotParams())
-    assert PLANT_ACCEL == pytest.approx(accel)
-    assert PLANT_TURN_ACCEL == pytest.approx(turn_accel)
+    assert math.isclose(accel, PLANT_ACCEL)
+    assert math.isclose(turn_accel, PLANT_TURN_ACCEL)
