@@ -456,6 +456,7 @@ class TraceWriter:
             )
         self.header: dict[str, JsonValue] = record
         folder, name = os.path.split(os.path.abspath(self.path))
+        os.makedirs(folder, exist_ok=True)  # asking for out/run/x.jsonl makes out/run
         self._file: IO[str] | None = tempfile.NamedTemporaryFile(  # noqa: SIM115 (closed in close/abort)
             mode="w",
             encoding="utf-8",

@@ -626,3 +626,10 @@ def test_trace_error_is_a_value_error(tmp_path: Path) -> None:
     path.write_text("")
     with pytest.raises(ValueError):
         read_trace(path)
+
+
+def test_the_writer_makes_the_folder_it_is_asked_to_write_into(tmp_path: Path) -> None:
+    path = tmp_path / "new" / "deeper" / "t.jsonl"
+    with TraceWriter(path, make_header()) as writer:
+        writer.close("done", None, "ok")
+    assert read_trace(path).complete

@@ -118,3 +118,14 @@ def test_the_command_line_program_reports_and_exits(tmp_path: Path) -> None:
                           check=False)
     assert done.returncode == 3
     assert "no spec named 'nope'" in done.stderr and "Traceback" not in done.stderr
+
+
+def test_a_trace_that_cannot_be_written_exits_3_naming_it(tmp_path: Path,
+                                                        capsys: pytest.CaptureFixture[str]) -> None:
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    code = main(["run", f"{PATROL}:patrol", "--world", WORLD, "--duration", "1",
+                 "--trace", str(blocker / "t.jsonl")])
+    err = capsys.readouterr().err
+    assert code == 3
+    assert "cannot use" in err and str(blocker) in err and "Traceback" not in err
