@@ -61,12 +61,14 @@ from frob_spec import (
 from frob_spec.primitives import goto_point
 
 __all__ = ["LostObject", "MONITOR", "MEMORY_KEY", "GRIPPER_TIME", "HOLDING", "monitor_hand",
-           "pickup_object", "drop_off_object", "move_object", "deliver", "CONTAINER", "ROBOT"]
+           "pickup_object", "drop_off_object", "move_object", "deliver", "CONTAINER", "CARRY",
+           "short_of", "ROBOT"]
 
 MONITOR = "monitor-hand"
 MEMORY_KEY = "monitoring-hand"
 GRIPPER_TIME = 0.5  # s to lower or raise the gripper
 CONTAINER = (2.0, 0.5)
+CARRY = 0.25  # m: a held object rides this far ahead of the robot's centre (its rim + radius)
 
 HOLDING = GripperState.holding
 
@@ -125,10 +127,22 @@ def drop_off_object() -> Any:
     return _drop_off_unmonitored()
 
 
+def short_of(here: Any, point: tuple[float, float], by: float) -> tuple[Any, Any]:
+    """The point ``by`` metres before ``point`` on the way from ``here`` (``point`` itself
+    when ``here`` is that close already)."""
+    dx, dy = point[0] - here[0], point[1] - here[1]
+    d = (dx * dx + dy * dy) ** 0.5
+    if d <= by:
+        return point
+    return (point[0] - dx * by / d, point[1] - dy * by / d)
+
+
 @task
 def _move_object_net(container: tuple[float, float]) -> Any:
     yield pickup_object()
-    yield goto_point(container)
+    # the gripper holds the object ahead of the robot: stop short, so the object is over it
+    here = yield snapshot_now(Odometry.position)
+    yield goto_point(short_of(here, container, CARRY))
     return (yield drop_off_object())
 
 

@@ -6,6 +6,7 @@ import math
 from dataclasses import dataclass, field
 
 from examples.rap_move_object import (
+    CARRY,
     CONTAINER,
     GRIPPER_TIME,
     MEMORY_KEY,
@@ -34,8 +35,9 @@ class Carry:
         if self.drop_at is not None and step.time >= self.drop_at:
             self.robot.holding = False
         inputs = self.robot(step)
-        if self.robot.holding:
-            self.obj = (self.robot.x, self.robot.y)
+        if self.robot.holding:  # held CARRY ahead of the robot's centre, as the gripper does
+            h = math.radians(self.robot.heading)
+            self.obj = (self.robot.x + CARRY * math.cos(h), self.robot.y + CARRY * math.sin(h))
         self.held.append(self.robot.holding)
         return inputs
 
@@ -79,8 +81,8 @@ def test_the_object_ends_up_dropped_at_the_container() -> None:
     # let go only after start-drop-off, and finish-drop-off came last
     names = [a.task for s in steps for a in s.active if a.branch == "main"]
     order = [n for i, n in enumerate(names) if i == 0 or names[i - 1] != n]
-    assert order == ["start-pickup", "finish-pickup", "goto_point(2, 0.5)", "start-drop-off",
-                     "finish-drop-off"]
+    assert [n.split("(")[0] for n in order] == ["start-pickup", "finish-pickup", "goto_point",
+                                                "start-drop-off", "finish-drop-off"]
 
 
 def test_losing_the_object_fails_move_object_with_lost_object() -> None:
