@@ -70,6 +70,7 @@ __all__ = [
     "Trace",
     "TraceWriter",
     "iter_trace",
+    "no_duplicate_keys",
     "load_schema",
     "read_trace",
     "to_json_value",
@@ -670,7 +671,9 @@ def _reject_constant(name: str) -> Any:
     raise ValueError(f"{name} is not a JSON number")
 
 
-def _no_duplicate_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+def no_duplicate_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    """A ``json.loads`` object hook that refuses an object with a key written twice (the
+    standard parser silently keeps the last), for every JSON file the project reads."""
     out = dict(pairs)
     if len(out) != len(pairs):
         seen: set[str] = set()
@@ -782,7 +785,7 @@ def _parse_line(raw: bytes, loc: SourceLoc) -> dict[str, Any]:
         raise TraceError("bad JSON: a blank line", loc=loc)
     try:
         record = json.loads(
-            text, parse_constant=_reject_constant, object_pairs_hook=_no_duplicate_keys
+            text, parse_constant=_reject_constant, object_pairs_hook=no_duplicate_keys
         )
     except ValueError as e:
         raise TraceError(f"bad JSON: {e}", loc=loc) from None

@@ -66,6 +66,7 @@ from typing import Any, Protocol
 from frob_spec.capabilities import ALL_CAPABILITIES, event_input_names
 from frob_spec.errors import FrobError
 from frob_spec.source import SourceLoc
+from frob_spec.trace import no_duplicate_keys
 
 __all__ = [
     "ScenarioError",
@@ -371,7 +372,7 @@ def load_scenario(path: str | os.PathLike[str], *, dt: float = 0.01,
             raise _fail(name, "", f"not valid TOML: {e}") from None
     elif p.suffix == ".json":
         try:
-            data = json.loads(raw, object_pairs_hook=_no_duplicate_keys)
+            data = json.loads(raw, object_pairs_hook=no_duplicate_keys)
         except ValueError as e:
             raise _fail(name, "", f"not valid JSON: {e}") from None
     else:
@@ -380,17 +381,6 @@ def load_scenario(path: str | os.PathLike[str], *, dt: float = 0.01,
     if world is not None:
         scenario.check_world(world)
     return scenario
-
-
-def _no_duplicate_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
-    out = dict(pairs)
-    if len(out) != len(pairs):
-        seen: set[str] = set()
-        for k, _ in pairs:
-            if k in seen:
-                raise ValueError(f"duplicate key {k!r}")
-            seen.add(k)
-    return out
 
 
 def parse_scenario(data: Any, *, path: str = "<scenario>", dt: float = 0.01) -> Scenario:

@@ -317,7 +317,7 @@ def test_violations_come_with_a_trace_that_shows_them(sc: Scenario, limit: int) 
 
 def _canonical(smt2: str) -> tuple[list[str], list[str]]:
     """What of a certificate does not depend on the Z3 context's history: its comment and
-    its declarations (the let-structure does, see the xfail test below)."""
+    its declarations (its let-structure may differ between contexts)."""
     lines = smt2.splitlines()
     return ([x for x in lines if x.startswith(";")],
             sorted(x for x in lines if x.startswith("(declare-fun")))
@@ -340,7 +340,8 @@ def test_checking_twice_gives_the_same_verdicts_and_certificates(sc: Scenario,
         if v[3] is not None:
             assert recheck(v[3], 10) == (True, "unsat")
     # PROVEN (unsat) and the worst case cannot depend on the model the solver picks; a
-    # VIOLATED / UNKNOWN choice still does (see the xfail test below)
+    # VIOLATED / UNKNOWN choice may (the candidate model differs); one spec checked again in
+    # one way gets one verdict, which the tests below pin down
     assert {p: (v[0] == "PROVEN", v[2], v[3] and _canonical(v[3])) for p, v in first.items()} \
         == {p: (v[0] == "PROVEN", v[2], v[3] and _canonical(v[3])) for p, v in second.items()}
 

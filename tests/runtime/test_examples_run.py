@@ -329,21 +329,9 @@ def test_move_object_drops_the_object_in_the_container() -> None:
     start = next(o for o in load_world(WORLDS / "rap_move_object.toml").objects
                  if o.name == "parcel")
     assert math.dist((px, py), (start.x, start.y)) > 1.0  # it was carried
-    off = math.dist((px, py), m.CONTAINER)
-    if off > CONTAINER_TOL:
-        # the known cause: goto_point brings the robot's centre to the container and the
-        # gripper carries the object touching its rim, robot radius + object radius ahead
-        x, y, h = end["pose"]
-        robot = load_world(WORLDS / "rap_move_object.toml").robot
-        ahead = robot.radius + start.radius
-        assert math.dist((x, y), m.CONTAINER) < 0.05
-        assert math.dist((px, py), (x + ahead * math.cos(math.radians(h)),
-                                    y + ahead * math.sin(math.radians(h)))) < 0.01
-        pytest.xfail(f"the parcel lands {off:.3f} m from CONTAINER: move_object drives the "
-                     "robot's centre to the container (goto_point(CONTAINER)) while the "
-                     f"gripper holds the object {ahead:g} m ahead of it; reaching it needs "
-                     "the example to stop short of the container by that much, or the "
-                     "gripper to put objects down under the robot's centre")
+    # the example stops short by the carry distance, so the object held ahead of the robot
+    # is put down in the container
+    assert math.dist((px, py), m.CONTAINER) <= CONTAINER_TOL
 
 
 # ---------------------------------------------------------------------------

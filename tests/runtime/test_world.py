@@ -75,6 +75,16 @@ def test_json_and_toml_give_the_same_world(tmp_path: Any) -> None:
     assert a.obstacles == (Circle("p", 2.0, 2.0, 0.2),)
 
 
+def test_a_key_written_twice_in_a_json_world_is_refused(tmp_path: Any) -> None:
+    path = os.path.join(str(tmp_path), "w.json")
+    with open(path, "w", encoding="utf-8") as f:
+        f.write('{"version": 1, "room": {"min": [0, 0], "max": [4, 3], "max": [9, 9]}, '
+                '"robot": {"x": 1, "y": 1}}')
+    with pytest.raises(WorldError, match="duplicate key 'max'") as e:
+        load_world(path)
+    assert path in str(e.value)
+
+
 def test_values() -> None:
     w = world_from_data(BASE)
     assert w.point("home") == (0.5, 0.5)
