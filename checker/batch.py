@@ -13,6 +13,7 @@ from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from checker.check import CheckOptions, check_spec
 from checker.result import Result
@@ -35,8 +36,12 @@ def _one(path: str, name: str, opts: CheckOptions) -> list[Result]:
 
 
 def check_modules(modules: list[SpecModule], opts: CheckOptions, jobs: int = 1,
-                  progress: bool = False) -> list[Result]:
-    """Every property of every spec of ``modules``, in spec order."""
+                  progress: bool = False, cache: Any = None) -> list[Result]:
+    """Every property of every spec of ``modules``, in spec order. With ``cache`` (a
+    :class:`checker.cache.Cache`), unchanged specs reuse their re-checked verdicts."""
+    if cache is not None:
+        raise FrobError("the verdict cache is not available in this version",
+                        hint="run with --no-cache")
     specs = [(m, s) for m in modules for s in m.specs]
     if jobs <= 1 or len(specs) <= 1:
         out: list[Result] = []

@@ -148,7 +148,10 @@ class _Checker:
         rep = replay(self.spec, events, horizon, self.opts.dt, violated, readings)
         if rep.reproduced:
             path = self.dir / f"{_slug(name)}.cex.jsonl"
-            write_counterexample(path, self.spec, self.opts.dt, rep.steps, what)
+            refutes = {"property": name, "kind": kind, "tick": rep.tick, "what": what,
+                       "events": events,
+                       "readings": {str(k): v for k, v in sorted((readings or {}).items())}}
+            write_counterexample(path, self.spec, self.opts.dt, rep.steps, what, refutes)
             when = (rep.tick or 0) * self.opts.dt
             at = rep.steps[-1]
             active = [{"branch": a.branch, "task": a.path, "file": a.file, "line": a.line}
@@ -277,7 +280,9 @@ class _Checker:
             Evaluator(self.spec.task, dt=self.opts.dt).step(_AnyInputs())
         except InstantaneousLoopError as e:
             path = self.dir / "no_timelock.cex.jsonl"
-            write_counterexample(path, self.spec, self.opts.dt, [], e.render())
+            write_counterexample(path, self.spec, self.opts.dt, [], e.render(),
+                                 {"property": "no timelock", "kind": "timelock", "tick": None,
+                                  "what": e.message, "events": {}, "readings": {}})
             return self.result("no timelock", "timelock", "VIOLATED",
                                f"time cannot advance: {e.message} ({e.loc})", t0,
                                err.loc or self.spec.loc, engine="lowering+replay",

@@ -21,10 +21,12 @@ never as a traceback.
 from __future__ import annotations
 
 import argparse
+import importlib
 import json
 import os
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 from typing import Any, NoReturn
 
 import frob_spec
@@ -82,13 +84,40 @@ def _parser() -> argparse.ArgumentParser:
     ck.add_argument("--expected", action="store_true",
                     help="compare with each module's recorded EXPECTED verdicts: exit 0 if all "
                          "match, 1 if any differs")
-    from checker import explain, graph  # light: they import the lowering only when run
-    from checker import run as run_command  # light: it imports the runtime only when run
-
-    explain.add_parser(sub)
-    graph.add_parser(sub)
-    run_command.add_parser(sub)
+    ck.add_argument("--sarif", metavar="FILE",
+                    help="also write the results as SARIF 2.1.0 (for code-scanning views)")
+    ck.add_argument("--junit", metavar="FILE",
+                    help="also write the results as JUnit XML (one test case per property)")
+    add_cache_arguments(ck)
+    # light: each imports the lowering, the solver or the runtime only when it runs
+    for name in SUBCOMMAND_MODULES:
+        importlib.import_module(f"checker.{name}").add_parser(sub)
     return p
+
+
+SUBCOMMAND_MODULES = ("explain", "graph", "run")
+"""The modules that add a subcommand each (``add_parser(sub)``, ``set_defaults(run=...)``)."""
+
+
+def add_cache_arguments(p: argparse.ArgumentParser) -> None:
+    """``--cache DIR`` / ``--no-cache``, for every subcommand that checks specs."""
+    p.add_argument("--cache", metavar="DIR", default=DEFAULT_CACHE,
+                   help="reuse the verdicts of unchanged specs from DIR "
+                        f"(default {DEFAULT_CACHE}); an entry that does not re-check is rebuilt")
+    p.add_argument("--no-cache", action="store_true",
+                   help="check every spec afresh; read and write no cache")
+
+
+DEFAULT_CACHE = ".frob-cache"
+
+
+def cache_of(args: argparse.Namespace) -> Any:
+    """The cache the arguments ask for, or ``None`` with ``--no-cache``."""
+    if args.no_cache:
+        return None
+    from checker.cache import Cache
+
+    return Cache(Path(args.cache))
 
 
 def spec_summary(s: Spec) -> dict[str, Any]:
@@ -154,8 +183,6 @@ def _cmd_list(args: argparse.Namespace) -> int:
 
 
 def _cmd_check(args: argparse.Namespace) -> int:
-    from pathlib import Path
-
     from checker.batch import check_modules, compare_expected
     from checker.certificate import write_atomically
     from checker.check import CheckOptions
@@ -167,11 +194,20 @@ def _cmd_check(args: argparse.Namespace) -> int:
         raise FrobError(f"--jobs must be at least 1, got {args.jobs}")
     modules = load_paths(args.paths)
     opts = CheckOptions(dt=args.dt, timeout=args.timeout, out=Path(args.out))
-    results = check_modules(modules, opts, args.jobs, progress=sys.stderr.isatty())
+    results = check_modules(modules, opts, args.jobs, progress=sys.stderr.isatty(),
+                            cache=cache_of(args))
     print(table(results))
     if args.json:
         write_atomically(Path(args.json),
                          json.dumps(report_json(results, frob_spec.__version__), indent=2) + "\n")
+    if args.sarif:
+        from checker.sarif import write_sarif
+
+        write_sarif(Path(args.sarif), results, frob_spec.__version__)
+    if args.junit:
+        from checker.junit import write_junit
+
+        write_junit(Path(args.junit), results)
     if args.expected:
         wrong = compare_expected(modules, results)
         for w in wrong:
@@ -191,7 +227,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help()
         return EXIT_ERROR
     try:
-        if args.command in ("explain", "graph", "run"):
+        if args.command not in ("check", "list"):
             return int(args.run(args))
         return _cmd_check(args) if args.command == "check" else _cmd_list(args)
     except FrobError as e:

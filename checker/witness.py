@@ -71,10 +71,16 @@ def replay(spec: Spec, events: dict[str, list[int]], ticks: int, dt: float,
 
 
 def write_counterexample(path: Path, spec: Spec, dt: float, steps: list[Step],
-                         reason: str) -> None:
-    """The replayed run in the trace format, written atomically."""
+                         reason: str, refutes: dict[str, Any] | None = None) -> None:
+    """The replayed run in the trace format, written atomically. ``refutes`` goes in the
+    header's ``counterexample`` field: the property (``property``, ``kind``), the tick
+    it shows at, ``what`` it is, and the ``events`` and ``readings`` the witness needs, so
+    ``frob-check replay`` can stage the same environment in the physics world."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    with TraceWriter(path, trace_header(spec, dt)) as w:
+    header = trace_header(spec, dt)
+    if refutes is not None:
+        header["counterexample"] = refutes
+    with TraceWriter(path, header) as w:
         for s in steps:
             w.write_tick(s.to_record())
         last = steps[-1] if steps else None

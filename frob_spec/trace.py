@@ -102,7 +102,7 @@ _HEADER_KEYS = frozenset(
     {"type", "format", "version", "spec", "parameters", "spec_hash", "dt", "robot", "tool_version"}
 )
 # optional: what a physics run adds (the world and scenario files, the seed)
-_HEADER_OPTIONAL = frozenset({"world", "scenario", "seed"})
+_HEADER_OPTIONAL = frozenset({"world", "scenario", "seed", "counterexample"})
 _TICK_KEYS = frozenset(
     {
         "type",
