@@ -100,11 +100,14 @@ class Step:
 
     def to_record(self) -> dict[str, Any]:
         """The tick record of the trace format (values not yet JSON-converted)."""
-        return {"type": "tick", "tick": self.tick, "time": self.time, "inputs": dict(self.inputs),
-                "outputs": self.outputs, "events": self.events,
-                "active": [a.to_json() for a in self.active],
-                "conflicts": [c.to_json() for c in self.conflicts], "status": self.status,
-                "result": self.result}
+        rec = {"type": "tick", "tick": self.tick, "time": self.time, "inputs": dict(self.inputs),
+               "outputs": self.outputs, "events": self.events,
+               "active": [a.to_json() for a in self.active],
+               "conflicts": [c.to_json() for c in self.conflicts], "status": self.status,
+               "result": self.result}
+        if self.violations:
+            rec["violations"] = list(self.violations)
+        return rec
 
 
 class Evaluator:

@@ -117,8 +117,9 @@ _TICK_KEYS = frozenset(
         "result",
     }
 )
-# optional: the plant's physical state when the tick's inputs were read (a physics run)
-_TICK_OPTIONAL = frozenset({"world"})
+# optional: the plant's physical state when the tick's inputs were read (a physics run), and
+# the always / never monitors broken on the tick (only when some are)
+_TICK_OPTIONAL = frozenset({"world", "violations"})
 _END_KEYS = frozenset({"type", "ticks", "status", "result", "reason"})
 _ACTIVE_KEYS = frozenset({"path", "task", "file", "line", "branch"})
 _CONFLICT_KEYS = frozenset({"effector", "writers", "chosen"})
