@@ -1,0 +1,143 @@
+"""The ``check`` results as JUnit XML, the test report every CI server reads.
+
+``<testsuites>`` holds one ``<testsuite name=MODULE>`` per spec module (in the
+order the modules were checked) and one ``<testcase classname="MODULE.TASK"
+name=PROPERTY file=... line=...>`` per property:
+
+=========  ===============================================================
+PROVEN     passes; ``<system-out>`` names the certificate
+VIOLATED   ``<failure type="VIOLATED" message=REASON>``, the body giving the
+           counterexample path, the events and the active branches
+UNKNOWN    ``<skipped message=REASON>``: CI decides whether unknown fails
+=========  ===============================================================
+
+The format is the common one of Ant and Jenkins, with the ``file`` and ``line``
+attributes on test cases that pytest and GitLab write; the bundled
+``schemas/junit.xsd`` describes it. XML 1.0 cannot carry most control characters,
+so they are written as visible ``\\x..`` escapes rather than dropped silently.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import xml.etree.ElementTree as ET
+from collections.abc import Sequence
+from pathlib import Path, PurePosixPath
+
+from checker.certificate import write_atomically
+from checker.result import Result
+
+__all__ = ["xml_text", "junit_xml", "write_junit"]
+
+# what XML 1.0 forbids: C0 controls other than tab/newline/CR, lone surrogates, U+FFFE/F
+_NOT_XML = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\ud800-\udfff\ufffe\uffff]")
+
+
+def xml_text(s: str) -> str:
+    """``s`` with every character XML 1.0 forbids replaced by a visible escape.
+
+    >>> xml_text("bell\\x07 & tab\\t")
+    'bell\\\\x07 & tab\\t'
+    """
+    return _NOT_XML.sub(lambda m: f"\\x{ord(m.group()):02x}" if ord(m.group()) < 0x100
+                        else f"\\u{ord(m.group()):04x}", s)
+
+
+def _rel(path: str, root: Path) -> str:
+    """The file as CI shows it: relative to ``root`` with forward slashes when inside it."""
+    p = Path(path)
+    absolute = Path(os.path.normpath(p if p.is_absolute() else Path.cwd() / p))
+    try:
+        return PurePosixPath(*absolute.relative_to(root).parts).as_posix()
+    except ValueError:
+        return absolute.as_posix()
+
+
+def _time(seconds: float) -> str:
+    return f"{seconds:.3f}" if math.isfinite(seconds) and seconds >= 0 else "0.000"
+
+
+def _failure_body(r: Result) -> str:
+    lines = [r.reason]
+    if r.counterexample:
+        lines.append(f"counterexample: {r.counterexample}")
+    for ev, ticks in sorted(r.details.get("events", {}).items()):
+        lines.append(f"event {ev} at tick(s) {', '.join(map(str, ticks))}")
+    for a in r.details.get("active", []):
+        if isinstance(a, dict):
+            lines.append(f"branch {a.get('branch')} {a.get('task')} "
+                         f"({a.get('file')}:{a.get('line')})")
+    return "\n".join(lines)
+
+
+def _set(el: ET.Element, **attrs: str) -> None:
+    for k, v in attrs.items():
+        el.set(k, xml_text(v))
+
+
+def _case(suite: ET.Element, r: Result, root: Path) -> None:
+    case = ET.SubElement(suite, "testcase")
+    _set(case, classname=f"{r.spec}.{r.task}", name=r.property, time=_time(r.seconds))
+    f, line = r.source.get("file"), r.source.get("line")
+    if isinstance(f, str) and f and not f.startswith("<"):
+        _set(case, file=_rel(f, root))
+    if isinstance(line, int) and line >= 1:
+        _set(case, line=str(line))
+    if r.verdict == "VIOLATED":
+        el = ET.SubElement(case, "failure")
+        _set(el, message=r.reason, type="VIOLATED")
+        el.text = xml_text(_failure_body(r))
+    elif r.verdict == "UNKNOWN":
+        _set(ET.SubElement(case, "skipped"), message=r.reason)
+    out = [f"verdict: {r.verdict}", f"engine: {r.engine}"]
+    if r.certificate:
+        out.append(f"certificate: {r.certificate}")
+    ET.SubElement(case, "system-out").text = xml_text("\n".join(out))
+
+
+def _counts(el: ET.Element, results: Sequence[Result]) -> None:
+    total = sum(r.seconds for r in results if math.isfinite(r.seconds) and r.seconds >= 0)
+    _set(el, tests=str(len(results)),
+         failures=str(sum(r.verdict == "VIOLATED" for r in results)), errors="0",
+         skipped=str(sum(r.verdict == "UNKNOWN" for r in results)), time=_time(total))
+
+
+def junit_xml(results: Sequence[Result], root: Path | None = None) -> str:
+    """The JUnit XML document of ``results`` (ASCII text, non-ASCII as character
+    references, so the file reads the same under any locale).
+
+    ``root`` is the folder ``file`` attributes are relative to (default: the working
+    folder).
+
+    >>> from checker.result import Result
+    >>> r = Result("m", "t", "no deadlock", "deadlock", "UNKNOWN", "timeout", 0.5,
+    ...            {"file": "/src/m.py", "line": 3})
+    >>> print(junit_xml([r], root=Path("/src")).splitlines()[3].strip())
+    <testcase classname="m.t" name="no deadlock" time="0.500" file="m.py" line="3">
+    """
+    base = Path(os.path.normpath(root.absolute() if root is not None else Path.cwd()))
+    top = ET.Element("testsuites")
+    _set(top, name="frob-check")
+    _counts(top, results)
+    modules: dict[str, list[Result]] = {}
+    for r in results:  # insertion order: the order the modules were checked in
+        modules.setdefault(r.spec, []).append(r)
+    for name, rs in modules.items():
+        suite = ET.SubElement(top, "testsuite")
+        _set(suite, name=name)
+        _counts(suite, rs)
+        f = rs[0].source.get("file")
+        if isinstance(f, str) and f and not f.startswith("<"):
+            _set(suite, file=_rel(f, base))
+        for r in rs:
+            _case(suite, r, base)
+    ET.indent(top)
+    body = ET.tostring(top, encoding="us-ascii", xml_declaration=False).decode("ascii")
+    return '<?xml version="1.0" encoding="UTF-8"?>\n' + body + "\n"
+
+
+def write_junit(path: Path, results: Sequence[Result], root: Path | None = None) -> None:
+    """Write :func:`junit_xml` to ``path`` atomically."""
+    write_atomically(path, junit_xml(results, root))
