@@ -13,8 +13,8 @@ from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
+from checker.cache import Cache
 from checker.check import CheckOptions, check_spec
 from checker.result import Result
 from frob_spec.errors import FrobError
@@ -36,26 +36,45 @@ def _one(path: str, name: str, opts: CheckOptions) -> list[Result]:
 
 
 def check_modules(modules: list[SpecModule], opts: CheckOptions, jobs: int = 1,
-                  progress: bool = False, cache: Any = None) -> list[Result]:
+                  progress: bool = False, cache: Cache | None = None) -> list[Result]:
     """Every property of every spec of ``modules``, in spec order. With ``cache`` (a
-    :class:`checker.cache.Cache`), unchanged specs reuse their re-checked verdicts."""
-    if cache is not None:
-        raise FrobError("the verdict cache is not available in this version",
-                        hint="run with --no-cache")
+    :class:`checker.cache.Cache`), unchanged specs reuse their re-checked verdicts:
+    entries are looked up here, only the misses are checked (in the pool with ``jobs``)."""
     specs = [(m, s) for m in modules for s in m.specs]
-    if jobs <= 1 or len(specs) <= 1:
-        out: list[Result] = []
-        for i, (m, s) in enumerate(specs, 1):
-            if progress:
-                print(f"[{i}/{len(specs)}] {m.name} {s.name}", flush=True,
-                      file=sys.stderr)
-            out.extend(check_spec(s, m.name, opts))
-        return out
     done: dict[int, list[Result]] = {}
+    prints: dict[int, str] = {}
+    if cache is not None:
+        from checker.fingerprint import fingerprint
+
+        for i, (m, s) in enumerate(specs):
+            prints[i] = fingerprint(s, opts)
+            hit = cache.lookup(s, m.name, prints[i], opts)
+            if hit is not None:
+                done[i] = hit
+    todo = [i for i in range(len(specs)) if i not in done]
+    for i, res in _check(specs, todo, opts, jobs, progress).items():
+        done[i] = res
+        if cache is not None:
+            cache.store(specs[i][1], specs[i][0].name, prints[i], res, opts)
+    return [r for i in range(len(specs)) for r in done[i]]
+
+
+def _check(specs: list[tuple[SpecModule, Spec]], todo: list[int], opts: CheckOptions,
+           jobs: int, progress: bool) -> dict[int, list[Result]]:
+    """The results of the specs at the indices ``todo``."""
+    done: dict[int, list[Result]] = {}
+    if jobs <= 1 or len(todo) <= 1:
+        for n, i in enumerate(todo, 1):
+            m, s = specs[i]
+            if progress:
+                print(f"[{n}/{len(todo)}] {m.name} {s.name}", flush=True, file=sys.stderr)
+            done[i] = check_spec(s, m.name, opts)
+        return done
     broken: list[int] = []
     with ProcessPoolExecutor(max_workers=jobs) as pool:
-        futures = [pool.submit(_one, str(m.path), s.name, opts) for m, s in specs]
-        for i, f in enumerate(futures):
+        futures = {i: pool.submit(_one, str(specs[i][0].path), specs[i][1].name, opts)
+                   for i in todo}
+        for n, (i, f) in enumerate(futures.items(), 1):
             try:
                 done[i] = f.result()
             except FrobError:
@@ -65,7 +84,7 @@ def check_modules(modules: list[SpecModule], opts: CheckOptions, jobs: int = 1,
             except Exception as e:
                 done[i] = _crashed(*specs[i], e)
             if progress:
-                print(f"[{i + 1}/{len(specs)}] done", flush=True, file=sys.stderr)
+                print(f"[{n}/{len(todo)}] done", flush=True, file=sys.stderr)
     for i in broken:  # alone in a process, a crash is this spec's own: contained, UNKNOWN
         with ProcessPoolExecutor(max_workers=1) as pool:
             try:
@@ -75,7 +94,7 @@ def check_modules(modules: list[SpecModule], opts: CheckOptions, jobs: int = 1,
                 raise
             except Exception as e:
                 done[i] = _crashed(*specs[i], e)
-    return [r for i in range(len(specs)) for r in done[i]]
+    return done
 
 
 def _crashed(m: SpecModule, s: Spec, e: BaseException) -> list[Result]:
