@@ -20,7 +20,7 @@ import contextlib
 import math
 import os
 import tempfile
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -199,6 +199,8 @@ class Trajectory:
         Where sonar rays hit, at most :data:`MAX_SONAR_POINTS` of them, evenly spread.
     objects_end:
         Each movable object's last recorded position.
+    times:
+        The time of each pose in ``xs`` / ``ys`` (the tick's ``time``).
     """
 
     xs: list[float] = field(default_factory=list)
@@ -207,6 +209,14 @@ class Trajectory:
     end: tuple[float, float, float] | None = None
     sonar_hits: list[tuple[float, float]] = field(default_factory=list)
     objects_end: dict[str, tuple[float, float]] = field(default_factory=dict)
+    times: list[float] = field(default_factory=list)
+
+    def pose_at(self, t: float) -> tuple[float, float] | None:
+        """The recorded position nearest in time to ``t`` (``None`` without poses)."""
+        if not self.times:
+            return None
+        i = min(range(len(self.times)), key=lambda j: (abs(self.times[j] - t), j))
+        return (self.xs[i], self.ys[i])
 
 
 def trajectory_data(trace: TraceLike) -> Trajectory:
@@ -233,6 +243,7 @@ def trajectory_data(trace: TraceLike) -> Trajectory:
             x, y, h = (float(v) for v in pose)
             out.xs.append(x)
             out.ys.append(y)
+            out.times.append(float(rec.get("time", 0.0)))
             if out.start is None:
                 out.start = (x, y, h)
             out.end = (x, y, h)
@@ -353,7 +364,8 @@ def _robot_marker(ax: Axes, pose: tuple[float, float, float], radius: float, col
             [y, y + radius * math.sin(math.radians(h))], color=color, linewidth=2, zorder=8)
 
 
-def plot_trajectory(trace: TraceLike, world: World, path: str | os.PathLike[str]) -> Trajectory:
+def plot_trajectory(trace: TraceLike, world: World, path: str | os.PathLike[str],
+                    marks: Sequence[tuple[float, str]] = ()) -> Trajectory:
     """Draw the robot's path over the world map and write it as PNG to ``path``.
 
     Parameters
@@ -364,6 +376,9 @@ def plot_trajectory(trace: TraceLike, world: World, path: str | os.PathLike[str]
         The world the run was in.
     path:
         The PNG file; written atomically.
+    marks:
+        ``(time, label)`` pairs: the robot's position at each time is marked with a red
+        cross and the label (a violation, a divergence).
 
     Returns
     -------
@@ -385,6 +400,12 @@ def plot_trajectory(trace: TraceLike, world: World, path: str | os.PathLike[str]
         _robot_marker(ax, data.end, radius, "tab:red", "end")
     for ox, oy in data.objects_end.values():
         ax.plot([ox], [oy], marker="o", color="tab:orange", markersize=5, zorder=6)
+    for t, label in marks:
+        at = data.pose_at(t)
+        if at is not None:
+            ax.plot([at[0]], [at[1]], marker="X", color="red", markersize=10, zorder=9)
+            ax.annotate(label, at, fontsize=7, color="red", xytext=(6, 6),
+                        textcoords="offset points", zorder=9)
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
@@ -394,12 +415,14 @@ def plot_trajectory(trace: TraceLike, world: World, path: str | os.PathLike[str]
     return data
 
 
-def plot_timeline(trace: TraceLike, path: str | os.PathLike[str]) -> Timeline:
+def plot_timeline(trace: TraceLike, path: str | os.PathLike[str],
+                  marks: Sequence[tuple[float, str]] = ()) -> Timeline:
     """Draw the Gantt chart of ``trace`` and write it as PNG to ``path``.
 
     Rows from the top: one per parallel branch (task bars, labelled with the task),
     one per effector (grey while written, red where two writers conflicted), and one
-    for the events (a marker per occurrence, one colour per event).
+    for the events (a marker per occurrence, one colour per event). Each of ``marks``,
+    ``(time, label)``, is a red vertical line at that time with its label on top.
 
     Returns
     -------
@@ -442,6 +465,11 @@ def plot_timeline(trace: TraceLike, path: str | os.PathLike[str]) -> Timeline:
     ax.set_yticks([y_of[r] for r in rows])
     ax.set_yticklabels([f"effector {r}" if r in effectors else r for r in rows], fontsize=8)
     ax.set_ylim(-0.7, len(rows) - 0.3)
+    for t, label in marks:
+        span = max(span, t)
+        ax.axvline(t, color="red", linewidth=1.2, zorder=5)
+        ax.text(t, len(rows) - 0.35, f" {label}", color="red", fontsize=7, ha="left",
+                va="bottom", clip_on=False)
     ax.set_xlim(0.0, span)
     ax.set_xlabel("time (s)")
     ax.grid(axis="x", color="0.9")
