@@ -173,7 +173,7 @@ def _result(r: Result, index: int, root: Path) -> dict[str, Any]:
     }
     if _real_file(r.source):
         out["locations"] = [_location(r.source, root)]
-    attachments = []
+    attachments: list[dict[str, Any]] = []
     for what, path in (("counterexample", r.counterexample), ("certificate", r.certificate)):
         if path:
             props[what] = path
@@ -184,7 +184,7 @@ def _result(r: Result, index: int, root: Path) -> dict[str, Any]:
                                 "artifactLocation": _artifact(path, root)})
     if attachments:
         out["attachments"] = attachments
-    related = []
+    related: list[dict[str, Any]] = []
     seen: set[str] = set()
     for a in r.details.get("active", []) if r.counterexample else []:
         if not (isinstance(a, dict) and _real_file(a)):
