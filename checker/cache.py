@@ -6,8 +6,9 @@ Nothing read back is trusted: on a hit every PROVEN result's certificate is
 re-checked by a fresh solver and every counterexample is read back as a trace,
 both are written to the current ``--out`` folder (the results point there), and
 an entry that fails any check (bad JSON, another format or version, a schema
-mismatch, another spec's entry, a certificate that does not re-check) is reported
-on stderr and ignored, so the spec is checked afresh and the entry rebuilt.
+mismatch, a checksum that does not match, another spec's entry, a certificate that
+does not re-check) is reported on stderr and ignored, so the spec is checked afresh
+and the entry rebuilt.
 
 Results that may come out differently with more time (timeouts, a crashed worker)
 are never stored: the spec is checked again next time.
@@ -15,6 +16,7 @@ are never stored: the spec is checked again next time.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import sys
 import time
@@ -32,7 +34,7 @@ from frob_spec.errors import FrobError
 from frob_spec.properties import Spec
 from frob_spec.trace import read_trace
 
-__all__ = ["Cache", "CacheEntryError", "FORMAT", "VERSION"]
+__all__ = ["Cache", "CacheEntryError", "entry_checksum", "FORMAT", "VERSION"]
 
 FORMAT = "frob-check-cache"
 VERSION = 1
@@ -88,12 +90,20 @@ class Cache:
                 d[key] = rel
             d["seconds"] = r.seconds
             stored.append(d)
-        entry = {"format": FORMAT, "version": VERSION, "tool_version": frob_spec.__version__,
-                 "fingerprint": fingerprint, "module": module, "spec": spec.name,
-                 "file": spec.loc.file, "results": stored, "files": files}
+        entry: dict[str, Any] = {
+            "format": FORMAT, "version": VERSION, "tool_version": frob_spec.__version__,
+            "fingerprint": fingerprint, "module": module, "spec": spec.name,
+            "file": spec.loc.file, "results": stored, "files": files}
+        entry["checksum"] = entry_checksum(entry)
         write_atomically(self.entry_path(fingerprint),
                          json.dumps(entry, indent=1, sort_keys=True) + "\n")
         return True
+
+
+def entry_checksum(entry: dict[str, Any]) -> str:
+    """What a damaged entry that still parses (a changed reason or line) is caught by."""
+    body = {k: v for k, v in entry.items() if k != "checksum"}
+    return hashlib.sha256(json.dumps(body, sort_keys=True).encode()).hexdigest()
 
 
 def _transient(r: Result) -> bool:
@@ -120,6 +130,8 @@ def _restore(path: Path, spec: Spec, module: str, fingerprint: str,
         raise CacheEntryError(f"not a {FORMAT} version {VERSION} entry")
     if entry.get("tool_version") != frob_spec.__version__:
         raise CacheEntryError(f"written by version {entry.get('tool_version')!r}")
+    if entry.get("checksum") != entry_checksum(entry):
+        raise CacheEntryError("its checksum does not match its content (it was damaged)")
     if (entry.get("fingerprint"), entry.get("module"), entry.get("spec")) != (
             fingerprint, module, spec.name):
         raise CacheEntryError(f"it is the entry of {entry.get('module')!r} "
