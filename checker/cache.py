@@ -37,7 +37,7 @@ from frob_spec.trace import read_trace
 __all__ = ["Cache", "CacheEntryError", "entry_checksum", "FORMAT", "VERSION"]
 
 FORMAT = "frob-check-cache"
-VERSION = 1
+VERSION = 2  # 2: entries carry a checksum
 _TRANSIENT = ("timeout", "inconclusive", "could not show")  # reasons more time may change
 
 

@@ -15,7 +15,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from checker.batch import check_modules
-from checker.cache import Cache, entry_checksum
+from checker.cache import VERSION, Cache, entry_checksum
 from checker.check import CheckOptions
 from checker.cli import main
 from checker.fingerprint import canonical, fingerprint
@@ -102,7 +102,7 @@ def _flip_certificate(entry: Path) -> None:
 @pytest.mark.parametrize(("damage", "why"), [
     ("truncate", "not readable JSON"), ("garble", "damaged"),
     ("certificate", "does not re-check"), ("other spec", "it is the entry of"),
-    ("version", "version 1 entry")])
+    ("version", f"version {VERSION} entry")])
 def test_a_corrupt_entry_is_ignored_and_rebuilt(tmp_path: Path, damage: str, why: str,
                                                capsys: pytest.CaptureFixture[str]) -> None:
     f = write_spec(tmp_path / "s.py", run=1.0, limit=2.0)
