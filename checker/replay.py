@@ -1,0 +1,81 @@
+"""``frob-check replay CEX``: watch a checker's counterexample happen in physics.
+
+The counterexample (a ``*.cex.jsonl`` trace that ``check`` wrote for a VIOLATED
+property) is staged in a world (``--world``, or an open floor around its path) with a
+scenario of its events and readings, run on the physics robot and judged
+(:mod:`runtime.replay`). Prints the verdict and why, what was injected rather than
+staged, and the files written into ``--out``: the physics trace, the scenario (and the
+synthesised world) to re-run it with ``frob-check run``, the trajectory and timeline
+pictures with the violation marked, the HTML player and ``report.json``.
+
+Exit codes: 0 REPRODUCED, 1 NOT REPRODUCED, 3 bad input (a file that is not a
+counterexample, a truncated or corrupt one, a missing spec, a bad world).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from typing import Any
+
+from frob_spec.errors import FrobError
+
+__all__ = ["add_parser", "run", "EXIT_REPRODUCED", "EXIT_NOT_REPRODUCED"]
+
+EXIT_REPRODUCED = 0
+EXIT_NOT_REPRODUCED = 1
+
+
+def add_parser(sub: Any) -> None:
+    """Register ``replay`` with the CLI's subparsers."""
+    rp = sub.add_parser(
+        "replay", help="replay a counterexample in the physics world",
+        description="Stage a checker counterexample (a *.cex.jsonl trace) in a physics world, "
+                    "run it and say whether the same violation happens near the same time. "
+                    "Exit 0 REPRODUCED, 1 NOT REPRODUCED (with the first tick the physics "
+                    "run left the counterexample's path), 3 bad input.")
+    rp.add_argument("cex", metavar="CEX", help="the counterexample trace (*.cex.jsonl)")
+    rp.add_argument("--world", metavar="W",
+                    help="the world to replay in (default: an open floor around the path)")
+    rp.add_argument("--out", metavar="DIR",
+                    help="where the files go (default: out/replay/<the file's stem>)")
+    rp.add_argument("--seed", metavar="N", type=int, default=0,
+                    help="seed of the physics run's sensor noise (default 0)")
+    rp.add_argument("--slack", metavar="S", type=float,
+                    help="seconds the violation may be away from the counterexample's time "
+                         "(default: 0.5 s or a tenth of that time, whichever is more)")
+    rp.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """The ``replay`` command; returns the exit code."""
+    from runtime.replay import replay
+    from runtime.world import load_world
+
+    if args.slack is not None and not (math.isfinite(args.slack) and args.slack >= 0):
+        raise FrobError(f"--slack must be a finite number of seconds >= 0, got {args.slack:g}")
+    world = None if args.world is None else load_world(args.world)
+    report = replay(args.cex, world=world, out=args.out, seed=args.seed, slack=args.slack)
+    ref = report.cex.spec_ref
+    if report.spec_changed:
+        print(f"warning: {args.cex}: the spec {ref['task']!r} in {ref['file']} has changed "
+              "since this counterexample was made (its hash differs); it was replayed as it "
+              "is now", file=sys.stderr)
+    v = report.verdict
+    print(f"{v.word}: {report.cex.property_name} ({report.cex.kind}) of {ref['task']}")
+    print(f"  {v.reason}")
+    for p in report.staged.placements:
+        print(f"  reading at tick {p.tick}: {p.sensor} = {p.value!r}: {p.how} ({p.detail})")
+    if v.divergence is not None:
+        d = v.divergence
+        print(f"  diverged at tick {d.tick} (t = {d.time:g} s)")
+    for kind, path in sorted(report.files.items()):
+        print(f"  {kind:<10} {path}")
+    return EXIT_REPRODUCED if v.reproduced else EXIT_NOT_REPRODUCED
+
+
+if __name__ == "__main__":  # pragma: no cover
+    from checker.cli import main
+
+    sys.exit(main(["replay", *sys.argv[1:]]))
