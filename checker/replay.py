@@ -50,13 +50,14 @@ def add_parser(sub: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """The ``replay`` command; returns the exit code."""
-    from runtime.replay import replay
+    from runtime.replay import replay_counterexample
     from runtime.world import load_world
 
     if args.slack is not None and not (math.isfinite(args.slack) and args.slack >= 0):
         raise FrobError(f"--slack must be a finite number of seconds >= 0, got {args.slack:g}")
     world = None if args.world is None else load_world(args.world)
-    report = replay(args.cex, world=world, out=args.out, seed=args.seed, slack=args.slack)
+    report = replay_counterexample(args.cex, world=world, out=args.out, seed=args.seed,
+                                   slack=args.slack)
     ref = report.cex.spec_ref
     if report.spec_changed:
         print(f"warning: {args.cex}: the spec {ref['task']!r} in {ref['file']} has changed "

@@ -12,11 +12,14 @@ The parts, one concept per module: :mod:`runtime.world` (world files),
 :mod:`runtime.controllers` (the heading and speed loops and their models),
 :mod:`runtime.scenario` (scripted events, overrides and world actions),
 :mod:`runtime.executor` (the fixed-dt loop over the reference evaluator, recording the
-trace) and :mod:`runtime.plots` (pictures of a run).
+trace), :mod:`runtime.plots` (pictures of a run), :mod:`runtime.replay` (a checker's
+counterexample staged, run and judged in physics) and :mod:`runtime.player` (a
+self-contained HTML page stepping through a run).
 """
 
 from runtime.executor import ENDINGS, Ending, RunResult, run
 from runtime.plant import PhysicsPlant, PlantActionError
+from runtime.player import write_player
 from runtime.plots import (
     Bar,
     Timeline,
@@ -25,6 +28,14 @@ from runtime.plots import (
     plot_trajectory,
     timeline_bars,
     trajectory_data,
+)
+from runtime.replay import (
+    Counterexample,
+    ReplayError,
+    ReplayReport,
+    Verdict,
+    load_counterexample,
+    replay_counterexample,
 )
 from runtime.scenario import Scenario, ScenarioError, load_scenario, parse_scenario
 from runtime.world import World, WorldError, load_world, world_from_data
@@ -38,5 +49,8 @@ __all__ = [
     "run", "RunResult", "Ending", "ENDINGS",
     # pictures
     "plot_trajectory", "plot_timeline", "trajectory_data", "timeline_bars", "Trajectory",
-    "Timeline", "Bar",
+    "Timeline", "Bar", "write_player",
+    # counterexample replay
+    "replay_counterexample", "load_counterexample", "Counterexample", "ReplayReport", "Verdict",
+    "ReplayError",
 ]

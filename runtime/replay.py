@@ -23,7 +23,7 @@ tested apart:
    differ) and why.
 
 :func:`write_outputs` writes the pictures, the HTML player and ``report.json``;
-:func:`replay` does it all. Times in ticks are the counterexample's ``dt``.
+:func:`replay_counterexample` does it all. Times in ticks are the counterexample's ``dt``.
 """
 
 from __future__ import annotations
@@ -67,7 +67,7 @@ __all__ = [
     "run_staged",
     "judge",
     "write_outputs",
-    "replay",
+    "replay_counterexample",
 ]
 
 KINDS = ("conflict", "deadlock", "timelock", "deadline", "always", "never")
@@ -968,7 +968,7 @@ def _marks(report: ReplayReport) -> list[tuple[float, str]]:
     return marks
 
 
-def replay(path: str | os.PathLike[str], *, world: World | None = None,
+def replay_counterexample(path: str | os.PathLike[str], *, world: World | None = None,
            out: str | os.PathLike[str] | None = None, seed: int = 0,
            slack: float | None = None, spec: Spec | None = None) -> ReplayReport:
     """Replay the counterexample at ``path`` in physics and write what it shows.
