@@ -43,7 +43,7 @@ from frob_spec.properties import (
 )
 from frob_spec.task import Task
 
-__all__ = ["CheckOptions", "check_spec"]
+__all__ = ["CheckOptions", "check_spec", "automaton"]
 
 
 @dataclass
@@ -476,23 +476,30 @@ def _check_names(spec: Spec) -> None:
                             f"the events and inputs it reads: {known}")
 
 
+def automaton(spec: Spec, dt: float) -> tuple[list[Encoding], LowerCtx]:
+    """The spec lowered (the run is a scope) and encoded, one encoding per alternative.
+    Raises :class:`~checker.lower.Unsupported` (or its :class:`~checker.lower.Timelock`)."""
+    never = frozenset(a.event for a in spec.assumptions if isinstance(a, AtMost) and a.times == 0)
+    external = spec.robot is not None and spec.robot.has("Messages")
+    top = Task("scope", (spec.task,), None, spec.task.loc)
+    lctx = LowerCtx(dt, env_never=never)
+    alts: list[Alt] = lower(top, lctx)
+    return [encode(a, i, list(spec.assumptions), dt, external)
+            for i, a in enumerate(alts)], lctx
+
+
 def check_spec(spec: Spec, module: str, opts: CheckOptions) -> list[Result]:
     """Check every property of ``spec`` (conflict freedom always; declared deadlines)."""
     c = _Checker(spec, module, opts)
     t0 = time.perf_counter()
     _check_names(spec)
-    never = frozenset(a.event for a in spec.assumptions if isinstance(a, AtMost) and a.times == 0)
     external = spec.robot is not None and spec.robot.has("Messages")
     props: list[tuple[str, str, Any]] = [("no effector conflict", "conflict", spec.loc),
                                          ("no deadlock", "deadlock", spec.loc),
                                          ("no timelock", "timelock", spec.loc)]
     props += [(p.name, p.kind, p.loc) for p in spec.properties]
     try:
-        top = Task("scope", (spec.task,), None, spec.task.loc)  # the run is a scope
-        lctx = LowerCtx(opts.dt, env_never=never)
-        alts: list[Alt] = lower(top, lctx)
-        encs = [encode(a, i, list(spec.assumptions), opts.dt, external)
-                for i, a in enumerate(alts)]
+        encs, lctx = automaton(spec, opts.dt)
     except Timelock as e:
         return [c.timelocked(e) if kind == "timelock" else c.result(
             name, kind, "UNKNOWN", f"cannot be lowered: {e.render()}", t0, loc,

@@ -95,7 +95,7 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
-SUBCOMMAND_MODULES = ("explain", "graph", "run", "fuzz", "proofs", "replay")
+SUBCOMMAND_MODULES = ("explain", "graph", "run", "fuzz", "crosscheck_command", "proofs", "replay")
 """The modules that add a subcommand each (``add_parser(sub)``, ``set_defaults(run=...)``)."""
 
 

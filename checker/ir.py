@@ -56,6 +56,7 @@ class Phase:
     waits_on: frozenset[str] = frozenset()  # every environment event that would end it
     confirmable: bool = True  # False: a blocked wait a replay cannot show (a suspension)
     topic: str | None = None  # for ``receive``: the topic it takes a message from
+    contract: str | None = None  # the controller contract its window comes from, if any
 
 
 @dataclass(frozen=True, eq=False)

@@ -273,7 +273,7 @@ def _primitive(t: Task, ctx: LowerCtx) -> list[Alt] | None:
     lo = max(1, math.floor(contract.lo / ctx.dt + 1e-9))
     hi = None if contract.hi is None else math.ceil(contract.hi / ctx.dt - 1e-9)
     return [Alt(Phase(_call_name(t), t.loc, frozenset(res), effs, lo, hi, True, None,
-                      contract.source), None)]
+                      contract.source, contract=contract.source), None)]
 
 
 _PRIMITIVES = frozenset(getattr(p, "fn", p) for p in (primitives.turn_to, primitives.turn,

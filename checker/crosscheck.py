@@ -1,0 +1,480 @@
+"""Cross-checking a recorded run against the lowered automaton and the proofs.
+
+A proof says: no run of the lowered automaton (within the controller contracts and
+the assumptions) breaks the property. It covers a physics run only if that run *is*
+a run of the automaton. So a trace is checked in three layers, each tick mapped to
+the automaton by the tasks active on it (a task's source line names its phase):
+
+1. **the world** — the environment events of the trace against the spec's
+   assumptions (``at_most``, ``not_before``, ``min_separation``, ``occurs_within``);
+2. **each phase** — every stretch of ticks a task was active is a dwell in its
+   phase's location, and must lie within the phase's window ``[lo, hi]`` (one tick
+   of sampling slack each way; a phase that something may cut off may end early);
+3. **the whole run** — the observed start and end ticks, laid on the encoding's
+   start and end variables, must satisfy some alternative's constraints (z3): the
+   order, the races, the parallel starts, the assumptions together;
+
+and then every PROVEN property is evaluated on every tick (a conflict, still running
+past a deadline, a broken ``always`` / ``never``), and its certificate is re-checked.
+
+A finding is an :class:`Alarm` with one of three causes. ``assumption``: the world broke
+an assumption, so from that tick on the proofs say nothing about the run. ``contract``:
+a controller took longer (or shorter) than its contract allows, so again the proof does
+not cover the run; the alarm says which contract and by how much. ``soundness``: the run
+stayed within the assumptions and contracts and still left the automaton, or broke a
+proven property — the lowering or the proof is wrong, a bug to report.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+import math
+import os
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+import z3
+
+from checker.certificate import recheck
+from checker.check import automaton
+from checker.encode import Active, Encoding
+from checker.ir import Iter, Loop, Phase, Seq, min_ticks
+from checker.lower import Unsupported
+from checker.result import Result
+from frob_spec.errors import FrobError
+from frob_spec.properties import AtMost, MinSeparation, NotBefore, OccursWithin, Spec
+from frob_spec.trace import Trace
+
+__all__ = ["Cause", "Alarm", "CrossCheck", "Stay", "crosscheck", "stays"]
+
+Cause = Literal["assumption", "contract", "soundness"]
+
+SLACK = 1
+"""Ticks of sampling slack allowed at each phase boundary."""
+
+
+@dataclass(frozen=True)
+class Alarm:
+    """One way the run is not covered by, or contradicts, the proofs."""
+
+    cause: Cause
+    tick: int
+    property: str | None
+    message: str
+    details: dict[str, Any] = field(default_factory=dict)
+
+    def to_json(self) -> dict[str, Any]:
+        return {"cause": self.cause, "tick": self.tick, "property": self.property,
+                "message": self.message, "details": self.details}
+
+
+@dataclass
+class CrossCheck:
+    """The outcome of cross-checking one trace."""
+
+    spec: str
+    ticks: int
+    alarms: list[Alarm] = field(default_factory=list)
+    checked: list[str] = field(default_factory=list)  # what was checked, for the report
+    notes: list[str] = field(default_factory=list)  # what could not be, and why
+
+    @property
+    def ok(self) -> bool:
+        return not self.alarms
+
+    def first(self, cause: Cause) -> Alarm | None:
+        found = [a for a in self.alarms if a.cause == cause]
+        return min(found, key=lambda a: a.tick) if found else None
+
+    def to_json(self) -> dict[str, Any]:
+        return {"spec": self.spec, "ticks": self.ticks, "ok": self.ok,
+                "alarms": [a.to_json() for a in self.alarms], "checked": self.checked,
+                "notes": self.notes}
+
+
+@dataclass(frozen=True)
+class Stay:
+    """A stretch of ticks ``first..last`` on which one task (by source line) was active;
+    ``open``: it was still active on the trace's last tick."""
+
+    task: str
+    file: str
+    line: int
+    path: str
+    first: int
+    last: int
+    open: bool
+
+    @property
+    def where(self) -> tuple[str, int]:
+        return os.path.basename(self.file), self.line
+
+    @property
+    def ticks(self) -> int:
+        return self.last - self.first + 1
+
+
+def stays(ticks: Sequence[dict[str, Any]]) -> list[Stay]:
+    """Every maximal stretch of ticks on which an active task entry stayed the same."""
+    out: list[Stay] = []
+    running: dict[tuple[str, int, str, str], int] = {}
+    last = ticks[-1]["tick"] if ticks else -1
+    prev: dict[tuple[str, int, str, str], dict[str, Any]] = {}
+    for rec in ticks:
+        k = rec["tick"]
+        now = {(a["file"], a["line"], a["path"], a["branch"]): a for a in rec["active"]}
+        for key in [x for x in running if x not in now]:
+            a = prev[key]
+            out.append(Stay(a["task"], a["file"], a["line"], a["path"], running.pop(key), k - 1,
+                            False))
+        for key, a in now.items():
+            running.setdefault(key, k)
+            prev[key] = a
+    for key, start in running.items():
+        a = prev[key]
+        out.append(Stay(a["task"], a["file"], a["line"], a["path"], start, last, True))
+    return sorted(out, key=lambda s: (s.first, s.line, s.path))
+
+
+def _events(ticks: Sequence[dict[str, Any]]) -> dict[str, list[int]]:
+    out: dict[str, list[int]] = {}
+    for rec in ticks:
+        for name in rec.get("events", {}):
+            out.setdefault(name, []).append(rec["tick"])
+    return out
+
+
+def _assumption_alarms(spec: Spec, events: dict[str, list[int]], dt: float,
+                       last: int) -> list[Alarm]:
+    out = []
+    for a in spec.assumptions:
+        ts = events.get(a.event, [])
+        tick: int | None = None
+        if isinstance(a, AtMost) and len(ts) > a.times:
+            tick = ts[a.times]
+        elif isinstance(a, NotBefore):
+            early = [t for t in ts if t * dt < a.seconds - 1e-9]
+            tick = early[0] if early else None
+        elif isinstance(a, MinSeparation):
+            close = [b for t, b in itertools.pairwise(ts) if (b - t) * dt < a.seconds - 1e-9]
+            tick = close[0] if close else None
+        elif isinstance(a, OccursWithin):
+            hi = math.floor(a.hi / dt + 1e-9)
+            if last >= hi and not any(a.lo - 1e-9 <= t * dt <= a.hi + 1e-9 for t in ts):
+                tick = hi
+        if tick is not None:
+            out.append(Alarm("assumption", tick, None,
+                             f"the world broke the assumption '{a.describe()}' at "
+                             f"{tick * dt:g} s (tick {tick}): from here the proofs do not "
+                             "cover this run", {"assumption": a.to_json()}))
+    return out
+
+
+def _phases_by_line(encs: list[Encoding]) -> dict[tuple[str, int], list[tuple[int, Active]]]:
+    out: dict[tuple[str, int], list[tuple[int, Active]]] = {}
+    for i, e in enumerate(encs):
+        for a in e.actives:
+            if isinstance(a.item, Phase):
+                key = (os.path.basename(a.item.loc.file), a.item.loc.line)
+                out.setdefault(key, []).append((i, a))
+    return out
+
+
+def _repeatable(encs: list[Encoding]) -> set[tuple[str, int]]:
+    """Source lines whose phase may follow itself with no tick between — a loop's body whose
+    other parts take no time, or one line run twice in a row with only instant steps
+    between: the trace shows such back-to-back runs as one stay."""
+    out: set[tuple[str, int]] = set()
+
+    def key(p: Phase) -> tuple[str, int]:
+        return os.path.basename(p.loc.file), p.loc.line
+
+    def phases(n: Any) -> list[Phase]:
+        if isinstance(n, Phase):
+            return [n]
+        found = []
+        for attr in ("items", "children", "handlers", "restores"):
+            for c in getattr(n, attr, ()):
+                found += phases(c)
+        for attr in ("body", "node"):
+            if getattr(n, attr, None) is not None:
+                found += phases(getattr(n, attr))
+        return found
+
+    def walk(n: Any) -> None:
+        if isinstance(n, (Loop, Iter)):
+            for p in phases(n.body):
+                if min_ticks(n.body) <= p.lo:  # the rest of the round can take no time
+                    out.add(key(p))
+        if isinstance(n, Seq):
+            last: dict[tuple[str, int, str], int] = {}
+            gap = 0  # ticks at least, since the start of the sequence
+            for item in n.items:
+                if isinstance(item, Phase):
+                    k = (*key(item), item.name)
+                    if k in last and gap == last[k]:
+                        out.add(k[:2])
+                    gap += min_ticks(item)
+                    last[k] = gap
+                else:
+                    gap += min_ticks(item)
+        for c in [*getattr(n, "items", ()), *getattr(n, "children", ()),
+                  *getattr(n, "handlers", ()), *getattr(n, "restores", ())]:
+            walk(c)
+        for attr in ("body", "node"):
+            if getattr(n, attr, None) is not None:
+                walk(getattr(n, attr))
+
+    for e in encs:
+        walk(e.alt.node)
+    return out
+
+
+def _cuttable(a: Active) -> bool:
+    """Whether something other than its own end may stop the phase (a lost race, a time
+    bound, the end of the scope that spawned it): then it may end before ``lo``."""
+    return a.stop is not None and (a.end is None or not a.stop.eq(a.end))
+
+
+def _window_alarm(s: Stay, cands: list[tuple[int, Active]], dt: float) -> Alarm | None:
+    """The stay against its phase's windows: fine if some candidate phase allows it."""
+    fails: list[tuple[Phase, str, int]] = []  # (phase, "long" / "short", the bound in ticks)
+    for _, a in cands:
+        p = a.item
+        assert isinstance(p, Phase)
+        if p.hi is not None and s.ticks > p.hi + SLACK:
+            fails.append((p, "long", p.hi))
+        elif not s.open and not _cuttable(a) and p.ends and s.ticks < p.lo - SLACK:
+            fails.append((p, "short", p.lo))
+        else:
+            return None
+    p, how, limit = fails[0]
+    by = abs(s.ticks - limit) * dt
+    took = f"{s.task} ({s.file.rsplit('/', 1)[-1]}:{s.line}) was active {s.ticks * dt:g} s " \
+           f"from {s.first * dt:g} s (tick {s.first})"
+    bound = f"{'at most' if how == 'long' else 'at least'} {limit * dt:g} s"
+    details = {"task": s.task, "line": s.line, "first": s.first, "last": s.last,
+               "seconds": round(s.ticks * dt, 6), "bound": bound, "by_seconds": round(by, 6)}
+    # the first tick the window no longer allows: one past the bound (and its slack)
+    tick = s.first + (limit + SLACK + 1 if how == "long" else s.ticks)
+    if p.contract is not None:
+        details["contract"] = p.contract
+        pct = f" ({100 * by / max(dt, limit * dt):.0f} %)"
+        return Alarm("contract", tick, None,
+                     f"a controller broke its contract: {took}; its contract ({p.contract}) "
+                     f"allows {bound}: {'over' if how == 'long' else 'under'} by {by:g} s{pct}. "
+                     "The proofs do not cover this run from here.", details)
+    why = p.why or "its timing"
+    return Alarm("soundness", tick, None,
+                 f"BUG: {took}, but the lowered automaton allows {bound} for it ({why}); the "
+                 "lowering is wrong — please report this trace", details)
+
+
+def _covers(a: Active, s: Stay) -> z3.BoolRef:
+    """The encoding's occurrence ``a`` is active exactly on the stay's ticks (± slack)."""
+    terms = [a.start >= s.first - SLACK, a.start <= s.first + SLACK]
+    if s.open:
+        if a.stop is not None:
+            terms.append(a.stop >= s.last + 1 - SLACK)
+    elif a.stop is None:
+        return z3.BoolVal(False)  # it never stops in the automaton, but it did stop
+    else:
+        terms += [a.stop >= s.last + 1 - SLACK, a.stop <= s.last + 1 + SLACK]
+    return z3.And(*terms)
+
+
+def _member(encs: list[Encoding], by_line: dict[tuple[str, int], list[tuple[int, Active]]],
+            pinned: list[Stay], timeout_ms: int) -> str:
+    """``sat`` if some alternative has a run through every pinned stay, ``unsat`` if none,
+    ``unknown`` if the solver could not tell."""
+    lines = {s.where for s in pinned}
+    answer = "unsat"
+    for i, e in enumerate(encs):
+        mine = {key: [a for j, a in by_line.get(key, []) if j == i] for key in lines}
+        if any(not v for v in mine.values()):
+            continue  # a task ran that this alternative does not have
+        ctx = z3.Context()
+        solver = z3.Solver(ctx=ctx)
+        solver.set("timeout", timeout_ms)
+        f = z3.And(e.formula(), *[z3.Or(*[_covers(a, s) for a in mine[s.where]])
+                                  for s in pinned])
+        solver.add(f.translate(ctx))
+        r = solver.check()
+        if r == z3.sat:
+            return "sat"
+        if r == z3.unknown:
+            answer = "unknown"
+    return answer
+
+
+def _property_alarms(spec: Spec, ticks: Sequence[dict[str, Any]], dt: float,
+                     proven: list[Result]) -> list[tuple[Result, int, str]]:
+    """(result, tick, what) for each PROVEN property the run visibly breaks."""
+    deadlines = {p.name: p for p in spec.properties if p.kind == "deadline"}
+    out = []
+    for r in proven:
+        hit: tuple[int, str] | None = None
+        if r.kind == "conflict":
+            for rec in ticks:
+                if rec["conflicts"]:
+                    c = rec["conflicts"][0]
+                    hit = rec["tick"], f"{c['effector']} written by {' and '.join(c['writers'])}"
+                    break
+        elif r.kind == "deadline" and r.property in deadlines:
+            n = math.floor(deadlines[r.property].seconds / dt + 1e-9)  # type: ignore[attr-defined]
+            for rec in ticks:
+                if rec["tick"] >= n + SLACK and rec["status"] == "running":
+                    hit = rec["tick"], f"still running at {rec['tick'] * dt:g} s"
+                    break
+        elif r.kind in ("always", "never"):
+            for rec in ticks:
+                if r.property in rec.get("violations", ()):
+                    hit = rec["tick"], "its predicate is broken on this tick"
+                    break
+        if hit is not None:
+            out.append((r, *hit))
+    return out
+
+
+def crosscheck(spec: Spec, trace: Trace, results: Sequence[Result], *,
+               timeout: float = 10.0) -> CrossCheck:
+    """Cross-check ``trace`` (a run of ``spec``) against ``results`` (its check).
+
+    Raises :class:`~frob_spec.errors.FrobError` if the trace is of another spec.
+    """
+    head = trace.header
+    if head["spec"]["task"] != spec.name or \
+            os.path.basename(head["spec"]["file"]) != os.path.basename(spec.loc.file):
+        raise FrobError(f"the trace is a run of {head['spec']['task']!r} "
+                        f"({head['spec']['file']}), not of {spec.name!r} ({spec.loc.file})",
+                        hint="cross-check a trace against the spec it was recorded from")
+    dt = float(head["dt"])
+    ticks = trace.ticks
+    out = CrossCheck(spec.name, len(ticks))
+    if not ticks:
+        out.notes.append("the trace has no ticks")
+        return out
+    last = ticks[-1]["tick"]
+    out.alarms += _assumption_alarms(spec, _events(ticks), dt, last)
+    out.checked.append(f"{len(spec.assumptions)} assumption(s) on the environment events")
+    proven = [r for r in results if r.task == spec.name and r.verdict == "PROVEN"]
+    try:
+        encs, _ = automaton(spec, dt)
+    except Unsupported as e:
+        out.notes.append(f"the spec cannot be lowered ({e.message}): its run is not compared "
+                         "with an automaton")
+        encs = []
+    if encs:
+        _conformance(out, encs, stays(ticks), dt, timeout)
+    for r, tick, what in _property_alarms(spec, ticks, dt, proven):
+        out.alarms.append(Alarm("soundness", tick, r.property,
+                                f"BUG: {r.property!r} was PROVEN but this run breaks it at "
+                                f"{tick * dt:g} s (tick {tick}): {what}, within the "
+                                "assumptions and contracts; the lowering or the proof is "
+                                "wrong — please report this trace"))
+    out.alarms = _not_covered(out.alarms)
+    out.checked.append(f"{len(proven)} PROVEN propert(y/ies) on every tick")
+    for r in proven:
+        if r.certificate is None or not Path(r.certificate).is_file():
+            out.notes.append(f"{r.property!r}: no certificate file to re-check")
+            continue
+        ok, said = recheck(Path(r.certificate).read_text(), timeout)
+        if not ok:
+            out.alarms.append(Alarm("soundness", 0, r.property,
+                                    f"BUG: the certificate of {r.property!r} "
+                                    f"({r.certificate}) does not re-check: {said}"))
+    out.alarms.sort(key=lambda a: (a.tick, a.cause, a.property or ""))
+    return out
+
+
+def _conformance(out: CrossCheck, encs: list[Encoding], seen: list[Stay], dt: float,
+                 timeout: float) -> None:
+    by_line = _phases_by_line(encs)
+    again = _repeatable(encs)
+    windows = merged = 0
+    for s in seen:
+        cands = by_line.get(s.where)
+        if not cands:
+            out.alarms.append(Alarm(
+                "soundness", s.first, None,
+                f"BUG: {s.task} ({s.file.rsplit('/', 1)[-1]}:{s.line}) is active from "
+                f"{s.first * dt:g} s (tick {s.first}), but no phase of the lowered automaton "
+                "stands for it; the lowering is wrong — please report this trace",
+                {"task": s.task, "line": s.line, "path": s.path}))
+            continue
+        windows += 1
+        his = [a.item.hi for _, a in cands if isinstance(a.item, Phase)]
+        if s.where in again and all(hi is not None and s.ticks > hi + SLACK for hi in his):
+            merged += 1  # several runs back to back: their ends are not in the trace
+            continue
+        alarm = _window_alarm(s, cands, dt)
+        if alarm is not None:
+            out.alarms.append(alarm)
+    out.checked.append(f"{windows - merged} phase stay(s) against their windows")
+    if merged:
+        out.notes.append(f"{merged} stay(s) of a task that repeats back to back (a loop's body) "
+                         "may be several runs; their upper bounds are not checked")
+    count: dict[tuple[str, int], int] = {}
+    for s in seen:
+        count[s.where] = count.get(s.where, 0) + 1
+    # a task seen once pins its phase's start and end; one seen again and again (a loop's
+    # body) is some iteration each time, which the windows above have checked one by one
+    pinned = [s for s in seen if count[s.where] == 1 and s.where in by_line
+              and s.where not in again]
+    if not pinned:
+        return
+    ms = max(1, int(timeout * 1000))
+    if _member(encs, by_line, pinned, ms) == "sat":
+        out.checked.append(f"the run ({len(pinned)} pinned stay(s)) is a run of the automaton")
+        return
+    # the first stay from which no alternative has the run: a shortest failing prefix
+    firsts = sorted({s.first for s in pinned})
+    lo, hi = 0, len(firsts) - 1
+    verdicts: dict[int, str] = {}
+    while lo < hi:
+        mid = (lo + hi) // 2
+        upto = [s for s in pinned if s.first <= firsts[mid]]
+        verdicts[mid] = _member(encs, by_line, upto, ms)
+        if verdicts[mid] == "sat":
+            lo = mid + 1
+        else:
+            hi = mid
+    if "unknown" in verdicts.values() or _member(
+            encs, by_line, [s for s in pinned if s.first <= firsts[lo]], ms) == "unknown":
+        out.notes.append("the solver could not decide whether the run is a run of the "
+                         "automaton (timeout)")
+        return
+    at = [s for s in pinned if s.first == firsts[lo]]
+    before = [s for s in pinned if s.first < firsts[lo]]
+    starts = [dataclasses.replace(s, open=True, last=s.first) for s in at]
+    # where the run leaves: at the stay's start if even that cannot be, else at its end
+    tick = firsts[lo] if _member(encs, by_line, before + starts, ms) != "sat" else \
+        min(s.last + 1 for s in at)
+    what = ", ".join(f"{s.task} (line {s.line}, ticks {s.first}-{s.last})" for s in at)
+    out.alarms.append(Alarm("soundness", tick, None,
+                            f"BUG: at {tick * dt:g} s (tick {tick}) the run leaves the "
+                            f"lowered automaton: no alternative has {what} after what "
+                            "came before, within the contracts and assumptions; the "
+                            "lowering is wrong — please report this trace",
+                            {"stays": [dataclasses.asdict(s) for s in at]}))
+
+
+def _not_covered(alarms: list[Alarm]) -> list[Alarm]:
+    """A run that broke an assumption or a contract is not covered by the proofs from that
+    tick on: what goes wrong after it is its consequence, not a bug, and is listed under
+    that alarm (``details["then"]``) rather than raised again."""
+    causes = sorted((a for a in alarms if a.cause != "soundness"), key=lambda a: a.tick)
+    then: dict[int, list[str]] = {}
+    out = []
+    for a in alarms:
+        first = next((b for b in causes if b.tick <= a.tick), None)
+        if a.cause != "soundness" or first is None or not a.message.startswith("BUG: "):
+            out.append(a)
+            continue
+        text = a.message.removeprefix("BUG: ").split("; the lowering", 1)[0]
+        then.setdefault(id(first), []).append(text.split(" — please report", 1)[0])
+    return [dataclasses.replace(a, details={**a.details, "then": then[id(a)]})
+            if id(a) in then else a for a in out]
