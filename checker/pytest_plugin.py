@@ -31,14 +31,15 @@ from __future__ import annotations
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import pytest
 
-from checker.result import Result
-from frob_spec.errors import FrobError
-from frob_spec.loader import SpecModule
-from frob_spec.properties import Spec
+if TYPE_CHECKING:  # the DSL and the checker load only when --frob collects a spec module:
+    # an entry-point plugin is imported by every pytest run in the environment
+    from checker.result import Result
+    from frob_spec.loader import SpecModule
+    from frob_spec.properties import Spec
 
 __all__ = ["PropertyFailure", "SpecFile", "SpecTask", "PropertyItem", "property_names",
            "judge", "is_spec_file", "pytest_addoption", "pytest_configure",
@@ -105,6 +106,7 @@ def judge(result: Result | None, expected: str | None, use_expected: bool,
     ``expected`` is the module's recorded verdict for it (``None``: not recorded);
     ``use_expected`` says whether the module has ``EXPECTED`` and it is to be used.
 
+    >>> from checker.result import Result
     >>> r = Result("m", "t", "no deadlock", "deadlock", "VIOLATED", "stuck", 0.0, {})
     >>> judge(r, "VIOLATED", True, False)[0], judge(r, None, False, False)[0]
     ('passed', 'failed')
@@ -132,6 +134,7 @@ class SpecFile(pytest.File):
     _results: dict[tuple[str, str], Result] | None = None
 
     def collect(self) -> Iterator[SpecTask]:
+        from frob_spec.errors import FrobError
         from frob_spec.loader import load_path
 
         try:
