@@ -101,14 +101,17 @@ SUBCOMMAND_MODULES = ("explain", "graph", "run", "fuzz", "crosscheck_command", "
 
 def add_cache_arguments(p: argparse.ArgumentParser) -> None:
     """``--cache DIR`` / ``--no-cache``, for every subcommand that checks specs."""
-    p.add_argument("--cache", metavar="DIR", default=DEFAULT_CACHE,
-                   help="reuse the verdicts of unchanged specs from DIR "
-                        f"(default {DEFAULT_CACHE}); an entry that does not re-check is rebuilt")
+    default = os.environ.get(CACHE_ENV) or DEFAULT_CACHE
+    p.add_argument("--cache", metavar="DIR", default=default,
+                   help="reuse the verdicts of unchanged specs from DIR (default "
+                        f"${CACHE_ENV} or {DEFAULT_CACHE}); an entry that does not re-check "
+                        "is rebuilt")
     p.add_argument("--no-cache", action="store_true",
                    help="check every spec afresh; read and write no cache")
 
 
 DEFAULT_CACHE = ".frob-cache"
+CACHE_ENV = "FROB_CHECK_CACHE"  # CI can point every command at one cache folder
 
 
 def cache_of(args: argparse.Namespace) -> Any:

@@ -3,9 +3,12 @@
 Prints how the run ended, the task's result, the simulated duration and ticks, the
 effector conflicts and the real-time factor; writes the trace and the pictures when
 asked. Exit codes, as for the other subcommands: 0 the task ended done; 1 it failed,
-the plant faulted or (under ``--policy error``) two writers hit one effector; 2 the
-duration limit came first, so nothing was decided; 3 a usage, spec, world or
-scenario error.
+the plant faulted or (under ``--policy error``) two writers hit one effector, or the
+cross-check of the run against the spec's proofs raised an alarm; 2 the duration
+limit came first, so nothing was decided; 3 a usage, spec, world or scenario error.
+
+Unless ``--no-crosscheck``, the spec is checked (from the verdict cache when it is
+unchanged) and the run cross-checked against the proofs (:mod:`checker.crosscheck`).
 """
 
 from __future__ import annotations
@@ -32,9 +35,10 @@ def add_parser(sub: Any) -> None:
     rp = sub.add_parser(
         "run", help="run a spec in a physics world and record what happened",
         description="Run one spec on the pymunk runtime in a world, optionally with a scenario "
-                    "of scripted events, and print how it ended. Exit 0 if the task ended done, "
-                    "1 if it failed, faulted or conflicted, 2 if the duration limit came first, "
-                    "3 for a usage, spec, world or scenario error.")
+                    "of scripted events, print how it ended, and cross-check the run against "
+                    "the spec's proofs. Exit 0 if the task ended done, 1 if it failed, faulted "
+                    "or conflicted or the cross-check raised an alarm, 2 if the duration limit "
+                    "came first, 3 for a usage, spec, world or scenario error.")
     rp.add_argument("target", metavar="SPEC[:TASK]",
                     help="a spec file and a spec name in it (the name may be left out when "
                          "the file declares one spec)")
@@ -55,6 +59,13 @@ def add_parser(sub: Any) -> None:
                          "first or the last writer and go on")
     rp.add_argument("--realtime", action="store_true",
                     help="pace the run to the wall clock instead of running as fast as it can")
+    rp.add_argument("--no-crosscheck", action="store_true",
+                    help="do not cross-check the run against the spec's proofs afterwards")
+    rp.add_argument("--out", metavar="DIR", default="out/check",
+                    help="where the cross-check's certificates go (default: out/check)")
+    from checker.cli import add_cache_arguments
+
+    add_cache_arguments(rp)
     rp.set_defaults(run=run)
 
 
@@ -81,15 +92,20 @@ def run(args: argparse.Namespace) -> int:
     from runtime.world import load_world
 
     world = load_world(args.world)
+    crosscheck = not args.no_crosscheck
     result = execute(spec, world, args.scenario, dt=args.dt, duration=args.duration,
                      seed=args.seed, trace=args.trace, conflict_policy=args.policy,
-                     realtime=args.realtime, keep_steps=bool(args.plot or args.timeline))
+                     realtime=args.realtime,
+                     keep_steps=bool(args.plot or args.timeline or crosscheck))
     pictures: list[tuple[str, str]] = []
-    if args.plot or args.timeline:
+    trace = None
+    if args.plot or args.timeline or crosscheck:
         from frob_spec.trace import read_trace
-        from runtime.plots import plot_timeline, plot_trajectory
 
         trace = result.trace if result.trace is not None else read_trace(args.trace)
+    if trace is not None and (args.plot or args.timeline):
+        from runtime.plots import plot_timeline, plot_trajectory
+
         if args.plot:
             plot_trajectory(trace, world, args.plot)
             pictures.append(("plot", args.plot))
@@ -97,7 +113,21 @@ def run(args: argparse.Namespace) -> int:
             plot_timeline(trace, args.timeline)
             pictures.append(("timeline", args.timeline))
     _summary(args, spec.name, result, pictures)
-    return exit_code(result.ending)
+    code = exit_code(result.ending)
+    if crosscheck and trace is not None:
+        from pathlib import Path
+
+        from checker.cli import cache_of
+        from checker.crosscheck_command import check_and_crosscheck, print_crosscheck
+        from frob_spec.loader import load_path
+
+        module = load_path(Path(spec.loc.file))
+        x, _ = check_and_crosscheck(module, spec, trace, cache=cache_of(args),
+                                    out=Path(args.out), timeout=30.0)
+        print_crosscheck(x, "of the run", args.dt)
+        if x.alarms and code == EXIT_OK:
+            code = EXIT_FAILED  # the run is not covered by the proofs, or shows a bug
+    return code
 
 
 def _summary(args: argparse.Namespace, name: str, r: Any, pictures: list[tuple[str, str]]

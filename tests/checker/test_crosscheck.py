@@ -287,3 +287,19 @@ def test_bad_traces_exit_3_with_the_file_named(damage: str, tmp_path: Path,
     assert code == 3
     assert "Traceback" not in err
     assert "error:" in err and ("t.jsonl" in err or "nobody" in err)
+
+
+def test_run_cross_checks_unless_told_not_to(tmp_path: Path,
+                                             capsys: pytest.CaptureFixture[str]) -> None:
+    target = f"{Path(__file__)}:careful"
+    scen = tmp_path / "stuck.toml"
+    scen.write_text('version = 1\n[[events]]\ntime = 1.0\nevent = "stuck"\n')
+    base = ["run", target, "--world", str(OPEN), "--out", str(tmp_path / "c")]
+    assert main([*base, "--duration", "5"]) == 0
+    assert "crosscheck of the run: no alarm" in capsys.readouterr().out
+    # the task ends done, but the world broke the assumption the proofs rest on
+    assert main([*base, "--scenario", str(scen)]) == 1
+    out = capsys.readouterr().out
+    assert "ended      done" in out and "assumption" in out
+    assert main([*base, "--scenario", str(scen), "--no-crosscheck"]) == 0
+    assert "crosscheck" not in capsys.readouterr().out
