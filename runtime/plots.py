@@ -410,7 +410,8 @@ def plot_trajectory(trace: TraceLike, world: World, path: str | os.PathLike[str]
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_title(world.name or world.source, fontsize=10)
-    ax.legend(loc="upper right", fontsize=7, framealpha=0.8)
+    if ax.get_legend_handles_labels()[0]:  # a trace without poses has nothing to explain
+        ax.legend(loc="upper right", fontsize=7, framealpha=0.8)
     _save(fig, path)
     return data
 
