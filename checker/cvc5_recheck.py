@@ -4,16 +4,21 @@ cvc5 is optional (``pip install cvc5``); :func:`available` says whether it can b
 imported. The certificate's SMT-LIB2 text is parsed with cvc5's own parser (its
 ``InputParser`` and ``SymbolManager``) and its commands are run in a new solver.
 Z3 prints no ``set-logic``, which cvc5 needs before the first declaration, so
-``(set-logic ALL)`` is put in front.
+``(set-logic ALL)`` is put in front; and Z3 prints a sum of one term as ``(+ t)``,
+which cvc5 rejects, so those become ``t`` (the same term: a one-term sum is the term).
 """
 
 from __future__ import annotations
 
 import importlib
 import importlib.util
+import re
 from typing import Any
 
-__all__ = ["available", "recheck_cvc5"]
+__all__ = ["available", "recheck_cvc5", "for_cvc5"]
+
+# an SMT-LIB2 token: a comment, a string, a |quoted symbol|, a parenthesis, or an atom
+_TOKEN = re.compile(r';[^\n]*|"(?:[^"]|"")*"|\|[^|]*\||[()]|[^\s()";|]+')
 
 
 def available() -> bool:
@@ -31,7 +36,7 @@ def recheck_cvc5(text: str, timeout_s: float, name: str = "certificate") -> tupl
     parser = cvc5.InputParser(solver, sm)
     said: list[str] = []
     try:
-        parser.setStringInput(cvc5.InputLanguage.SMT_LIB_2_6, "(set-logic ALL)\n" + text, name)
+        parser.setStringInput(cvc5.InputLanguage.SMT_LIB_2_6, for_cvc5(text), name)
         while True:
             cmd: Any = parser.nextCommand()
             if cmd.isNull():
@@ -48,3 +53,25 @@ def recheck_cvc5(text: str, timeout_s: float, name: str = "certificate") -> tupl
     if last == "sat":
         return False, "cvc5 finds the certificate satisfiable: it does not prove the property"
     return False, f"cvc5 was inconclusive ({last})"
+
+
+def for_cvc5(text: str) -> str:
+    """The certificate as cvc5 reads it: a logic set, one-term sums unwrapped."""
+    tokens = [t for t in _TOKEN.findall(text) if not t.startswith(";")]
+    out: list[str] = []
+    # a stack of frames: the index in ``out`` where each open list starts
+    opens: list[int] = []
+    for t in tokens:
+        if t == "(":
+            opens.append(len(out))
+            out.append(t)
+        elif t == ")":
+            start = opens.pop()
+            items = out[start + 1:]
+            if len(items) == 2 and items[0] == "+":
+                out[start:] = [items[1]]
+            else:
+                out[start:] = [f"({' '.join(items)})"]
+        else:
+            out.append(t)
+    return "(set-logic ALL)\n" + "\n".join(out) + "\n"
