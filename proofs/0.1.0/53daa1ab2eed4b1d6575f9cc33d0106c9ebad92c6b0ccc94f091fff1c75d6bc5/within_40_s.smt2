@@ -1,0 +1,20 @@
+; patrol_40s: every way the task can go ends by tick 4000 (40 s)
+; expected answer: unsat
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun a0_12_move_1_ () Int)
+(declare-fun a0_11_turn_to_0_ () Int)
+(declare-fun a0_10_move_1_ () Int)
+(declare-fun a0_9_turn_to_180_ () Int)
+(declare-fun a0_8_move_1_ () Int)
+(declare-fun a0_7_turn_to_0_ () Int)
+(declare-fun a0_6_move_1_ () Int)
+(declare-fun a0_5_turn_to_180_ () Int)
+(declare-fun a0_4_move_1_ () Int)
+(declare-fun a0_3_turn_to_0_ () Int)
+(declare-fun a0_2_move_1_ () Int)
+(declare-fun a0_1_turn_to_180_ () Int)
+(assert
+ (let (($x70 (and (>= a0_1_turn_to_180_ (+ 0 1)) (<= a0_1_turn_to_180_ (+ 0 217)) (>= a0_2_move_1_ (+ a0_1_turn_to_180_ 195)) (<= a0_2_move_1_ (+ a0_1_turn_to_180_ 290)) (>= a0_3_turn_to_0_ (+ a0_2_move_1_ 1)) (<= a0_3_turn_to_0_ (+ a0_2_move_1_ 217)) (>= a0_4_move_1_ (+ a0_3_turn_to_0_ 195)) (<= a0_4_move_1_ (+ a0_3_turn_to_0_ 290)) (>= a0_5_turn_to_180_ (+ a0_4_move_1_ 1)) (<= a0_5_turn_to_180_ (+ a0_4_move_1_ 217)) (>= a0_6_move_1_ (+ a0_5_turn_to_180_ 195)) (<= a0_6_move_1_ (+ a0_5_turn_to_180_ 290)) (>= a0_7_turn_to_0_ (+ a0_6_move_1_ 1)) (<= a0_7_turn_to_0_ (+ a0_6_move_1_ 217)) (>= a0_8_move_1_ (+ a0_7_turn_to_0_ 195)) (<= a0_8_move_1_ (+ a0_7_turn_to_0_ 290)) (>= a0_9_turn_to_180_ (+ a0_8_move_1_ 1)) (<= a0_9_turn_to_180_ (+ a0_8_move_1_ 217)) (>= a0_10_move_1_ (+ a0_9_turn_to_180_ 195)) (<= a0_10_move_1_ (+ a0_9_turn_to_180_ 290)) (>= a0_11_turn_to_0_ (+ a0_10_move_1_ 1)) (<= a0_11_turn_to_0_ (+ a0_10_move_1_ 217)) (>= a0_12_move_1_ (+ a0_11_turn_to_0_ 195)) (<= a0_12_move_1_ (+ a0_11_turn_to_0_ 290)))))
+(or (and $x70 (> a0_12_move_1_ 4000)))))
+(check-sat)
