@@ -262,19 +262,24 @@ def run_one(job: RunJob, crosscheck: CrossCheckFn | None = None) -> RunOutcome:
     check = _default_crosscheck if crosscheck is None else crosscheck
     where = Path(job.run_dir)
     world_file, scenario_file = str(where / "world.json"), str(where / "scenario.json")
-    spec = _spec(job.spec_file, job.task, job.module)
-    world = random_world(_world(job.world_file), rng_for(job.campaign_seed, job.index, "world"),
-                         job.jitter, source=world_file)
     seed = random_seed(rng_for(job.campaign_seed, job.index, "seed"))
+    world_data: dict[str, Any] = {}
     scenario_data: dict[str, Any] = {}
     t0 = time.perf_counter()
 
     def failed(stage: str, e: BaseException) -> RunOutcome:
         return RunOutcome(job.index, seed, "error", f"{stage} failed", 0, 0.0, (),
-                          f"{stage}: {type(e).__name__}: {e}", world.to_json(), scenario_data,
+                          f"{stage}: {type(e).__name__}: {e}", world_data, scenario_data,
                           None, time.perf_counter() - t0)
 
     try:
+        # a worker reads the files itself; one that changed or vanished since the
+        # campaign began fails this run only
+        spec = _spec(job.spec_file, job.task, job.module)
+        world = random_world(_world(job.world_file),
+                             rng_for(job.campaign_seed, job.index, "world"), job.jitter,
+                             source=world_file)
+        world_data = world.to_json()
         scenario_data = random_scenario(spec, rng_for(job.campaign_seed, job.index, "scenario"),
                                         dt=job.dt, duration=job.duration, free=job.free)
         scenario = parse_scenario(scenario_data, path=scenario_file, dt=job.dt)
@@ -293,7 +298,7 @@ def run_one(job: RunJob, crosscheck: CrossCheckFn | None = None) -> RunOutcome:
     except Exception as e:
         return failed("the cross-check", e)
     return RunOutcome(job.index, seed, r.ending, r.reason, r.ticks, r.duration, alarms, None,
-                      world.to_json(), scenario_data, trace if alarms else None,
+                      world_data, scenario_data, trace if alarms else None,
                       time.perf_counter() - t0)
 
 
@@ -484,9 +489,11 @@ def _write_finding(folder: Path, o: RunOutcome) -> dict[str, str]:
     from checker.certificate import write_atomically
     from frob_spec.trace import TraceWriter
 
-    files = {"world": str(folder / "world.json"), "scenario": str(folder / "scenario.json")}
-    write_atomically(Path(files["world"]), _json_bytes(o.world).decode())
-    write_atomically(Path(files["scenario"]), _json_bytes(o.scenario).decode())
+    files: dict[str, str] = {}
+    for kind, data in (("world", o.world), ("scenario", o.scenario)):
+        if data:  # a run that failed before drawing it has none
+            files[kind] = str(folder / f"{kind}.json")
+            write_atomically(Path(files[kind]), _json_bytes(data).decode())
     if o.trace is not None:
         files["trace"] = str(folder / "trace.jsonl")
         with TraceWriter(files["trace"], o.trace.header) as w:
@@ -504,7 +511,7 @@ def _write_finding(folder: Path, o: RunOutcome) -> dict[str, str]:
 def replay_commands(c: SpecCampaign, o: RunOutcome) -> list[str]:
     """The commands that make run ``o`` of ``c`` again and cross-check its trace."""
     files = c.files.get(o.index)
-    if files is None:
+    if files is None or "world" not in files or "scenario" not in files:
         return []
     q = shlex.quote
     cmd = (f"frob-check run {q(f'{c.target.module.path}:{c.task}')} --world {q(files['world'])} "
@@ -518,10 +525,10 @@ def replay_commands(c: SpecCampaign, o: RunOutcome) -> list[str]:
 
 
 def _run_json(c: SpecCampaign, o: RunOutcome) -> dict[str, Any]:
-    r = o.world["robot"]
+    r = o.world.get("robot")
     return {"index": o.index, "seed": o.seed, "ending": o.ending, "reason": o.reason,
             "ticks": o.ticks, "duration": o.duration, "error": o.error,
-            "start": [r["x"], r["y"], r["heading"]],
+            "start": None if r is None else [r["x"], r["y"], r["heading"]],
             "events": o.scenario.get("events", []), "alarms": list(o.alarms),
             "files": c.files.get(o.index), "replay": replay_commands(c, o)}
 

@@ -219,6 +219,11 @@ def test_a_run_that_crashes_is_a_finding_not_a_stopped_campaign(tmp_path: Path) 
                                              "fell over"] * 2
     assert c.errors == 2 and report_json([c])["summary"]["exit_code"] == 1
     assert all(set(c.files[o.index]) == {"world", "scenario"} for o in c.outcomes)
+    # a spec file gone by the time a worker reads it fails that run, with nothing drawn
+    gone = RunJob(str(tmp_path / "gone.py"), "gone", "t", 0, 0, str(OPEN_FLOOR), 1.0, 0.01,
+                  str(tmp_path / "r"), ())
+    o = run_one(gone)
+    assert o.error is not None and "gone.py" in o.error and o.world == {} and o.trace is None
 
 
 # --------------------------------------------------------------------------- back ends
