@@ -66,6 +66,7 @@ __all__ = [
     "stage",
     "run_staged",
     "judge",
+    "write_inputs",
     "write_outputs",
     "replay_counterexample",
 ]
@@ -347,7 +348,7 @@ class _Stager:
     """Builds the world data one placement at a time, validating each (an item that
     does not fit, e.g. over the robot's start, is injected instead)."""
 
-    def __init__(self, cex: Counterexample, base: World | None) -> None:
+    def __init__(self, cex: Counterexample, base: World | None, source: str) -> None:
         self.cex = cex
         self.synthesised = base is None
         if base is None:
@@ -362,7 +363,7 @@ class _Stager:
         else:
             self.data = base.to_json()
             self.robot = base.robot
-        self.source = "<replay>" if base is None else base.source
+        self.source = source if base is None else base.source
         self.points: list[tuple[float, float]] = []  # what the room must hold
         self.overrides: list[dict[str, Any]] = []
         self.placements: list[Placement] = []
@@ -540,7 +541,7 @@ def _keys(rec: Mapping[str, Any]) -> set[tuple[str, str, int]]:
 
 
 def stage(cex: Counterexample, world: World | None = None, *, slack: float | None = None,
-          scenario_path: str = "<replay>") -> Staged:
+          scenario_path: str = "<replay>", world_path: str = "<replay>") -> Staged:
     """The world and scenario that replay ``cex`` in physics.
 
     Parameters
@@ -551,8 +552,9 @@ def stage(cex: Counterexample, world: World | None = None, *, slack: float | Non
         The world to replay in; ``None`` synthesises an open floor around the path.
     slack:
         Seconds of slack (default :func:`default_slack` of the violation's time).
-    scenario_path:
-        The name the scenario is known by (the file it will be written to).
+    scenario_path, world_path:
+        The names the scenario and a synthesised world are known by (the files they will
+        be written to; the physics trace's header names them).
 
     Raises
     ------
@@ -562,7 +564,7 @@ def stage(cex: Counterexample, world: World | None = None, *, slack: float | Non
     slack = default_slack(cex.seconds) if slack is None else slack
     if not (math.isfinite(slack) and slack >= 0):
         raise ReplayError(f"the slack must be a finite number of seconds >= 0, got {slack!r}")
-    s = _Stager(cex, world)
+    s = _Stager(cex, world, world_path)
     for k, values in sorted(cex.readings.items()):
         for sensor, value in sorted(values.items()):
             s.reading(k, sensor, value)
@@ -1000,9 +1002,8 @@ def replay_counterexample(path: str | os.PathLike[str], *, world: World | None =
         spec, changed = load_spec(cex)
     folder = Path(out) if out is not None else \
         Path("out") / "replay" / Path(cex.path).name.removesuffix(".jsonl").removesuffix(".cex")
-    staged = stage(cex, world, slack=slack, scenario_path=str(folder / "scenario.json"))
-    if staged.synthesised:
-        staged = _with_source(staged, str(folder / "world.json"))
+    staged = stage(cex, world, slack=slack, scenario_path=str(folder / "scenario.json"),
+                   world_path=str(folder / "world.json"))
     t1 = wallclock.perf_counter()
     files = write_inputs(staged, folder)
     files["trace"] = str(folder / "trace.jsonl")
@@ -1016,9 +1017,3 @@ def replay_counterexample(path: str | os.PathLike[str], *, world: World | None =
     report.seconds = {"stage": t1 - t0, "run": t2 - t1, "judge": t3 - t2, "write": t4 - t3}
     return report
 
-
-def _with_source(staged: Staged, source: str) -> Staged:
-    """The staged world named after the file it is written to (the trace header names it)."""
-    from dataclasses import replace
-
-    return replace(staged, world=replace(staged.world, source=source))
