@@ -95,8 +95,13 @@ class Cache:
             "fingerprint": fingerprint, "module": module, "spec": spec.name,
             "file": spec.loc.file, "results": stored, "files": files}
         entry["checksum"] = entry_checksum(entry)
-        write_atomically(self.entry_path(fingerprint),
-                         json.dumps(entry, indent=1, sort_keys=True) + "\n")
+        try:
+            write_atomically(self.entry_path(fingerprint),
+                             json.dumps(entry, indent=1, sort_keys=True) + "\n")
+        except OSError as e:  # a cache that cannot be written only costs time next run
+            print(f"warning: cannot write the cache entry {self.entry_path(fingerprint)}: "
+                  f"{e.strerror or e}; the verdicts are not cached", file=sys.stderr)
+            return False
         return True
 
 

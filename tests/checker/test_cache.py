@@ -148,6 +148,15 @@ def test_no_cache_writes_nothing_to_the_cache_folder(tmp_path: Path) -> None:
     assert len(list(folder.glob("*.json"))) == 1
 
 
+def test_an_unwritable_cache_only_warns(tmp_path: Path,
+                                        capsys: pytest.CaptureFixture[str]) -> None:
+    f = write_spec(tmp_path / "s.py")
+    (tmp_path / "cache").write_text("a file where the folder should be")
+    got = run([f], Cache(tmp_path / "cache"), tmp_path / "o")
+    assert verdicts(got)[("short", "in time")] == "PROVEN"
+    assert "cannot write the cache entry" in capsys.readouterr().err
+
+
 def test_timeouts_and_crashes_are_not_cached(tmp_path: Path) -> None:
     f = write_spec(tmp_path / "s.py")
     (m,) = load_paths([str(f)])
