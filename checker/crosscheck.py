@@ -28,6 +28,7 @@ proven property — the lowering or the proof is wrong, a bug to report.
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import itertools
 import math
 import os
@@ -48,7 +49,7 @@ from frob_spec.errors import FrobError
 from frob_spec.properties import AtMost, MinSeparation, NotBefore, OccursWithin, Spec
 from frob_spec.trace import Trace
 
-__all__ = ["Cause", "Alarm", "CrossCheck", "Stay", "crosscheck", "stays"]
+__all__ = ["Cause", "Alarm", "CrossCheck", "Stay", "crosscheck", "stays", "forget"]
 
 Cause = Literal["assumption", "contract", "soundness"]
 
@@ -362,7 +363,7 @@ def crosscheck(spec: Spec, trace: Trace, results: Sequence[Result], *,
     out.checked.append(f"{len(spec.assumptions)} assumption(s) on the environment events")
     proven = [r for r in results if r.task == spec.name and r.verdict == "PROVEN"]
     try:
-        encs, _ = automaton(spec, dt)
+        encs = _automaton(spec, dt)
     except Unsupported as e:
         out.notes.append(f"the spec cannot be lowered ({e.message}): its run is not compared "
                          "with an automaton")
@@ -381,13 +382,47 @@ def crosscheck(spec: Spec, trace: Trace, results: Sequence[Result], *,
         if r.certificate is None or not Path(r.certificate).is_file():
             out.notes.append(f"{r.property!r}: no certificate file to re-check")
             continue
-        ok, said = recheck(Path(r.certificate).read_text(), timeout)
+        ok, said = _recheck(Path(r.certificate).read_text(), timeout)
         if not ok:
             out.alarms.append(Alarm("soundness", 0, r.property,
                                     f"BUG: the certificate of {r.property!r} "
                                     f"({r.certificate}) does not re-check: {said}"))
     out.alarms.sort(key=lambda a: (a.tick, a.cause, a.property or ""))
     return out
+
+
+# A campaign cross-checks many runs of one spec: its automaton and the verdicts of its
+# certificates (by content) are kept for the process's life (the spec object is kept with
+# its automaton, so its id cannot be reused while the entry lives).
+_AUTOMATA: dict[tuple[int, float], tuple[Spec, list[Encoding]]] = {}
+_RECHECKED: dict[tuple[str, float], tuple[bool, str]] = {}
+
+
+def forget() -> None:
+    """Drop the kept automata and certificate verdicts (after the lowering changed)."""
+    _AUTOMATA.clear()
+    _RECHECKED.clear()
+
+
+def _automaton(spec: Spec, dt: float) -> list[Encoding]:
+    hit = _AUTOMATA.get((id(spec), dt))
+    if hit is not None and hit[0] is spec:
+        return hit[1]
+    encs, _ = automaton(spec, dt)
+    if len(_AUTOMATA) >= 16:
+        _AUTOMATA.pop(next(iter(_AUTOMATA)))
+    _AUTOMATA[(id(spec), dt)] = (spec, encs)
+    return encs
+
+
+def _recheck(text: str, timeout: float) -> tuple[bool, str]:
+    key = (hashlib.sha256(text.encode()).hexdigest(), timeout)
+    if key not in _RECHECKED:
+        ok, said = recheck(text, timeout)
+        if not ok and "inconclusive" in said:
+            return ok, said  # a timeout may pass another time: not remembered
+        _RECHECKED[key] = (ok, said)
+    return _RECHECKED[key]
 
 
 def _conformance(out: CrossCheck, encs: list[Encoding], seen: list[Stay], dt: float,

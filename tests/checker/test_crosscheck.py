@@ -21,7 +21,7 @@ from hypothesis import strategies as st
 import checker.lower as lowering
 from checker.check import CheckOptions, check_spec
 from checker.cli import main
-from checker.crosscheck import crosscheck, stays
+from checker.crosscheck import crosscheck, forget, stays
 from checker.result import Result
 from checker.witness import replay
 from frob_spec import (
@@ -97,7 +97,9 @@ def broken_lowering(monkeypatch: pytest.MonkeyPatch) -> Iterator[None]:
         return [s for s in real(e, ctx) if not s.why.startswith("after(")]
 
     monkeypatch.setattr(lowering, "_sources", without_timers)
+    forget()  # automata lowered before are kept for campaigns: lower afresh
     yield
+    forget()
 
 
 def test_a_lowering_that_drops_a_guard_raises_a_soundness_alarm(tmp_path: Path) -> None:
@@ -108,11 +110,13 @@ def test_a_lowering_that_drops_a_guard_raises_a_soundness_alarm(tmp_path: Path) 
     real = lowering._sources
     mp.setattr(lowering, "_sources",
                lambda e, ctx: [x for x in real(e, ctx) if not x.why.startswith("after(")])
+    forget()
     try:
         results = checked(s, m.name, tmp_path / "broken")
         x = crosscheck(s, trace, results)
     finally:
         mp.undo()
+        forget()
     bugs = [a for a in x.alarms if a.cause == "soundness"]
     assert bugs, x.to_json()
     assert bugs[0].tick == 200  # the timer ended the phase, which the automaton cannot
