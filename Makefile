@@ -6,7 +6,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV).stamp
 
-.PHONY: venv check-examples test test-quick lint bench
+.PHONY: venv check-examples test test-quick lint verify-proofs bench
 
 venv: $(STAMP)
 
@@ -29,6 +29,9 @@ test-quick: venv
 lint: venv
 	$(BIN)/ruff check .
 	$(BIN)/mypy frob_spec checker runtime
+
+verify-proofs: venv
+	$(BIN)/frob-check verify-proofs proofs/
 
 bench: venv
 	@$(BIN)/python -c "import py_trees" 2>/dev/null || $(BIN)/python -m pip install --disable-pip-version-check -q -e '.[bench]'
