@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from checker.cache import Cache
-from checker.check import CheckOptions, check_spec
+from checker.check import CheckOptions, check_spec, checked_properties
 from checker.result import Result
 from frob_spec.errors import FrobError
 from frob_spec.loader import SpecModule, load_path
@@ -99,10 +99,8 @@ def _check(specs: list[tuple[SpecModule, Spec]], todo: list[int], opts: CheckOpt
 
 def _crashed(m: SpecModule, s: Spec, e: BaseException) -> list[Result]:
     why = f"the checking process failed ({type(e).__name__}: {e}); nothing is claimed"
-    props = [("no effector conflict", "conflict"), ("no deadlock", "deadlock"),
-             ("no timelock", "timelock")] + [(p.name, p.kind) for p in s.properties]
     return [Result(m.name, s.name, name, kind, "UNKNOWN", why, 0.0, s.loc.to_json(),
-                   engine="worker") for name, kind in props]
+                   engine="worker") for name, kind, _ in checked_properties(s)]
 
 
 @dataclass(frozen=True)

@@ -41,9 +41,10 @@ from frob_spec.properties import (
     OccursWithin,
     Spec,
 )
+from frob_spec.source import SourceLoc
 from frob_spec.task import Task
 
-__all__ = ["CheckOptions", "check_spec", "automaton"]
+__all__ = ["CheckOptions", "check_spec", "checked_properties", "automaton"]
 
 
 @dataclass
@@ -476,6 +477,14 @@ def _check_names(spec: Spec) -> None:
                             f"the events and inputs it reads: {known}")
 
 
+def checked_properties(spec: Spec) -> list[tuple[str, str, SourceLoc]]:
+    """``(name, kind, where)`` of every property :func:`check_spec` reports, in its order:
+    the three it always checks, then the declared ones."""
+    return [("no effector conflict", "conflict", spec.loc), ("no deadlock", "deadlock", spec.loc),
+            ("no timelock", "timelock", spec.loc)] + [(p.name, p.kind, p.loc)
+                                                      for p in spec.properties]
+
+
 def automaton(spec: Spec, dt: float) -> tuple[list[Encoding], LowerCtx]:
     """The spec lowered (the run is a scope) and encoded, one encoding per alternative.
     Raises :class:`~checker.lower.Unsupported` (or its :class:`~checker.lower.Timelock`)."""
@@ -494,10 +503,7 @@ def check_spec(spec: Spec, module: str, opts: CheckOptions) -> list[Result]:
     t0 = time.perf_counter()
     _check_names(spec)
     external = spec.robot is not None and spec.robot.has("Messages")
-    props: list[tuple[str, str, Any]] = [("no effector conflict", "conflict", spec.loc),
-                                         ("no deadlock", "deadlock", spec.loc),
-                                         ("no timelock", "timelock", spec.loc)]
-    props += [(p.name, p.kind, p.loc) for p in spec.properties]
+    props = checked_properties(spec)
     try:
         encs, lctx = automaton(spec, opts.dt)
     except Timelock as e:

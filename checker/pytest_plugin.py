@@ -93,10 +93,9 @@ def pytest_collect_file(file_path: Path, parent: pytest.Collector) -> SpecFile |
 def property_names(spec: Spec) -> list[tuple[str, str, int]]:
     """``(property, kind, line)`` of every property ``check_spec`` reports for ``spec``, in
     its order: the three it always checks, then the declared ones."""
-    built_in = [("no effector conflict", "conflict"), ("no deadlock", "deadlock"),
-                ("no timelock", "timelock")]
-    return ([(name, kind, spec.loc.line) for name, kind in built_in]
-            + [(p.name, p.kind, p.loc.line) for p in spec.properties])
+    from checker.check import checked_properties
+
+    return [(name, kind, loc.line) for name, kind, loc in checked_properties(spec)]
 
 
 def judge(result: Result | None, expected: str | None, use_expected: bool,
@@ -158,8 +157,7 @@ class SpecFile(pytest.File):
             extra = sorted(set(self._results) - collected)
             if extra:  # a verdict no item reports must not go unseen
                 self.warn(pytest.PytestWarning(
-                    f"{self.path}: results without a test item: {extra}; "
-                    "checker.pytest_plugin.property_names is behind checker.check"))
+                    f"{self.path}: results without a test item: {extra}"))
         return self._results
 
 
