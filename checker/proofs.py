@@ -10,10 +10,10 @@ Certificates of specs no longer checked are removed.
 ``verify-proofs proofs/`` trusts none of it: every certificate is re-checked by a
 fresh Z3 and, when the ``cvc5`` package is installed, by cvc5 too; each spec is
 loaded from its file and its fingerprint recomputed. A certificate that does not
-re-check, differs from its recorded hash or names another spec than its entry, and
-a spec whose file is gone or whose fingerprint changed (it is *stale*: prove it
-again) are errors. Exit 0 when all is verified, 1 on any error, 3 for a folder
-that cannot be read as one (missing or malformed manifest).
+re-check or differs from its recorded hash, and a spec whose file is gone or whose
+fingerprint changed (it is *stale*: prove it again) are errors. Exit 0 when all is
+verified, 1 on any error, 3 for a folder that cannot be read as one (a missing or
+malformed manifest, a certificate file that cannot be read or is another spec's).
 """
 
 from __future__ import annotations
@@ -192,6 +192,7 @@ class Verification:
     problems: tuple[str, ...] = ()
     z3_seconds: float = 0.0
     cvc5_seconds: float = 0.0
+    bad_file: str | None = None  # a certificate file that cannot be one of this spec (exit 3)
 
 
 def load_manifest(folder: Path) -> dict[str, Any]:
@@ -268,16 +269,19 @@ def verify_proofs(folder: Path, timeout_s: float = 60.0, use_cvc5: bool = True
             try:
                 text = path.read_text()
             except (OSError, UnicodeDecodeError) as err:
+                why = f"cannot read {path}: {err}"
                 out.append(Verification(e["module"], e["spec"], p["name"], False,
-                                        problems=(f"cannot read {path}: {err}",)))
+                                        problems=(why,), bad_file=why))
                 continue
             if _sha(text) != p["sha256"]:
                 problems.append(f"{path} is not the certificate the manifest recorded (its "
                                 "SHA-256 differs)")
             first = text.split("\n", 1)[0]
+            foreign = None
             if not first.startswith(f"; {e['spec']}: "):
                 said = first[2:].split(":", 1)[0] if first.startswith("; ") else first[:40]
-                problems.append(f"{path} is a certificate of {said!r}, not of {e['spec']!r}")
+                foreign = f"{path} is a certificate of {said!r}, not of {e['spec']!r}"
+                problems.append(foreign)
             t0 = time.perf_counter()
             ok, z3_said = recheck(text, timeout_s)
             t1 = time.perf_counter()
@@ -292,7 +296,7 @@ def verify_proofs(folder: Path, timeout_s: float = 60.0, use_cvc5: bool = True
             out.append(Verification(e["module"], e["spec"], p["name"], not problems,
                                     z3_said if ok else "FAILED",
                                     cvc5_said if good else "FAILED", tuple(problems),
-                                    t1 - t0, t2 - t1))
+                                    t1 - t0, t2 - t1, foreign))
     return out
 
 
@@ -324,4 +328,8 @@ def _cmd_verify(args: argparse.Namespace) -> int:
           f"total {time.perf_counter() - t0:.2f} s")
     if not args.no_cvc5 and not available():
         print("note: cvc5 is not installed (pip install cvc5): z3 alone re-checked")
-    return 1 if bad else 0
+    wrong = [v.bad_file for v in found if v.bad_file is not None]
+    for why in wrong:
+        print(f"error: {why}\n  hint: the proofs folder is damaged; write it again with "
+              "frob-check prove PATH --write FOLDER", file=sys.stderr)
+    return 3 if wrong else 1 if bad else 0

@@ -118,7 +118,8 @@ def test_a_missing_spec_file_is_stale(folder: Path) -> None:
     assert any("is gone" in p for v in found for p in v.problems)
 
 
-def test_a_certificate_of_another_spec_is_reported(folder: Path) -> None:
+def test_a_certificate_of_another_spec_is_reported(folder: Path,
+                                                   capsys: pytest.CaptureFixture[str]) -> None:
     a, b = cert(folder, "short"), cert(folder, "long")
     ta, tb = a.read_text(), b.read_text()
     a.write_text(tb)
@@ -126,6 +127,11 @@ def test_a_certificate_of_another_spec_is_reported(folder: Path) -> None:
     found = {v.spec: v for v in verify_proofs(folder) if v.property == "in time"}
     assert not found["short"].ok and not found["long"].ok
     assert any("a certificate of 'long', not of 'short'" in p for p in found["short"].problems)
+    # the command says so as an error naming the file, exit 3
+    assert main(["verify-proofs", str(folder), "--no-cvc5"]) == 3
+    err = capsys.readouterr().err
+    assert f"error: {a} is a certificate of 'long', not of 'short'" in err
+    assert "Traceback" not in err
 
 
 @pytest.mark.parametrize("damage", ["truncate", "garble", "schema", "missing"])
