@@ -23,16 +23,15 @@ sys.path.insert(0, str(ROOT))
 
 from checker.check import CheckOptions, check_spec  # noqa: E402
 from frob_spec.loader import load_path  # noqa: E402
+from runtime.counterexample import load_counterexample, load_spec  # noqa: E402
 from runtime.replay import (  # noqa: E402
     ReplayReport,
     judge,
-    load_counterexample,
-    load_spec,
     run_staged,
-    stage,
     write_inputs,
     write_outputs,
 )
+from runtime.staging import stage  # noqa: E402
 
 REPEAT = 3
 WRONG = [

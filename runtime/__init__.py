@@ -12,11 +12,13 @@ The parts, one concept per module: :mod:`runtime.world` (world files),
 :mod:`runtime.controllers` (the heading and speed loops and their models),
 :mod:`runtime.scenario` (scripted events, overrides and world actions),
 :mod:`runtime.executor` (the fixed-dt loop over the reference evaluator, recording the
-trace), :mod:`runtime.plots` (pictures of a run), :mod:`runtime.replay` (a checker's
-counterexample staged, run and judged in physics) and :mod:`runtime.player` (a
-self-contained HTML page stepping through a run).
+trace), :mod:`runtime.plots` (pictures of a run), :mod:`runtime.counterexample` (a
+checker's counterexample, read and checked), :mod:`runtime.staging` (the world and
+scenario that replay it), :mod:`runtime.replay` (that replay run and judged in physics)
+and :mod:`runtime.player` (a self-contained HTML page stepping through a run).
 """
 
+from runtime.counterexample import Counterexample, ReplayError, load_counterexample
 from runtime.executor import ENDINGS, Ending, RunResult, run
 from runtime.plant import PhysicsPlant, PlantActionError
 from runtime.player import write_player
@@ -29,14 +31,7 @@ from runtime.plots import (
     timeline_bars,
     trajectory_data,
 )
-from runtime.replay import (
-    Counterexample,
-    ReplayError,
-    ReplayReport,
-    Verdict,
-    load_counterexample,
-    replay_counterexample,
-)
+from runtime.replay import ReplayReport, Verdict, replay_counterexample
 from runtime.scenario import Scenario, ScenarioError, load_scenario, parse_scenario
 from runtime.world import World, WorldError, load_world, world_from_data
 

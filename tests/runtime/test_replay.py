@@ -19,14 +19,11 @@ from hypothesis import strategies as st
 from checker.check import CheckOptions, check_spec
 from frob_spec.loader import load_path
 from frob_spec.trace import read_trace
+from runtime.counterexample import default_slack, load_counterexample
 from runtime.plant import PhysicsPlant
 from runtime.player import MAX_FRAMES, _frame_ticks
-from runtime.replay import (
-    default_slack,
-    load_counterexample,
-    replay_counterexample,
-    stage,
-)
+from runtime.replay import replay_counterexample
+from runtime.staging import stage
 from runtime.world import world_from_data
 
 ROOT = Path(__file__).resolve().parents[2]
