@@ -71,6 +71,7 @@ __all__ = [
     "TraceWriter",
     "iter_trace",
     "no_duplicate_keys",
+    "finite_float",
     "load_schema",
     "read_trace",
     "to_json_value",
@@ -672,6 +673,15 @@ def _reject_constant(name: str) -> Any:
     raise ValueError(f"{name} is not a JSON number")
 
 
+def finite_float(text: str) -> float:
+    """A ``json.loads`` float hook that refuses a number too large for a float (``1e999``
+    would otherwise read as infinity)."""
+    x = float(text)
+    if not math.isfinite(x):
+        raise ValueError(f"{text} is too large for a number")
+    return x
+
+
 def no_duplicate_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
     """A ``json.loads`` object hook that refuses an object with a key written twice (the
     standard parser silently keeps the last), for every JSON file the project reads."""
@@ -786,7 +796,8 @@ def _parse_line(raw: bytes, loc: SourceLoc) -> dict[str, Any]:
         raise TraceError("bad JSON: a blank line", loc=loc)
     try:
         record = json.loads(
-            text, parse_constant=_reject_constant, object_pairs_hook=no_duplicate_keys
+            text, parse_constant=_reject_constant, parse_float=finite_float,
+            object_pairs_hook=no_duplicate_keys,
         )
     except ValueError as e:
         raise TraceError(f"bad JSON: {e}", loc=loc) from None

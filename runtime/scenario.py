@@ -66,7 +66,7 @@ from typing import Any, Protocol
 from frob_spec.capabilities import ALL_CAPABILITIES, event_input_names
 from frob_spec.errors import FrobError
 from frob_spec.source import SourceLoc
-from frob_spec.trace import no_duplicate_keys
+from frob_spec.trace import finite_float, no_duplicate_keys
 
 __all__ = [
     "ScenarioError",
@@ -372,7 +372,7 @@ def load_scenario(path: str | os.PathLike[str], *, dt: float = 0.01,
             raise _fail(name, "", f"not valid TOML: {e}") from None
     elif p.suffix == ".json":
         try:
-            data = json.loads(raw, object_pairs_hook=no_duplicate_keys)
+            data = json.loads(raw, object_pairs_hook=no_duplicate_keys, parse_float=finite_float)
         except ValueError as e:
             raise _fail(name, "", f"not valid JSON: {e}") from None
     else:

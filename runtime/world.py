@@ -37,7 +37,7 @@ from typing import Any
 import jsonschema
 
 from frob_spec.errors import FrobError
-from frob_spec.trace import no_duplicate_keys
+from frob_spec.trace import finite_float, no_duplicate_keys
 
 __all__ = [
     "WorldError",
@@ -337,7 +337,8 @@ def load_world(path: str | os.PathLike[str]) -> World:
         raise WorldError(p, "", f"cannot read the world file: {exc.strerror}") from None
     try:
         if p.endswith(".json"):
-            data = json.loads(raw.decode("utf-8"), object_pairs_hook=no_duplicate_keys)
+            data = json.loads(raw.decode("utf-8"), object_pairs_hook=no_duplicate_keys,
+                              parse_float=finite_float)
         else:
             data = tomllib.loads(raw.decode("utf-8"))
     except (ValueError, UnicodeDecodeError) as exc:  # tomllib/json errors are ValueErrors

@@ -268,7 +268,8 @@ def test_the_command_exits_0_for_a_covered_run_and_1_for_an_alarm(
     assert "assumption" in out and "1 alarm" in out
 
 
-@pytest.mark.parametrize("damage", ["truncated", "version", "nan", "not json", "other spec"])
+@pytest.mark.parametrize("damage", ["truncated", "version", "nan", "huge", "schema",
+                                    "not json", "other spec"])
 def test_bad_traces_exit_3_with_the_file_named(damage: str, tmp_path: Path,
                                                 capfd: pytest.CaptureFixture[str]) -> None:
     _m, s = example("wrong_conflict.py", "arbitrated")
@@ -281,6 +282,11 @@ def test_bad_traces_exit_3_with_the_file_named(damage: str, tmp_path: Path,
         text = "\n".join([lines[0].replace('"version":1', '"version":7'), *lines[1:]])
     elif damage == "nan":
         text = "\n".join([lines[0], lines[1].replace('"time":0.0', '"time":NaN'), *lines[2:]])
+    elif damage == "huge":
+        text = "\n".join([lines[0], lines[1].replace('"time":0.0', '"time":1e999'), *lines[2:]])
+    elif damage == "schema":
+        text = "\n".join([lines[0], lines[1].replace('"status":"running"', '"status":"dozing"'),
+                          *lines[2:]])
     elif damage == "not json":
         text = "this is not a trace\n"
     else:
