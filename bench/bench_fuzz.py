@@ -27,7 +27,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from checker.cache import Cache  # noqa: E402
-from checker.fuzz import campaign, report_json, targets  # noqa: E402
+from checker.campaign import campaign, report_json, targets  # noqa: E402
 
 SPECS = ["examples/colbert_patrol.py:patrol", "examples/rap_approach_track.py:approach_track"]
 DURATION = 30.0

@@ -14,8 +14,7 @@ from typing import Any
 
 import pytest
 
-from checker.cli import main
-from checker.fuzz import (
+from checker.campaign import (
     OPEN_FLOOR,
     RunJob,
     SpecCampaign,
@@ -25,6 +24,7 @@ from checker.fuzz import (
     targets,
     world_for,
 )
+from checker.cli import main
 from checker.result import Result
 from frob_spec.loader import load_path
 from frob_spec.trace import Trace, read_trace
