@@ -26,10 +26,11 @@ from typing import Any
 import jsonschema
 
 import frob_spec
-from checker.certificate import recheck, write_atomically
+from checker.certificate import recheck
 from checker.check import CheckOptions
 from checker.report import load_schema
 from checker.result import Result
+from frob_spec.atomic import write_atomically
 from frob_spec.errors import FrobError
 from frob_spec.properties import Spec
 from frob_spec.trace import read_trace

@@ -485,7 +485,7 @@ def campaign(specs: Sequence[Target], *, runs: int, seed: int = 0,
 
 def _write_finding(folder: Path, o: RunOutcome) -> dict[str, str]:
     """The world, scenario and (when there is one) trace of a run worth replaying."""
-    from checker.certificate import write_atomically
+    from frob_spec.atomic import write_atomically
     from frob_spec.trace import TraceWriter
 
     files: dict[str, str] = {}

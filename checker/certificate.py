@@ -9,13 +9,9 @@ the solver that produced the proof is trusted.
 
 from __future__ import annotations
 
-import os
-import tempfile
-from pathlib import Path
-
 import z3
 
-__all__ = ["script", "recheck", "write_atomically"]
+__all__ = ["script", "recheck"]
 
 
 def script(formula: z3.BoolRef, comment: str) -> str:
@@ -44,17 +40,3 @@ def recheck(text: str, timeout_s: float) -> tuple[bool, str]:
     if r == z3.sat:
         return False, "the certificate is satisfiable: it does not prove the property"
     return False, f"the re-check was inconclusive ({s.reason_unknown()})"
-
-
-def write_atomically(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file in the same folder."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".part")
-    try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise

@@ -21,13 +21,14 @@ from typing import Any
 
 import z3
 
-from checker.certificate import recheck, script, write_atomically
+from checker.certificate import recheck, script
 from checker.encode import NEVER, Active, Encoding, encode, overlap, parallel
 from checker.ir import Alt, Phase
 from checker.lower import LowerCtx, Timelock, Unsupported, lower
 from checker.predicate import Translation, translate
 from checker.result import Result
 from checker.witness import replay, write_counterexample
+from frob_spec.atomic import write_atomically
 from frob_spec.errors import InstantaneousLoopError, SpecError
 from frob_spec.evaluator import Evaluator, Step
 from frob_spec.explore import requirements

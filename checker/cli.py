@@ -187,9 +187,9 @@ def _cmd_list(args: argparse.Namespace) -> int:
 
 def _cmd_check(args: argparse.Namespace) -> int:
     from checker.batch import check_modules, compare_expected
-    from checker.certificate import write_atomically
     from checker.check import CheckOptions
     from checker.report import exit_code, report_json, table
+    from frob_spec.atomic import write_atomically
 
     if not args.timeout > 0 or not args.dt > 0:
         raise FrobError("--timeout and --dt must be positive numbers of seconds")

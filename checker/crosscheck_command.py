@@ -121,7 +121,7 @@ def command(args: argparse.Namespace) -> int:
         alarms += len(x.alarms)
         found.append({"trace": path, **x.to_json()})
     if args.json:
-        from checker.certificate import write_atomically
+        from frob_spec.atomic import write_atomically
 
         write_atomically(Path(args.json), json.dumps(
             {"format": "frob-crosscheck", "version": 1, "traces": found}, indent=2,

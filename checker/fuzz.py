@@ -122,8 +122,8 @@ def add_parser(sub: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """The ``fuzz`` command; returns the exit code."""
-    from checker.certificate import write_atomically
     from checker.cli import cache_of
+    from frob_spec.atomic import write_atomically
 
     world = None
     if args.world is not None:

@@ -332,7 +332,7 @@ def _slug(s: str) -> str:
 
 def write_graph(g: nx.MultiDiGraph, out: Path) -> tuple[Path, Path | None, str]:
     """Write ``<out>/<task>.dot`` (and ``.svg`` with Graphviz): (dot, svg or None, a note)."""
-    from checker.certificate import write_atomically
+    from frob_spec.atomic import write_atomically
 
     dot_path = out / f"{_slug(str(g.graph.get('name', 'task')))}.dot"
     write_atomically(dot_path, to_dot(g))

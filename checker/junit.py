@@ -26,8 +26,8 @@ import xml.etree.ElementTree as ET
 from collections.abc import Sequence
 from pathlib import Path, PurePosixPath
 
-from checker.certificate import write_atomically
 from checker.result import Result
+from frob_spec.atomic import write_atomically
 
 __all__ = ["xml_text", "junit_xml", "write_junit"]
 

@@ -126,8 +126,8 @@ def _rel_file(path: Path) -> str:
 def write_proofs(folder: Path, modules: list[Any], results: list[Any],
                  opts: Any) -> dict[str, Any]:
     """Store the PROVEN results' certificates of ``modules`` in ``folder``; the manifest."""
-    from checker.certificate import write_atomically
     from checker.fingerprint import fingerprint
+    from frob_spec.atomic import write_atomically
 
     by_spec: dict[tuple[str, str], list[Any]] = {}
     for r in results:

@@ -34,8 +34,8 @@ from pathlib import Path, PurePosixPath
 from typing import Any
 from urllib.parse import quote
 
-from checker.certificate import write_atomically
 from checker.result import KINDS, Result
+from frob_spec.atomic import write_atomically
 
 __all__ = ["SARIF_VERSION", "SARIF_SCHEMA_URI", "TOOL_NAME", "RULES", "SRCROOT", "rule_id",
            "fingerprint", "sarif_log", "write_sarif", "load_schema"]

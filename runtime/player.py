@@ -13,16 +13,15 @@ counterexample's kinematic robot) for comparison.
 
 from __future__ import annotations
 
-import contextlib
 import html
 import json
 import math
 import os
-import tempfile
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from frob_spec.atomic import write_atomically
 from frob_spec.trace import Trace
 
 if TYPE_CHECKING:
@@ -168,18 +167,7 @@ def write_player(path: str | os.PathLike[str], trace: Trace, world: World, *,
     """Write the player of ``trace`` in ``world`` to ``path`` (atomically)."""
     text = player_html(player_data(trace, world, marks=marks, title=title, verdict=verdict,
                                    cex=cex))
-    final = Path(path)
-    final.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=final.parent, prefix=f".{final.name}.", suffix=".part")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, final)
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
-        raise
+    write_atomically(path, text)
 
 
 _PAGE = """<!DOCTYPE html>

@@ -25,17 +25,16 @@ it all. Times in ticks are the counterexample's ``dt``.
 
 from __future__ import annotations
 
-import contextlib
 import json
 import math
 import os
-import tempfile
 import time as wallclock
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from frob_spec.atomic import write_atomically
 from frob_spec.errors import FrobError, SpecError
 from frob_spec.properties import Spec
 from frob_spec.recording import trace_header
@@ -383,21 +382,6 @@ class ReplayReport:
         }
 
 
-def _write_text(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` atomically (a temporary file, then ``os.replace``)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".part")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
-        raise
-
-
 def _dumps(data: Any) -> str:
     return json.dumps(data, indent=2, sort_keys=True, allow_nan=False) + "\n"
 
@@ -405,10 +389,10 @@ def _dumps(data: Any) -> str:
 def write_inputs(staged: Staged, out: Path) -> dict[str, str]:
     """Write the scenario (and a synthesised world) so ``frob-check run`` can re-run it."""
     files = {"scenario": str(out / "scenario.json")}
-    _write_text(out / "scenario.json", _dumps(staged.scenario_data))
+    write_atomically(out / "scenario.json", _dumps(staged.scenario_data))
     if staged.synthesised:
         files["world"] = str(out / "world.json")
-        _write_text(out / "world.json", _dumps(staged.world_data))
+        write_atomically(out / "world.json", _dumps(staged.world_data))
     return files
 
 
@@ -431,7 +415,7 @@ def write_outputs(report: ReplayReport, out: Path) -> None:
                  title=f"{report.verdict.word}: {report.cex.property_name} "
                        f"({report.cex.spec_ref['task']})",
                  verdict=report.verdict.reason, cex=report.cex.trace)
-    _write_text(Path(files["report"]), _dumps(report.to_json()))
+    write_atomically(Path(files["report"]), _dumps(report.to_json()))
 
 
 def _marks(report: ReplayReport) -> list[tuple[float, str]]:
