@@ -2,9 +2,10 @@
 
 For each example: one physics run kept in memory (its wall time is what producing the
 trace costs), then ``crosscheck`` of that trace against the spec's verdicts (checked once
-beforehand, not counted). Cross-check time is split into the part that grows with the
-trace (stays, windows, the events and every proven property on every tick) and the
-fixed part (lowering, z3 membership queries, re-checking the certificates).
+beforehand, not counted). Cross-checking is timed cold (lowering the spec and re-checking
+its certificates included, as one ``frob-check crosscheck`` pays) and warm (the spec's
+automaton and certificate verdicts kept, as every run after the first of a fuzz campaign
+pays: the stays, windows, z3 membership query, events and proven properties per tick).
 
 Run: ``python bench/bench_crosscheck.py`` (``make bench`` runs every benchmark).
 """
@@ -20,7 +21,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "examples")]
 
 from checker.check import CheckOptions, check_spec  # noqa: E402
-from checker.crosscheck import crosscheck  # noqa: E402
+from checker.crosscheck import crosscheck, forget  # noqa: E402
 from frob_spec.loader import load_path  # noqa: E402
 from runtime import load_world, run  # noqa: E402
 
@@ -38,7 +39,7 @@ CASES = [
 def main() -> None:
     out = Path(tempfile.mkdtemp())
     print(f"{'example':<34} {'ticks':>6} {'run µs/tick':>12} {'xc µs/tick':>11} "
-          f"{'xc fixed ms':>12} {'xc/run':>7}")
+          f"{'xc cold ms':>11} {'cold/run':>9} {'warm/run':>9}")
     for file, name, world, duration in CASES:
         w = ROOT / "worlds" / world
         if not w.exists():
@@ -50,20 +51,18 @@ def main() -> None:
         r = run(s, load_world(w), None, duration=duration, seed=0, conflict_policy="first")
         t_run = time.perf_counter() - t0
         assert r.trace is not None
-        # the fixed part: the same cross-check on the first tick only
-        head = type(r.trace)(header=r.trace.header, ticks=r.trace.ticks[:1], end=r.trace.end)
-        t0 = time.perf_counter()
-        crosscheck(s, head, results)
-        t_fixed = time.perf_counter() - t0
+        forget()  # cold: lower the spec and re-check its certificates, as one `crosscheck` does
         t0 = time.perf_counter()
         x = crosscheck(s, r.trace, results)
-        t_xc = time.perf_counter() - t0
+        t_cold = time.perf_counter() - t0
+        t0 = time.perf_counter()  # warm: the automaton and verdicts kept, as in a campaign
+        crosscheck(s, r.trace, results)
+        t_warm = time.perf_counter() - t0
         n = max(1, r.ticks)
-        per_tick = max(0.0, t_xc - t_fixed) / n * 1e6
         print(f"{m.name.split('.')[-1] + ':' + name:<34} {r.ticks:>6} {t_run / n * 1e6:>12.1f} "
-              f"{per_tick:>11.1f} {t_fixed * 1e3:>12.1f} {t_xc / t_run:>7.2f}"
-              + ("" if x.ok else f"  ({len(x.alarms)} alarm(s)!)"))
-    print("xc/run: the whole cross-check (fixed part included) over the run that made the trace")
+              f"{t_warm / n * 1e6:>11.1f} {t_cold * 1e3:>11.1f} {t_cold / t_run:>9.3f} "
+              f"{t_warm / t_run:>9.3f}" + ("" if x.ok else f"  ({len(x.alarms)} alarm(s)!)"))
+    print("cold/run, warm/run: the whole cross-check over the run that made the trace")
 
 
 if __name__ == "__main__":
