@@ -108,6 +108,7 @@ class Stay:
     first: int
     last: int
     open: bool
+    since: int | None = None  # the tick the trace says the task started (older traces: None)
 
     @property
     def where(self) -> tuple[str, int]:
@@ -119,24 +120,27 @@ class Stay:
 
 
 def stays(ticks: Sequence[dict[str, Any]]) -> list[Stay]:
-    """Every maximal stretch of ticks on which an active task entry stayed the same."""
+    """Every maximal stretch of ticks on which one run of an active task stayed: a task
+    that ended and started again on one tick (its entry's ``since`` changed) is two."""
     out: list[Stay] = []
-    running: dict[tuple[str, int, str, str], int] = {}
+    running: dict[tuple[str, int, str, str, int], int] = {}
     last = ticks[-1]["tick"] if ticks else -1
-    prev: dict[tuple[str, int, str, str], dict[str, Any]] = {}
+    prev: dict[tuple[str, int, str, str, int], dict[str, Any]] = {}
     for rec in ticks:
         k = rec["tick"]
-        now = {(a["file"], a["line"], a["path"], a["branch"]): a for a in rec["active"]}
+        now = {(a["file"], a["line"], a["path"], a["branch"], a.get("since", -1)): a
+               for a in rec["active"]}
         for key in [x for x in running if x not in now]:
             a = prev[key]
             out.append(Stay(a["task"], a["file"], a["line"], a["path"], running.pop(key), k - 1,
-                            False))
+                            False, a.get("since")))
         for key, a in now.items():
             running.setdefault(key, k)
             prev[key] = a
     for key, start in running.items():
         a = prev[key]
-        out.append(Stay(a["task"], a["file"], a["line"], a["path"], start, last, True))
+        out.append(Stay(a["task"], a["file"], a["line"], a["path"], start, last, True,
+                        a.get("since")))
     return sorted(out, key=lambda s: (s.first, s.line, s.path))
 
 
@@ -428,7 +432,9 @@ def _recheck(text: str, timeout: float) -> tuple[bool, str]:
 def _conformance(out: CrossCheck, encs: list[Encoding], seen: list[Stay], dt: float,
                  timeout: float) -> None:
     by_line = _phases_by_line(encs)
-    again = _repeatable(encs)
+    # a trace that says when each task started splits back-to-back runs itself; an older
+    # one cannot, so a task that may follow itself at once is not pinned or bounded there
+    again = set() if all(s.since is not None for s in seen) else _repeatable(encs)
     windows = merged = 0
     for s in seen:
         cands = by_line.get(s.where)

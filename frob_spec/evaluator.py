@@ -45,17 +45,19 @@ ConflictPolicy = Literal["first", "last", "error"]
 
 @dataclass(frozen=True, slots=True)
 class ActiveTask:
-    """One active leaf of the task tree: its path from the root, and its spec line."""
+    """One active leaf of the task tree: its path from the root, its spec line, and the
+    tick it started (so a task that ends and starts again on one tick is seen to)."""
 
     path: str
     task: str
     file: str
     line: int
     branch: str
+    since: int = 0
 
     def to_json(self) -> dict[str, Any]:
         return {"path": self.path, "task": self.task, "file": self.file, "line": self.line,
-                "branch": self.branch}
+                "branch": self.branch, "since": self.since}
 
 
 @dataclass(frozen=True, slots=True)
@@ -350,7 +352,7 @@ class Evaluator:
             parts = [p for p in path if p]
             loc = inst.loc()
             out.append(ActiveTask("/".join(parts), inst.label, loc.file, loc.line,
-                                  show_branch(inst.branch)))
+                                  show_branch(inst.branch), inst.started))
         self._config = tuple(out)
         return self._config
 

@@ -123,6 +123,7 @@ _TICK_KEYS = frozenset(
 _TICK_OPTIONAL = frozenset({"world", "violations"})
 _END_KEYS = frozenset({"type", "ticks", "status", "result", "reason"})
 _ACTIVE_KEYS = frozenset({"path", "task", "file", "line", "branch"})
+_ACTIVE_OPTIONAL = frozenset({"since"})  # the tick the task started (traces since 0.1.0)
 _CONFLICT_KEYS = frozenset({"effector", "writers", "chosen"})
 _PLAIN = frozenset({str, int, bool, type(None)})
 
@@ -366,8 +367,10 @@ def _tick_problem(rec: dict[str, JsonValue]) -> str | None:
     if type(active) is not list:
         return f"'active' must be a list, not {_type_name(active)}"
     for i, entry in enumerate(active):
-        if type(entry) is not dict or entry.keys() != _ACTIVE_KEYS:
-            return _keys_problem(f"active[{i}]", entry, _ACTIVE_KEYS)
+        if type(entry) is not dict or not (
+            _ACTIVE_KEYS <= entry.keys() <= _ACTIVE_KEYS | _ACTIVE_OPTIONAL
+        ):
+            return _keys_problem(f"active[{i}]", entry, _ACTIVE_KEYS, _ACTIVE_OPTIONAL)
         if not _is_int(entry["line"]) or entry["line"] < 0:  # type: ignore[operator]
             return f"active[{i}].line must be an int >= 0, not {entry['line']!r}"
         for name in ("path", "task", "file", "branch"):

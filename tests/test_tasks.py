@@ -244,9 +244,11 @@ def test_tail_call_keeps_depth_constant() -> None:
 
     ev = Evaluator(loop(3000))
     first = ev.step({})
-    for _ in range(2999):
+    for k in range(1, 3000):
         s = ev.step({"e": ()})
-        assert s.active == first.active or s.status == "done"
+        # the same one leaf at the same depth each time; only the tick it started moves on
+        assert [(a.path, a.task) for a in s.active] == [(a.path, a.task) for a in first.active]
+        assert s.active[0].since == k
     assert ev.step({"e": ()}).result == "end"
 
 

@@ -246,6 +246,23 @@ def test_stays_split_a_trace_into_runs_of_each_task() -> None:
     got = stays([rec(0, "a"), rec(1, "a", "b"), rec(2, "b"), rec(3, "a", "b")])
     assert [(s.task, s.first, s.last, s.open) for s in got] == [
         ("a", 0, 1, False), ("b", 1, 3, True), ("a", 3, 3, True)]
+    # a task that ends and starts again on one tick: the same entry, a new `since`
+    again = [{"tick": k, "active": [{"task": "w", "file": "f.py", "line": 1, "path": "w",
+                                     "branch": "main", "since": 10 * (k // 10)}]}
+             for k in range(25)]
+    assert [(s.first, s.last, s.since) for s in stays(again)] == [
+        (0, 9, 0), (10, 19, 10), (20, 24, 20)]
+
+
+def test_each_round_of_a_loop_is_checked_against_its_window(tmp_path: Path) -> None:
+    # RAP's track loop waits 0.1 s per round, with instant steps between: the trace's
+    # `since` splits the rounds, each is checked (none exceeds its window) and none pinned
+    m, s = example("rap_approach_track.py", "approach_track")
+    trace = physics(s, WORLDS / "rap_approach_track.toml", duration=10.0)
+    rounds = [st for st in stays(trace.ticks) if st.task == "wait"]
+    assert len(rounds) > 10 and all(st.ticks <= 11 for st in rounds)
+    x = crosscheck(s, trace, checked(s, m.name, tmp_path))
+    assert x.ok and not x.notes, x.to_json()
 
 
 # -- the command ---------------------------------------------------------------------------
