@@ -400,11 +400,12 @@ def plot_trajectory(trace: TraceLike, world: World, path: str | os.PathLike[str]
         _robot_marker(ax, data.end, radius, "tab:red", "end")
     for ox, oy in data.objects_end.values():
         ax.plot([ox], [oy], marker="o", color="tab:orange", markersize=5, zorder=6)
-    for t, label in marks:
+    for i, (t, label) in enumerate(marks):
         at = data.pose_at(t)
         if at is not None:
             ax.plot([at[0]], [at[1]], marker="X", color="red", markersize=10, zorder=9)
-            ax.annotate(label, at, fontsize=7, color="red", xytext=(6, 6),
+            # each label one line below the last, so marks at one place stay readable
+            ax.annotate(label, at, fontsize=7, color="red", xytext=(6, 6 - 9 * i),
                         textcoords="offset points", zorder=9)
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
@@ -466,11 +467,12 @@ def plot_timeline(trace: TraceLike, path: str | os.PathLike[str],
     ax.set_yticks([y_of[r] for r in rows])
     ax.set_yticklabels([f"effector {r}" if r in effectors else r for r in rows], fontsize=8)
     ax.set_ylim(-0.7, len(rows) - 0.3)
-    for t, label in marks:
+    for i, (t, label) in enumerate(marks):
         span = max(span, t)
         ax.axvline(t, color="red", linewidth=1.2, zorder=5)
-        ax.text(t, len(rows) - 0.35, f" {label}", color="red", fontsize=7, ha="left",
-                va="bottom", clip_on=False)
+        # labels stacked upwards, so marks close in time stay readable
+        ax.text(t, len(rows) - 0.35 + 0.25 * i, f" {label}", color="red", fontsize=7,
+                ha="left", va="bottom", clip_on=False)
     ax.set_xlim(0.0, span)
     ax.set_xlabel("time (s)")
     ax.grid(axis="x", color="0.9")
