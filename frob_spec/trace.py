@@ -241,9 +241,15 @@ def _convert_dict(x: Mapping[Any, Any]) -> dict[str, JsonValue]:
     out: dict[str, JsonValue] = {}
     for k, v in x.items():
         if type(k) is not str:
-            if isinstance(k, enum.Enum) or not isinstance(k, str):
-                raise _Unconvertible(x, f"its key {k!r} is a {_type_name(k)}, not a str")
-            k = str.__str__(k)
+            if isinstance(k, int) and not isinstance(k, bool | enum.Enum):
+                k = str(int(k))  # as JSON writes it: a task's result {box id: count}
+                if k in x or k in out:
+                    raise _Unconvertible(x, f"its keys {int(k)!r} and {k!r} would be one")
+            elif isinstance(k, enum.Enum) or not isinstance(k, str):
+                raise _Unconvertible(x, f"its key {k!r} is a {_type_name(k)}, not a str "
+                                        "or an int")
+            else:
+                k = str.__str__(k)
         try:
             out[k] = v if type(v) in _PLAIN else _convert(v)
         except _Unconvertible as e:
@@ -285,8 +291,9 @@ def to_json_value(x: object) -> JsonValue:
     x:
         The value: ``None``, a bool, int, str or finite float (kept as they are;
         subclasses become the plain type); a tuple or list (a list of the
-        converted items); a dict or other mapping with str keys (a dict of the
-        converted values; the keys are sorted when the trace is written); an
+        converted items); a dict or other mapping with str or int keys (a dict of
+        the converted values, int keys written in decimal as JSON does, refused if
+        that makes two keys one; the keys are sorted when the trace is written); an
         ``enum.Enum`` member (its name); an object with a ``to_json()`` method
         (what that returns, converted); a dataclass instance (a dict of its
         fields, converted).

@@ -197,7 +197,8 @@ def test_to_json_value_rejects_non_finite_floats(bad: float) -> None:
 @pytest.mark.parametrize(
     ("value", "words"),
     [
-        ({1: "a"}, "key 1 is a int"),
+        ({1.5: "a"}, "key 1.5 is a float, not a str or an int"),
+        ({1: "a", "1": "b"}, "keys 1 and '1' would be one"),
         ({"s": {1, 2}}, "(set) at ['s']"),
         ([object()], "(object) at [0]"),
         (b"bytes", "(bytes) at the top level"),
@@ -208,6 +209,14 @@ def test_to_json_value_names_what_it_cannot_convert(value: object, words: str) -
     with pytest.raises(TraceError) as info:
         to_json_value(value)
     assert words in str(info.value)
+
+
+def test_int_keys_are_written_as_json_writes_them() -> None:
+    # a task's result counting things by number ({box id: count}) goes into a trace
+    assert to_json_value({"result": {5301: 2, 7: (1, 2)}}) == {"result": {"5301": 2,
+                                                                         "7": [1, 2]}}
+    with pytest.raises(TraceError, match="key True is a bool"):  # refused, not written "1"
+        to_json_value({True: 1})
 
 
 def test_to_json_value_rejects_a_value_that_contains_itself() -> None:
