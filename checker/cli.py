@@ -4,16 +4,20 @@ Exit codes (the same for every subcommand):
 
 ====  ===========================================================
 0     success (for ``check``: every property proven)
-1     a property was violated
+1     a property was violated (or: the run failed, an alarm was raised, a
+      counterexample was not reproduced, a proof did not verify)
 2     something is unknown and nothing was violated
-3     a usage or spec error (bad arguments, a spec that fails to load)
+3     a usage or input error (bad arguments, a spec that fails to load, a
+      malformed world, scenario, trace, counterexample or proofs folder)
 ====  ===========================================================
 
 Subcommands: ``list`` (what the specs need and declare), ``check`` (prove or
 refute their properties), ``explain`` (each phase's dwell-time contract and where
-it came from), ``graph`` (the lowered automaton as DOT, and SVG with Graphviz) and
-``run`` (execute one spec in a physics world: 0 the task ended done, 1 it failed,
-faulted or conflicted, 2 the duration limit came first).
+it came from), ``graph`` (the lowered automaton as DOT, and SVG with Graphviz),
+``run`` (execute one spec in a physics world and cross-check the run),
+``crosscheck`` (a recorded run against the proofs), ``replay`` (a counterexample
+in the physics world), ``fuzz`` (randomised runs within the assumptions, each
+cross-checked), ``prove`` and ``verify-proofs`` (a folder of certificates).
 Errors a user can cause are printed as ``error: file:line: message`` with a hint,
 never as a traceback.
 """
@@ -95,7 +99,7 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
-SUBCOMMAND_MODULES = ("explain", "graph", "run", "fuzz", "crosscheck_command", "proofs", "replay")
+SUBCOMMAND_MODULES = ("explain", "graph", "run", "crosscheck_command", "replay", "fuzz", "proofs")
 """The modules that add a subcommand each (``add_parser(sub)``, ``set_defaults(run=...)``)."""
 
 
