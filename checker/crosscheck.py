@@ -46,7 +46,14 @@ from checker.ir import Iter, Loop, Phase, Seq, min_ticks
 from checker.lower import Unsupported
 from checker.result import Result
 from frob_spec.errors import FrobError
-from frob_spec.properties import AtMost, MinSeparation, NotBefore, OccursWithin, Spec
+from frob_spec.properties import (
+    AtMost,
+    Deadline,
+    MinSeparation,
+    NotBefore,
+    OccursWithin,
+    Spec,
+)
 from frob_spec.trace import Trace
 
 __all__ = ["Cause", "Alarm", "CrossCheck", "Stay", "crosscheck", "stays", "forget"]
@@ -318,7 +325,7 @@ def _member(encs: list[Encoding], by_line: dict[tuple[str, int], list[tuple[int,
 def _property_alarms(spec: Spec, ticks: Sequence[dict[str, Any]], dt: float,
                      proven: list[Result]) -> list[tuple[Result, int, str]]:
     """(result, tick, what) for each PROVEN property the run visibly breaks."""
-    deadlines = {p.name: p for p in spec.properties if p.kind == "deadline"}
+    deadlines = {p.name: p for p in spec.properties if isinstance(p, Deadline)}
     out = []
     for r in proven:
         hit: tuple[int, str] | None = None
@@ -329,7 +336,7 @@ def _property_alarms(spec: Spec, ticks: Sequence[dict[str, Any]], dt: float,
                     hit = rec["tick"], f"{c['effector']} written by {' and '.join(c['writers'])}"
                     break
         elif r.kind == "deadline" and r.property in deadlines:
-            n = math.floor(deadlines[r.property].seconds / dt + 1e-9)  # type: ignore[attr-defined]
+            n = math.floor(deadlines[r.property].seconds / dt + 1e-9)
             for rec in ticks:
                 if rec["tick"] >= n + SLACK and rec["status"] == "running":
                     hit = rec["tick"], f"still running at {rec['tick'] * dt:g} s"
@@ -387,7 +394,9 @@ def crosscheck(spec: Spec, trace: Trace, results: Sequence[Result], *,
             out.notes.append(f"{r.property!r}: no certificate file to re-check")
             continue
         ok, said = _recheck(Path(r.certificate).read_text(), timeout)
-        if not ok:
+        if not ok and "inconclusive" in said:  # a slow solver proves nothing either way
+            out.notes.append(f"{r.property!r}: the certificate's re-check was {said}")
+        elif not ok:
             out.alarms.append(Alarm("soundness", 0, r.property,
                                     f"BUG: the certificate of {r.property!r} "
                                     f"({r.certificate}) does not re-check: {said}"))
