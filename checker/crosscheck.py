@@ -32,6 +32,7 @@ import hashlib
 import itertools
 import math
 import os
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -151,10 +152,16 @@ def stays(ticks: Sequence[dict[str, Any]]) -> list[Stay]:
     return sorted(out, key=lambda s: (s.first, s.line, s.path))
 
 
-def _events(ticks: Sequence[dict[str, Any]]) -> dict[str, list[int]]:
+def _events(ticks: Sequence[dict[str, Any]], names: set[str]) -> dict[str, list[int]]:
+    """The ticks each event occurred at: the tick's ``events``, and for the ``names`` the
+    assumptions are about, an input present on the tick (an event input is there only on
+    the tick it occurs, which is how an event of the spec's own making shows)."""
     out: dict[str, list[int]] = {}
     for rec in ticks:
-        for name in rec.get("events", {}):
+        inputs = rec.get("inputs", {})
+        seen = set(rec.get("events", {}))
+        seen |= {n for n in names if inputs.get(n) not in (None, False)}
+        for name in seen:
             out.setdefault(name, []).append(rec["tick"])
     return out
 
@@ -299,18 +306,21 @@ def _covers(a: Active, s: Stay) -> z3.BoolRef:
 
 
 def _member(encs: list[Encoding], by_line: dict[tuple[str, int], list[tuple[int, Active]]],
-            pinned: list[Stay], timeout_ms: int) -> str:
+            pinned: list[Stay], until: float) -> str:
     """``sat`` if some alternative has a run through every pinned stay, ``unsat`` if none,
-    ``unknown`` if the solver could not tell."""
+    ``unknown`` if the solver could not tell by ``until`` (a ``perf_counter`` time)."""
     lines = {s.where for s in pinned}
     answer = "unsat"
     for i, e in enumerate(encs):
         mine = {key: [a for j, a in by_line.get(key, []) if j == i] for key in lines}
         if any(not v for v in mine.values()):
             continue  # a task ran that this alternative does not have
+        left = until - time.perf_counter()
+        if left <= 0:
+            return "unknown"
         ctx = z3.Context()
         solver = z3.Solver(ctx=ctx)
-        solver.set("timeout", timeout_ms)
+        solver.set("timeout", max(1, int(left * 1000)))
         f = z3.And(e.formula(), *[z3.Or(*[_covers(a, s) for a in mine[s.where]])
                                   for s in pinned])
         solver.add(f.translate(ctx))
@@ -370,7 +380,8 @@ def crosscheck(spec: Spec, trace: Trace, results: Sequence[Result], *,
         out.notes.append("the trace has no ticks")
         return out
     last = ticks[-1]["tick"]
-    out.alarms += _assumption_alarms(spec, _events(ticks), dt, last)
+    events = _events(ticks, {a.event for a in spec.assumptions})
+    out.alarms += _assumption_alarms(spec, events, dt, last)
     out.checked.append(f"{len(spec.assumptions)} assumption(s) on the environment events")
     proven = [r for r in results if r.task == spec.name and r.verdict == "PROVEN"]
     try:
@@ -476,8 +487,8 @@ def _conformance(out: CrossCheck, encs: list[Encoding], seen: list[Stay], dt: fl
               and s.where not in again]
     if not pinned:
         return
-    ms = max(1, int(timeout * 1000))
-    if _member(encs, by_line, pinned, ms) == "sat":
+    until = time.perf_counter() + timeout  # one budget for the whole search, not per query
+    if _member(encs, by_line, pinned, until) == "sat":
         out.checked.append(f"the run ({len(pinned)} pinned stay(s)) is a run of the automaton")
         return
     # the first stay from which no alternative has the run: a shortest failing prefix
@@ -487,13 +498,13 @@ def _conformance(out: CrossCheck, encs: list[Encoding], seen: list[Stay], dt: fl
     while lo < hi:
         mid = (lo + hi) // 2
         upto = [s for s in pinned if s.first <= firsts[mid]]
-        verdicts[mid] = _member(encs, by_line, upto, ms)
+        verdicts[mid] = _member(encs, by_line, upto, until)
         if verdicts[mid] == "sat":
             lo = mid + 1
         else:
             hi = mid
     if "unknown" in verdicts.values() or _member(
-            encs, by_line, [s for s in pinned if s.first <= firsts[lo]], ms) == "unknown":
+            encs, by_line, [s for s in pinned if s.first <= firsts[lo]], until) == "unknown":
         out.notes.append("the solver could not decide whether the run is a run of the "
                          "automaton (timeout)")
         return
@@ -501,7 +512,7 @@ def _conformance(out: CrossCheck, encs: list[Encoding], seen: list[Stay], dt: fl
     before = [s for s in pinned if s.first < firsts[lo]]
     starts = [dataclasses.replace(s, open=True, last=s.first) for s in at]
     # where the run leaves: at the stay's start if even that cannot be, else at its end
-    tick = firsts[lo] if _member(encs, by_line, before + starts, ms) != "sat" else \
+    tick = firsts[lo] if _member(encs, by_line, before + starts, until) != "sat" else \
         min(s.last + 1 for s in at)
     what = ", ".join(f"{s.task} (line {s.line}, ticks {s.first}-{s.last})" for s in at)
     out.alarms.append(Alarm("soundness", tick, None,

@@ -431,3 +431,31 @@ def test_the_worst_case_of_a_task_that_never_ends_is_not_zero(tmp_path: Path) ->
                    properties=[deadline(1, "d")]), tmp_path)["d"]
     assert r.verdict != "PROVEN"
     assert r.details.get("worst_case_seconds") is None
+
+
+# -- the cross-check raises no alarm on any evaluator run ------------------------------------
+
+@SETTINGS
+@given(scenarios())
+def test_the_cross_check_finds_every_evaluator_run_covered(sc: Scenario) -> None:
+    # the event streams respect the assumptions, so every run is covered by the proofs: a
+    # stay outside its phase's window, a run no alternative has, or a proven property the
+    # run breaks would each be a bug in the lowering (or a false alarm of the cross-check)
+    from checker.crosscheck import crosscheck
+    from frob_spec.recording import trace_header
+    from frob_spec.trace import FORMAT_NAME, TRACE_VERSION, Trace, to_json_value
+
+    s = sc.spec([(60, "within 0.6 s")])
+    ev = Evaluator(s.task, dt=DT)
+    ticks = []
+    for k in range(BOUND):
+        ticks.append(to_json_value(ev.step({e: True for e in EVENTS
+                                            if k in sc.streams[e]}).to_record()))
+        if ev.done:
+            break
+    head = to_json_value({"type": "header", "format": FORMAT_NAME, "version": TRACE_VERSION,
+                          **trace_header(s, DT)})
+    with tempfile.TemporaryDirectory() as d:
+        results = list(check(s, Path(d)).values())
+        x = crosscheck(s, Trace(header=head, ticks=ticks, end=None), results)  # type: ignore[arg-type]
+    assert x.ok, (sc, [a.message for a in x.alarms])
