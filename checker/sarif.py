@@ -19,7 +19,7 @@ annotates the task; the certificate or counterexample is attached.
 
 The log validates against ``schemas/sarif-2.1.0-subset.schema.json``, a
 transcription of the parts of the official OASIS schema that this writer uses
-(see its description).
+(see its description), and the tests validate it against the official schema too.
 """
 
 from __future__ import annotations
