@@ -293,6 +293,23 @@ def test_deliver_mail_centres_on_the_door_and_announces_until_picked_up() -> Non
     assert any(a.task == "monitor_pick_up" for a in steps[key - 1].active)
 
 
+def test_a_mail_round_ends_with_its_results_by_room_in_the_trace(tmp_path: Path) -> None:
+    # a fuzz campaign's schedule (keys pressed at 13 s and 14 s, after the first delivery's
+    # announcements began, and at 37.7 s): both rooms are delivered to, and the result, a
+    # dict keyed by room number, goes into the trace (int keys written as JSON writes them)
+    from frob_spec.trace import read_trace
+
+    keys = [(12.99, "0"), (14.32, "6"), (37.7, "2")]
+    scen = parse_scenario({"version": 1, "events": [{"time": t, "event": "key", "value": v}
+                                                    for t, v in keys]})
+    path = tmp_path / "round.jsonl"
+    r = run(example("tdl_deliver_mail.py", "mail_round"),
+            load_world(WORLDS / "tdl_deliver_mail.toml"), scen, duration=60.0, trace=path)
+    assert r.ending == "done"
+    assert isinstance(r.result, dict) and set(r.result) == {5301, 5302}
+    assert read_trace(path).end["result"] == {str(k): v for k, v in r.result.items()}
+
+
 # ---------------------------------------------------------------------------
 # RAP's move-object
 
