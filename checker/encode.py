@@ -279,7 +279,8 @@ class _Encoder:
         """Exact when nothing interrupts it. When something may (an ``interrupt`` of this
         name anywhere in the run), over-approximated: the body runs from the start until an
         interrupt (or to its end); its handlers, and the body again, may run at any later
-        time; it may stay suspended for ever; and it ends at some time after its start."""
+        time; it may be suspended from any time until a resume, or for ever; and it ends at
+        some time after its start."""
         if n.name not in self.interrupted:
             return self.walk(n.body, s, cuts, branch)
         first_cut = self.var(f"interrupt_{n.name}")
@@ -295,10 +296,14 @@ class _Encoder:
             self.walk(part, k, [*cuts, (stop, False)], branch)
         k = self.var(f"suspended_{n.name}")
         self.add(k >= s)
+        # a resume may end the suspension at any later tick, or none may come (NEVER)
+        resumed = self.var(f"resumed_{n.name}")
+        self.add(resumed > k)
+        self.add(resumed <= NEVER)
         wait = Phase(n.name, n.loc, frozenset(), (), 1, None, False, None, "suspended",
                      blocked=f"may stay suspended for ever (no resume of {n.name!r} follows)",
                      confirmable=False)
-        self.phase(wait, k, [c for c, _ in cuts], branch)
+        self.phase(wait, k, [c for c, _ in cuts] + [resumed], branch)
         end = self.var(f"end_{n.name}")
         self.add(end >= s)
         return end

@@ -23,11 +23,13 @@ it starts.
 
 from __future__ import annotations
 
+import ast
 import itertools
 import math
 import random
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, replace
+from pathlib import Path
 from typing import Any
 
 from frob_spec.capabilities import event_input_names
@@ -51,6 +53,7 @@ __all__ = [
     "random_seed",
     "random_world",
     "environment_events",
+    "spec_words",
     "schedule_breaks",
     "random_schedule",
     "event_value",
@@ -371,14 +374,36 @@ def _earliest(b: _Bounds) -> list[int] | None:
 # --------------------------------------------------------------------------- scenarios
 
 
-def event_value(event: str, rng: random.Random) -> Any:
+def spec_words(spec: Spec) -> tuple[str, ...]:
+    """The short string literals of the spec's file (its docstrings left out), sorted: the
+    keys and topics a spec waits for are written there (``INTERRUPT_KEY = "i"``), and a
+    random draw that never hits them would never take the branches they guard."""
+    try:
+        tree = ast.parse(Path(spec.loc.file).read_text(encoding="utf-8"))
+    except (OSError, SyntaxError, UnicodeDecodeError, ValueError):
+        return ()
+    docs = {id(n.body[0].value) for n in ast.walk(tree)
+            if isinstance(n, ast.Module | ast.ClassDef | ast.FunctionDef | ast.AsyncFunctionDef)
+            and n.body and isinstance(n.body[0], ast.Expr)}
+    return tuple(sorted({n.value for n in ast.walk(tree)
+                         if isinstance(n, ast.Constant) and isinstance(n.value, str)
+                         and 0 < len(n.value) <= MAX_WORD and id(n) not in docs}))
+
+
+MAX_WORD = 32
+"""The longest string literal :func:`spec_words` takes for a key or a topic."""
+
+
+def event_value(event: str, rng: random.Random, words: Sequence[str] = ()) -> Any:
     """A random value for one occurrence of ``event``, as a scenario file writes it: a key
-    for ``key``, a list of one topic for ``messages``, a bearing in degrees for
-    ``bumped``, ``true`` for the others."""
+    for ``key`` and a list of one topic for ``messages`` (half the time one of ``words``,
+    the spec's own literals, when there are any: for a key, its one-character ones), a
+    bearing in degrees for ``bumped``, ``true`` for the others."""
     if event == "key":
-        return rng.choice(KEYS)
+        keys = [w for w in words if len(w) == 1] or list(words)  # keys are mostly one character
+        return rng.choice(keys if keys and rng.random() < 0.5 else KEYS)
     if event == "messages":
-        return [rng.choice(TOPICS)]
+        return [rng.choice(words if words and rng.random() < 0.5 else TOPICS)]
     if event == "bumped":
         return round(rng.uniform(-180.0, 180.0), 1)
     return True
@@ -399,10 +424,11 @@ def random_scenario(spec: Spec, rng: random.Random, *, dt: float, duration: floa
     """
     horizon = max(1, _last_tick_at_or_before(duration, dt))
     entries: list[tuple[int, str, Any]] = []
+    words = spec_words(spec)
     for event in environment_events(spec):
         for tick in random_schedule(event, spec.assumptions, rng, dt=dt, horizon=horizon,
                                     free=free):
-            entries.append((tick, event, event_value(event, rng)))
+            entries.append((tick, event, event_value(event, rng, words)))
     entries.sort(key=lambda e: (e[0], e[1]))
     return {
         "version": 1,

@@ -330,3 +330,16 @@ def test_run_cross_checks_unless_told_not_to(tmp_path: Path,
     assert "ended      done" in out and "assumption" in out
     assert main([*base, "--scenario", str(scen), "--no-crosscheck"]) == 0
     assert "crosscheck" not in capsys.readouterr().out
+
+
+def test_a_resume_that_ends_a_suspension_is_a_run_of_the_automaton(tmp_path: Path) -> None:
+    # found by a fuzz campaign: patrol2 interrupted at 14.7 s and resumed at 59.68 s; the
+    # lowering once had the suspension never end, so the resumed run left the automaton
+    m, s = example("colbert_patrol2.py", "patrol2_supervised")
+    keys = {"events": [{"time": 14.7, "event": "key", "value": "i"},
+                       {"time": 59.68, "event": "key", "value": "r"}]}
+    trace = physics(s, WORLDS / "colbert_patrol2.toml", keys, duration=62.0)
+    suspended = [st for st in stays(trace.ticks) if st.task == "patrol2" and not st.open]
+    assert suspended and suspended[0].last + 1 == 5968  # the resume's tick ends it
+    x = crosscheck(s, trace, checked(s, m.name, tmp_path))
+    assert x.ok, [a.message for a in x.alarms]

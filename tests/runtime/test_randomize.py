@@ -36,6 +36,7 @@ from runtime.randomize import (
     random_world,
     rng_for,
     schedule_breaks,
+    spec_words,
 )
 from runtime.scenario import parse_scenario
 from runtime.world import World, load_world, world_from_data
@@ -220,3 +221,17 @@ def test_random_scenarios_are_valid_scenarios_of_the_events_the_task_reads() -> 
         assert schedule_breaks("stuck", stuck, spec.assumptions, DT) is None
         seen |= {e.event for e in s.events}
     assert seen == set(events)
+
+
+def test_key_presses_are_often_the_keys_the_spec_itself_names() -> None:
+    # patrol2's supervisor interrupts on "i" and resumes on "r": a draw from the alphabet
+    # alone would almost never take those branches
+    spec = next(s for s in load_path(ROOT / "examples" / "colbert_patrol2.py").specs
+                if s.name == "patrol2_supervised")
+    words = spec_words(spec)
+    assert {"i", "r"} <= set(words)
+    assert not any("\n" in w for w in words)  # no docstrings
+    keys = [e["value"] for i in range(40)
+            for e in random_scenario(spec, rng_for(0, i, "scenario"), dt=DT,
+                                     duration=60)["events"] if e["event"] == "key"]
+    assert keys.count("i") + keys.count("r") >= len(keys) / 10
