@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -23,15 +22,7 @@ sys.path.insert(0, str(ROOT))
 
 from checker.check import CheckOptions, check_spec  # noqa: E402
 from frob_spec.loader import load_path  # noqa: E402
-from runtime.counterexample import load_counterexample, load_spec  # noqa: E402
-from runtime.replay import (  # noqa: E402
-    ReplayReport,
-    judge,
-    run_staged,
-    write_inputs,
-    write_outputs,
-)
-from runtime.staging import stage  # noqa: E402
+from runtime.replay import ReplayReport, replay_counterexample  # noqa: E402
 
 REPEAT = 3
 WRONG = [
@@ -52,24 +43,8 @@ def counterexample(file: str, task: str, prop: str, out: Path) -> Path:
 
 
 def once(path: Path, out: Path) -> tuple[dict[str, float], ReplayReport]:
-    t0 = time.perf_counter()
-    cex = load_counterexample(path)
-    read = time.perf_counter() - t0
-    spec, changed = load_spec(cex)
-    staged = stage(cex, scenario_path=str(out / "scenario.json"),
-                   world_path=str(out / "world.json"))
-    t1 = time.perf_counter()
-    files = write_inputs(staged, out)
-    files["trace"] = str(out / "trace.jsonl")
-    phys = run_staged(spec, cex, staged, files["trace"])
-    t2 = time.perf_counter()
-    verdict = judge(cex, phys, staged.slack)
-    t3 = time.perf_counter()
-    report = ReplayReport(cex, staged, phys, verdict, changed, files)
-    write_outputs(report, out)
-    t4 = time.perf_counter()
-    return {"read": read, "stage": t1 - t0 - read, "run": t2 - t1, "judge": t3 - t2,
-            "write": t4 - t3}, report
+    report = replay_counterexample(path, out=out)  # times its own steps
+    return dict(report.seconds), report
 
 
 def main() -> None:

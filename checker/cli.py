@@ -39,7 +39,7 @@ from frob_spec.explore import requirements
 from frob_spec.loader import SpecModule, load_paths
 from frob_spec.properties import Spec
 
-__all__ = ["main", "EXIT_OK", "EXIT_VIOLATED", "EXIT_UNKNOWN", "EXIT_ERROR"]
+__all__ = ["main", "check_options", "EXIT_OK", "EXIT_VIOLATED", "EXIT_UNKNOWN", "EXIT_ERROR"]
 
 EXIT_OK = 0
 EXIT_VIOLATED = 1
@@ -189,18 +189,25 @@ def _cmd_list(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def _cmd_check(args: argparse.Namespace) -> int:
-    from checker.batch import check_modules, compare_expected
+def check_options(args: argparse.Namespace, out: Path) -> Any:
+    """The :class:`~checker.check.CheckOptions` of ``--dt``, ``--timeout`` (and ``--jobs``,
+    checked here too), refusing values that make no sense."""
     from checker.check import CheckOptions
-    from checker.report import exit_code, report_json, table
-    from frob_spec.atomic import write_atomically
 
     if not args.timeout > 0 or not args.dt > 0:
         raise FrobError("--timeout and --dt must be positive numbers of seconds")
     if args.jobs < 1:
         raise FrobError(f"--jobs must be at least 1, got {args.jobs}")
+    return CheckOptions(dt=args.dt, timeout=args.timeout, out=out)
+
+
+def _cmd_check(args: argparse.Namespace) -> int:
+    from checker.batch import check_modules, compare_expected
+    from checker.report import exit_code, report_json, table
+    from frob_spec.atomic import write_atomically
+
+    opts = check_options(args, Path(args.out))
     modules = load_paths(args.paths)
-    opts = CheckOptions(dt=args.dt, timeout=args.timeout, out=Path(args.out))
     results = check_modules(modules, opts, args.jobs, progress=sys.stderr.isatty(),
                             cache=cache_of(args))
     print(table(results))

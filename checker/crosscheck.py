@@ -43,7 +43,7 @@ import z3
 from checker.certificate import recheck
 from checker.check import automaton
 from checker.encode import Active, Encoding
-from checker.ir import Iter, Loop, Phase, Seq, min_ticks
+from checker.ir import Iter, Loop, Phase, Seq, min_ticks, nodes
 from checker.lower import Unsupported
 from checker.result import Result
 from frob_spec.errors import FrobError
@@ -205,50 +205,27 @@ def _phases_by_line(encs: list[Encoding]) -> dict[tuple[str, int], list[tuple[in
 def _repeatable(encs: list[Encoding]) -> set[tuple[str, int]]:
     """Source lines whose phase may follow itself with no tick between — a loop's body whose
     other parts take no time, or one line run twice in a row with only instant steps
-    between: the trace shows such back-to-back runs as one stay."""
+    between: a trace without ``since`` shows such back-to-back runs as one stay."""
     out: set[tuple[str, int]] = set()
 
     def key(p: Phase) -> tuple[str, int]:
         return os.path.basename(p.loc.file), p.loc.line
 
-    def phases(n: Any) -> list[Phase]:
-        if isinstance(n, Phase):
-            return [n]
-        found = []
-        for attr in ("items", "children", "handlers", "restores"):
-            for c in getattr(n, attr, ()):
-                found += phases(c)
-        for attr in ("body", "node"):
-            if getattr(n, attr, None) is not None:
-                found += phases(getattr(n, attr))
-        return found
-
-    def walk(n: Any) -> None:
-        if isinstance(n, (Loop, Iter)):
-            for p in phases(n.body):
-                if min_ticks(n.body) <= p.lo:  # the rest of the round can take no time
-                    out.add(key(p))
-        if isinstance(n, Seq):
-            last: dict[tuple[str, int, str], int] = {}
-            gap = 0  # ticks at least, since the start of the sequence
-            for item in n.items:
-                if isinstance(item, Phase):
-                    k = (*key(item), item.name)
-                    if k in last and gap == last[k]:
-                        out.add(k[:2])
-                    gap += min_ticks(item)
-                    last[k] = gap
-                else:
-                    gap += min_ticks(item)
-        for c in [*getattr(n, "items", ()), *getattr(n, "children", ()),
-                  *getattr(n, "handlers", ()), *getattr(n, "restores", ())]:
-            walk(c)
-        for attr in ("body", "node"):
-            if getattr(n, attr, None) is not None:
-                walk(getattr(n, attr))
-
     for e in encs:
-        walk(e.alt.node)
+        for n in nodes(e.alt.node):
+            if isinstance(n, (Loop, Iter)):
+                rest = min_ticks(n.body)
+                out |= {key(p) for p in nodes(n.body) if isinstance(p, Phase) and rest <= p.lo}
+            elif isinstance(n, Seq):
+                last: dict[tuple[str, int, str], int] = {}
+                gap = 0  # ticks at least, since the start of the sequence
+                for item in n.items:
+                    gap += min_ticks(item)
+                    if isinstance(item, Phase):
+                        k = (*key(item), item.name)
+                        if last.get(k) == gap - min_ticks(item):
+                            out.add(k[:2])  # only instant steps since its last run
+                        last[k] = gap
     return out
 
 

@@ -39,6 +39,7 @@ from checker.ir import (
     Signal,
     Spawn,
     Terminate,
+    nodes,
 )
 from checker.ir import ends as _ends_ir
 from frob_spec.properties import Assumption, NotBefore, OccursWithin
@@ -394,27 +395,7 @@ def _blocked_for_ever(a: Active) -> bool:
 
 def _interrupted(n: Any) -> set[str]:
     """The names of the ``interrupt`` signals anywhere in an alternative."""
-    out: set[str] = set()
-    stack = [n]
-    while stack:
-        x = stack.pop()
-        if isinstance(x, Signal) and x.kind == "interrupt":
-            out.add(x.name)
-        elif isinstance(x, Seq):
-            stack.extend(x.items)
-        elif isinstance(x, (Race, Both)):
-            stack.extend(x.children)
-        elif isinstance(x, (Scope, Loop, Iter)):
-            stack.append(x.body)
-        elif isinstance(x, Spawn):
-            stack.append(x.node)
-        elif isinstance(x, Named):
-            stack.append(x.body)
-            stack.extend(x.handlers)
-        elif isinstance(x, Maintain):
-            stack.append(x.body)
-            stack.extend(x.restores)
-    return out
+    return {x.name for x in nodes(n) if isinstance(x, Signal) and x.kind == "interrupt"}
 
 
 def executed(a: Active) -> z3.BoolRef:

@@ -14,6 +14,7 @@ Every phase keeps the spec line it came from.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -22,7 +23,7 @@ from frob_spec.source import SourceLoc
 __all__ = ["Phase", "Instant", "Seq", "Race", "Both", "Spawn", "Terminate", "Scope", "Loop",
            "Iter", "Named", "Maintain", "Signal", "Node",
            "Alt", "EndSource",
-           "min_ticks", "ends"]
+           "min_ticks", "ends", "parts", "nodes", "spawns_in"]
 
 
 @dataclass(frozen=True)
@@ -189,27 +190,38 @@ class Alt:
     visits: dict[Any, int] | None = None  # a generator path: its loop states, by item index
 
 
-def spawns_in(n: Any) -> list[Spawn]:
-    """The spawns that belong to a scope whose body is ``n`` (not those of inner scopes)."""
-    out: list[Spawn] = []
+def parts(n: Any) -> tuple[Any, ...]:
+    """The IR nodes directly inside ``n``, in order (none for a phase, instant or signal)."""
+    if isinstance(n, Seq):
+        return n.items
+    if isinstance(n, (Race, Both)):
+        return n.children
+    if isinstance(n, (Scope, Loop, Iter)):
+        return (n.body,)
+    if isinstance(n, Spawn):
+        return (n.node,)
+    if isinstance(n, Named):
+        return (n.body, *n.handlers)
+    if isinstance(n, Maintain):
+        return (n.body, *n.restores)
+    return ()
+
+
+def nodes(n: Any, into: Any = lambda x: True) -> Iterator[Any]:
+    """``n`` and every node inside it, depth first in order; the parts of a node are
+    visited only if ``into(node)``."""
     stack = [n]
     while stack:
         x = stack.pop()
-        if isinstance(x, Spawn):
-            out.append(x)
-        elif isinstance(x, Seq):
-            stack.extend(reversed(x.items))
-        elif isinstance(x, (Race, Both)):
-            stack.extend(reversed(x.children))
-        elif isinstance(x, (Loop, Iter)):
-            stack.append(x.body)
-        elif isinstance(x, Named):
-            stack.append(x.body)
-            stack.extend(x.handlers)
-        elif isinstance(x, Maintain):
-            stack.append(x.body)
-            stack.extend(x.restores)
-    return out
+        yield x
+        if into(x):
+            stack.extend(reversed(parts(x)))
+
+
+def spawns_in(n: Any) -> list[Spawn]:
+    """The spawns that belong to a scope whose body is ``n`` (not those of inner scopes)."""
+    return [x for x in nodes(n, lambda x: not isinstance(x, (Scope, Spawn)))
+            if isinstance(x, Spawn)]
 
 
 def ends(n: Any) -> bool:

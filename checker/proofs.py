@@ -19,6 +19,7 @@ malformed manifest, a certificate file that cannot be read or is another spec's)
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import hashlib
 import importlib.resources
 import json
@@ -87,17 +88,13 @@ def add_parser(sub: Any) -> None:
 
 def _cmd_prove(args: argparse.Namespace) -> int:
     from checker.batch import check_modules
-    from checker.check import CheckOptions
-    from checker.cli import cache_of
+    from checker.cli import cache_of, check_options
     from frob_spec.loader import load_paths
 
-    if not args.timeout > 0 or not args.dt > 0:
-        raise FrobError("--timeout and --dt must be positive numbers of seconds")
-    if args.jobs < 1:
-        raise FrobError(f"--jobs must be at least 1, got {args.jobs}")
+    given = check_options(args, Path("."))  # refuses bad values before anything is loaded
     modules = load_paths(args.paths)
     with tempfile.TemporaryDirectory(prefix="frob-prove-") as out:
-        opts = CheckOptions(dt=args.dt, timeout=args.timeout, out=Path(out))
+        opts = dataclasses.replace(given, out=Path(out))
         results = check_modules(modules, opts, args.jobs, progress=sys.stderr.isatty(),
                                 cache=cache_of(args))
         manifest = write_proofs(Path(args.write), modules, results, opts)

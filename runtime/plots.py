@@ -16,14 +16,14 @@ Agg backend, so no display is needed.
 
 from __future__ import annotations
 
-import contextlib
+import io
 import math
 import os
-import tempfile
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
+from frob_spec.atomic import write_atomically
 from frob_spec.trace import Trace, iter_trace
 
 if TYPE_CHECKING:
@@ -284,18 +284,9 @@ def _save(fig: Figure, path: str | os.PathLike[str]) -> None:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
     FigureCanvasAgg(fig)
-    final = os.fspath(path)
-    folder, name = os.path.split(os.path.abspath(final))
-    fd, temp = tempfile.mkstemp(dir=folder, prefix=f".{name}.", suffix=".part")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            fig.savefig(f, format="png", metadata={"Software": None})
-        os.chmod(temp, 0o644)
-        os.replace(temp, final)
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(temp)
-        raise
+    png = io.BytesIO()
+    fig.savefig(png, format="png", metadata={"Software": None})
+    write_atomically(path, png.getvalue())
 
 
 def _draw_world(ax: Axes, world: World) -> None:

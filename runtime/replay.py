@@ -83,8 +83,6 @@ class PhysicsRun:
         The tick the error came at (the ticks recorded before it).
     trace:
         The physics trace as written (without ticks after an error).
-    violations:
-        Each ``always`` / ``never`` monitor's ticks of violation.
     """
 
     result: RunResult | None
@@ -92,20 +90,25 @@ class PhysicsRun:
     error_tick: int
     trace: Trace
     trace_path: str
-    violations: dict[str, list[int]] = field(default_factory=dict)
+
+    @property
+    def violations(self) -> dict[str, list[int]]:
+        """Each ``always`` / ``never`` monitor's ticks of violation, from the trace."""
+        out: dict[str, list[int]] = {}
+        for rec in self.trace.ticks:
+            for name in rec.get("violations", ()):
+                out.setdefault(name, []).append(rec["tick"])
+        return out
 
 
 def run_staged(spec: Spec, cex: Counterexample, staged: Staged, trace_path: str | os.PathLike[str],
                *, seed: int = 0) -> PhysicsRun:
     """Run ``spec`` in the staged world and scenario, recording the trace to ``trace_path``."""
     path = os.fspath(trace_path)
-    violations: dict[str, list[int]] = {}
     seen = [0]
 
     def watch(step: Any, snapshot: Mapping[str, Any]) -> None:
-        seen[0] = step.tick + 1
-        for name in step.violations:
-            violations.setdefault(name, []).append(step.tick)
+        seen[0] = step.tick + 1  # the ticks recorded, should the spec raise
 
     try:
         result = run(spec, staged.world, staged.scenario, dt=cex.dt, duration=staged.duration,
@@ -116,8 +119,8 @@ def run_staged(spec: Spec, cex: Counterexample, staged: Staged, trace_path: str 
         header = {**trace_header(spec, cex.dt), "seed": seed}
         with TraceWriter(path, header) as w:
             w.close("stopped", None, f"the spec raised at tick {seen[0]}: {e.message}")
-        return PhysicsRun(None, e, seen[0], read_trace(path), path, violations)
-    return PhysicsRun(result, None, 0, read_trace(path), path, violations)
+        return PhysicsRun(None, e, seen[0], read_trace(path), path)
+    return PhysicsRun(result, None, 0, read_trace(path), path)
 
 
 # ---------------------------------------------------------------------------
@@ -346,7 +349,7 @@ def _stayed(key: TaskKey, k: int, ct: Sequence[Mapping[str, Any]],
 class ReplayReport:
     """Everything a replay found, and where it wrote it.
 
-    ``seconds`` holds the wall time of each step (``stage``, ``run``, ``judge``,
+    ``seconds`` holds the wall time of each step (``read``, ``stage``, ``run``, ``judge``,
     ``write``); it is not written to ``report.json``, which depends only on the inputs.
     """
 
@@ -457,6 +460,7 @@ def replay_counterexample(path: str | os.PathLike[str], *, world: World | None =
     """
     t0 = wallclock.perf_counter()
     cex = load_counterexample(path)
+    t_read = wallclock.perf_counter()
     changed = False
     if spec is None:
         spec, changed = load_spec(cex)
@@ -474,5 +478,6 @@ def replay_counterexample(path: str | os.PathLike[str], *, world: World | None =
     report = ReplayReport(cex, staged, phys, verdict, changed, files)
     write_outputs(report, folder)
     t4 = wallclock.perf_counter()
-    report.seconds = {"stage": t1 - t0, "run": t2 - t1, "judge": t3 - t2, "write": t4 - t3}
+    report.seconds = {"read": t_read - t0, "stage": t1 - t_read, "run": t2 - t1,
+                      "judge": t3 - t2, "write": t4 - t3}
     return report

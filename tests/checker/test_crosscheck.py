@@ -261,8 +261,16 @@ def test_each_round_of_a_loop_is_checked_against_its_window(tmp_path: Path) -> N
     trace = physics(s, WORLDS / "rap_approach_track.toml", duration=10.0)
     rounds = [st for st in stays(trace.ticks) if st.task == "wait"]
     assert len(rounds) > 10 and all(st.ticks <= 11 for st in rounds)
-    x = crosscheck(s, trace, checked(s, m.name, tmp_path))
+    results = checked(s, m.name, tmp_path)
+    x = crosscheck(s, trace, results)
     assert x.ok and not x.notes, x.to_json()
+    # a trace written before tasks said when they started: the rounds run together into
+    # one stay, which is recognised as a loop's body back to back and not held to one window
+    old = [{**t, "active": [{k: v for k, v in a.items() if k != "since"} for a in t["active"]]}
+           for t in trace.ticks]
+    assert len([st for st in stays(old) if st.task == "wait"]) < len(rounds)
+    y = crosscheck(s, Trace(header=trace.header, ticks=old, end=trace.end), results)
+    assert y.ok and any("back to back" in n for n in y.notes), y.to_json()
 
 
 # -- the command ---------------------------------------------------------------------------

@@ -96,7 +96,7 @@ def test_a_failing_task_ends_failed() -> None:
     from frob_spec import TaskException, fail
 
     class Broken(TaskException):
-        pass
+        """The task's own failure."""
 
     r = go(fail(Broken("nope")))
     assert r.ending == "failed" and r.status == "failed" and not r.ok

@@ -176,6 +176,14 @@ def test_both_pictures_are_valid_pngs_written_atomically(tmp_path: Path) -> None
 
 
 def test_a_picture_that_cannot_be_written_leaves_nothing(tmp_path: Path) -> None:
-    with pytest.raises(FileNotFoundError):
-        plot_timeline(trace_of([tick(0)]), tmp_path / "missing" / "t.png")
-    assert list(tmp_path.iterdir()) == []
+    blocker = tmp_path / "not a folder"
+    blocker.write_text("")
+    with pytest.raises(OSError):
+        plot_timeline(trace_of([tick(0)]), blocker / "t.png")
+    assert list(tmp_path.iterdir()) == [blocker]
+
+
+def test_a_picture_goes_into_a_folder_made_for_it(tmp_path: Path) -> None:
+    # as traces and reports do: the folder is made, the file appears whole
+    plot_timeline(trace_of([tick(0)]), tmp_path / "new" / "t.png")
+    assert [p.name for p in (tmp_path / "new").iterdir()] == ["t.png"]
