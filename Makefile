@@ -6,7 +6,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV).stamp
 
-.PHONY: venv check-examples test test-quick lint verify-proofs bench
+.PHONY: venv check-examples test test-quick explore lint verify-proofs bench
 
 venv: $(STAMP)
 
@@ -25,6 +25,10 @@ test: venv
 
 test-quick: venv
 	$(BIN)/python -m pytest -q -m "not slow"
+
+# fresh random inputs for the property-based tests (the default run is derandomised)
+explore: venv
+	HYPOTHESIS_PROFILE=explore $(BIN)/python -m pytest -q -m "not slow" tests/
 
 lint: venv
 	$(BIN)/ruff check .

@@ -23,7 +23,7 @@ import z3
 
 from checker.certificate import recheck, script
 from checker.encode import NEVER, Active, Encoding, encode, overlap, parallel
-from checker.ir import Alt, Phase
+from checker.ir import Alt, Phase, Terminate, nodes
 from checker.lower import LowerCtx, Timelock, Unsupported, lower
 from checker.predicate import Translation, translate
 from checker.result import Result
@@ -45,7 +45,7 @@ from frob_spec.properties import (
 from frob_spec.source import SourceLoc
 from frob_spec.task import Task
 
-__all__ = ["CheckOptions", "check_spec", "checked_properties", "automaton"]
+__all__ = ["CheckOptions", "check_spec", "checked_properties", "automaton", "lower_spec"]
 
 
 @dataclass
@@ -136,6 +136,41 @@ class _Checker:
                            "(relative to the controller contracts and the assumptions)", t0,
                            source, engine="z3-structural", certificate=str(path))
 
+    def search(self, name: str, kind: str, formula: z3.BoolRef, encs: list[Encoding],
+               attempt: Any, t0: float, source: Any) -> Result:
+        """Candidate counterexamples of ``formula`` (the violation, known satisfiable), each
+        tried by ``attempt(model) -> (Result, Encoding | None, terms)`` until one is confirmed: a
+        refuted one is blocked (its environment events, readings and the order of its
+        phases) and the solver asked again, up to :data:`CANDIDATES` within the budget.
+        Candidates are looked for within :data:`CONFIRM_TICKS`, so that no replay runs
+        to a tick the solver made up."""
+        f = z3.And(formula, *[a.start <= CONFIRM_TICKS for e in encs for a in e.actives])
+        first: Result | None = None
+        tried = 0
+        why = ""
+        while tried < CANDIDATES:
+            verdict, model, why = self.solve(f)
+            if verdict != "sat":
+                break
+            assert model is not None
+            tried += 1
+            r, enc, extra = attempt(model)
+            if r.verdict == "VIOLATED":
+                return r
+            first = first or r
+            blocked = None if enc is None else _blocking(model, enc, extra)
+            if blocked is None:
+                break
+            f = z3.And(f, z3.Not(blocked))
+        if first is None:
+            if verdict == "unsat":
+                why = (f"every candidate counterexample needs more than {CONFIRM_TICKS} ticks, "
+                       "beyond what a replay confirms")
+            return self.result(name, kind, "UNKNOWN", why, t0, source, engine="z3-structural")
+        if tried > 1:
+            first.reason += f" ({tried} candidate counterexamples tried, none confirmed)"
+        return first
+
     def confirm(self, name: str, kind: str, model: _Model, enc: Encoding, horizon: int,
                 violated: Any, t0: float, source: Any, what: str,
                 readings: dict[int, dict[str, Any]] | None = None, why: str = "") -> Result:
@@ -147,7 +182,8 @@ class _Checker:
                                f"environment the assumptions exclude ({broken})", t0, source,
                                engine="z3-structural", details={"witness": witness,
                                                                 "events": events})
-        rep = replay(self.spec, events, horizon, self.opts.dt, violated, readings)
+        rep = replay(self.spec, events, min(horizon, CONFIRM_TICKS + 60 * 100), self.opts.dt,
+                     violated, readings, until=self.until)
         if rep.reproduced:
             path = self.dir / f"{_slug(name)}.cex.jsonl"
             refutes = {"property": name, "kind": kind, "tick": rep.tick, "what": what,
@@ -193,16 +229,21 @@ class _Checker:
         model = self.prove(name, "conflict", formula, comment, t0, self.spec.loc, encs)
         if isinstance(model, Result):
             return model
-        for e, a, b in pairs:
-            if z3.is_true(model.eval(z3.And(e.formula(), overlap(a, b)))):
-                horizon = max(_eval(model, a.start), _eval(model, b.start)) + 2
-                what = (f"{a.item.name} ({a.item.loc.line}) and {b.item.name} "
-                        f"({b.item.loc.line}) both drive "
-                        f"{'+'.join(sorted(a.item.resources & b.item.resources))}")
-                return self.confirm(name, "conflict", model, e, horizon,
-                                    lambda s: bool(s.conflicts), t0, self.spec.loc, what)
-        return self.result(name, "conflict", "UNKNOWN", "the solver's model matched no pair", t0,
-                           self.spec.loc)
+
+        def attempt(model: _Model) -> Attempt:
+            for e, a, b in pairs:
+                if z3.is_true(model.eval(z3.And(e.formula(), overlap(a, b)))):
+                    horizon = max(_eval(model, a.start), _eval(model, b.start)) + 2
+                    what = (f"{a.item.name} ({a.item.loc.line}) and {b.item.name} "
+                            f"({b.item.loc.line}) both drive "
+                            f"{'+'.join(sorted(a.item.resources & b.item.resources))}")
+                    return self.confirm(name, "conflict", model, e, horizon,
+                                        lambda s: bool(s.conflicts), t0, self.spec.loc,
+                                        what), e, []
+            return self.result(name, "conflict", "UNKNOWN", "the solver's model matched no pair",
+                               t0, self.spec.loc), None, []
+
+        return self.search(name, "conflict", formula, encs, attempt, t0, self.spec.loc)
 
     def deadlock(self, encs: list[Encoding], external: bool) -> Result:
         """No reachable wait that can never end: a message nobody is left to send, an
@@ -230,13 +271,16 @@ class _Checker:
         if isinstance(model, Result):
             return model
         cases.sort(key=lambda c: not getattr(c[1].item, "confirmable", True))  # confirmable first
-        for e, a, f in cases:
-            if z3.is_true(model.eval(f)):
+
+        def attempt(model: _Model) -> Attempt:
+            for e, a, f in cases:
+                if not z3.is_true(model.eval(f)):
+                    continue
                 assert isinstance(a.item, Phase)
                 if not a.item.confirmable:
                     return self.result(name, "deadlock", "UNKNOWN", f"{a.item.name} (line "
                                        f"{a.item.loc.line}) {a.item.blocked}: not confirmed",
-                                       t0, a.item.loc, engine="z3-structural")
+                                       t0, a.item.loc, engine="z3-structural"), e, []
                 label = a.item.name
                 since: list[int] = []
 
@@ -250,12 +294,13 @@ class _Checker:
                     return len(since) > 50
 
                 at = max(_eval(model, a.start) + 51, int(60 / self.opts.dt))
-                assert isinstance(a.item, Phase)
                 return self.confirm(name, "deadlock", model, e, at, stuck, t0, a.item.loc,
                                     f"{label} (line {a.item.loc.line}) {a.item.blocked}; still "
-                                    "waiting")
-        return self.result(name, "deadlock", "UNKNOWN", "the solver's model matched no case", t0,
-                           self.spec.loc)
+                                    "waiting"), e, []
+            return self.result(name, "deadlock", "UNKNOWN", "the solver's model matched no case",
+                               t0, self.spec.loc), None, []
+
+        return self.search(name, "deadlock", formula, encs, attempt, t0, self.spec.loc)
 
     def timelock(self, encs: list[Encoding]) -> Result:
         """Time can always advance: every phase takes at least a tick, and the lowering
@@ -264,9 +309,11 @@ class _Checker:
         self.until = t0 + self.opts.timeout
         # every phase takes at least its lower bound, which the lowering makes >= 1 tick:
         # that alone (each phase's own window) rules out a phase ending where it starts
+        # (a receive may end on its start tick, taking a message sent earlier: there are
+        # finitely many, and a loop over receives is refused unless time bounds it)
         cases = [z3.And(a.end >= a.start + a.item.lo, a.end <= a.start)
                  for e in encs for a in e.actives
-                 if isinstance(a.item, Phase) and a.end is not None]
+                 if isinstance(a.item, Phase) and a.end is not None and a.item.topic is None]
         comment = (f"{self.spec.name}: every chain of instantaneous tasks is finite (the lowering "
                    "terminated on every alternative) and no phase ends on the tick it starts")
         r = self.prove("no timelock", "timelock", z3.Or(*cases) if cases else z3.BoolVal(False),
@@ -276,24 +323,41 @@ class _Checker:
             self.spec.loc)
 
     def timelocked(self, err: Unsupported) -> Result:
-        """The lowering found a loop that takes no time: confirm it in the evaluator."""
+        """The lowering found a loop that may take no time: confirm it in the evaluator, run
+        with each of a few sensor readings held for up to :data:`TIMELOCK_TICKS` ticks (a
+        loop reached late, or instantaneous only on some readings, shows up too)."""
         t0 = time.perf_counter()
-        try:
-            Evaluator(self.spec.task, dt=self.opts.dt).step(_AnyInputs())
-        except InstantaneousLoopError as e:
-            path = self.dir / "no_timelock.cex.jsonl"
-            write_counterexample(path, self.spec, self.opts.dt, [], e.render(),
-                                 {"property": "no timelock", "kind": "timelock", "tick": None,
-                                  "what": e.message, "events": {}, "readings": {}})
-            return self.result("no timelock", "timelock", "VIOLATED",
-                               f"time cannot advance: {e.message} ({e.loc})", t0,
-                               err.loc or self.spec.loc, engine="lowering+replay",
-                               counterexample=str(path))
-        except Exception as e:  # the replay could not get there: do not claim it
-            return self.result("no timelock", "timelock", "UNKNOWN",
-                               f"{err.render()}; not confirmed: {e}", t0, self.spec.loc)
+        self.until = t0 + self.opts.timeout
+        tried = []
+        for value in TIMELOCK_READINGS:
+            inputs = _AnyInputs(value)
+            ev = Evaluator(self.spec.task, dt=self.opts.dt)
+            steps: list[Step] = []
+            try:
+                for _ in range(TIMELOCK_TICKS):
+                    if self.left() <= 0:
+                        break
+                    steps.append(ev.step(inputs))
+                    if ev.done:
+                        break
+            except InstantaneousLoopError as e:
+                path = self.dir / "no_timelock.cex.jsonl"
+                tick = len(steps)  # the tick that never ends
+                write_counterexample(path, self.spec, self.opts.dt, steps, e.render(),
+                                     {"property": "no timelock", "kind": "timelock",
+                                      "tick": tick or None, "what": e.message, "events": {},
+                                      "readings": {}})
+                return self.result("no timelock", "timelock", "VIOLATED",
+                                   f"time cannot advance: {e.message} ({e.loc}), with every "
+                                   f"sensor reading {value:g}", t0, err.loc or self.spec.loc,
+                                   engine="lowering+replay", counterexample=str(path))
+            except Exception as e:  # the replay could not get there: do not claim it
+                tried.append(f"readings {value:g}: {type(e).__name__}: {e}")
+                continue
+            tried.append(f"readings {value:g}: {len(steps)} ticks")
         return self.result("no timelock", "timelock", "UNKNOWN",
-                           f"{err.render()}; not confirmed on the first tick", t0, self.spec.loc)
+                           f"{err.render()}; not confirmed ({'; '.join(tried)})", t0,
+                           self.spec.loc)
 
     def deadline(self, p: Deadline, encs: list[Encoding]) -> Result:
         t0 = time.perf_counter()
@@ -307,15 +371,20 @@ class _Checker:
         if isinstance(model, Result):
             model.details["worst_case_seconds"] = wcet
             return model
-        for e, c in zip(encs, cases, strict=True):
-            if z3.is_true(model.eval(c)):
-                r = self.confirm(p.name, "deadline", model, e, n,
-                                 lambda s: s.tick >= n and s.status == "running", t0, p.loc,
-                                 f"still running at the deadline {p.seconds:g} s")
-                r.details["worst_case_seconds"] = wcet
-                return r
-        return self.result(p.name, "deadline", "UNKNOWN", "the solver's model matched no case",
-                           t0, p.loc)
+
+        def attempt(model: _Model) -> Attempt:
+            for e, c in zip(encs, cases, strict=True):
+                if z3.is_true(model.eval(c)):
+                    return self.confirm(p.name, "deadline", model, e, n,
+                                        lambda s: s.tick >= n and s.status == "running", t0,
+                                        p.loc, f"still running at the deadline {p.seconds:g} s"), \
+                        e, []
+            return self.result(p.name, "deadline", "UNKNOWN",
+                               "the solver's model matched no case", t0, p.loc), None, []
+
+        r = self.search(p.name, "deadline", z3.Or(*cases), encs, attempt, t0, p.loc)
+        r.details["worst_case_seconds"] = wcet
+        return r
 
     def state_property(self, p: Always | Never, encs: list[Encoding]) -> Result:
         """``always`` / ``never_``: no tick of any run (from the start to the task's end)
@@ -338,8 +407,11 @@ class _Checker:
             if free:
                 model.details["free"] = free
             return model
-        for e, at, tr, c in cases:
-            if z3.is_true(model.eval(c)):
+
+        def attempt(model: _Model) -> Attempt:
+            for e, at, tr, c in cases:
+                if not z3.is_true(model.eval(c)):
+                    continue
                 k = _eval(model, at)
                 readings = {k: {name: _real_value(model, r) for name, r in tr.sensors.items()}}
                 why = (f" (the predicate reads {', '.join(free)}, which the checker does not "
@@ -348,9 +420,13 @@ class _Checker:
                     "its predicate is false"
                 return self.confirm(p.name, p.kind, model, e, k + 1,
                                     lambda s: p.name in s.violations, t0, p.loc,
-                                    f"{p.kind} {p.name!r} is broken: {broken}", readings, why)
-        return self.result(p.name, p.kind, "UNKNOWN", "the solver's model matched no case",
-                           t0, p.loc)
+                                    f"{p.kind} {p.name!r} is broken: {broken}", readings,
+                                    why), e, [at, *tr.sensors.values()]
+            return self.result(p.name, p.kind, "UNKNOWN", "the solver's model matched no case",
+                               t0, p.loc), None, []
+
+        return self.search(p.name, p.kind, z3.Or(*[c for *_, c in cases]), encs, attempt, t0,
+                           p.loc)
 
     def idle_limits(self, encs: list[Encoding], limits: dict[Any, list[Phase]]
                     ) -> list[dict[str, Any]]:
@@ -390,11 +466,19 @@ class _Checker:
         return worst * self.opts.dt
 
 
+TIMELOCK_READINGS = (0.0, 1.0, -1.0, 10.0, 0.5, 1000.0)  # held by every sensor, in turn
+TIMELOCK_TICKS = 2_000  # ticks each replay of a timelock candidate runs at most
+
+
 class _AnyInputs(dict):  # type: ignore[type-arg]
-    """Inputs for a one-tick replay: every sensor reads 0."""
+    """Inputs for a timelock replay: every sensor reads ``value``, no event occurs."""
+
+    def __init__(self, value: float = 0.0) -> None:
+        super().__init__()
+        self.value = value
 
     def __missing__(self, key: str) -> float:
-        return 0.0
+        return self.value
 
     def get(self, key: str, default: Any = None) -> Any:
         return default
@@ -408,6 +492,31 @@ class _Model:
 
     def eval(self, x: z3.ExprRef) -> z3.ExprRef:
         return self.model.eval(x.translate(self.ctx), model_completion=True)
+
+
+CANDIDATES = 8  # candidate counterexamples tried per property before UNKNOWN
+CONFIRM_TICKS = 20_000  # the latest tick a candidate's phases may start at to be replayed
+
+Attempt = tuple[Result, Encoding | None, list[z3.ArithRef]]
+
+
+def _blocking(model: _Model, enc: Encoding, extra: list[z3.ArithRef]) -> z3.BoolRef | None:
+    """What a refuted candidate was: the ticks of its environment events (each waiting
+    phase's end, each assumed occurrence), the order of its phases' starts and ends, and
+    ``extra`` (the tick and readings a state property's candidate chose). The next candidate
+    must differ in one of them."""
+    terms: list[z3.ArithRef] = list(extra)
+    for a in enc.actives:
+        if isinstance(a.item, Phase) and a.item.env and a.end is not None:
+            terms.append(a.end)
+    terms += [o for _, o in enc.occurrences]
+    same = [t == model.eval(t).translate(t.ctx) for t in terms]
+    points = [x for a in enc.actives[:40] for x in (a.start, a.end) if x is not None]
+    for i, x in enumerate(points):  # the order of the phases, as the model placed them
+        for y in points[i + 1:]:
+            vx, vy = _eval(model, x), _eval(model, y)
+            same.append(x < y if vx < vy else (x > y if vx > vy else x == y))
+    return z3.And(*same) if same else None
 
 
 def _eval(model: _Model, x: z3.ArithRef) -> int:
@@ -489,13 +598,26 @@ def checked_properties(spec: Spec) -> list[tuple[str, str, SourceLoc]]:
 def automaton(spec: Spec, dt: float) -> tuple[list[Encoding], LowerCtx]:
     """The spec lowered (the run is a scope) and encoded, one encoding per alternative.
     Raises :class:`~checker.lower.Unsupported` (or its :class:`~checker.lower.Timelock`)."""
-    never = frozenset(a.event for a in spec.assumptions if isinstance(a, AtMost) and a.times == 0)
     external = spec.robot is not None and spec.robot.has("Messages")
-    top = Task("scope", (spec.task,), None, spec.task.loc)
-    lctx = LowerCtx(dt, env_never=never)
-    alts: list[Alt] = lower(top, lctx)
+    alts, lctx = lower_spec(spec, dt)
     return [encode(a, i, list(spec.assumptions), dt, external)
             for i, a in enumerate(alts)], lctx
+
+
+def lower_spec(spec: Spec, dt: float) -> tuple[list[Alt], LowerCtx]:
+    """The spec's task lowered as a scope (the run is one, as in the evaluator). A named task
+    that some ``terminate`` of its name may end is lowered with that way too; the terminates
+    are found by lowering, so it is lowered again until no new name turns up."""
+    never = frozenset(a.event for a in spec.assumptions if isinstance(a, AtMost) and a.times == 0)
+    top = Task("scope", (spec.task,), None, spec.task.loc)
+    terminable: frozenset[str] = frozenset()
+    while True:
+        lctx = LowerCtx(dt, env_never=never, terminable=terminable)
+        alts: list[Alt] = lower(top, lctx)
+        found = frozenset(x.name for a in alts for x in nodes(a.node) if isinstance(x, Terminate))
+        if found <= terminable:
+            return alts, lctx
+        terminable |= found
 
 
 def check_spec(spec: Spec, module: str, opts: CheckOptions) -> list[Result]:

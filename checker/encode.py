@@ -25,6 +25,7 @@ from typing import Any
 import z3
 
 from checker.ir import (
+    ANY_TOPIC,
     Alt,
     Both,
     Instant,
@@ -42,7 +43,7 @@ from checker.ir import (
     nodes,
 )
 from checker.ir import ends as _ends_ir
-from frob_spec.properties import Assumption, NotBefore, OccursWithin
+from frob_spec.properties import Assumption, AtMost, MinSeparation, NotBefore, OccursWithin
 
 __all__ = ["Active", "Encoding", "encode", "executed", "overlap", "parallel", "NEVER"]
 
@@ -102,6 +103,8 @@ class _Encoder:
         self.scopes: list[_ScopeCtx] = []
         self.interrupted: set[str] = set()  # named tasks something may interrupt
         self.terminates: dict[str, list[tuple[z3.ArithRef, z3.BoolRef]]] = {}
+        # named tasks a terminate may end: (node, start, end or None, the kill tick variable)
+        self.killable: list[tuple[Named, z3.ArithRef, z3.ArithRef | None, z3.ArithRef]] = []
 
     def var(self, what: str) -> z3.ArithRef:
         self.n += 1
@@ -124,6 +127,29 @@ class _Encoder:
             self.occ[event] = vs
             self.enc.occurrences.extend((event, v) for v in vs)
         return self.occ[event]
+
+    def environment(self, event: str) -> None:
+        """What the assumptions say of the assumed occurrences of ``event`` among
+        themselves, so that a set of assumptions no environment satisfies leaves no run
+        (and is found vacuous) rather than proving anything."""
+        occ = self.occ.get(event, [])
+        for a in self.assumptions.get(event, []):
+            if isinstance(a, NotBefore):
+                for o in occ:
+                    self.add(o >= math.ceil(a.seconds / self.dt - 1e-9))
+            elif isinstance(a, MinSeparation):
+                gap = math.ceil(a.seconds / self.dt - 1e-9)
+                for i, o in enumerate(occ):
+                    for p in occ[i + 1:]:
+                        self.add(z3.Or(o == p, o - p >= gap, p - o >= gap))
+            elif isinstance(a, AtMost):
+                # the number of distinct ticks among them
+                firsts = [z3.And(*[o != p for p in occ[:i]]) if i else z3.BoolVal(True)
+                          for i, o in enumerate(occ)]
+                if firsts:
+                    self.add(z3.Sum([z3.If(f, 1, 0) for f in firsts]) <= a.times)
+            elif not isinstance(a, OccursWithin):
+                raise TypeError(f"an assumption the encoding does not know: {a!r}")
 
     def minimum(self, xs: list[z3.ArithRef], what: str) -> z3.ArithRef:
         if len(xs) == 1:
@@ -282,8 +308,16 @@ class _Encoder:
         interrupt (or to its end); its handlers, and the body again, may run at any later
         time; it may be suspended from any time until a resume, or for ever; and it ends at
         some time after its start."""
+        kill = self.var(f"killed_{n.name}") if n.killed is not None else None
+        if n.killed:  # a terminate ends it: nothing of it runs from that tick on
+            assert kill is not None
+            cuts = [*cuts, (kill, False)]
         if n.name not in self.interrupted:
-            return self.walk(n.body, s, cuts, branch)
+            e = self.walk(n.body, s, cuts, branch)
+            if kill is None:
+                return e
+            self.killable.append((n, s, e, kill))
+            return kill if n.killed else e
         first_cut = self.var(f"interrupt_{n.name}")
         self.add(first_cut >= s)
         self.add(first_cut <= NEVER)
@@ -307,7 +341,29 @@ class _Encoder:
         self.phase(wait, k, [c for c, _ in cuts] + [resumed], branch)
         end = self.var(f"end_{n.name}")
         self.add(end >= s)
+        if kill is not None:
+            self.killable.append((n, s, end, kill))
+            if n.killed:
+                self.add(end == kill)
         return end
+
+    def kills(self) -> None:
+        """Ties each named task a terminate may end to the terminates of the run (they are
+        all walked by now): ended by the first one executed after its start, or by none
+        while it runs (one on its start tick may come just before it starts)."""
+        for n, s, e, kill in self.killable:
+            terms = self.terminates.get(n.name, [])
+            if n.killed:
+                self.add(z3.Or(*[z3.And(ok, kill == t, t >= s) for t, ok in terms])
+                         if terms else z3.BoolVal(False))
+                for t, ok in terms:
+                    self.add(z3.Implies(z3.And(ok, t > s), kill <= t))
+                if e is not None:
+                    self.add(kill <= e)
+            else:
+                for t, ok in terms:
+                    inside = [t > s] + ([t < e] if e is not None else [])
+                    self.add(z3.Not(z3.And(ok, *inside)))
 
     def maintain(self, n: Maintain, s: z3.ArithRef, cuts: list[tuple[z3.ArithRef, bool]],
                  branch: Branch) -> z3.ArithRef | None:
@@ -372,21 +428,53 @@ def encode(alt: Alt, index: int, assumptions: list[Assumption], dt: float,
     # the run is a scope, as in the evaluator
     top = alt.node if isinstance(alt.node, Scope) else Scope(alt.node)
     en.enc.end = en.walk(top, start, [], ())
+    en.kills()
     for event in sorted(by_event):  # every assumed occurrence is part of the witness
         en.occurrence(event)
+        en.environment(event)
     if not external_messages:
-        topics = {a.item.topic for a in en.enc.actives if a.item.topic is not None}
-        for topic in sorted(topics):
-            senders = en.enc.sends(topic)
-            for r in en.enc.receives(topic):
-                assert r.end is not None
-                en.add(z3.Or(*[z3.And(executed(s), s.start + 1 <= r.end) for s in senders])
-                       if senders else z3.BoolVal(False))
-            # a receive waits for ever only if every message on its topic went to another
-            if any(_blocked_for_ever(a) and a.item.topic == topic for a in en.enc.actives):
-                sent = z3.Sum([z3.If(executed(s), 1, 0) for s in senders] or [z3.IntVal(0)])
-                en.add(sent <= len(en.enc.receives(topic)))
+        _messages(en)
     return en.enc
+
+
+def _messages(en: _Encoder) -> None:
+    """Messages come only from the run's own sends, one tick after each is sent: a receive
+    takes one sent on an earlier tick (or waits for ever only if every one went to another
+    receive); a wait for a message event ends on the tick one arrives, or lasts for ever
+    only if none is sent while it waits."""
+    sends = [a for a in en.enc.actives if isinstance(a.item, Instant) and a.item.topic is not None]
+
+    def senders(topic: str | None) -> list[Active]:
+        return [x for x in sends if topic is None or topic == ANY_TOPIC or x.item.topic == topic]
+
+    def sent(xs: list[Active]) -> z3.ArithRef:
+        return z3.Sum([z3.If(executed(x), 1, 0) for x in xs] or [z3.IntVal(0)])
+
+    phases = [a for a in en.enc.actives if isinstance(a.item, Phase)]
+    takers = [a for a in phases if isinstance(a.item, Phase) and a.item.topic is not None
+              and a.item.ends]
+    for a in phases:
+        p = a.item
+        assert isinstance(p, Phase)
+        if p.topic is not None:  # a receive
+            if p.ends:
+                assert a.end is not None
+                en.add(z3.Or(*[z3.And(executed(x), x.start + 1 <= a.end)
+                               for x in senders(p.topic)]))
+            elif _blocked_for_ever(a):
+                rivals = [r for r in takers if p.topic == ANY_TOPIC or
+                          r.item.topic in (p.topic, ANY_TOPIC)]
+                en.add(sent(senders(p.topic)) <= len(rivals))
+        elif p.listens and p.ends and p.env is not None and p.env.startswith("message:"):
+            assert a.end is not None
+            en.add(z3.Or(*[z3.And(executed(x), a.end == x.start + 1)
+                           for t in p.listens for x in senders(t)]))
+        elif p.listens and not p.ends:
+            for t in p.listens:
+                for x in senders(t):
+                    gone = [x.start < a.start] + ([x.start + 1 >= a.stop] if a.stop is not None
+                                                  else [])
+                    en.add(z3.Implies(executed(x), z3.Or(*gone)))
 
 
 def _blocked_for_ever(a: Active) -> bool:

@@ -22,8 +22,11 @@ from frob_spec.source import SourceLoc
 
 __all__ = ["Phase", "Instant", "Seq", "Race", "Both", "Spawn", "Terminate", "Scope", "Loop",
            "Iter", "Named", "Maintain", "Signal", "Node",
-           "Alt", "EndSource",
+           "Alt", "EndSource", "ANY_TOPIC",
            "min_ticks", "ends", "parts", "nodes", "spawns_in"]
+
+
+ANY_TOPIC = "\x00any topic"  # the topic of a ``receive()`` that takes a message of any topic
 
 
 @dataclass(frozen=True)
@@ -35,6 +38,8 @@ class EndSource:
     value: Any
     env: str | None = None  # the environment event (or condition) that ends it, if any
     why: str = ""
+    listens: tuple[str | None, ...] = ()  # a message event: its topics (None: any topic)
+    exact: bool = True  # False: only some occurrences of ``env`` end it (a filter, once)
 
 
 @dataclass(frozen=True, eq=False)
@@ -58,6 +63,7 @@ class Phase:
     confirmable: bool = True  # False: a blocked wait a replay cannot show (a suspension)
     topic: str | None = None  # for ``receive``: the topic it takes a message from
     contract: str | None = None  # the controller contract its window comes from, if any
+    listens: tuple[str | None, ...] = ()  # waits for a message event on these topics (None: any)
 
 
 @dataclass(frozen=True, eq=False)
@@ -154,6 +160,9 @@ class Named:
     loc: SourceLoc
     body: Any
     handlers: tuple[Any, ...]  # every way on_interrupt and on_resume can go
+    # with a ``terminate`` of this name in the run: None, the body runs until it ends and no
+    # terminate cuts it; True, a terminate ends it first (its result is None)
+    killed: bool | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -244,29 +253,36 @@ def ends(n: Any) -> bool:
         return n.final
     if isinstance(n, (Iter, Signal)):
         return True
-    if isinstance(n, (Named, Maintain)):
+    if isinstance(n, Named):
+        return n.killed is True or ends(n.body)
+    if isinstance(n, Maintain):
         return ends(n.body)
     raise TypeError(n)
 
 
-def min_ticks(n: Any) -> int:
-    """A lower bound on the ticks ``n`` takes (for bounded unrolling)."""
+def min_ticks(n: Any, spin: bool = False) -> int:
+    """A lower bound on the ticks ``n`` takes (for bounded unrolling). With ``spin``, a
+    ``receive`` counts a tick: one that ends at once takes a message sent on an earlier tick,
+    and there are finitely many, so only a round with no tick *and* no receive can repeat
+    within one tick for ever."""
     if isinstance(n, Phase):
-        return n.lo
+        return max(n.lo, 1) if spin and n.topic is not None else n.lo
     if isinstance(n, Instant):
         return 0
     if isinstance(n, Seq):
-        return sum(min_ticks(i) for i in n.items)
+        return sum(min_ticks(i, spin) for i in n.items)
     if isinstance(n, Race):
-        return min_ticks(n.children[n.winner])
+        return min_ticks(n.children[n.winner], spin)
     if isinstance(n, Both):
-        return max((min_ticks(c) for c in n.children), default=0)
+        return max((min_ticks(c, spin) for c in n.children), default=0)
     if isinstance(n, (Spawn, Terminate)):
         return 0
     if isinstance(n, Scope):
-        return 0 if n.raised_by is not None else min_ticks(n.body)
-    if isinstance(n, (Loop, Iter, Named, Maintain)):
-        return min_ticks(n.body)
+        return 0 if n.raised_by is not None else min_ticks(n.body, spin)
+    if isinstance(n, Named):
+        return 0 if n.killed else min_ticks(n.body, spin)
+    if isinstance(n, (Loop, Iter, Maintain)):
+        return min_ticks(n.body, spin)
     if isinstance(n, Signal):
         return 0
     raise TypeError(n)

@@ -26,6 +26,7 @@ from typing import Any
 
 from checker.contracts import PLANT_ACCEL, PLANT_TURN_ACCEL, contract_of
 from checker.ir import (
+    ANY_TOPIC,
     Alt,
     Both,
     EndSource,
@@ -76,6 +77,8 @@ class LowerCtx:
     max_depth: int = 40
     max_yields: int = 500
     env_never: frozenset[str] = frozenset()  # events assumed never to occur
+    # names of named tasks a ``terminate`` in the run may end (found by an earlier pass)
+    terminable: frozenset[str] = frozenset()
     xform: Any = None  # bmap's controller transformation, applied to every primitive
     notes: dict[str, Any] = field(default_factory=dict)  # shared: what lowering noticed
     chain: tuple[Task, ...] = ()  # the task-function calls whose result this one's result is
@@ -149,7 +152,9 @@ def _sources(e: Event, ctx: LowerCtx) -> list[EndSource]:
         where = f"{op} at {e.loc.file.rsplit('/', 1)[-1]}:{e.loc.line}"
         return [EndSource(1, None, (), f"condition@{e.loc.line}", where)]
     if op == "message":
-        return [EndSource(1, None, Unknown(_NO_DECIDER), f"message:{e.data}", "a message")]
+        # tied to the sends of the run by the encoding (or to outside messages)
+        return [EndSource(1, None, Unknown(_NO_DECIDER), f"message:{e.data}", "a message",
+                          listens=(e.data,))]
     if op == "map":
         f = e.data[0]
         out = []
@@ -172,7 +177,9 @@ def _sources(e: Event, ctx: LowerCtx) -> list[EndSource]:
         return [replace(s, value=(s.value, Unknown(_NO_DECIDER)) if keep else Unknown(_NO_DECIDER))
                 for s in _sources(e.args[0], ctx)]
     if op in ("filter", "once"):
-        return [replace(s, hi=None) for s in _sources(e.args[0], ctx)]
+        # only some occurrences count: an assumption that the event occurs says nothing of
+        # these (not_before and at_most(0) still hold for them)
+        return [replace(s, hi=None, exact=False) for s in _sources(e.args[0], ctx)]
     if op in ("clock_sample", "lift_e"):
         return [EndSource(1, None, Unknown(_NO_DECIDER), f"clock@{e.loc.line}", "a clocked event")]
     raise Unsupported(f"the checker cannot lower the event construct {op!r}", e.loc)
@@ -232,14 +239,23 @@ def _prim(t: Task, ctx: LowerCtx) -> list[Alt]:
     bounded = [s.hi for s in srcs if s.hi is not None]
     cap = min(bounded) if bounded else None
     out = []
+    # the assumed occurrences of these events end it (a filtered one's need not)
+    envs = frozenset(x.env for x in srcs if x.env is not None and x.exact)
     for s in srcs:
         hi = s.hi if cap is None else (cap if s.hi is None else min(s.hi, cap))
         lo = max(1, s.lo)
         if hi is not None and hi < lo:
             continue  # another source always ends it first
-        envs = frozenset(x.env for x in srcs if x.env is not None)
         out.append(Alt(Phase(t.name, t.loc, res, effs, lo, hi, True, s.env, s.why,
-                             waits_on=envs), s.value))
+                             waits_on=envs, listens=s.listens), s.value))
+    if cap is None and all(s.listens for s in srcs):
+        # only messages end it: if none is sent after it starts, it waits for ever
+        topics = tuple(x for s in srcs for x in s.listens)
+        shown = ", ".join("any topic" if x is None else repr(x) for x in topics)
+        out.append(Alt(Phase(t.name, t.loc, res, effs, 1, None, False, None, "no message comes",
+                             blocked=None if c is not None else
+                             f"waits for a message on {shown} that never comes",
+                             listens=topics), None))
     return out
 
 
@@ -398,7 +414,7 @@ def _generator_loops(t: Task, alts: list[Alt]) -> list[Alt]:
         rounds.setdefault(a.result.key, []).append(Seq(a.node.items[a.result.index:]))
     for rs in rounds.values():
         for r in rs:
-            if min_ticks(r) == 0:
+            if min_ticks(r, spin=True) == 0:
                 raise Timelock(f"{t.name} loops without taking time: it never lets a tick pass",
                                t.loc, "make the loop wait for something (an event, a timer)")
             if _has_messages_or_spawns(r):
@@ -430,7 +446,7 @@ def _self_loop(t: Task, backs: list[Alt], exits: list[Alt]) -> list[Alt]:
     """A task that calls itself again: it goes on some way after any number of rounds
     (or none), or goes round for ever."""
     for b in backs:
-        if min_ticks(b.node) == 0:
+        if min_ticks(b.node, spin=True) == 0:
             raise Timelock(f"{t.name} can call itself again without taking time", t.loc,
                            "make each round wait for something (an event, a timer)")
         if _has_messages_or_spawns(b.node):
@@ -828,8 +844,16 @@ def _named(t: Task, ctx: LowerCtx) -> list[Alt]:
             if isinstance(a.result, Raised):
                 raise Unsupported(f"a handler of {name!r} can raise: not lowered yet", t.loc)
             handlers.append(a.node)
-    return [Alt(Named(name, t.loc, a.node, tuple(handlers)), a.result, a.data)
-            for a in lower(t.args[0], ctx.within(None))]
+    out = []
+    for a in lower(t.args[0], ctx.within(None)):
+        if name not in ctx.terminable:
+            out.append(Alt(Named(name, t.loc, a.node, tuple(handlers)), a.result, a.data))
+            continue
+        # a terminate of this name may end it first (with no result), or none does
+        if ends(a.node):
+            out.append(Alt(Named(name, t.loc, a.node, tuple(handlers), False), a.result, a.data))
+        out.append(Alt(Named(name, t.loc, a.node, tuple(handlers), True), None, a.data))
+    return out
 
 
 def _maintain(t: Task, ctx: LowerCtx) -> list[Alt]:
@@ -905,12 +929,14 @@ def _send(t: Task, ctx: LowerCtx) -> list[Alt]:
 
 def _receive(t: Task, ctx: LowerCtx) -> list[Alt]:
     """It takes a message (sent earlier) or waits for ever: both ways are alternatives."""
-    topic = t.data
-    name = f"receive({topic})"
-    got = Phase(name, t.loc, frozenset(), (), 1, None, True, f"message:{topic}",
-                f"a message on {topic!r}", topic=topic)
+    topic = ANY_TOPIC if t.data is None else t.data
+    name = f"receive({'' if t.data is None else t.data})"
+    # a message already waiting is taken on the start tick: it may end at once
+    on = "any topic" if t.data is None else repr(t.data)
+    got = Phase(name, t.loc, frozenset(), (), 0, None, True, f"message:{t.data}",
+                f"a message on {on}", topic=topic)
     stuck = Phase(name, t.loc, frozenset(), (), 1, None, False, None, "no message left for it",
-                  blocked=f"waits for a message on {topic!r} that never comes", topic=topic)
+                  blocked=f"waits for a message on {on} that never comes", topic=topic)
     return [Alt(got, Unknown(_NO_DECIDER)), Alt(stuck, None)]
 
 
@@ -920,9 +946,16 @@ def _repeat(t: Task, ctx: LowerCtx) -> list[Alt]:
 
 def _forever(t: Task, ctx: LowerCtx) -> list[Alt]:
     body = lower(t.args[0], ctx.within(None))
-    if all(ends(a.node) and min_ticks(a.node) == 0 for a in body):
+    if all(ends(a.node) and min_ticks(a.node, spin=True) == 0 for a in body):
         raise Timelock("forever(...) of a task that takes no time: it never lets a tick pass",
                        t.loc, "make the loop wait for something (an event, a timer)")
+    if any(ends(a.node) and not isinstance(a.result, Raised) and min_ticks(a.node, spin=True) == 0
+           for a in body):
+        # one way of the body takes no time: if the run keeps going that way (the same
+        # readings), the loop never lets a tick pass
+        raise Timelock("forever(...) of a task that can take no time (on some readings or "
+                       "results): it may never let a tick pass", t.loc,
+                       "make every way of the loop wait for something (an event, a timer)")
     if ctx.horizon is None:
         return _summary(t, body)
     return _loop(t, ctx, None)
@@ -982,7 +1015,7 @@ def _loop(t: Task, ctx: LowerCtx, n: int | None) -> list[Alt]:
                     nxt.append(Alt(node, [*p.result, a.result], p.data or a.data))
             if len(nxt) + len(done) > ctx.max_paths:
                 raise Unsupported(f"more than {ctx.max_paths} ways this loop can go", t.loc)
-        if n is None and nxt and all(min_ticks(a.node) == min_ticks(p.node)
+        if n is None and nxt and all(min_ticks(a.node, spin=True) == min_ticks(p.node, spin=True)
                                      for a, p in zip(nxt, paths, strict=False)):
             raise Timelock("a loop whose body takes no time: it never lets a tick pass", t.loc,
                            "make the loop wait for something (an event, a timer)")

@@ -9,6 +9,7 @@ shows the same violation; the steps of that run are the counterexample trace.
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -41,10 +42,12 @@ QUIET_WORLD: dict[str, Any] = {"sonars": (10.0,) * 8, "targets": (), "ball": Non
 
 def replay(spec: Spec, events: dict[str, list[int]], ticks: int, dt: float,
            violated: Callable[[Step], bool],
-           readings: dict[int, dict[str, Any]] | None = None) -> Replay:
+           readings: dict[int, dict[str, Any]] | None = None,
+           until: float | None = None) -> Replay:
     """Run ``spec`` for up to ``ticks`` with ``events`` (name -> ticks it occurs at) and
     ``readings`` (tick -> sensor values that override the robot's on that tick); the
-    spec's ``always`` / ``never_`` monitors run, so a step's violations can be looked at."""
+    spec's ``always`` / ``never_`` monitors run, so a step's violations can be looked at.
+    ``until``: a ``time.perf_counter()`` instant the replay gives up at (not confirmed)."""
     robot = KinematicRobot(dt=dt)
     ev = Evaluator(spec.task, dt=dt, monitors=spec.monitors())
     at: dict[int, dict[str, Any]] = {k: dict(v) for k, v in (readings or {}).items()}
@@ -55,6 +58,8 @@ def replay(spec: Spec, events: dict[str, list[int]], ticks: int, dt: float,
     steps: list[Step] = []
     try:
         for k in range(ticks + 1):
+            if until is not None and k % 256 == 0 and time.perf_counter() > until:
+                return Replay(False, None, f"the replay ran out of time at tick {k}", steps)
             s = ev.step({**QUIET_WORLD, **fed, **at.get(k, {})})
             steps.append(s)
             if violated(s):

@@ -274,7 +274,7 @@ def _duration(cex: Counterexample, slack: float) -> float:
     """Seconds to run: past the violation by the slack; for a deadlock, also the wait."""
     dt = cex.dt
     if cex.kind == "timelock":
-        return dt
+        return ((cex.tick or 0) + 1) * dt
     wait = cex.deadlock_wait()
     extra = 0 if wait is None else wait[2]
     return (cex.seconds + slack + (extra + 2) * dt)

@@ -6,8 +6,20 @@ import os
 from collections.abc import Iterator
 
 import pytest
+from hypothesis import settings
+from hypothesis.database import DirectoryBasedExampleDatabase
 
 from checker.cli import CACHE_ENV
+
+# The suite is not a lottery: by default every property-based test draws the same inputs on
+# every run (derandomised), and examples that once failed are replayed from the database.
+# ``make explore`` (HYPOTHESIS_PROFILE=explore) draws fresh ones; a failure it finds is kept
+# in the database and belongs in the test as an @example.
+_DB = DirectoryBasedExampleDatabase(".hypothesis/examples")
+settings.register_profile("ci", derandomize=True, database=_DB, print_blob=True)
+settings.register_profile("explore", derandomize=False, database=_DB, print_blob=True,
+                          max_examples=400)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
 
 @pytest.fixture(autouse=True, scope="session")

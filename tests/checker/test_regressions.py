@@ -1,0 +1,275 @@
+"""Named regressions: specs that once got a PROVEN the reference evaluator refutes.
+
+Each is the smallest form of one class of wrong verdict. Every test checks the spec, then
+shows in the evaluator that the property really is broken, and that the checker now says
+VIOLATED with a counterexample (or at least never PROVEN).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from checker.check import CheckOptions, check_spec
+from frob_spec import (
+    SPEED,
+    WHEELS,
+    Controller,
+    Evaluator,
+    InstantaneousLoopError,
+    Keyboard,
+    after,
+    at_most,
+    both,
+    deadline,
+    forever,
+    lift_t,
+    message,
+    min_separation,
+    named,
+    occurs_within,
+    receive,
+    repeat,
+    send,
+    sensor,
+    sensor_event,
+    snapshot_now,
+    spec,
+    task,
+    terminate,
+    wait,
+)
+from frob_spec.properties import Spec
+from frob_spec.trace import read_trace
+
+W = Controller({WHEELS: (0.2, 0.2)}, name="w")
+W2 = Controller({WHEELS: (0.1, 0.1)}, name="w2")
+
+
+def verdicts(s: Spec, tmp_path: Path) -> dict[str, Any]:
+    return {r.property: r for r in check_spec(s, "regression", CheckOptions(out=tmp_path))}
+
+
+def run(s: Spec, ticks: int, inputs: Any = None) -> list[Any]:
+    ev = Evaluator(s.task, dt=0.01)
+    steps = []
+    for k in range(ticks):
+        steps.append(ev.step(inputs(k) if inputs else {}))
+        if ev.done:
+            break
+    return steps
+
+
+def assert_replays(r: Any) -> None:
+    """A VIOLATED verdict's counterexample is a trace that shows the violation (a timelock's
+    holds the ticks before the one that never ends)."""
+    assert r.verdict == "VIOLATED", r.reason
+    assert r.counterexample and Path(r.counterexample).exists()
+    trace = read_trace(Path(r.counterexample))
+    assert trace.header["counterexample"]["kind"] == r.kind
+    assert trace.ticks or r.kind == "timelock"
+
+
+# -- 1. terminate(name) of a named task -------------------------------------------------------
+
+@task
+def _worker():  # type: ignore[no-untyped-def]
+    yield lift_t(W).till(after(0.5))
+    yield send("done")
+
+
+@task
+def _boss():  # type: ignore[no-untyped-def]
+    yield terminate("worker")
+    yield receive("done")
+
+
+def test_a_terminated_named_worker_never_sends_so_its_boss_deadlocks(tmp_path: Path) -> None:
+    s = spec(both(named("worker", _worker()), _boss()), name="terminated_sender")
+    steps = run(s, 200)
+    assert steps[-1].status == "running"
+    assert any(a.task == "receive" or "receive" in a.path for a in steps[-1].active)
+    assert_replays(verdicts(s, tmp_path)["no deadlock"])
+
+
+@task
+def _delayed_writer():  # type: ignore[no-untyped-def]
+    yield wait(after(0.5))
+    yield lift_t(W).till(after(0.5))
+
+
+@task
+def _goes_on():  # type: ignore[no-untyped-def]
+    yield named("worker", _delayed_writer())
+    yield lift_t(W).till(after(0.3))  # starts as soon as the named task is terminated
+
+
+@task
+def _rival():  # type: ignore[no-untyped-def]
+    yield wait(after(0.1))
+    yield lift_t(W2).till(after(0.3))
+
+
+@task
+def _killer():  # type: ignore[no-untyped-def]
+    yield wait(after(0.05))
+    yield terminate("worker")
+
+
+def test_the_sequence_after_a_terminated_named_task_goes_on_at_once(tmp_path: Path) -> None:
+    s = spec(both(_goes_on(), both(_rival(), _killer())), name="terminated_goes_on")
+    assert any(st.conflicts for st in run(s, 100))
+    assert_replays(verdicts(s, tmp_path)["no effector conflict"])
+
+
+# -- 2. a receive whose message already waits --------------------------------------------------
+
+@task
+def _takes_waiting():  # type: ignore[no-untyped-def]
+    yield send("m")
+    yield wait(after(0.05))
+    yield receive("m")  # the message arrived long ago: taken on the start tick
+    yield lift_t(W).till(after(0.05))
+
+
+@task
+def _writes_at_five():  # type: ignore[no-untyped-def]
+    yield wait(after(0.05))
+    yield lift_t(W2).till(after(0.01))
+
+
+def test_a_receive_of_a_waiting_message_ends_on_its_start_tick(tmp_path: Path) -> None:
+    s = spec(both(_takes_waiting(), _writes_at_five()), name="receive_waiting")
+    assert [st.tick for st in run(s, 50) if st.conflicts] == [5]
+    r = verdicts(s, tmp_path)
+    assert_replays(r["no effector conflict"])
+    assert r["no timelock"].verdict == "PROVEN"  # ending at once is not a timelock
+
+
+# -- 3. wait(message(topic)) is tied to the sends ----------------------------------------------
+
+@task
+def _waits_x():  # type: ignore[no-untyped-def]
+    yield wait(message("x"))
+    yield send("y")
+
+
+@task
+def _waits_y():  # type: ignore[no-untyped-def]
+    yield wait(message("y"))
+    yield send("x")
+
+
+def test_two_tasks_waiting_for_each_others_message_event_deadlock(tmp_path: Path) -> None:
+    s = spec(both(_waits_x(), _waits_y()), name="message_events")
+    assert run(s, 100)[-1].status == "running"
+    assert_replays(verdicts(s, tmp_path)["no deadlock"])
+
+
+def test_a_message_event_sent_by_a_partner_ends_the_wait(tmp_path: Path) -> None:
+    s = spec(both(wait(message("x")), send("x")), name="message_event_sent",
+             properties=[deadline(0.02, "d")])
+    assert run(s, 10)[-1].status == "done"
+    r = verdicts(s, tmp_path)
+    assert r["no deadlock"].verdict == "PROVEN"
+    assert r["d"].verdict == "PROVEN"
+
+
+# -- 4. an assumption on an event says nothing of a filtered form of it ---------------------------
+
+def test_an_occurs_within_assumption_does_not_end_a_wait_on_a_filtered_event(
+        tmp_path: Path) -> None:
+    s = spec(wait(Keyboard.key.filter(lambda k: k == "q")), name="filtered",
+             assumptions=[occurs_within(Keyboard.key, 1, 5)], properties=[deadline(6, "quit")])
+    # pressing another key satisfies the assumption and leaves the wait for ever
+    steps = run(s, 700, lambda k: {"key": "x"} if k == 100 else {})
+    assert steps[-1].status == "running"
+    assert verdicts(s, tmp_path)["quit"].verdict != "PROVEN"
+
+
+# -- 5. forever(t) with a body instantaneous on some readings -------------------------------------
+
+@task
+def _sometimes_instant():  # type: ignore[no-untyped-def]
+    x = yield snapshot_now(sensor("sonar0"))
+    if x > 1:
+        yield lift_t(W).till(after(0.1))
+    return 1
+
+
+def test_forever_of_a_body_instantaneous_on_some_readings_is_no_proven_timelock_freedom(
+        tmp_path: Path) -> None:
+    s = spec(forever(_sometimes_instant()), name="instant_forever")
+    with pytest.raises(InstantaneousLoopError):
+        Evaluator(s.task, dt=0.01).step({"sonar0": 0.0})
+    assert_replays(verdicts(s, tmp_path)["no timelock"])
+
+
+# -- verdicts within reach, and vacuity ---------------------------------------------------------
+
+@task
+def _late_loop():  # type: ignore[no-untyped-def]
+    yield wait(after(1))
+    yield forever(_sometimes_instant())
+
+
+def test_a_timelock_reached_after_a_second_is_confirmed_by_a_longer_replay(
+        tmp_path: Path) -> None:
+    r = verdicts(spec(_late_loop(), name="late_timelock"), tmp_path)["no timelock"]
+    assert_replays(r)
+    assert read_trace(Path(r.counterexample)).header["counterexample"]["tick"] == 100
+
+
+def test_assumptions_no_environment_satisfies_prove_nothing(tmp_path: Path) -> None:
+    e = sensor_event("e")
+    s = spec(lift_t(W).till(e), name="vacuous",
+             assumptions=[occurs_within(e, 1, 1.1), occurs_within(e, 1.2, 1.3),
+                          min_separation(e, 5)], properties=[deadline(2, "d")])
+    r = verdicts(s, tmp_path)
+    assert all(x.verdict == "UNKNOWN" and "vacuous" in x.reason for x in r.values()), \
+        {k: (x.verdict, x.reason) for k, x in r.items()}
+
+
+def test_the_same_windows_further_apart_are_not_vacuous(tmp_path: Path) -> None:
+    e = sensor_event("e")
+    s = spec(lift_t(W).till(e), name="fine",
+             assumptions=[occurs_within(e, 1, 1.1), occurs_within(e, 7, 8),
+                          min_separation(e, 5)], properties=[deadline(2, "d")])
+    assert verdicts(s, tmp_path)["d"].verdict == "PROVEN"
+
+
+def test_a_refuted_candidate_is_blocked_and_the_next_one_tried(tmp_path: Path) -> None:
+    """The candidate loop: a first model the evaluator refutes does not end the search."""
+    from checker.check import _Checker, automaton
+
+    s = spec(both(lift_t(W).till(sensor_event("e")), lift_t(W2).till(after(0.1))), name="two")
+    c = _Checker(s, "two", CheckOptions(out=tmp_path))
+    encs, _ = automaton(s, 0.01)
+    calls: list[int] = []
+
+    def attempt(model: Any) -> Any:
+        calls.append(1)
+        res = c.result("p", "conflict", "VIOLATED" if len(calls) == 3 else "UNKNOWN", "x",
+                       0.0, s.loc)
+        return res, encs[0], []
+
+    r = c.search("p", "conflict", encs[0].formula(), encs, attempt, 0.0, s.loc)
+    assert r.verdict == "VIOLATED" and len(calls) == 3
+
+
+def test_a_deadlock_candidate_far_in_time_is_not_replayed_there(tmp_path: Path) -> None:
+    """The runaway of a solver-chosen tick: confirmation stays within its tick bound."""
+    import resource
+
+    speed = Controller({SPEED: 0.3}, name="speed")
+    body = both(lift_t(speed).till(after(0.04)), wait(sensor_event("e2"))).till(
+        sensor_event("e1"))
+    s = spec(repeat(3, body), name="hang", assumptions=[at_most(sensor_event("e1"), 0)],
+             properties=[deadline(0.13, "d")])
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    r = check_spec(s, "hang", CheckOptions(out=tmp_path, timeout=3))
+    grown_mb = (resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - before) / 1024
+    assert {x.property: x.verdict for x in r}["d"] == "VIOLATED"
+    assert grown_mb < 500
