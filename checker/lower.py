@@ -114,6 +114,11 @@ class _Decider:
         self.prefix = prefix
         self.taken: list[tuple[int, int]] = []
         self.data = False
+        self.none_fork = False  # derived stand-ins may also be None (the replay tests is None)
+
+    def maybe_none(self) -> bool:
+        """For a stand-in derived while ``none_fork``: whether this fork makes it None."""
+        return self.none_fork and self.choose(2) == 1
 
     def choose(self, n: int) -> int:
         i = len(self.taken)
@@ -277,7 +282,13 @@ def _primitive(t: Task, ctx: LowerCtx) -> list[Alt] | None:
     data = _has_unknown(args) or _has_unknown(kwargs)
     contract = None if data else contract_of(t, ctx.dt, accel=PLANT_ACCEL,
                                              turn_accel=PLANT_TURN_ACCEL)
-    req = requirements(t)
+    # what it drives does not depend on its size: explore it with every untracked argument a
+    # number (a stand-in refuses float(), so exploring it as it is would find no effector)
+    probe = t if not data else Task(t.op, t.args, (fn, _numbers(args), _numbers(kwargs),
+                                                   *t.data[3:]), t.loc)
+    req = requirements(probe)
+    if not req.complete or not req.effectors:
+        raise Unsupported(f"{t.name}: what it drives could not be found for checking", t.loc)
     res: set[str] = set()
     for eff in req.effectors:
         res |= eff.resources
@@ -290,6 +301,19 @@ def _primitive(t: Task, ctx: LowerCtx) -> list[Alt] | None:
     hi = None if contract.hi is None else math.ceil(contract.hi / ctx.dt - 1e-9)
     return [Alt(Phase(_call_name(t), t.loc, frozenset(res), effs, lo, hi, True, None,
                       contract.source, contract=contract.source), None)]
+
+
+def _numbers(x: Any) -> Any:
+    """``x`` with every stand-in in it replaced by the number 1.0."""
+    if _is_unknown(x):
+        return 1.0
+    if isinstance(x, tuple):
+        return tuple(_numbers(y) for y in x)
+    if isinstance(x, list):
+        return [_numbers(y) for y in x]
+    if isinstance(x, dict):
+        return {k: _numbers(v) for k, v in x.items()}
+    return x
 
 
 _PRIMITIVES = frozenset(getattr(p, "fn", p) for p in (primitives.turn_to, primitives.turn,
@@ -507,7 +531,7 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
                 gen.close()
                 return [Alt(Seq(tuple(items), cut=True), None, data or dec.data)]
             thrown = a.result.exc if isinstance(a.result, Raised) else None
-            value = _rebind(a.result, dec)
+            value = _identity_safe(_rebind(a.result, dec), fn, dec, t)
         if spent == 0:
             raise Timelock(f"{t.name} loops without taking time: it never lets a tick pass",
                            t.loc, "make the loop wait for something (an event, a timer)")
@@ -521,6 +545,32 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
     except Exception as e:
         raise Unsupported(f"{t.name} could not be replayed for checking ({type(e).__name__}: "
                           f"{e})", t.loc) from e
+
+
+def _identity_safe(value: Any, fn: Any, dec: _Decider, t: Task) -> Any:
+    """A generator that tests ``is None`` (which no stand-in can answer) gets, for each
+    stand-in it is sent or derives by indexing, attribute or call, a fork: any value, or
+    None. (Arithmetic on a stand-in gives a number, never None.)"""
+    if _has_unknown(value) and _tests_none(getattr(fn, "__code__", None)):
+        dec.none_fork = True
+        if _is_unknown(value) and dec.choose(2) == 1:
+            return None
+    return value
+
+
+@functools.cache
+def _tests_none(code: Any) -> bool:
+    """Whether ``code`` (or code nested in it) compares something with ``is None``."""
+    if code is None:
+        return False
+    ins = list(dis.get_instructions(code))
+    for i, x in enumerate(ins):
+        if "IF_NONE" in x.opname or "IF_NOT_NONE" in x.opname:
+            return True
+        if x.opname == "IS_OP" and i and ins[i - 1].opname == "LOAD_CONST" \
+                and ins[i - 1].argval is None:
+            return True
+    return any(_tests_none(c) for c in code.co_consts if inspect.iscode(c))
 
 
 @dataclass(frozen=True, eq=False)

@@ -195,7 +195,7 @@ EXPECTED = {
     ("center_on_door", "no deadlock"): "PROVEN",
     ("center_on_door", "no timelock"): "PROVEN",
     ("center_on_door", "deadline 30s"): "PROVEN",
-    ("mail_round", "no effector conflict"): "UNKNOWN",
-    ("mail_round", "no deadlock"): "UNKNOWN",
+    ("mail_round", "no effector conflict"): "PROVEN",
+    ("mail_round", "no deadlock"): "PROVEN",
     ("mail_round", "no timelock"): "UNKNOWN",
 }

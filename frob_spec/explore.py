@@ -45,23 +45,40 @@ class Unknown:
     def _same(self, *_: Any) -> Unknown:
         return Unknown(self._oracle)
 
+    def _part(self, *_: Any) -> Unknown | None:
+        # a part of an untracked value (an item, an attribute, a call's result) may be None
+        # where the replayed code can tell (it tests ``is None``): the oracle forks on it
+        maybe = getattr(self._oracle, "maybe_none", None)
+        if maybe is not None and maybe():
+            return None
+        return Unknown(self._oracle)
+
     __add__ = __radd__ = __sub__ = __rsub__ = __mul__ = __rmul__ = _same
     __truediv__ = __rtruediv__ = __floordiv__ = __mod__ = __pow__ = _same
     __neg__ = __abs__ = __pos__ = _same
     __lt__ = __le__ = __gt__ = __ge__ = _same
     __eq__ = __ne__ = _same  # type: ignore[assignment]
-    __getitem__ = __getattr__ = _same  # type: ignore[assignment]
-    __call__ = _same
-    __hash__ = object.__hash__
+    __getitem__ = __call__ = _part
+
+    def __getattr__(self, name: str) -> Any:
+        if name.startswith("__"):  # protocol look-ups (copy, pickle ...) are not data
+            raise AttributeError(name)
+        return self._part()
+
+    def __hash__(self) -> int:
+        # as a dict key or in a set it would be found by identity: a silent "not there"
+        raise _Abandon
 
     def __bool__(self) -> bool:
         return self._oracle.decide()
 
+    # a stand-in never picks a value: int(), float(), range() and indexing by it refuse
+    # (the lowering then reports the line as one it cannot replay)
     def __float__(self) -> float:
-        return 1.0
+        raise _Abandon
 
     def __int__(self) -> int:
-        return 1
+        raise _Abandon
 
     __index__ = __int__
 

@@ -182,11 +182,11 @@ def judge(cex: Counterexample, phys: PhysicsRun, slack: float) -> Verdict:
     if cex.kind == "timelock":
         from frob_spec.errors import InstantaneousLoopError
 
-        at = cex.tick or 0
-        if isinstance(phys.error, InstantaneousLoopError) and phys.error_tick == at:
-            return Verdict(True, f"tick {at} raised the instantaneous loop: "
-                                 f"{phys.error.message}", at)
-        return _not(cex, phys, f"the physics run's tick {at} did not raise the "
+        when = cex.tick or 0
+        if isinstance(phys.error, InstantaneousLoopError) and phys.error_tick == when:
+            return Verdict(True, f"tick {when} raised the instantaneous loop: "
+                                 f"{phys.error.message}", when)
+        return _not(cex, phys, f"the physics run's tick {when} did not raise the "
                                "instantaneous-loop error" + _stopped(phys))
     assert cex.tick is not None
     k = cex.tick

@@ -12,11 +12,11 @@ from hypothesis.database import DirectoryBasedExampleDatabase
 from checker.cli import CACHE_ENV
 
 # The suite is not a lottery: by default every property-based test draws the same inputs on
-# every run (derandomised), and examples that once failed are replayed from the database.
-# ``make explore`` (HYPOTHESIS_PROFILE=explore) draws fresh ones; a failure it finds is kept
-# in the database and belongs in the test as an @example.
+# every run (derandomised, so no example database either). ``make explore``
+# (HYPOTHESIS_PROFILE=explore) draws fresh ones and keeps failures in .hypothesis/; a failure
+# it finds belongs in the test as an @example (or in tests/checker/test_regressions.py).
 _DB = DirectoryBasedExampleDatabase(".hypothesis/examples")
-settings.register_profile("ci", derandomize=True, database=_DB, print_blob=True)
+settings.register_profile("ci", derandomize=True, database=None, print_blob=True)
 settings.register_profile("explore", derandomize=False, database=_DB, print_blob=True,
                           max_examples=400)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))

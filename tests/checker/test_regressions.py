@@ -25,6 +25,7 @@ from frob_spec import (
     both,
     deadline,
     forever,
+    get_state,
     lift_t,
     message,
     min_separation,
@@ -273,3 +274,47 @@ def test_a_deadlock_candidate_far_in_time_is_not_replayed_there(tmp_path: Path) 
     grown_mb = (resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - before) / 1024
     assert {x.property: x.verdict for x in r}["d"] == "VIOLATED"
     assert grown_mb < 500
+
+
+# -- stand-ins never choose -----------------------------------------------------------------------
+
+@task
+def _rounds_by_reading():  # type: ignore[no-untyped-def]
+    x = yield snapshot_now(sensor("sonar0"))
+    yield repeat(int(x), lift_t(W).till(after(1)))  # int() of a stand-in once read as 1
+
+
+def test_int_of_an_untracked_reading_is_refused_not_read_as_one(tmp_path: Path) -> None:
+    s = spec(_rounds_by_reading(), name="int_reading", properties=[deadline(1.5, "d")])
+    assert run(s, 400, lambda k: {"sonar0": 3.0})[-1].tick >= 299  # three rounds
+    r = verdicts(s, tmp_path)["d"]
+    assert r.verdict == "UNKNOWN" and "replayed" in r.reason
+
+
+@task
+def _maybe_goal():  # type: ignore[no-untyped-def]
+    goal = (yield get_state())["goal"]
+    if goal is None:
+        yield lift_t(W).till(after(3))
+    return goal
+
+
+def test_is_none_on_an_untracked_value_forks_both_ways(tmp_path: Path) -> None:
+    s = spec(_maybe_goal(), name="is_none", properties=[deadline(1, "d")])
+    ev = Evaluator(s.task, dt=0.01, state={"goal": None})
+    steps = [ev.step({}) for _ in range(150)]
+    assert steps[-1].status == "running"
+    assert verdicts(s, tmp_path)["d"].verdict != "PROVEN"
+
+
+@task
+def _move_by_reading():  # type: ignore[no-untyped-def]
+    from frob_spec.primitives import move
+
+    x = yield snapshot_now(sensor("sonar0"))
+    yield move(x)
+
+
+def test_a_primitive_of_untracked_size_still_drives_its_effectors(tmp_path: Path) -> None:
+    s = spec(both(_move_by_reading(), lift_t(W).till(after(0.5))), name="move_by_reading")
+    assert verdicts(s, tmp_path)["no effector conflict"].verdict != "PROVEN"
