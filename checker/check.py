@@ -74,7 +74,17 @@ class _Checker:
     def vacuity(self, encs: list[Encoding]) -> str:
         """Whether any run at all satisfies the contracts and assumptions (once per spec)."""
         if self._vacuity is None:
-            self._vacuity = self.solve(z3.Or(*[e.formula() for e in encs]))[0]
+            # one alternative at a time: a run of any one will do, and z3 takes far longer
+            # over the disjunction of hundreds than over each (51 s against 8 ms, mail_round)
+            said = "unsat"
+            for e in encs:
+                verdict = self.solve(e.formula())[0]
+                if verdict == "sat":
+                    said = "sat"
+                    break
+                if verdict == "unknown":
+                    said = "unknown"
+            self._vacuity = said
         return self._vacuity
 
     def left(self) -> float:
