@@ -2,31 +2,33 @@
 
 A proof here is the claim "these constraints (the lowered task and its
 contracts and assumptions) together with the negated property have no
-solution". The certificate is exactly that script; plain ``z3 FILE`` answers
-``unsat`` for it. :func:`recheck` runs it in a new Z3 context, so nothing of
-the solver that produced the proof is trusted.
+solution". The certificate is exactly that script, as
+:mod:`checker.obligation` writes it: every alternative's constraints and the
+negated property over them, named and commented; plain ``z3 FILE`` answers
+``unsat`` for it. :func:`recheck` refuses a script that states no obligation
+(a bare ``(assert false)`` proves nothing) and runs the rest in a new Z3
+context, so nothing of the solver that produced the proof is trusted.
 """
 
 from __future__ import annotations
 
 import z3
 
-__all__ = ["script", "recheck"]
+from checker.obligation import stated
 
-
-def script(formula: z3.BoolRef, comment: str) -> str:
-    """The SMT-LIB2 text asserting ``formula``, with ``(check-sat)``; expected: unsat."""
-    # printed from a fresh context: let-names come from AST ids, so the text would
-    # otherwise depend on whatever else the process holds
-    ctx = z3.Context()
-    s = z3.Solver(ctx=ctx)
-    s.add(formula.translate(ctx))
-    head = "".join(f"; {line}\n" for line in comment.splitlines())
-    return head + "; expected answer: unsat\n" + s.to_smt2()
+__all__ = ["recheck", "solve_unsat"]
 
 
 def recheck(text: str, timeout_s: float) -> tuple[bool, str]:
     """Re-check a certificate with a fresh solver: (holds, what the solver said)."""
+    why = stated(text)
+    if why is not None:
+        return False, f"the certificate states no obligation: {why}"
+    return solve_unsat(text, timeout_s)
+
+
+def solve_unsat(text: str, timeout_s: float) -> tuple[bool, str]:
+    """Whether a fresh Z3 answers unsat for the SMT-LIB2 ``text``: (unsat, what it said)."""
     ctx = z3.Context()
     s = z3.Solver(ctx=ctx)
     s.set("timeout", max(1, int(timeout_s * 1000)))

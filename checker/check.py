@@ -12,20 +12,21 @@ checked yet"), never dropped.
 from __future__ import annotations
 
 import itertools
-import math
 import re
 import time
+from collections.abc import Collection
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import z3
 
-from checker.certificate import recheck, script
-from checker.encode import NEVER, Active, Encoding, encode, overlap, parallel
+from checker import obligation
+from checker.certificate import recheck
+from checker.encode import Encoding, encode, overlap
 from checker.ir import Alt, Phase
 from checker.lower import LowerCtx, Timelock, Unsupported, lower
-from checker.predicate import Translation, translate
+from checker.obligation import Obligation
 from checker.result import Result
 from checker.witness import replay, write_counterexample
 from frob_spec.atomic import write_atomically
@@ -45,7 +46,7 @@ from frob_spec.properties import (
 from frob_spec.source import SourceLoc
 from frob_spec.task import Task
 
-__all__ = ["CheckOptions", "check_spec", "checked_properties", "automaton"]
+__all__ = ["CheckOptions", "check_spec", "checked_properties", "automaton", "obligations"]
 
 
 @dataclass
@@ -105,18 +106,18 @@ class _Checker:
             return "unknown", None, f"timeout: the property's {self.opts.timeout:g} s ran out"
         return "unknown", None, f"solver gave up: {why}"
 
-    def prove(self, name: str, kind: str, formula: z3.BoolRef, comment: str, t0: float,
+    def prove(self, name: str, kind: str, ob: Obligation, t0: float,
               source: Any, encs: list[Encoding]) -> Result | _Model:
-        """PROVEN with a re-checked certificate if ``formula`` (the violation) is unsat;
+        """PROVEN with a re-checked certificate if the obligation's violation is unsat;
         otherwise the solver's model of a candidate violation, for confirmation."""
-        verdict, model, why = self.solve(formula)
+        verdict, model, why = self.solve(ob.formula())
         if verdict == "unknown":
             return self.result(name, kind, "UNKNOWN", why, t0, source, engine="z3-structural")
         if verdict == "sat":
             assert model is not None
             return model
         vac = self.vacuity(encs)
-        text = script(formula, comment)
+        text = ob.text()
         path = self.dir / f"{_slug(name)}.smt2"
         write_atomically(path, text)
         ok, said = recheck(text, max(1.0, self.left()))
@@ -169,28 +170,12 @@ class _Checker:
                            details={"witness": witness, "events": events})
 
     # -- properties -------------------------------------------------------------------------------
-    def conflicts(self, encs: list[Encoding]) -> Result:
+    def conflicts(self, encs: list[Encoding], ob: Obligation) -> Result:
         t0 = time.perf_counter()
         self.until = t0 + self.opts.timeout
         name = "no effector conflict"
-        cases: list[z3.BoolRef] = []
-        pairs: list[tuple[Encoding, Active, Active]] = []
-        for e in encs:
-            acts = e.actives
-            ov = []
-            for i, a in enumerate(acts):
-                for b in acts[i + 1:]:
-                    if a.item.resources & b.item.resources and parallel(a, b):
-                        ov.append(overlap(a, b))
-                        pairs.append((e, a, b))
-            if ov:
-                cases.append(z3.And(e.formula(), z3.Or(*ov)))
-        formula = z3.Or(*cases) if cases else z3.BoolVal(False)
-        n_pairs = len(pairs)
-        comment = (f"{self.spec.name}: no two phases in different parallel branches that drive "
-                   f"one actuator are active on a common tick ({n_pairs} candidate pair(s) over "
-                   f"{len(encs)} alternative(s))")
-        model = self.prove(name, "conflict", formula, comment, t0, self.spec.loc, encs)
+        pairs = [(c.enc, c.a, c.b) for c in ob.cases if c.live and c.a and c.b]
+        model = self.prove(name, "conflict", ob, t0, self.spec.loc, encs)
         if isinstance(model, Result):
             return model
         for e, a, b in pairs:
@@ -204,29 +189,14 @@ class _Checker:
         return self.result(name, "conflict", "UNKNOWN", "the solver's model matched no pair", t0,
                            self.spec.loc)
 
-    def deadlock(self, encs: list[Encoding], external: bool) -> Result:
+    def deadlock(self, encs: list[Encoding], ob: Obligation) -> Result:
         """No reachable wait that can never end: a message nobody is left to send, an
         event the assumptions exclude."""
         t0 = time.perf_counter()
         self.until = t0 + self.opts.timeout
         name = "no deadlock"
-        cases: list[tuple[Encoding, Active, z3.BoolRef]] = []
-        for e in encs:
-            for a in e.actives:
-                p = a.item
-                if not isinstance(p, Phase) or p.blocked is None:
-                    continue  # not a wait that can block
-                if p.topic is not None and external:
-                    continue  # a message may always come from outside
-                # the encoding already says no message is left for a receive that waits;
-                # one that something cuts off (a bound, a terminate) is no deadlock
-                uncut = z3.BoolVal(True) if a.stop is None else a.stop >= NEVER
-                cases.append((e, a, z3.And(e.formula(), uncut)))
-        formula = z3.Or(*[f for _, _, f in cases]) if cases else z3.BoolVal(False)
-        comment = (f"{self.spec.name}: no alternative reaches a wait that can never end "
-                   f"({len(cases)} candidate wait(s) over {len(encs)} alternative(s)); a receive "
-                   "blocks only if every message on its topic was taken by another")
-        model = self.prove(name, "deadlock", formula, comment, t0, self.spec.loc, encs)
+        cases = [(c.enc, c.a, c.formula) for c in ob.cases if c.live and c.a]
+        model = self.prove(name, "deadlock", ob, t0, self.spec.loc, encs)
         if isinstance(model, Result):
             return model
         cases.sort(key=lambda c: not getattr(c[1].item, "confirmable", True))  # confirmable first
@@ -257,20 +227,14 @@ class _Checker:
         return self.result(name, "deadlock", "UNKNOWN", "the solver's model matched no case", t0,
                            self.spec.loc)
 
-    def timelock(self, encs: list[Encoding]) -> Result:
+    def timelock(self, encs: list[Encoding], ob: Obligation) -> Result:
         """Time can always advance: every phase takes at least a tick, and the lowering
         found every chain of instantaneous tasks finite."""
         t0 = time.perf_counter()
         self.until = t0 + self.opts.timeout
         # every phase takes at least its lower bound, which the lowering makes >= 1 tick:
         # that alone (each phase's own window) rules out a phase ending where it starts
-        cases = [z3.And(a.end >= a.start + a.item.lo, a.end <= a.start)
-                 for e in encs for a in e.actives
-                 if isinstance(a.item, Phase) and a.end is not None]
-        comment = (f"{self.spec.name}: every chain of instantaneous tasks is finite (the lowering "
-                   "terminated on every alternative) and no phase ends on the tick it starts")
-        r = self.prove("no timelock", "timelock", z3.Or(*cases) if cases else z3.BoolVal(False),
-                       comment, t0, self.spec.loc, encs)
+        r = self.prove("no timelock", "timelock", ob, t0, self.spec.loc, encs)
         return r if isinstance(r, Result) else self.result(
             "no timelock", "timelock", "UNKNOWN", "a phase can end on its start tick", t0,
             self.spec.loc)
@@ -295,15 +259,13 @@ class _Checker:
         return self.result("no timelock", "timelock", "UNKNOWN",
                            f"{err.render()}; not confirmed on the first tick", t0, self.spec.loc)
 
-    def deadline(self, p: Deadline, encs: list[Encoding]) -> Result:
+    def deadline(self, p: Deadline, encs: list[Encoding], ob: Obligation) -> Result:
         t0 = time.perf_counter()
         self.until = t0 + self.opts.timeout
-        n = math.floor(p.seconds / self.opts.dt + 1e-9)
-        cases = [z3.And(e.formula(), e.end > n) if e.end is not None else e.formula()
-                 for e in encs]
-        comment = f"{self.spec.name}: every way the task can go ends by tick {n} ({p.seconds:g} s)"
+        n = obligation.deadline_tick(p.seconds, self.opts.dt)
+        cases = [c.formula for c in ob.cases]
         wcet = self.wcet(encs)
-        model = self.prove(p.name, "deadline", z3.Or(*cases), comment, t0, p.loc, encs)
+        model = self.prove(p.name, "deadline", ob, t0, p.loc, encs)
         if isinstance(model, Result):
             model.details["worst_case_seconds"] = wcet
             return model
@@ -317,23 +279,16 @@ class _Checker:
         return self.result(p.name, "deadline", "UNKNOWN", "the solver's model matched no case",
                            t0, p.loc)
 
-    def state_property(self, p: Always | Never, encs: list[Encoding]) -> Result:
+    def state_property(self, p: Always | Never, encs: list[Encoding], ob: Obligation
+                       ) -> Result:
         """``always`` / ``never_``: no tick of any run (from the start to the task's end)
         on which the predicate is false / true."""
         t0 = time.perf_counter()
         self.until = t0 + self.opts.timeout
-        cases: list[tuple[Encoding, z3.ArithRef, Translation, z3.BoolRef]] = []
-        for e in encs:
-            at = z3.Int(f"at!{e.index}")
-            tr = translate(p.predicate, e, at, f"p{e.index}")
-            bad = tr.formula if isinstance(p, Never) else z3.Not(tr.formula)
-            within = [at >= 0] + ([at <= e.end] if e.end is not None else [])
-            cases.append((e, at, tr, z3.And(e.formula(), *within, bad)))
+        cases = [(c.enc, c.at, c.translation, c.formula) for c in ob.cases
+                 if c.at is not None and c.translation is not None]
         free = sorted({f for _, _, tr, _ in cases for f in tr.free})
-        hedge = f" (taking {', '.join(free)} as any value)" if free else ""
-        comment = (f"{self.spec.name}: on no tick of any run is {p.describe()!r} broken{hedge}")
-        model = self.prove(p.name, p.kind, z3.Or(*[c for *_, c in cases]), comment, t0, p.loc,
-                           encs)
+        model = self.prove(p.name, p.kind, ob, t0, p.loc, encs)
         if isinstance(model, Result):
             if free:
                 model.details["free"] = free
@@ -486,11 +441,16 @@ def checked_properties(spec: Spec) -> list[tuple[str, str, SourceLoc]]:
                                                       for p in spec.properties]
 
 
+def _external(spec: Spec) -> bool:
+    """Messages may come from outside the task (the robot has Messages)."""
+    return spec.robot is not None and spec.robot.has("Messages")
+
+
 def automaton(spec: Spec, dt: float) -> tuple[list[Encoding], LowerCtx]:
     """The spec lowered (the run is a scope) and encoded, one encoding per alternative.
     Raises :class:`~checker.lower.Unsupported` (or its :class:`~checker.lower.Timelock`)."""
     never = frozenset(a.event for a in spec.assumptions if isinstance(a, AtMost) and a.times == 0)
-    external = spec.robot is not None and spec.robot.has("Messages")
+    external = _external(spec)
     top = Task("scope", (spec.task,), None, spec.task.loc)
     lctx = LowerCtx(dt, env_never=never)
     alts: list[Alt] = lower(top, lctx)
@@ -498,13 +458,41 @@ def automaton(spec: Spec, dt: float) -> tuple[list[Encoding], LowerCtx]:
             for i, a in enumerate(alts)], lctx
 
 
-def check_spec(spec: Spec, module: str, opts: CheckOptions) -> list[Result]:
-    """Check every property of ``spec`` (conflict freedom always; declared deadlines)."""
+def _obligations(spec: Spec, encs: list[Encoding], dt: float
+                 ) -> dict[tuple[str, str], Obligation]:
+    """The obligation of every property check proves with a certificate, by (name, kind)."""
+    out = {("no effector conflict", "conflict"): obligation.conflicts(spec, encs),
+           ("no deadlock", "deadlock"): obligation.deadlock(spec, encs, _external(spec)),
+           ("no timelock", "timelock"): obligation.timelock(spec, encs)}
+    for p in spec.properties:
+        if isinstance(p, Deadline):
+            out[p.name, p.kind] = obligation.deadline(spec, p, encs, dt)
+        elif isinstance(p, (Always, Never)):
+            out[p.name, p.kind] = obligation.state_property(spec, p, encs)
+    return out
+
+
+def obligations(spec: Spec, dt: float) -> dict[tuple[str, str], Obligation]:
+    """What :func:`check_spec` states in the certificate of each property it can prove, by
+    (name, kind), built as it builds them: the spec's names checked, lowered and encoded
+    by :func:`automaton`. A stored certificate is one of these, or nobody's.
+
+    Raises :class:`~frob_spec.errors.SpecError` (the spec is refused) or
+    :class:`~checker.lower.Unsupported` (it cannot be lowered: nothing is proven).
+    """
+    _check_names(spec)
+    encs, _ = automaton(spec, dt)
+    return _obligations(spec, encs, dt)
+
+
+def check_spec(spec: Spec, module: str, opts: CheckOptions,
+               only: Collection[str] | None = None) -> list[Result]:
+    """Check every property of ``spec`` (conflict freedom always; declared deadlines), or
+    with ``only`` just the properties of those names (in the same order)."""
     c = _Checker(spec, module, opts)
     t0 = time.perf_counter()
     _check_names(spec)
-    external = spec.robot is not None and spec.robot.has("Messages")
-    props = checked_properties(spec)
+    props = [p for p in checked_properties(spec) if only is None or p[0] in only]
     try:
         encs, lctx = automaton(spec, opts.dt)
     except Timelock as e:
@@ -514,19 +502,28 @@ def check_spec(spec: Spec, module: str, opts: CheckOptions) -> list[Result]:
     except Unsupported as e:
         return [c.result(name, kind, "UNKNOWN", f"cannot be lowered: {e.render()}", t0, loc,
                          engine="lowering") for name, kind, loc in props]
-    out = [c.conflicts(encs), c.deadlock(encs, external), c.timelock(encs)]
-    warnings = [{"message": m, "source": loc.to_json()}
-                for loc, m in lctx.notes.get("warnings", [])]
-    warnings += c.idle_limits(encs, lctx.notes.get("limits", {}))
-    if warnings:
-        out[0].details["warnings"] = warnings
-    for p in spec.properties:
-        if isinstance(p, Deadline):
-            out.append(c.deadline(p, encs))
-        elif isinstance(p, (Always, Never)):
-            out.append(c.state_property(p, encs))
+    obs = _obligations(spec, encs, opts.dt)
+    by_name = {p.name: p for p in spec.properties}
+    out = []
+    for name, kind, loc in props:
+        ob = obs.get((name, kind))
+        p = by_name.get(name)
+        if kind == "conflict" and ob is not None:
+            out.append(c.conflicts(encs, ob))
+            warnings = [{"message": m, "source": w.to_json()}
+                        for w, m in lctx.notes.get("warnings", [])]
+            warnings += c.idle_limits(encs, lctx.notes.get("limits", {}))
+            if warnings:
+                out[-1].details["warnings"] = warnings
+        elif kind == "deadlock" and ob is not None:
+            out.append(c.deadlock(encs, ob))
+        elif kind == "timelock" and ob is not None:
+            out.append(c.timelock(encs, ob))
+        elif isinstance(p, Deadline) and ob is not None:
+            out.append(c.deadline(p, encs, ob))
+        elif isinstance(p, (Always, Never)) and ob is not None:
+            out.append(c.state_property(p, encs, ob))
         else:
-            out.append(c.result(p.name, p.kind, "UNKNOWN", f"{p.kind} properties are not checked",
-                                t0, p.loc))
+            out.append(c.result(name, kind, "UNKNOWN", f"{kind} properties are not checked",
+                                t0, loc))
     return out
-

@@ -45,6 +45,7 @@ from checker.check import automaton
 from checker.encode import Active, Encoding
 from checker.ir import Iter, Loop, Phase, Seq, min_ticks, nodes
 from checker.lower import Unsupported
+from checker.obligation import deadline_tick
 from checker.result import Result
 from frob_spec.errors import FrobError
 from frob_spec.properties import (
@@ -323,7 +324,7 @@ def _property_alarms(spec: Spec, ticks: Sequence[dict[str, Any]], dt: float,
                     hit = rec["tick"], f"{c['effector']} written by {' and '.join(c['writers'])}"
                     break
         elif r.kind == "deadline" and r.property in deadlines:
-            n = math.floor(deadlines[r.property].seconds / dt + 1e-9)
+            n = deadline_tick(deadlines[r.property].seconds, dt)
             for rec in ticks:
                 if rec["tick"] >= n + SLACK and rec["status"] == "running":
                     hit = rec["tick"], f"still running at {rec['tick'] * dt:g} s"

@@ -13,7 +13,7 @@ import z3
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from checker.certificate import recheck, script
+from checker.certificate import solve_unsat
 from checker.cli import main
 from checker.cvc5_recheck import available, recheck_cvc5
 from checker.proofs import MANIFEST, verify_proofs
@@ -163,6 +163,7 @@ def test_a_malformed_manifest_exits_3_naming_it(folder: Path, damage: str,
 def test_cvc5_and_z3_agree_on_certificates(rows: list[tuple[int, int, int, str]]) -> None:
     xs = z3.Ints("x0 x1 x2")
     ops = {"<=": lambda a, b: a <= b, ">=": lambda a, b: a >= b, "==": lambda a, b: a == b}
-    f = z3.And(*[ops[op](xs[i] - xs[j], c) for i, j, c, op in rows])
-    text = script(f, "test: difference constraints")
-    assert recheck(text, 10)[0] == recheck_cvc5(text, 10)[0]
+    s = z3.Solver()
+    s.add(z3.And(*[ops[op](xs[i] - xs[j], c) for i, j, c, op in rows]))
+    text = s.to_smt2()
+    assert solve_unsat(text, 10)[0] == recheck_cvc5(text, 10)[0]
