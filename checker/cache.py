@@ -2,13 +2,23 @@
 
 One JSON file per spec, named by its :func:`checker.fingerprint.fingerprint`, holds
 the spec's results and the text of every certificate and counterexample they name.
-Nothing read back is trusted: on a hit every PROVEN result's certificate is
-re-checked by a fresh solver and every counterexample is read back as a trace,
-both are written to the current ``--out`` folder (the results point there), and
-an entry that fails any check (bad JSON, another format or version, a schema
-mismatch, a checksum that does not match, another spec's entry, a certificate that
-does not re-check) is reported on stderr and ignored, so the spec is checked afresh
-and the entry rebuilt.
+Nothing read back is trusted (the checksum only catches accidents: anyone can
+recompute it), each verdict is earned again from its evidence (:mod:`checker.trust`):
+
+* a PROVEN only if its certificate is exactly the obligation ``check`` states for that
+  property, rebuilt from the spec, the spec is not vacuous, and a fresh z3 (and cvc5,
+  where installed) re-checks it;
+* a VIOLATED only if its counterexample is a valid trace whose header names that
+  property with its kind (a deadline's own tick) and shows it broken there;
+* an UNKNOWN carries no evidence, and a forged one could hide a violation: its
+  property is checked afresh (only those properties), and an entry whose UNKNOWN
+  comes out otherwise is refused.
+
+The files are written to the current ``--out`` folder (the results point there). An
+entry that fails any check (bad JSON, another format or version, a schema mismatch, a
+checksum that does not match, another spec's entry, evidence that does not belong to
+its property) is reported on stderr and ignored, so the spec is checked afresh and the
+entry rebuilt.
 
 Results that may come out differently with more time (timeouts, a crashed worker)
 are never stored: the spec is checked again next time.
@@ -26,10 +36,10 @@ from typing import Any
 import jsonschema
 
 import frob_spec
-from checker.certificate import recheck
-from checker.check import CheckOptions
+from checker.check import CheckOptions, check_spec
 from checker.report import load_schema
 from checker.result import Result
+from checker.trust import Rebuilt, recheck_both, refutation_problem
 from frob_spec.atomic import write_atomically
 from frob_spec.errors import FrobError
 from frob_spec.properties import Spec
@@ -154,11 +164,23 @@ def _restore(path: Path, spec: Spec, module: str, fingerprint: str,
     got = [(r["property"], r["kind"]) for r in results]
     if got != _expected(spec):
         raise CacheEntryError("its properties are not the spec's")
-    return [_earn(r, files, old_file, spec, module, fingerprint, opts) for r in results]
+    rebuilt = Rebuilt(spec, opts.dt) if any(r["verdict"] == "PROVEN" for r in results) \
+        else None
+    earned = [_earn(r, files, old_file, spec, module, fingerprint, opts, rebuilt)
+              for r in results]
+    unknown = [r.property for r in earned if r.verdict == "UNKNOWN"]
+    if unknown:  # no evidence to match: checked afresh, and they must come out the same
+        fresh = {r.property: r for r in check_spec(spec, module, opts, only=unknown)}
+        for name in unknown:
+            if fresh[name].verdict != "UNKNOWN":
+                raise CacheEntryError(f"it says {name!r} is UNKNOWN, but checked afresh it is "
+                                      f"{fresh[name].verdict}")
+        earned = [fresh.get(r.property, r) if r.verdict == "UNKNOWN" else r for r in earned]
+    return earned
 
 
 def _earn(d: dict[str, Any], files: dict[str, Any], old_file: str, spec: Spec, module: str,
-          fingerprint: str, opts: CheckOptions) -> Result:
+          fingerprint: str, opts: CheckOptions, rebuilt: Rebuilt | None) -> Result:
     """One stored result, its files written to ``opts.out`` and checked again."""
     t0 = time.perf_counter()
     paths: dict[str, str | None] = {}
@@ -173,13 +195,15 @@ def _earn(d: dict[str, Any], files: dict[str, Any], old_file: str, spec: Spec, m
             raise CacheEntryError(f"{key} {rel!r} of {d['property']!r} is missing or unsafe")
         out = opts.out / Path(*p.parts)
         if key == "certificate" and d["verdict"] == "PROVEN":
-            if not text.startswith(f"; {spec.name}: "):
-                raise CacheEntryError(f"the certificate of {d['property']!r} is another "
-                                      "spec's")
-            ok, said = recheck(text, opts.timeout)
-            if not ok:
+            assert rebuilt is not None  # built for every entry with a PROVEN
+            wrong = rebuilt.problems(d["property"], d["kind"], text, opts.timeout)
+            if wrong:
+                raise CacheEntryError(f"the certificate of {d['property']!r} is not its own: "
+                                      f"{wrong[0]}")
+            rc = recheck_both(text, opts.timeout, name=rel)
+            if not rc.ok:
                 raise CacheEntryError(f"the certificate of {d['property']!r} does not "
-                                      f"re-check: {said}")
+                                      f"re-check: {'; '.join(rc.problems())}")
         write_atomically(out, text)
         if key == "counterexample":
             try:
@@ -187,10 +211,19 @@ def _earn(d: dict[str, Any], files: dict[str, Any], old_file: str, spec: Spec, m
             except FrobError as e:
                 raise CacheEntryError(f"the counterexample of {d['property']!r} is not a "
                                       f"valid trace: {e.message}") from None
-            refutes = trace.header.get("refutes")
-            if isinstance(refutes, dict) and refutes.get("property") != d["property"]:
+            refutes = trace.header.get("counterexample")
+            if not isinstance(refutes, dict) or refutes.get("property") != d["property"] \
+                    or refutes.get("kind") != d["kind"]:
+                said = refutes.get("property") if isinstance(refutes, dict) else None
                 raise CacheEntryError(f"the counterexample of {d['property']!r} refutes "
-                                      f"{refutes.get('property')!r}")
+                                      f"{said!r}")
+            if trace.header.get("dt") != opts.dt:
+                raise CacheEntryError(f"the counterexample of {d['property']!r} runs at dt = "
+                                      f"{trace.header.get('dt')!r}, not {opts.dt:g}")
+            why = refutation_problem(spec, refutes, trace.ticks, opts.dt)
+            if why is not None:
+                raise CacheEntryError(f"the counterexample of {d['property']!r} is not one: "
+                                      f"{why}")
         paths[key] = str(out)
     if d["verdict"] == "VIOLATED" and paths["counterexample"] is None:
         raise CacheEntryError(f"VIOLATED {d['property']!r} has no counterexample")

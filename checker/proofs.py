@@ -7,11 +7,15 @@ to the working folder), name, fingerprint (:mod:`checker.fingerprint`), tool
 version and tick, and for each certificate its property, kind, file and SHA-256.
 Certificates of specs no longer checked are removed.
 
-``verify-proofs proofs/`` trusts none of it: every certificate is re-checked by a
-fresh Z3 and, when the ``cvc5`` package is installed, by cvc5 too; each spec is
-loaded from its file and its fingerprint recomputed. A certificate that does not
-re-check or differs from its recorded hash, and a spec whose file is gone or whose
-fingerprint changed (it is *stale*: prove it again) are errors. Exit 0 when all is
+``verify-proofs proofs/`` trusts none of it: each spec is loaded from its file and
+its fingerprint recomputed, and every certificate must be exactly the obligation that
+``check`` states for its property now, rebuilt from the spec as ``check`` lowers it
+(:class:`checker.trust.Rebuilt`: a certificate of another property, of a property
+``check`` does not prove, or of a vacuous spec is refused), and is then re-checked by
+a fresh Z3 and, when the ``cvc5`` package is installed, by cvc5 too. A certificate
+that is not the rebuilt obligation, does not re-check or differs from its recorded
+hash, and a spec whose file is gone or whose fingerprint changed (it is *stale*: prove
+it again) are errors. Exit 0 when all is
 verified, 1 on any error, 3 for a folder that cannot be read as one (a missing or
 malformed manifest, a certificate file that cannot be read or is another spec's).
 """
@@ -230,17 +234,16 @@ def load_manifest(folder: Path) -> dict[str, Any]:
 def verify_proofs(folder: Path, timeout_s: float = 60.0, use_cvc5: bool = True
                   ) -> list[Verification]:
     """Every certificate and spec of ``folder`` checked again (see the module doc)."""
-    from checker.certificate import recheck
     from checker.check import CheckOptions
-    from checker.cvc5_recheck import available, recheck_cvc5
     from checker.fingerprint import fingerprint
+    from checker.trust import Rebuilt, recheck_both
     from frob_spec.loader import load_path
 
     manifest = load_manifest(folder)
-    cvc5 = use_cvc5 and available()
     out: list[Verification] = []
     for e in manifest["specs"]:
         stale: list[str] = []
+        rebuilt: Rebuilt | None = None
         if e["tool_version"] != frob_spec.__version__:
             stale.append(f"proven with version {e['tool_version']}, this is "
                          f"{frob_spec.__version__}")
@@ -253,9 +256,11 @@ def verify_proofs(folder: Path, timeout_s: float = 60.0, use_cvc5: bool = True
                 s = next((s for s in m.specs if s.name == e["spec"]), None)
                 if s is None:
                     stale.append(f"{e['file']} has no spec {e['spec']!r} any more")
-                elif fingerprint(s, CheckOptions(dt=e["dt"])) != e["fingerprint"]:
-                    stale.append("the spec changed since it was proven (its fingerprint "
-                                 "differs)")
+                else:
+                    if fingerprint(s, CheckOptions(dt=e["dt"])) != e["fingerprint"]:
+                        stale.append("the spec or the checker changed since it was proven "
+                                     "(its fingerprint differs)")
+                    rebuilt = Rebuilt(s, e["dt"])
             except FrobError as err:
                 stale.append(f"its spec file no longer loads: {err.message}")
         out.append(Verification(e["module"], e["spec"], None, not stale,
@@ -279,21 +284,17 @@ def verify_proofs(folder: Path, timeout_s: float = 60.0, use_cvc5: bool = True
                 said = first[2:].split(":", 1)[0] if first.startswith("; ") else first[:40]
                 foreign = f"{path} is a certificate of {said!r}, not of {e['spec']!r}"
                 problems.append(foreign)
-            t0 = time.perf_counter()
-            ok, z3_said = recheck(text, timeout_s)
-            t1 = time.perf_counter()
-            if not ok:
-                problems.append(f"z3: {z3_said}")
-            cvc5_said, t2, good = "not installed" if use_cvc5 else "not asked", t1, True
-            if cvc5:
-                good, cvc5_said = recheck_cvc5(text, timeout_s, str(path))
-                t2 = time.perf_counter()
-                if not good:
-                    problems.append(f"cvc5: {cvc5_said}")
+            if rebuilt is None:
+                problems.append("its spec cannot be loaded, so the certificate cannot be "
+                                "matched with the obligation check states")
+            elif foreign is None:
+                problems += rebuilt.problems(p["name"], p["kind"], text, timeout_s)
+            rc = recheck_both(text, timeout_s, use_cvc5, str(path))
+            problems += rc.problems()
             out.append(Verification(e["module"], e["spec"], p["name"], not problems,
-                                    z3_said if ok else "FAILED",
-                                    cvc5_said if good else "FAILED", tuple(problems),
-                                    t1 - t0, t2 - t1, foreign))
+                                    rc.z3_said if rc.z3_ok else "FAILED",
+                                    rc.cvc5_said if rc.cvc5_ok else "FAILED", tuple(problems),
+                                    rc.z3_seconds, rc.cvc5_seconds, foreign))
     return out
 
 

@@ -101,7 +101,7 @@ def _flip_certificate(entry: Path) -> None:
 
 @pytest.mark.parametrize(("damage", "why"), [
     ("truncate", "not readable JSON"), ("garble", "damaged"),
-    ("certificate", "does not re-check"), ("other spec", "it is the entry of"),
+    ("certificate", "not the obligation check states"), ("other spec", "it is the entry of"),
     ("version", f"version {VERSION} entry")])
 def test_a_corrupt_entry_is_ignored_and_rebuilt(tmp_path: Path, damage: str, why: str,
                                                capsys: pytest.CaptureFixture[str]) -> None:

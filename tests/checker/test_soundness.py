@@ -27,6 +27,7 @@ from checker.encode import Encoding, encode, overlap, parallel
 from checker.ir import Phase
 from checker.lower import LowerCtx, Unsupported, lower
 from checker.result import Result
+from checker.trust import Rebuilt, refutation_problem
 from frob_spec import (
     HEADING,
     SPEED,
@@ -304,13 +305,22 @@ def _assert_counterexample_shows(r: Result, deadline_tick: int) -> None:
 @SETTINGS
 @given(scenarios(), st.integers(1, 60))
 def test_violations_come_with_a_trace_that_shows_them(sc: Scenario, limit: int) -> None:
+    s = sc.spec([(limit, "d")])
+    rebuilt = Rebuilt(s, DT)
     with tempfile.TemporaryDirectory() as d:
-        rs = check(sc.spec([(limit, "d")]), Path(d))
+        rs = check(s, Path(d))
         for r in rs.values():
             if r.verdict == "VIOLATED":
                 _assert_counterexample_shows(r, limit)
+                assert r.counterexample is not None
+                trace = read_trace(r.counterexample)  # and it is judged to be the property's
+                assert refutation_problem(s, trace.header["counterexample"], trace.ticks,
+                                          DT) is None
             if r.verdict == "PROVEN":
                 assert r.certificate is not None and Path(r.certificate).is_file()
+                # the certificate is what verify-proofs and the cache rebuild from the spec
+                text = Path(r.certificate).read_text()
+                assert rebuilt.problems(r.property, r.kind, text, 10) == []
 
 
 # -- 3. checking is deterministic ------------------------------------------------------------
