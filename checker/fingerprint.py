@@ -14,7 +14,14 @@ The hash (hex SHA-256) covers a canonical serialisation of
   functions are Python code that the IR does not capture (what a lifted function
   computes, the globals it reads), so any edit of the spec file changes the
   fingerprint. Code in *other* modules a spec imports is covered only as far as it
-  shows in the IR or in a predicate's byte code.
+  shows in the IR or in a predicate's byte code;
+* the checker's own code a verdict depends on (:func:`code_hash`): the source of the
+  lowering, the encoding, the contracts, the obligations, the certificates, the
+  confirmation of counterexamples and this serialisation (``CODE`` below), of the whole
+  DSL with its reference semantics (``frob_spec``: the lowering replays it and
+  counterexamples are confirmed in it), and the versions of the solver and of the
+  libraries the contracts are derived with. A fix in the lowering makes every stored
+  proof stale, as it should: it was proven by other code.
 
 A spec that cannot be lowered still has a fingerprint: from the spec file's hash and
 the error. The serialisation never uses ``id()`` order, set or dict iteration order
@@ -27,9 +34,11 @@ import dataclasses
 import enum
 import functools
 import hashlib
+import importlib.metadata
 import json
 import os
 import types
+from pathlib import Path
 from typing import Any
 
 import frob_spec
@@ -43,9 +52,17 @@ from frob_spec.recording import spec_hash
 from frob_spec.source import SourceLoc
 from frob_spec.task import Task
 
-__all__ = ["fingerprint", "canonical"]
+__all__ = ["fingerprint", "canonical", "code_hash", "CODE", "LIBRARIES"]
 
-FORMAT = "frob-fingerprint-1"  # bump when the serialisation changes
+FORMAT = "frob-fingerprint-2"  # bump when the serialisation changes
+
+# the checker modules a verdict depends on (the CLI, reports, replay and cross-check do not
+# decide verdicts); every module of frob_spec is covered too
+CODE = tuple(f"checker/{m}.py" for m in (
+    "ir", "lower", "encode", "contracts", "predicate", "obligation", "check", "certificate",
+    "witness", "fingerprint"))
+LIBRARIES = ("z3-solver", "control", "numpy", "scipy")  # the solver; what contracts come from
+_ROOT = Path(__file__).resolve().parents[1]  # the folder holding checker/ and frob_spec/
 
 
 def fingerprint(spec: Spec, opts: CheckOptions) -> str:
@@ -64,6 +81,7 @@ def fingerprint(spec: Spec, opts: CheckOptions) -> str:
         "params": canonical(dict(spec.params)),
         "properties": canonical(spec.properties),
         "assumptions": canonical(spec.assumptions),
+        "code": code_hash(),
     }
     try:
         lctx = LowerCtx(opts.dt, env_never=never)
@@ -76,6 +94,30 @@ def fingerprint(spec: Spec, opts: CheckOptions) -> str:
         body["error"] = [type(e).__name__, e.message, canonical(e.loc), e.hint]
     text = json.dumps(body, sort_keys=True, separators=(",", ":"), ensure_ascii=True)
     return hashlib.sha256(text.encode()).hexdigest()
+
+
+@functools.cache
+def code_hash() -> str:
+    """The hex SHA-256 of the code and library versions verdicts depend on (see the
+    module doc), the same in every process and folder."""
+    h = hashlib.sha256()
+    names = [*CODE, *sorted(f"frob_spec/{p.name}" for p in (_ROOT / "frob_spec").glob("*.py"))]
+    for name in names:
+        data = _source(name)
+        h.update(f"{name}\0{len(data)}\0".encode())
+        h.update(data)
+    for lib in LIBRARIES:
+        try:
+            version = importlib.metadata.version(lib)
+        except importlib.metadata.PackageNotFoundError:
+            version = "absent"
+        h.update(f"{lib}\0{version}\0".encode())
+    return h.hexdigest()
+
+
+def _source(name: str) -> bytes:
+    """The bytes of one source file of the tool, by its path from the repository root."""
+    return (_ROOT / name).read_bytes()
 
 
 def canonical(x: Any) -> Any:
