@@ -1,7 +1,11 @@
 """``frob-check replay CEX``: watch a checker's counterexample happen in physics.
 
 The counterexample (a ``*.cex.jsonl`` trace that ``check`` wrote for a VIOLATED
-property) is staged in a world (``--world``, or an open floor around its path) with a
+property) is first judged against the spec as it is now
+(:func:`checker.trust.refutation_problem`: the property is the spec's, of that kind, a
+deadline's tick is its own, and the trace shows that property broken there), so a
+counterexample re-labelled to another property is refused, never REPRODUCED. It is
+then staged in a world (``--world``, or an open floor around its path) with a
 scenario of its events and readings, run on the physics robot and judged
 (:mod:`runtime.replay`). Prints the verdict and why, what was injected rather than
 staged, and the files written into ``--out``: the physics trace, the scenario (and the
@@ -9,7 +13,8 @@ synthesised world) to re-run it with ``frob-check run``, the trajectory and time
 pictures with the violation marked, the HTML player and ``report.json``.
 
 Exit codes: 0 REPRODUCED, 1 NOT REPRODUCED, 3 bad input (a file that is not a
-counterexample, a truncated or corrupt one, a missing spec, a bad world).
+counterexample, a truncated or corrupt one, a missing spec, one that is not of the
+spec's property, a bad world).
 """
 
 from __future__ import annotations
@@ -57,7 +62,7 @@ def run(args: argparse.Namespace) -> int:
         raise FrobError(f"--slack must be a finite number of seconds >= 0, got {args.slack:g}")
     world = None if args.world is None else load_world(args.world)
     report = replay_counterexample(args.cex, world=world, out=args.out, seed=args.seed,
-                                   slack=args.slack)
+                                   slack=args.slack, belongs=_belongs)
     ref = report.cex.spec_ref
     if report.spec_changed:
         print(f"warning: {args.cex}: the spec {ref['task']!r} in {ref['file']} has changed "
@@ -74,6 +79,12 @@ def run(args: argparse.Namespace) -> int:
     for kind, path in sorted(report.files.items()):
         print(f"  {kind:<10} {path}")
     return EXIT_REPRODUCED if v.reproduced else EXIT_NOT_REPRODUCED
+
+
+def _belongs(cex: Any, spec: Any) -> str | None:
+    from checker.trust import refutation_problem
+
+    return refutation_problem(spec, cex.trace.header["counterexample"], cex.trace.ticks, cex.dt)
 
 
 if __name__ == "__main__":  # pragma: no cover

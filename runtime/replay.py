@@ -29,7 +29,7 @@ import json
 import math
 import os
 import time as wallclock
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -42,6 +42,7 @@ from frob_spec.trace import Trace, TraceWriter, read_trace
 from runtime.counterexample import (
     Counterexample,
     Pose,
+    ReplayError,
     TaskKey,
     active_tasks,
     load_counterexample,
@@ -435,7 +436,8 @@ def _marks(report: ReplayReport) -> list[tuple[float, str]]:
 
 def replay_counterexample(path: str | os.PathLike[str], *, world: World | None = None,
            out: str | os.PathLike[str] | None = None, seed: int = 0,
-           slack: float | None = None, spec: Spec | None = None) -> ReplayReport:
+           slack: float | None = None, spec: Spec | None = None,
+           belongs: Callable[[Counterexample, Spec], str | None] | None = None) -> ReplayReport:
     """Replay the counterexample at ``path`` in physics and write what it shows.
 
     Parameters
@@ -452,11 +454,17 @@ def replay_counterexample(path: str | os.PathLike[str], *, world: World | None =
         Seconds the violation may be away from the counterexample's time.
     spec:
         The spec, if already loaded (else from the header's file).
+    belongs:
+        Why the counterexample is not one of the spec's property (``None``: it is), asked
+        before anything is staged; the checker passes its own judgement of the header
+        against the spec's properties (``frob-check replay`` does), since the runtime
+        cannot import the checker.
 
     Raises
     ------
     TraceError, ReplayError, SpecError, WorldError
-        Bad input: named with the file and what is wrong.
+        Bad input: named with the file and what is wrong (a counterexample that
+        ``belongs`` refuses is a ReplayError).
     """
     t0 = wallclock.perf_counter()
     cex = load_counterexample(path)
@@ -464,6 +472,12 @@ def replay_counterexample(path: str | os.PathLike[str], *, world: World | None =
     changed = False
     if spec is None:
         spec, changed = load_spec(cex)
+    if belongs is not None:
+        why = belongs(cex, spec)
+        if why is not None:
+            raise ReplayError(f"{cex.path}: this is no counterexample of {spec.name!r}: {why}",
+                              None, "check the spec again (frob-check check) for a fresh "
+                              "counterexample")
     folder = Path(out) if out is not None else \
         Path("out") / "replay" / Path(cex.path).name.removesuffix(".jsonl").removesuffix(".cex")
     staged = stage(cex, world, slack=slack, scenario_path=str(folder / "scenario.json"),

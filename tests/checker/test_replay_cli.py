@@ -58,13 +58,15 @@ def test_a_reproduced_counterexample_exits_0_and_names_its_files(
 
 def test_a_violation_the_physics_does_not_show_exits_1(
         cex: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    def other(records: list[Any]) -> None:  # a monitor the spec does not have
-        records[0]["counterexample"]["property"] = "never stands still"
+    def earlier(records: list[Any]) -> None:  # says it is broken on tick 0, long before
+        records[0]["counterexample"]["tick"] = 0
+        records[1]["violations"] = ["never talks while driving"]
 
-    edited = rewrite(cex, tmp_path / "edited.cex.jsonl", other)
+    edited = rewrite(cex, tmp_path / "edited.cex.jsonl", earlier)
     code, out, _ = replay(capsys, str(edited), "--out", str(tmp_path / "r"))
     assert code == 1
-    assert out.startswith("NOT REPRODUCED") and "'never stands still' is not broken" in out
+    assert out.startswith("NOT REPRODUCED")
+    assert "'never talks while driving' is not broken within 0.5 s of t = 0 s" in out
 
 
 def test_a_changed_spec_is_a_warning_not_an_error(
@@ -106,6 +108,9 @@ BAD: dict[str, tuple[Callable[[list[Any]], None], str]] = {
     "reading off the trace": (header(lambda h: h["counterexample"].update(
         readings={"999999": {"front": 1.0}})), "which is not a tick of the trace"),
     "huge dt": (header(lambda h: h.update(dt=1e300)), "dt = 1e+300 s"),
+    "a monitor the spec lacks": (header(lambda h: h["counterexample"].update(
+        property="never stands still")), "it refutes 'never stands still', which is not a "
+        "property of 'announce_early'"),
 }
 
 
