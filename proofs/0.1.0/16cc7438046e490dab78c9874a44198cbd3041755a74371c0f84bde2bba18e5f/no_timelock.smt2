@@ -1,9 +1,0 @@
-; announce_after: every chain of instantaneous tasks is finite (the lowering terminated on every alternative) and no phase ends on the tick it starts
-; expected answer: unsat
-; benchmark generated from python API
-(set-info :status unknown)
-(declare-fun a0_1_goto_point__2_0__0_0__ () Int)
-(assert
- (let (($x11 (and (>= a0_1_goto_point__2_0__0_0__ (+ 0 1)) (>= 0 a0_1_goto_point__2_0__0_0__))))
-(or $x11)))
-(check-sat)

@@ -1,0 +1,38 @@
+; conditional: no alternative reaches a wait that can never end (0 candidate wait(s) of 0 over 2 alternative(s)); a receive blocks only if every message on its topic was taken by another
+; frob-obligation-1: property 'no deadlock' (deadlock) of conditional (lyons.py:316)
+; the constraints of every alternative of the lowered task (alt_N) and the
+; negated property over their tick variables (violation): unsat means no
+; alternative has a run that breaks the property
+; expected answer: unsat
+(declare-fun a0_1_measure () Int)
+(declare-fun a0_2_spin () Int)
+(declare-fun a1_1_measure () Int)
+(declare-fun a1_2_forward () Int)
+
+; alternative 0 of 2 (it depends on data the checker does not track)
+;   #1 measure (line 171, branch p1.body): [0, a0_1_measure), window 5..5
+;   #2 spin (line 158, branch p1.body): [a0_1_measure, a0_2_spin), window 20..20, claims base.steer+base.throttle
+;   the task ends at tick a0_2_spin
+;   none of its phases waits for an event or a message
+(define-fun alt_0 () Bool
+ (and (>= a0_1_measure (+ 0 5))
+     (<= a0_1_measure (+ 0 5))
+     (>= a0_2_spin (+ a0_1_measure 20))
+     (<= a0_2_spin (+ a0_1_measure 20))))
+
+; alternative 1 of 2 (it depends on data the checker does not track)
+;   #1 measure (line 171, branch p1.body): [0, a1_1_measure), window 5..5
+;   #2 forward (line 152, branch p1.body): [a1_1_measure, a1_2_forward), window 30..30, claims base.steer+base.throttle
+;   the task ends at tick a1_2_forward
+;   none of its phases waits for an event or a message
+(define-fun alt_1 () Bool
+ (and (>= a1_1_measure (+ 0 5))
+     (<= a1_1_measure (+ 0 5))
+     (>= a1_2_forward (+ a1_1_measure 30))
+     (<= a1_2_forward (+ a1_1_measure 30))))
+
+; the negated property: an alternative together with one of its cases
+(define-fun violation () Bool
+ (or (and alt_0 false) (and alt_1 false)))
+(assert violation)
+(check-sat)

@@ -1,0 +1,18 @@
+; goalkeeper: no two phases in different parallel branches that drive one actuator are active on a common tick (0 candidate pair(s) in different branches of 0 sharing an actuator, over 1 alternative(s))
+; frob-obligation-1: property 'no effector conflict' (conflict) of goalkeeper (goalkeeper.py:183)
+; the constraints of every alternative of the lowered task (alt_N) and the
+; negated property over their tick variables (violation): unsat means no
+; alternative has a run that breaks the property
+; expected answer: unsat
+
+; alternative 0 of 1
+;   #1 stay_near|kick_it|block_it (line 183, branch p1.body): [0, never ends), window 1.., claims base.steer+base.throttle
+;   no two of its phases claim one actuator
+(define-fun alt_0 () Bool
+ true)
+
+; the negated property: an alternative together with one of its cases
+(define-fun violation () Bool
+ (and alt_0 false))
+(assert violation)
+(check-sat)

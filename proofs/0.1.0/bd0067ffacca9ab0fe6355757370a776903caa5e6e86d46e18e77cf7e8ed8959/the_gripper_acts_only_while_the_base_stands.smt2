@@ -1,0 +1,671 @@
+; move_object: on no tick of any run is 'never the gripper acts only while the base stands' broken (taking whether gripper is written, whether heading is written, whether speed is written as any value)
+; frob-obligation-1: property 'the gripper acts only while the base stands' (never) of move_object (rap_move_object.py:168)
+; the constraints of every alternative of the lowered task (alt_N) and the
+; negated property over their tick variables (violation): unsat means no
+; alternative has a run that breaks the property
+; expected answer: unsat
+(declare-fun a0_1_start_pickup () Int)
+(declare-fun a0_2_finish_pickup () Int)
+(declare-fun a0_3_goto_point () Int)
+(declare-fun a0_4_start_drop_off () Int)
+(declare-fun a0_5_finish_drop_off () Int)
+(declare-fun a0_6_term_monitor_hand () Int)
+(declare-fun a0_7_nospawn_monitor_hand () Int)
+(declare-fun a0_8_wait () Int)
+(declare-fun a0_9_stop () Int)
+(declare-fun a1_10_stop () Int)
+(declare-fun a1_11_stop () Int)
+(declare-fun a1_12_finish_drop_off () Int)
+(declare-fun a1_13_stop () Int)
+(declare-fun a1_14_term_monitor_hand () Int)
+(declare-fun a1_15_nospawn_monitor_hand () Int)
+(declare-fun a1_16_wait () Int)
+(declare-fun a1_17_stop () Int)
+(declare-fun a1_1_raise () Int)
+(declare-fun a1_2_start_pickup () Int)
+(declare-fun a1_3_stop () Int)
+(declare-fun a1_4_stop () Int)
+(declare-fun a1_5_finish_pickup () Int)
+(declare-fun a1_6_stop () Int)
+(declare-fun a1_7_goto_point () Int)
+(declare-fun a1_8_stop () Int)
+(declare-fun a1_9_start_drop_off () Int)
+(declare-fun a2_1_start_pickup () Int)
+(declare-fun a2_2_finish_pickup () Int)
+(declare-fun a2_3_goto_point () Int)
+(declare-fun a2_4_start_drop_off () Int)
+(declare-fun a2_5_finish_drop_off () Int)
+(declare-fun a2_6_term_monitor_hand () Int)
+(declare-fun a2_7_nospawn_monitor_hand () Int)
+(declare-fun a2_8_wait () Int)
+(declare-fun a2_9_stop () Int)
+(declare-fun a3_10_stop () Int)
+(declare-fun a3_11_stop () Int)
+(declare-fun a3_12_finish_drop_off () Int)
+(declare-fun a3_13_stop () Int)
+(declare-fun a3_14_term_monitor_hand () Int)
+(declare-fun a3_15_nospawn_monitor_hand () Int)
+(declare-fun a3_16_wait () Int)
+(declare-fun a3_17_stop () Int)
+(declare-fun a3_1_raise () Int)
+(declare-fun a3_2_start_pickup () Int)
+(declare-fun a3_3_stop () Int)
+(declare-fun a3_4_stop () Int)
+(declare-fun a3_5_finish_pickup () Int)
+(declare-fun a3_6_stop () Int)
+(declare-fun a3_7_goto_point () Int)
+(declare-fun a3_8_stop () Int)
+(declare-fun a3_9_start_drop_off () Int)
+(declare-fun a4_1_start_pickup () Int)
+(declare-fun a4_2_finish_pickup () Int)
+(declare-fun a4_3_goto_point__2_0__0_5__ () Int)
+(declare-fun a4_4_start_drop_off () Int)
+(declare-fun a4_5_finish_drop_off () Int)
+(declare-fun a4_6_term_monitor_hand () Int)
+(declare-fun a4_7_nospawn_monitor_hand () Int)
+(declare-fun a4_8_wait () Int)
+(declare-fun a4_9_stop () Int)
+(declare-fun a5_10_stop () Int)
+(declare-fun a5_11_stop () Int)
+(declare-fun a5_12_finish_drop_off () Int)
+(declare-fun a5_13_stop () Int)
+(declare-fun a5_14_term_monitor_hand () Int)
+(declare-fun a5_15_nospawn_monitor_hand () Int)
+(declare-fun a5_16_wait () Int)
+(declare-fun a5_17_stop () Int)
+(declare-fun a5_1_raise () Int)
+(declare-fun a5_2_start_pickup () Int)
+(declare-fun a5_3_stop () Int)
+(declare-fun a5_4_stop () Int)
+(declare-fun a5_5_finish_pickup () Int)
+(declare-fun a5_6_stop () Int)
+(declare-fun a5_7_goto_point__2_0__0_5__ () Int)
+(declare-fun a5_8_stop () Int)
+(declare-fun a5_9_start_drop_off () Int)
+(declare-fun a6_1_start_pickup () Int)
+(declare-fun a6_2_finish_pickup () Int)
+(declare-fun a6_3_goto_point__2_0__0_5__ () Int)
+(declare-fun a6_4_start_drop_off () Int)
+(declare-fun a6_5_finish_drop_off () Int)
+(declare-fun a6_6_term_monitor_hand () Int)
+(declare-fun a6_7_nospawn_monitor_hand () Int)
+(declare-fun a6_8_wait () Int)
+(declare-fun a6_9_stop () Int)
+(declare-fun a7_10_stop () Int)
+(declare-fun a7_11_stop () Int)
+(declare-fun a7_12_finish_drop_off () Int)
+(declare-fun a7_13_stop () Int)
+(declare-fun a7_14_term_monitor_hand () Int)
+(declare-fun a7_15_nospawn_monitor_hand () Int)
+(declare-fun a7_16_wait () Int)
+(declare-fun a7_17_stop () Int)
+(declare-fun a7_1_raise () Int)
+(declare-fun a7_2_start_pickup () Int)
+(declare-fun a7_3_stop () Int)
+(declare-fun a7_4_stop () Int)
+(declare-fun a7_5_finish_pickup () Int)
+(declare-fun a7_6_stop () Int)
+(declare-fun a7_7_goto_point__2_0__0_5__ () Int)
+(declare-fun a7_8_stop () Int)
+(declare-fun a7_9_start_drop_off () Int)
+(declare-fun at!0 () Int)
+(declare-fun at!1 () Int)
+(declare-fun at!2 () Int)
+(declare-fun at!3 () Int)
+(declare-fun at!4 () Int)
+(declare-fun at!5 () Int)
+(declare-fun at!6 () Int)
+(declare-fun at!7 () Int)
+(declare-fun p0!free1 () Bool)
+(declare-fun p0!free2 () Bool)
+(declare-fun p0!free3 () Bool)
+(declare-fun p1!free1 () Bool)
+(declare-fun p1!free2 () Bool)
+(declare-fun p1!free3 () Bool)
+(declare-fun p2!free1 () Bool)
+(declare-fun p2!free2 () Bool)
+(declare-fun p2!free3 () Bool)
+(declare-fun p3!free1 () Bool)
+(declare-fun p3!free2 () Bool)
+(declare-fun p3!free3 () Bool)
+(declare-fun p4!free1 () Bool)
+(declare-fun p4!free2 () Bool)
+(declare-fun p4!free3 () Bool)
+(declare-fun p5!free1 () Bool)
+(declare-fun p5!free2 () Bool)
+(declare-fun p5!free3 () Bool)
+(declare-fun p6!free1 () Bool)
+(declare-fun p6!free2 () Bool)
+(declare-fun p6!free3 () Bool)
+(declare-fun p7!free1 () Bool)
+(declare-fun p7!free2 () Bool)
+(declare-fun p7!free3 () Bool)
+
+; alternative 0 of 8 (it depends on data the checker does not track)
+;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a0_1_start_pickup), window 50..50
+;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a0_1_start_pickup, claims gripper
+;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a0_1_start_pickup, a0_2_finish_pickup), window 50..50
+;   #4 goto_point (line 145, branch p1.body > p2.body): [a0_2_finish_pickup, a0_3_goto_point), window 1.., claims base.steer+base.throttle
+;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a0_3_goto_point, a0_4_start_drop_off), window 50..50
+;   #6 gripper := 'release' (line 116, branch p1.body > p2.body): an instant at a0_4_start_drop_off, claims gripper
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a0_4_start_drop_off, a0_5_finish_drop_off), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a0_1_start_pickup, a0_8_wait) (active until a0_9_stop), window 1..
+;   the task ends at tick a0_5_finish_drop_off
+(define-fun alt_0 () Bool
+ (and (>= a0_1_start_pickup (+ 0 50))
+     (<= a0_1_start_pickup (+ 0 50))
+     (>= a0_2_finish_pickup (+ a0_1_start_pickup 50))
+     (<= a0_2_finish_pickup (+ a0_1_start_pickup 50))
+     (>= a0_3_goto_point (+ a0_2_finish_pickup 1))
+     (>= a0_4_start_drop_off (+ a0_3_goto_point 50))
+     (<= a0_4_start_drop_off (+ a0_3_goto_point 50))
+     (>= a0_5_finish_drop_off (+ a0_4_start_drop_off 50))
+     (<= a0_5_finish_drop_off (+ a0_4_start_drop_off 50))
+     (or (= 1000000000 a0_6_term_monitor_hand))
+     (>= 1000000000 a0_6_term_monitor_hand)
+     (= a0_7_nospawn_monitor_hand (ite true 1000000000 a0_1_start_pickup))
+     (>= a0_8_wait (+ a0_1_start_pickup 1))
+     (<= a0_9_stop a0_8_wait)
+     (<= a0_9_stop a0_5_finish_drop_off)
+     (<= a0_9_stop a0_6_term_monitor_hand)
+     (<= a0_9_stop a0_7_nospawn_monitor_hand)
+     (or (= a0_9_stop a0_8_wait)
+         (= a0_9_stop a0_5_finish_drop_off)
+         (= a0_9_stop a0_6_term_monitor_hand)
+         (= a0_9_stop a0_7_nospawn_monitor_hand))
+     (or (not true)
+         (>= a0_8_wait a0_5_finish_drop_off)
+         (>= a0_8_wait a0_6_term_monitor_hand)
+         (>= a0_8_wait a0_5_finish_drop_off))))
+
+; alternative 1 of 8 (it depends on data the checker does not track)
+;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a1_2_start_pickup) (active until a1_3_stop), window 50..50
+;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a1_2_start_pickup, claims gripper
+;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a1_2_start_pickup, a1_5_finish_pickup) (active until a1_6_stop), window 50..50
+;   #4 goto_point (line 145, branch p1.body > p2.body): [a1_5_finish_pickup, a1_7_goto_point) (active until a1_8_stop), window 1.., claims base.steer+base.throttle
+;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a1_7_goto_point, a1_9_start_drop_off) (active until a1_10_stop), window 50..50
+;   #6 gripper := 'release' (line 116, branch p1.body > p2.body): an instant at a1_9_start_drop_off, claims gripper
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a1_9_start_drop_off, a1_12_finish_drop_off) (active until a1_13_stop), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a1_2_start_pickup, a1_16_wait) (active until a1_17_stop), window 1..
+;   the task ends at tick a1_1_raise
+(define-fun alt_1 () Bool
+ (let ((a!1 (= a1_15_nospawn_monitor_hand
+              (ite (and (< a1_2_start_pickup a1_1_raise))
+                   1000000000
+                   a1_2_start_pickup))))
+  (and (>= a1_2_start_pickup (+ 0 50))
+       (<= a1_2_start_pickup (+ 0 50))
+       (<= a1_3_stop a1_2_start_pickup)
+       (<= a1_3_stop a1_1_raise)
+       (or (= a1_3_stop a1_2_start_pickup) (= a1_3_stop a1_1_raise))
+       (<= a1_4_stop (+ a1_2_start_pickup 1))
+       (<= a1_4_stop a1_1_raise)
+       (or (= a1_4_stop (+ a1_2_start_pickup 1)) (= a1_4_stop a1_1_raise))
+       (>= a1_5_finish_pickup (+ a1_2_start_pickup 50))
+       (<= a1_5_finish_pickup (+ a1_2_start_pickup 50))
+       (<= a1_6_stop a1_5_finish_pickup)
+       (<= a1_6_stop a1_1_raise)
+       (or (= a1_6_stop a1_5_finish_pickup) (= a1_6_stop a1_1_raise))
+       (>= a1_7_goto_point (+ a1_5_finish_pickup 1))
+       (<= a1_8_stop a1_7_goto_point)
+       (<= a1_8_stop a1_1_raise)
+       (or (= a1_8_stop a1_7_goto_point) (= a1_8_stop a1_1_raise))
+       (>= a1_9_start_drop_off (+ a1_7_goto_point 50))
+       (<= a1_9_start_drop_off (+ a1_7_goto_point 50))
+       (<= a1_10_stop a1_9_start_drop_off)
+       (<= a1_10_stop a1_1_raise)
+       (or (= a1_10_stop a1_9_start_drop_off) (= a1_10_stop a1_1_raise))
+       (<= a1_11_stop (+ a1_9_start_drop_off 1))
+       (<= a1_11_stop a1_1_raise)
+       (or (= a1_11_stop (+ a1_9_start_drop_off 1)) (= a1_11_stop a1_1_raise))
+       (>= a1_12_finish_drop_off (+ a1_9_start_drop_off 50))
+       (<= a1_12_finish_drop_off (+ a1_9_start_drop_off 50))
+       (<= a1_13_stop a1_12_finish_drop_off)
+       (<= a1_13_stop a1_1_raise)
+       (or (= a1_13_stop a1_12_finish_drop_off) (= a1_13_stop a1_1_raise))
+       (> a1_12_finish_drop_off a1_1_raise)
+       (or (= 1000000000 a1_14_term_monitor_hand))
+       (>= 1000000000 a1_14_term_monitor_hand)
+       a!1
+       (>= a1_16_wait (+ a1_2_start_pickup 1))
+       (<= a1_17_stop a1_16_wait)
+       (<= a1_17_stop a1_14_term_monitor_hand)
+       (<= a1_17_stop a1_15_nospawn_monitor_hand)
+       (or (= a1_17_stop a1_16_wait)
+           (= a1_17_stop a1_14_term_monitor_hand)
+           (= a1_17_stop a1_15_nospawn_monitor_hand))
+       (and (< a1_2_start_pickup a1_1_raise))
+       (= a1_16_wait a1_1_raise)
+       (< a1_16_wait a1_14_term_monitor_hand))))
+
+; alternative 2 of 8 (it depends on data the checker does not track)
+;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a2_1_start_pickup), window 50..50
+;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a2_1_start_pickup, claims gripper
+;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a2_1_start_pickup, a2_2_finish_pickup), window 50..50
+;   #4 goto_point (line 145, branch p1.body > p2.body): [a2_2_finish_pickup, a2_3_goto_point), window 1.., claims base.steer+base.throttle
+;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a2_3_goto_point, a2_4_start_drop_off), window 50..50
+;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a2_4_start_drop_off, claims gripper
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a2_4_start_drop_off, a2_5_finish_drop_off), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a2_1_start_pickup, a2_8_wait) (active until a2_9_stop), window 1..
+;   the task ends at tick a2_5_finish_drop_off
+(define-fun alt_2 () Bool
+ (and (>= a2_1_start_pickup (+ 0 50))
+     (<= a2_1_start_pickup (+ 0 50))
+     (>= a2_2_finish_pickup (+ a2_1_start_pickup 50))
+     (<= a2_2_finish_pickup (+ a2_1_start_pickup 50))
+     (>= a2_3_goto_point (+ a2_2_finish_pickup 1))
+     (>= a2_4_start_drop_off (+ a2_3_goto_point 50))
+     (<= a2_4_start_drop_off (+ a2_3_goto_point 50))
+     (>= a2_5_finish_drop_off (+ a2_4_start_drop_off 50))
+     (<= a2_5_finish_drop_off (+ a2_4_start_drop_off 50))
+     (or (= 1000000000 a2_6_term_monitor_hand))
+     (>= 1000000000 a2_6_term_monitor_hand)
+     (= a2_7_nospawn_monitor_hand (ite true 1000000000 a2_1_start_pickup))
+     (>= a2_8_wait (+ a2_1_start_pickup 1))
+     (<= a2_9_stop a2_8_wait)
+     (<= a2_9_stop a2_5_finish_drop_off)
+     (<= a2_9_stop a2_6_term_monitor_hand)
+     (<= a2_9_stop a2_7_nospawn_monitor_hand)
+     (or (= a2_9_stop a2_8_wait)
+         (= a2_9_stop a2_5_finish_drop_off)
+         (= a2_9_stop a2_6_term_monitor_hand)
+         (= a2_9_stop a2_7_nospawn_monitor_hand))
+     (or (not true)
+         (>= a2_8_wait a2_5_finish_drop_off)
+         (>= a2_8_wait a2_6_term_monitor_hand)
+         (>= a2_8_wait a2_5_finish_drop_off))))
+
+; alternative 3 of 8 (it depends on data the checker does not track)
+;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a3_2_start_pickup) (active until a3_3_stop), window 50..50
+;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a3_2_start_pickup, claims gripper
+;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a3_2_start_pickup, a3_5_finish_pickup) (active until a3_6_stop), window 50..50
+;   #4 goto_point (line 145, branch p1.body > p2.body): [a3_5_finish_pickup, a3_7_goto_point) (active until a3_8_stop), window 1.., claims base.steer+base.throttle
+;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a3_7_goto_point, a3_9_start_drop_off) (active until a3_10_stop), window 50..50
+;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a3_9_start_drop_off, claims gripper
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a3_9_start_drop_off, a3_12_finish_drop_off) (active until a3_13_stop), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a3_2_start_pickup, a3_16_wait) (active until a3_17_stop), window 1..
+;   the task ends at tick a3_1_raise
+(define-fun alt_3 () Bool
+ (let ((a!1 (= a3_15_nospawn_monitor_hand
+              (ite (and (< a3_2_start_pickup a3_1_raise))
+                   1000000000
+                   a3_2_start_pickup))))
+  (and (>= a3_2_start_pickup (+ 0 50))
+       (<= a3_2_start_pickup (+ 0 50))
+       (<= a3_3_stop a3_2_start_pickup)
+       (<= a3_3_stop a3_1_raise)
+       (or (= a3_3_stop a3_2_start_pickup) (= a3_3_stop a3_1_raise))
+       (<= a3_4_stop (+ a3_2_start_pickup 1))
+       (<= a3_4_stop a3_1_raise)
+       (or (= a3_4_stop (+ a3_2_start_pickup 1)) (= a3_4_stop a3_1_raise))
+       (>= a3_5_finish_pickup (+ a3_2_start_pickup 50))
+       (<= a3_5_finish_pickup (+ a3_2_start_pickup 50))
+       (<= a3_6_stop a3_5_finish_pickup)
+       (<= a3_6_stop a3_1_raise)
+       (or (= a3_6_stop a3_5_finish_pickup) (= a3_6_stop a3_1_raise))
+       (>= a3_7_goto_point (+ a3_5_finish_pickup 1))
+       (<= a3_8_stop a3_7_goto_point)
+       (<= a3_8_stop a3_1_raise)
+       (or (= a3_8_stop a3_7_goto_point) (= a3_8_stop a3_1_raise))
+       (>= a3_9_start_drop_off (+ a3_7_goto_point 50))
+       (<= a3_9_start_drop_off (+ a3_7_goto_point 50))
+       (<= a3_10_stop a3_9_start_drop_off)
+       (<= a3_10_stop a3_1_raise)
+       (or (= a3_10_stop a3_9_start_drop_off) (= a3_10_stop a3_1_raise))
+       (<= a3_11_stop (+ a3_9_start_drop_off 1))
+       (<= a3_11_stop a3_1_raise)
+       (or (= a3_11_stop (+ a3_9_start_drop_off 1)) (= a3_11_stop a3_1_raise))
+       (>= a3_12_finish_drop_off (+ a3_9_start_drop_off 50))
+       (<= a3_12_finish_drop_off (+ a3_9_start_drop_off 50))
+       (<= a3_13_stop a3_12_finish_drop_off)
+       (<= a3_13_stop a3_1_raise)
+       (or (= a3_13_stop a3_12_finish_drop_off) (= a3_13_stop a3_1_raise))
+       (> a3_12_finish_drop_off a3_1_raise)
+       (or (= 1000000000 a3_14_term_monitor_hand))
+       (>= 1000000000 a3_14_term_monitor_hand)
+       a!1
+       (>= a3_16_wait (+ a3_2_start_pickup 1))
+       (<= a3_17_stop a3_16_wait)
+       (<= a3_17_stop a3_14_term_monitor_hand)
+       (<= a3_17_stop a3_15_nospawn_monitor_hand)
+       (or (= a3_17_stop a3_16_wait)
+           (= a3_17_stop a3_14_term_monitor_hand)
+           (= a3_17_stop a3_15_nospawn_monitor_hand))
+       (and (< a3_2_start_pickup a3_1_raise))
+       (= a3_16_wait a3_1_raise)
+       (< a3_16_wait a3_14_term_monitor_hand))))
+
+; alternative 4 of 8 (it depends on data the checker does not track)
+;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a4_1_start_pickup), window 50..50
+;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a4_1_start_pickup, claims gripper
+;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a4_1_start_pickup, a4_2_finish_pickup), window 50..50
+;   #4 goto_point((2.0, 0.5)) (line 145, branch p1.body > p2.body): [a4_2_finish_pickup, a4_3_goto_point__2_0__0_5__), window 1.., claims base.steer+base.throttle
+;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a4_3_goto_point__2_0__0_5__, a4_4_start_drop_off), window 50..50
+;   #6 gripper := 'release' (line 116, branch p1.body > p2.body): an instant at a4_4_start_drop_off, claims gripper
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a4_4_start_drop_off, a4_5_finish_drop_off), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a4_1_start_pickup, a4_8_wait) (active until a4_9_stop), window 1..
+;   the task ends at tick a4_5_finish_drop_off
+(define-fun alt_4 () Bool
+ (and (>= a4_1_start_pickup (+ 0 50))
+     (<= a4_1_start_pickup (+ 0 50))
+     (>= a4_2_finish_pickup (+ a4_1_start_pickup 50))
+     (<= a4_2_finish_pickup (+ a4_1_start_pickup 50))
+     (>= a4_3_goto_point__2_0__0_5__ (+ a4_2_finish_pickup 1))
+     (>= a4_4_start_drop_off (+ a4_3_goto_point__2_0__0_5__ 50))
+     (<= a4_4_start_drop_off (+ a4_3_goto_point__2_0__0_5__ 50))
+     (>= a4_5_finish_drop_off (+ a4_4_start_drop_off 50))
+     (<= a4_5_finish_drop_off (+ a4_4_start_drop_off 50))
+     (or (= 1000000000 a4_6_term_monitor_hand))
+     (>= 1000000000 a4_6_term_monitor_hand)
+     (= a4_7_nospawn_monitor_hand (ite true 1000000000 a4_1_start_pickup))
+     (>= a4_8_wait (+ a4_1_start_pickup 1))
+     (<= a4_9_stop a4_8_wait)
+     (<= a4_9_stop a4_5_finish_drop_off)
+     (<= a4_9_stop a4_6_term_monitor_hand)
+     (<= a4_9_stop a4_7_nospawn_monitor_hand)
+     (or (= a4_9_stop a4_8_wait)
+         (= a4_9_stop a4_5_finish_drop_off)
+         (= a4_9_stop a4_6_term_monitor_hand)
+         (= a4_9_stop a4_7_nospawn_monitor_hand))
+     (or (not true)
+         (>= a4_8_wait a4_5_finish_drop_off)
+         (>= a4_8_wait a4_6_term_monitor_hand)
+         (>= a4_8_wait a4_5_finish_drop_off))))
+
+; alternative 5 of 8 (it depends on data the checker does not track)
+;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a5_2_start_pickup) (active until a5_3_stop), window 50..50
+;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a5_2_start_pickup, claims gripper
+;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a5_2_start_pickup, a5_5_finish_pickup) (active until a5_6_stop), window 50..50
+;   #4 goto_point((2.0, 0.5)) (line 145, branch p1.body > p2.body): [a5_5_finish_pickup, a5_7_goto_point__2_0__0_5__) (active until a5_8_stop), window 1.., claims base.steer+base.throttle
+;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a5_7_goto_point__2_0__0_5__, a5_9_start_drop_off) (active until a5_10_stop), window 50..50
+;   #6 gripper := 'release' (line 116, branch p1.body > p2.body): an instant at a5_9_start_drop_off, claims gripper
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a5_9_start_drop_off, a5_12_finish_drop_off) (active until a5_13_stop), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a5_2_start_pickup, a5_16_wait) (active until a5_17_stop), window 1..
+;   the task ends at tick a5_1_raise
+(define-fun alt_5 () Bool
+ (let ((a!1 (= a5_15_nospawn_monitor_hand
+              (ite (and (< a5_2_start_pickup a5_1_raise))
+                   1000000000
+                   a5_2_start_pickup))))
+  (and (>= a5_2_start_pickup (+ 0 50))
+       (<= a5_2_start_pickup (+ 0 50))
+       (<= a5_3_stop a5_2_start_pickup)
+       (<= a5_3_stop a5_1_raise)
+       (or (= a5_3_stop a5_2_start_pickup) (= a5_3_stop a5_1_raise))
+       (<= a5_4_stop (+ a5_2_start_pickup 1))
+       (<= a5_4_stop a5_1_raise)
+       (or (= a5_4_stop (+ a5_2_start_pickup 1)) (= a5_4_stop a5_1_raise))
+       (>= a5_5_finish_pickup (+ a5_2_start_pickup 50))
+       (<= a5_5_finish_pickup (+ a5_2_start_pickup 50))
+       (<= a5_6_stop a5_5_finish_pickup)
+       (<= a5_6_stop a5_1_raise)
+       (or (= a5_6_stop a5_5_finish_pickup) (= a5_6_stop a5_1_raise))
+       (>= a5_7_goto_point__2_0__0_5__ (+ a5_5_finish_pickup 1))
+       (<= a5_8_stop a5_7_goto_point__2_0__0_5__)
+       (<= a5_8_stop a5_1_raise)
+       (or (= a5_8_stop a5_7_goto_point__2_0__0_5__) (= a5_8_stop a5_1_raise))
+       (>= a5_9_start_drop_off (+ a5_7_goto_point__2_0__0_5__ 50))
+       (<= a5_9_start_drop_off (+ a5_7_goto_point__2_0__0_5__ 50))
+       (<= a5_10_stop a5_9_start_drop_off)
+       (<= a5_10_stop a5_1_raise)
+       (or (= a5_10_stop a5_9_start_drop_off) (= a5_10_stop a5_1_raise))
+       (<= a5_11_stop (+ a5_9_start_drop_off 1))
+       (<= a5_11_stop a5_1_raise)
+       (or (= a5_11_stop (+ a5_9_start_drop_off 1)) (= a5_11_stop a5_1_raise))
+       (>= a5_12_finish_drop_off (+ a5_9_start_drop_off 50))
+       (<= a5_12_finish_drop_off (+ a5_9_start_drop_off 50))
+       (<= a5_13_stop a5_12_finish_drop_off)
+       (<= a5_13_stop a5_1_raise)
+       (or (= a5_13_stop a5_12_finish_drop_off) (= a5_13_stop a5_1_raise))
+       (> a5_12_finish_drop_off a5_1_raise)
+       (or (= 1000000000 a5_14_term_monitor_hand))
+       (>= 1000000000 a5_14_term_monitor_hand)
+       a!1
+       (>= a5_16_wait (+ a5_2_start_pickup 1))
+       (<= a5_17_stop a5_16_wait)
+       (<= a5_17_stop a5_14_term_monitor_hand)
+       (<= a5_17_stop a5_15_nospawn_monitor_hand)
+       (or (= a5_17_stop a5_16_wait)
+           (= a5_17_stop a5_14_term_monitor_hand)
+           (= a5_17_stop a5_15_nospawn_monitor_hand))
+       (and (< a5_2_start_pickup a5_1_raise))
+       (= a5_16_wait a5_1_raise)
+       (< a5_16_wait a5_14_term_monitor_hand))))
+
+; alternative 6 of 8 (it depends on data the checker does not track)
+;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a6_1_start_pickup), window 50..50
+;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a6_1_start_pickup, claims gripper
+;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a6_1_start_pickup, a6_2_finish_pickup), window 50..50
+;   #4 goto_point((2.0, 0.5)) (line 145, branch p1.body > p2.body): [a6_2_finish_pickup, a6_3_goto_point__2_0__0_5__), window 1.., claims base.steer+base.throttle
+;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a6_3_goto_point__2_0__0_5__, a6_4_start_drop_off), window 50..50
+;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a6_4_start_drop_off, claims gripper
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a6_4_start_drop_off, a6_5_finish_drop_off), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a6_1_start_pickup, a6_8_wait) (active until a6_9_stop), window 1..
+;   the task ends at tick a6_5_finish_drop_off
+(define-fun alt_6 () Bool
+ (and (>= a6_1_start_pickup (+ 0 50))
+     (<= a6_1_start_pickup (+ 0 50))
+     (>= a6_2_finish_pickup (+ a6_1_start_pickup 50))
+     (<= a6_2_finish_pickup (+ a6_1_start_pickup 50))
+     (>= a6_3_goto_point__2_0__0_5__ (+ a6_2_finish_pickup 1))
+     (>= a6_4_start_drop_off (+ a6_3_goto_point__2_0__0_5__ 50))
+     (<= a6_4_start_drop_off (+ a6_3_goto_point__2_0__0_5__ 50))
+     (>= a6_5_finish_drop_off (+ a6_4_start_drop_off 50))
+     (<= a6_5_finish_drop_off (+ a6_4_start_drop_off 50))
+     (or (= 1000000000 a6_6_term_monitor_hand))
+     (>= 1000000000 a6_6_term_monitor_hand)
+     (= a6_7_nospawn_monitor_hand (ite true 1000000000 a6_1_start_pickup))
+     (>= a6_8_wait (+ a6_1_start_pickup 1))
+     (<= a6_9_stop a6_8_wait)
+     (<= a6_9_stop a6_5_finish_drop_off)
+     (<= a6_9_stop a6_6_term_monitor_hand)
+     (<= a6_9_stop a6_7_nospawn_monitor_hand)
+     (or (= a6_9_stop a6_8_wait)
+         (= a6_9_stop a6_5_finish_drop_off)
+         (= a6_9_stop a6_6_term_monitor_hand)
+         (= a6_9_stop a6_7_nospawn_monitor_hand))
+     (or (not true)
+         (>= a6_8_wait a6_5_finish_drop_off)
+         (>= a6_8_wait a6_6_term_monitor_hand)
+         (>= a6_8_wait a6_5_finish_drop_off))))
+
+; alternative 7 of 8 (it depends on data the checker does not track)
+;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a7_2_start_pickup) (active until a7_3_stop), window 50..50
+;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a7_2_start_pickup, claims gripper
+;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a7_2_start_pickup, a7_5_finish_pickup) (active until a7_6_stop), window 50..50
+;   #4 goto_point((2.0, 0.5)) (line 145, branch p1.body > p2.body): [a7_5_finish_pickup, a7_7_goto_point__2_0__0_5__) (active until a7_8_stop), window 1.., claims base.steer+base.throttle
+;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a7_7_goto_point__2_0__0_5__, a7_9_start_drop_off) (active until a7_10_stop), window 50..50
+;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a7_9_start_drop_off, claims gripper
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a7_9_start_drop_off, a7_12_finish_drop_off) (active until a7_13_stop), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a7_2_start_pickup, a7_16_wait) (active until a7_17_stop), window 1..
+;   the task ends at tick a7_1_raise
+(define-fun alt_7 () Bool
+ (let ((a!1 (= a7_15_nospawn_monitor_hand
+              (ite (and (< a7_2_start_pickup a7_1_raise))
+                   1000000000
+                   a7_2_start_pickup))))
+  (and (>= a7_2_start_pickup (+ 0 50))
+       (<= a7_2_start_pickup (+ 0 50))
+       (<= a7_3_stop a7_2_start_pickup)
+       (<= a7_3_stop a7_1_raise)
+       (or (= a7_3_stop a7_2_start_pickup) (= a7_3_stop a7_1_raise))
+       (<= a7_4_stop (+ a7_2_start_pickup 1))
+       (<= a7_4_stop a7_1_raise)
+       (or (= a7_4_stop (+ a7_2_start_pickup 1)) (= a7_4_stop a7_1_raise))
+       (>= a7_5_finish_pickup (+ a7_2_start_pickup 50))
+       (<= a7_5_finish_pickup (+ a7_2_start_pickup 50))
+       (<= a7_6_stop a7_5_finish_pickup)
+       (<= a7_6_stop a7_1_raise)
+       (or (= a7_6_stop a7_5_finish_pickup) (= a7_6_stop a7_1_raise))
+       (>= a7_7_goto_point__2_0__0_5__ (+ a7_5_finish_pickup 1))
+       (<= a7_8_stop a7_7_goto_point__2_0__0_5__)
+       (<= a7_8_stop a7_1_raise)
+       (or (= a7_8_stop a7_7_goto_point__2_0__0_5__) (= a7_8_stop a7_1_raise))
+       (>= a7_9_start_drop_off (+ a7_7_goto_point__2_0__0_5__ 50))
+       (<= a7_9_start_drop_off (+ a7_7_goto_point__2_0__0_5__ 50))
+       (<= a7_10_stop a7_9_start_drop_off)
+       (<= a7_10_stop a7_1_raise)
+       (or (= a7_10_stop a7_9_start_drop_off) (= a7_10_stop a7_1_raise))
+       (<= a7_11_stop (+ a7_9_start_drop_off 1))
+       (<= a7_11_stop a7_1_raise)
+       (or (= a7_11_stop (+ a7_9_start_drop_off 1)) (= a7_11_stop a7_1_raise))
+       (>= a7_12_finish_drop_off (+ a7_9_start_drop_off 50))
+       (<= a7_12_finish_drop_off (+ a7_9_start_drop_off 50))
+       (<= a7_13_stop a7_12_finish_drop_off)
+       (<= a7_13_stop a7_1_raise)
+       (or (= a7_13_stop a7_12_finish_drop_off) (= a7_13_stop a7_1_raise))
+       (> a7_12_finish_drop_off a7_1_raise)
+       (or (= 1000000000 a7_14_term_monitor_hand))
+       (>= 1000000000 a7_14_term_monitor_hand)
+       a!1
+       (>= a7_16_wait (+ a7_2_start_pickup 1))
+       (<= a7_17_stop a7_16_wait)
+       (<= a7_17_stop a7_14_term_monitor_hand)
+       (<= a7_17_stop a7_15_nospawn_monitor_hand)
+       (or (= a7_17_stop a7_16_wait)
+           (= a7_17_stop a7_14_term_monitor_hand)
+           (= a7_17_stop a7_15_nospawn_monitor_hand))
+       (and (< a7_2_start_pickup a7_1_raise))
+       (= a7_16_wait a7_1_raise)
+       (< a7_16_wait a7_14_term_monitor_hand))))
+
+; a tick at!0 of alternative 0, from its start to its end a0_5_finish_drop_off
+(define-fun alt_0_tick () Bool
+ (and (>= at!0 0) (<= at!0 a0_5_finish_drop_off)))
+
+;   on which the predicate is true (taking whether gripper is written, whether heading is written, whether speed is written as any value)
+(define-fun alt_0_broken () Bool
+ (let ((a!1 (or (and (<= a0_1_start_pickup at!0)
+                    (< at!0 (+ a0_1_start_pickup 1)))
+               (and (<= a0_4_start_drop_off at!0)
+                    (< at!0 (+ a0_4_start_drop_off 1)))))
+      (a!2 (and (or (and (<= a0_2_finish_pickup at!0) (< at!0 a0_3_goto_point)))
+                p0!free2))
+      (a!3 (and (or (and (<= a0_2_finish_pickup at!0) (< at!0 a0_3_goto_point)))
+                p0!free3)))
+  (and a!1 p0!free1 (or a!2 a!3))))
+
+; a tick at!1 of alternative 1, from its start to its end a1_1_raise
+(define-fun alt_1_tick () Bool
+ (and (>= at!1 0) (<= at!1 a1_1_raise)))
+
+;   on which the predicate is true (taking whether gripper is written, whether heading is written, whether speed is written as any value)
+(define-fun alt_1_broken () Bool
+ (let ((a!1 (and (or (and (<= a1_5_finish_pickup at!1) (< at!1 a1_8_stop)))
+                p1!free2))
+      (a!2 (and (or (and (<= a1_5_finish_pickup at!1) (< at!1 a1_8_stop)))
+                p1!free3)))
+  (and (or (and (<= a1_2_start_pickup at!1) (< at!1 a1_4_stop))
+           (and (<= a1_9_start_drop_off at!1) (< at!1 a1_11_stop)))
+       p1!free1
+       (or a!1 a!2))))
+
+; a tick at!2 of alternative 2, from its start to its end a2_5_finish_drop_off
+(define-fun alt_2_tick () Bool
+ (and (>= at!2 0) (<= at!2 a2_5_finish_drop_off)))
+
+;   on which the predicate is true (taking whether gripper is written, whether heading is written, whether speed is written as any value)
+(define-fun alt_2_broken () Bool
+ (let ((a!1 (or (and (<= a2_1_start_pickup at!2)
+                    (< at!2 (+ a2_1_start_pickup 1)))
+               (and (<= a2_4_start_drop_off at!2)
+                    (< at!2 (+ a2_4_start_drop_off 1)))))
+      (a!2 (and (or (and (<= a2_2_finish_pickup at!2) (< at!2 a2_3_goto_point)))
+                p2!free2))
+      (a!3 (and (or (and (<= a2_2_finish_pickup at!2) (< at!2 a2_3_goto_point)))
+                p2!free3)))
+  (and a!1 p2!free1 (or a!2 a!3))))
+
+; a tick at!3 of alternative 3, from its start to its end a3_1_raise
+(define-fun alt_3_tick () Bool
+ (and (>= at!3 0) (<= at!3 a3_1_raise)))
+
+;   on which the predicate is true (taking whether gripper is written, whether heading is written, whether speed is written as any value)
+(define-fun alt_3_broken () Bool
+ (let ((a!1 (and (or (and (<= a3_5_finish_pickup at!3) (< at!3 a3_8_stop)))
+                p3!free2))
+      (a!2 (and (or (and (<= a3_5_finish_pickup at!3) (< at!3 a3_8_stop)))
+                p3!free3)))
+  (and (or (and (<= a3_2_start_pickup at!3) (< at!3 a3_4_stop))
+           (and (<= a3_9_start_drop_off at!3) (< at!3 a3_11_stop)))
+       p3!free1
+       (or a!1 a!2))))
+
+; a tick at!4 of alternative 4, from its start to its end a4_5_finish_drop_off
+(define-fun alt_4_tick () Bool
+ (and (>= at!4 0) (<= at!4 a4_5_finish_drop_off)))
+
+;   on which the predicate is true (taking whether gripper is written, whether heading is written, whether speed is written as any value)
+(define-fun alt_4_broken () Bool
+ (let ((a!1 (or (and (<= a4_1_start_pickup at!4)
+                    (< at!4 (+ a4_1_start_pickup 1)))
+               (and (<= a4_4_start_drop_off at!4)
+                    (< at!4 (+ a4_4_start_drop_off 1)))))
+      (a!2 (and (or (and (<= a4_2_finish_pickup at!4)
+                         (< at!4 a4_3_goto_point__2_0__0_5__)))
+                p4!free2))
+      (a!3 (and (or (and (<= a4_2_finish_pickup at!4)
+                         (< at!4 a4_3_goto_point__2_0__0_5__)))
+                p4!free3)))
+  (and a!1 p4!free1 (or a!2 a!3))))
+
+; a tick at!5 of alternative 5, from its start to its end a5_1_raise
+(define-fun alt_5_tick () Bool
+ (and (>= at!5 0) (<= at!5 a5_1_raise)))
+
+;   on which the predicate is true (taking whether gripper is written, whether heading is written, whether speed is written as any value)
+(define-fun alt_5_broken () Bool
+ (let ((a!1 (and (or (and (<= a5_5_finish_pickup at!5) (< at!5 a5_8_stop)))
+                p5!free2))
+      (a!2 (and (or (and (<= a5_5_finish_pickup at!5) (< at!5 a5_8_stop)))
+                p5!free3)))
+  (and (or (and (<= a5_2_start_pickup at!5) (< at!5 a5_4_stop))
+           (and (<= a5_9_start_drop_off at!5) (< at!5 a5_11_stop)))
+       p5!free1
+       (or a!1 a!2))))
+
+; a tick at!6 of alternative 6, from its start to its end a6_5_finish_drop_off
+(define-fun alt_6_tick () Bool
+ (and (>= at!6 0) (<= at!6 a6_5_finish_drop_off)))
+
+;   on which the predicate is true (taking whether gripper is written, whether heading is written, whether speed is written as any value)
+(define-fun alt_6_broken () Bool
+ (let ((a!1 (or (and (<= a6_1_start_pickup at!6)
+                    (< at!6 (+ a6_1_start_pickup 1)))
+               (and (<= a6_4_start_drop_off at!6)
+                    (< at!6 (+ a6_4_start_drop_off 1)))))
+      (a!2 (and (or (and (<= a6_2_finish_pickup at!6)
+                         (< at!6 a6_3_goto_point__2_0__0_5__)))
+                p6!free2))
+      (a!3 (and (or (and (<= a6_2_finish_pickup at!6)
+                         (< at!6 a6_3_goto_point__2_0__0_5__)))
+                p6!free3)))
+  (and a!1 p6!free1 (or a!2 a!3))))
+
+; a tick at!7 of alternative 7, from its start to its end a7_1_raise
+(define-fun alt_7_tick () Bool
+ (and (>= at!7 0) (<= at!7 a7_1_raise)))
+
+;   on which the predicate is true (taking whether gripper is written, whether heading is written, whether speed is written as any value)
+(define-fun alt_7_broken () Bool
+ (let ((a!1 (and (or (and (<= a7_5_finish_pickup at!7) (< at!7 a7_8_stop)))
+                p7!free2))
+      (a!2 (and (or (and (<= a7_5_finish_pickup at!7) (< at!7 a7_8_stop)))
+                p7!free3)))
+  (and (or (and (<= a7_2_start_pickup at!7) (< at!7 a7_4_stop))
+           (and (<= a7_9_start_drop_off at!7) (< at!7 a7_11_stop)))
+       p7!free1
+       (or a!1 a!2))))
+
+; the negated property: an alternative together with one of its cases
+(define-fun violation () Bool
+ (or (and alt_0 alt_0_tick alt_0_broken)
+    (and alt_1 alt_1_tick alt_1_broken)
+    (and alt_2 alt_2_tick alt_2_broken)
+    (and alt_3 alt_3_tick alt_3_broken)
+    (and alt_4 alt_4_tick alt_4_broken)
+    (and alt_5 alt_5_tick alt_5_broken)
+    (and alt_6 alt_6_tick alt_6_broken)
+    (and alt_7 alt_7_tick alt_7_broken)))
+(assert violation)
+(check-sat)
