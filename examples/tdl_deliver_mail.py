@@ -197,5 +197,5 @@ EXPECTED = {
     ("center_on_door", "deadline 30s"): "PROVEN",
     ("mail_round", "no effector conflict"): "PROVEN",
     ("mail_round", "no deadlock"): "PROVEN",
-    ("mail_round", "no timelock"): "UNKNOWN",
+    ("mail_round", "no timelock"): "PROVEN",
 }
