@@ -245,6 +245,29 @@ class _Encoder:
             return e2
         raise TypeError(f"not an IR node: {n!r}")
 
+    def tie(self, at: z3.ArithRef, what: str) -> z3.ArithRef:
+        """Where a ``terminate`` at tick ``at`` cuts what it ends: on that tick, or (when the
+        ended task's command came first on that tick, which the evaluator's order within a
+        tick decides) just after it."""
+        c = self.var(what)
+        self.add(z3.Or(c == at, z3.And(at < NEVER, c == at + 1)))
+        return c
+
+    def optional(self, n: Any, s: z3.ArithRef, cuts: list[tuple[z3.ArithRef, bool]],
+                 branch: Branch, what: str) -> None:
+        """``n`` walked as a copy that may or may not run: one way of a handler or restoring
+        task among several, only some of which can happen. Its constraints hold only if it
+        runs; if it does not, none of its occurrences is active or executed."""
+        runs = z3.Bool(f"{self.var(what)}")
+        before_c, before_a = len(self.enc.constraints), len(self.enc.actives)
+        self.walk(n, s, cuts, branch)
+        added = self.enc.constraints[before_c:]
+        del self.enc.constraints[before_c:]
+        if added:
+            self.add(z3.Implies(runs, z3.And(*added)))
+        for a in self.enc.actives[before_a:]:
+            a.stop = z3.If(runs, NEVER if a.stop is None else a.stop, a.start)
+
     def executed_at(self, s: z3.ArithRef, cuts: list[tuple[z3.ArithRef, bool]]) -> z3.BoolRef:
         """Whether something that takes no time, at ``s``, happens at all under ``cuts``."""
         conds = [s < (c + 1 if left else c) for c, left in cuts]
@@ -263,8 +286,12 @@ class _Encoder:
         self.scopes.append(ctx)
         body_cuts = cuts if raised is None else [*cuts, (raised, False)]
         end = self.walk(n.body, s, body_cuts, (*branch, (pid, "body")))
-        self.scopes.pop()
-        for sp, at, happened in ctx.spawns:
+        # a task spawned inside a spawned task belongs to this scope too: the list grows while
+        # it is walked, so the scope stays open until every spawn in it is walked
+        walked = 0
+        while walked < len(ctx.spawns):
+            sp, at, happened = ctx.spawns[walked]
+            walked += 1
             inner = list(cuts)
             by_body: list[z3.ArithRef] = []
             if end is not None:
@@ -277,13 +304,16 @@ class _Encoder:
                 inner.append((end, False))
             if raised is not None and sp is not n.raised_by:
                 inner.append((raised, False))
-            stopped = self.var(f"term_{sp.name}")  # the first terminate that happens, or never
+            # the first terminate that happens once it runs, or never (one on its spawn tick
+            # may come before the spawn, and then does nothing)
+            stopped = self.var(f"term_{sp.name}")
             terms = self.terminates_of(sp.name)
             for t, ok in terms:
-                self.add(z3.Implies(ok, stopped <= t))
-            self.add(z3.Or(stopped == NEVER, *[z3.And(ok, stopped == t) for t, ok in terms]))
+                self.add(z3.Implies(z3.And(ok, t > at), stopped <= t))
+            self.add(z3.Or(stopped == NEVER,
+                           *[z3.And(ok, stopped == t, t >= at) for t, ok in terms]))
             self.add(stopped <= NEVER)
-            inner.append((stopped, False))
+            inner.append((self.tie(stopped, f"cut_{sp.name}"), False))
             not_spawned = self.var(f"nospawn_{sp.name}")  # a spawn cut off never starts it
             self.add(not_spawned == z3.If(happened, NEVER, at))
             inner.append((not_spawned, False))
@@ -295,6 +325,7 @@ class _Encoder:
             else:  # this way of it raises: here something must end it first
                 cut = [c for c, _ in inner if c is not not_spawned] + by_body
                 self.add(z3.Or(z3.Not(happened), *[e_sp >= c for c in cut]))
+        self.scopes.pop()
         if raised is not None:
             if not any(sp is n.raised_by for sp, _, _ in ctx.spawns):
                 self.add(z3.BoolVal(False))
@@ -311,7 +342,7 @@ class _Encoder:
         kill = self.var(f"killed_{n.name}") if n.killed is not None else None
         if n.killed:  # a terminate ends it: nothing of it runs from that tick on
             assert kill is not None
-            cuts = [*cuts, (kill, False)]
+            cuts = [*cuts, (self.tie(kill, f"cut_{n.name}"), False)]
         if n.name not in self.interrupted:
             e = self.walk(n.body, s, cuts, branch)
             if kill is None:
@@ -328,7 +359,7 @@ class _Encoder:
             self.add(k >= s)
             self.add(stop >= k)
             self.add(stop <= NEVER)
-            self.walk(part, k, [*cuts, (stop, False)], branch)
+            self.optional(part, k, [*cuts, (stop, False)], branch, f"again_{n.name}")
         k = self.var(f"suspended_{n.name}")
         self.add(k >= s)
         # a resume may end the suspension at any later tick, or none may come (NEVER)
@@ -379,7 +410,7 @@ class _Encoder:
             self.add(k >= s)
             self.add(stop >= k)
             self.add(stop <= NEVER)
-            self.walk(part, k, [*cuts, (stop, False)], branch)
+            self.optional(part, k, [*cuts, (stop, False)], branch, "maintain_runs")
         if not _ends_ir(n.body):
             return None
         end = self.var("maintain_end")
@@ -459,22 +490,22 @@ def _messages(en: _Encoder) -> None:
         if p.topic is not None:  # a receive
             if p.ends:
                 assert a.end is not None
-                en.add(z3.Or(*[z3.And(executed(x), x.start + 1 <= a.end)
-                               for x in senders(p.topic)]))
+                en.add(z3.Implies(executed(a), z3.Or(*[z3.And(executed(x), x.start + 1 <= a.end)
+                                                       for x in senders(p.topic)])))
             elif _blocked_for_ever(a):
                 rivals = [r for r in takers if p.topic == ANY_TOPIC or
                           r.item.topic in (p.topic, ANY_TOPIC)]
                 en.add(sent(senders(p.topic)) <= len(rivals))
         elif p.listens and p.ends and p.env is not None and p.env.startswith("message:"):
             assert a.end is not None
-            en.add(z3.Or(*[z3.And(executed(x), a.end == x.start + 1)
-                           for t in p.listens for x in senders(t)]))
+            en.add(z3.Implies(executed(a), z3.Or(*[z3.And(executed(x), a.end == x.start + 1)
+                                                   for t in p.listens for x in senders(t)])))
         elif p.listens and not p.ends:
             for t in p.listens:
                 for x in senders(t):
                     gone = [x.start < a.start] + ([x.start + 1 >= a.stop] if a.stop is not None
                                                   else [])
-                    en.add(z3.Implies(executed(x), z3.Or(*gone)))
+                    en.add(z3.Implies(z3.And(executed(a), executed(x)), z3.Or(*gone)))
 
 
 def _blocked_for_ever(a: Active) -> bool:

@@ -758,13 +758,11 @@ def _race_of(children: list[list[Alt]], ctx: LowerCtx, loc: SourceLoc) -> list[A
     out = []
     for combo in _product(children, ctx, loc):
         nodes = tuple(a.node for a in combo)
-        for w, a in enumerate(combo):
-            if ends(a.node):
-                out.append(Alt(Race(nodes, w), a.result, _merge_data(combo)))
-    if not out:  # nobody ends: the race never ends
-        for combo in _product(children, ctx, loc):
-            out.append(Alt(Seq((Race(tuple(a.node for a in combo), -1),), cut=True), None,
-                           _merge_data(combo)))
+        enders = [w for w, a in enumerate(combo) if ends(a.node)]
+        for w in enders:
+            out.append(Alt(Race(nodes, w), combo[w].result, _merge_data(combo)))
+        if not enders:  # on this way nobody ends: the race never ends
+            out.append(Alt(Seq((Race(nodes, -1),), cut=True), None, _merge_data(combo)))
     return out
 
 

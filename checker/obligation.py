@@ -272,7 +272,7 @@ def timelock(spec: Spec, encs: list[Encoding]) -> Obligation:
             f"a phase of alternative {i} ends on the tick it starts, although its window (in "
             f"alt_{i}) makes it take at least its lower bound: "
             + ", ".join(f"#{x + 1} {p.lo}.." for x, _, p, _ in phases)),
-            _or([end <= a.start for _, a, _, end in phases])))
+            _or([z3.And(end >= a.start + p.lo, end <= a.start) for _, a, p, end in phases])))
         ob.violations[i].append(z3.Bool(name))
     ob.claim = ("every chain of instantaneous tasks is finite (the lowering terminated on every "
                 "alternative) and no phase ends on the tick it starts")

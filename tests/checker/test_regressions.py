@@ -318,3 +318,69 @@ def _move_by_reading():  # type: ignore[no-untyped-def]
 def test_a_primitive_of_untracked_size_still_drives_its_effectors(tmp_path: Path) -> None:
     s = spec(both(_move_by_reading(), lift_t(W).till(after(0.5))), name="move_by_reading")
     assert verdicts(s, tmp_path)["no effector conflict"].verdict != "PROVEN"
+
+
+# -- found by the differential harness ----------------------------------------------------------
+
+@task
+def _receives_t1(n: int):  # type: ignore[no-untyped-def]
+    yield receive("t1")
+
+
+def test_a_race_that_on_some_way_never_ends_keeps_that_way(tmp_path: Path) -> None:
+    """Both receives wait for ever (nobody sends): a run the automaton must have."""
+    s = spec(receive("t2") | _receives_t1(0), name="race_never_ends")
+    assert run(s, 60)[-1].status == "running"
+    r = verdicts(s, tmp_path)
+    assert all("vacuous" not in x.reason for x in r.values())
+    assert_replays(r["no deadlock"])
+
+
+@task
+def _spawns_a_command():  # type: ignore[no-untyped-def]
+    from frob_spec import SPEED, command, spawn
+
+    yield spawn("s2", command(SPEED, 0.2))
+    yield lift_t(Controller({WHEELS: (0.2, 0.2)})).till(after(0.03))
+
+
+@task
+def _terminates_s2():  # type: ignore[no-untyped-def]
+    yield terminate("s2")
+
+
+def test_a_spawned_command_before_a_terminate_on_the_same_tick_is_issued(tmp_path: Path) -> None:
+    s = spec(both(_spawns_a_command(), _terminates_s2()), name="spawn_terminate_tie")
+    assert run(s, 5)[0].conflicts
+    assert_replays(verdicts(s, tmp_path)["no effector conflict"])
+
+
+def test_a_terminate_before_the_spawn_on_its_tick_does_nothing(tmp_path: Path) -> None:
+    from frob_spec import spawn
+
+    @task
+    def spawner():  # type: ignore[no-untyped-def]
+        yield spawn("s2", lift_t(W).till(after(0.05)))
+        yield lift_t(W2).till(after(0.5))
+
+    s = spec(both(terminate("s2"), spawner()), name="terminate_first")
+    assert any(st.conflicts for st in run(s, 20))
+    assert_replays(verdicts(s, tmp_path)["no effector conflict"])
+
+
+def test_a_spawn_inside_a_spawned_task_belongs_to_the_same_scope(tmp_path: Path) -> None:
+    from frob_spec import pure, spawn
+
+    s = spec(spawn("s1", spawn("s1", pure(0))), name="nested_spawn")
+    assert run(s, 5)[-1].status == "done"
+    assert {x.verdict for x in verdicts(s, tmp_path).values()} == {"PROVEN"}
+
+
+def test_an_impossible_way_of_a_restoring_task_leaves_the_other_runs(tmp_path: Path) -> None:
+    from frob_spec import maintain, pure, race, true_b
+
+    s = spec(maintain(true_b(), race(pure(0), pure(1)), wait(after(0.03))), name="maintain",
+             properties=[deadline(0.5, "d")])
+    assert run(s, 10)[-1].status == "done"
+    r = verdicts(s, tmp_path)
+    assert all("vacuous" not in x.reason for x in r.values())
