@@ -15,6 +15,7 @@ from __future__ import annotations
 import z3
 
 from checker.obligation import stated
+from checker.solver_limit import interrupt_after
 
 __all__ = ["recheck", "solve_unsat"]
 
@@ -40,13 +41,14 @@ def solve_unsat(text: str, timeout_s: float) -> tuple[bool, str]:
         parts = asserted[0].children() if len(asserted) == 1 and z3.is_or(asserted[0]) \
             else [z3.And(*asserted)] if asserted else [z3.BoolVal(True, ctx)]
         r = z3.unsat
-        for part in parts:
-            s.reset()
-            s.set("timeout", max(1, int(timeout_s * 1000)))
-            s.add(part)
-            r = s.check()
-            if r != z3.unsat:
-                break
+        with interrupt_after(ctx, timeout_s):
+            for part in parts:
+                s.reset()
+                s.set("timeout", max(1, int(timeout_s * 1000)))
+                s.add(part)
+                r = s.check()
+                if r != z3.unsat:
+                    break
     except z3.Z3Exception as e:
         return False, f"the solver failed on the certificate: {e}"
     if r == z3.unsat:

@@ -28,6 +28,7 @@ from checker.ir import Alt, Phase, Terminate, nodes
 from checker.lower import LowerCtx, Timelock, Unsupported, lower
 from checker.obligation import Obligation
 from checker.result import Result
+from checker.solver_limit import interrupt_after
 from checker.witness import replay, write_counterexample
 from frob_spec.atomic import write_atomically
 from frob_spec.errors import InstantaneousLoopError, SpecError
@@ -105,7 +106,8 @@ class _Checker:
         s.set("timeout", max(1, int(left * 1000)))
         s.add(formula.translate(ctx))
         try:
-            r = s.check()
+            with interrupt_after(ctx, left):
+                r = s.check()
         except z3.Z3Exception as e:
             return "unknown", None, f"solver failure: {e}"
         if r == z3.sat:
@@ -421,13 +423,15 @@ class _Checker:
         for e in encs:
             if e.end is None:
                 return None
-            o = z3.Optimize()
             if self.left() <= 0:
                 return None
+            ctx = z3.Context()
+            o = z3.Optimize(ctx=ctx)
             o.set("timeout", max(1, int(self.left() * 1000)))
-            o.add(e.formula())
-            h = o.maximize(e.end)
-            r = o.check()
+            o.add(e.formula().translate(ctx))
+            h = o.maximize(e.end.translate(ctx))
+            with interrupt_after(ctx, self.left()):
+                r = o.check()
             if r != z3.sat:
                 if r == z3.unsat:
                     continue
