@@ -11,8 +11,6 @@ checked yet"), never dropped.
 
 from __future__ import annotations
 
-import itertools
-import math
 import re
 import time
 from dataclasses import dataclass
@@ -36,14 +34,13 @@ from frob_spec.properties import (
     Always,
     AtMost,
     Deadline,
-    MinSeparation,
     Never,
-    NotBefore,
-    OccursWithin,
     Spec,
+    first_broken,
 )
 from frob_spec.source import SourceLoc
 from frob_spec.task import Task
+from frob_spec.ticks import last_tick_at_or_before
 
 __all__ = ["CheckOptions", "check_spec", "checked_properties", "automaton"]
 
@@ -249,7 +246,7 @@ class _Checker:
                     since.append(s.tick)
                     return len(since) > 50
 
-                at = max(_eval(model, a.start) + 51, int(60 / self.opts.dt))
+                at = max(_eval(model, a.start) + 51, last_tick_at_or_before(60, self.opts.dt))
                 assert isinstance(a.item, Phase)
                 return self.confirm(name, "deadlock", model, e, at, stuck, t0, a.item.loc,
                                     f"{label} (line {a.item.loc.line}) {a.item.blocked}; still "
@@ -298,7 +295,7 @@ class _Checker:
     def deadline(self, p: Deadline, encs: list[Encoding]) -> Result:
         t0 = time.perf_counter()
         self.until = t0 + self.opts.timeout
-        n = math.floor(p.seconds / self.opts.dt + 1e-9)
+        n = last_tick_at_or_before(p.seconds, self.opts.dt)
         cases = [z3.And(e.formula(), e.end > n) if e.end is not None else e.formula()
                  for e in encs]
         comment = f"{self.spec.name}: every way the task can go ends by tick {n} ({p.seconds:g} s)"
@@ -438,20 +435,10 @@ def _events(model: _Model, enc: Encoding) -> dict[str, list[int]]:
 
 def _breaks(events: dict[str, list[int]], assumptions: Any, dt: float) -> str | None:
     """The assumption a witness's event schedule breaks, if any (then it is no
-    counterexample: the proof is relative to the assumptions)."""
-    for a in assumptions:
-        ticks = events.get(a.event, [])
-        if isinstance(a, AtMost) and len(ticks) > a.times:
-            return a.describe()
-        if isinstance(a, NotBefore) and any(t * dt < a.seconds - 1e-9 for t in ticks):
-            return a.describe()
-        if isinstance(a, MinSeparation) and any((b - t) * dt < a.seconds - 1e-9
-                                                for t, b in itertools.pairwise(ticks)):
-            return a.describe()
-        if isinstance(a, OccursWithin) and not any(a.lo - 1e-9 <= t * dt <= a.hi + 1e-9
-                                                   for t in ticks):
-            return a.describe()
-    return None
+    counterexample: the proof is relative to the assumptions). The schedule is complete:
+    the model gives every occurrence the run has."""
+    broken = first_broken(assumptions, events, dt)
+    return None if broken is None else broken[0].describe()
 
 
 def _witness(model: _Model, enc: Encoding, dt: float) -> list[dict[str, Any]]:

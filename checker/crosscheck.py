@@ -29,8 +29,6 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
-import itertools
-import math
 import os
 import time
 from collections.abc import Sequence
@@ -48,13 +46,10 @@ from checker.lower import Unsupported
 from checker.result import Result
 from frob_spec.errors import FrobError
 from frob_spec.properties import (
-    AtMost,
     Deadline,
-    MinSeparation,
-    NotBefore,
-    OccursWithin,
     Spec,
 )
+from frob_spec.ticks import last_tick_at_or_before
 from frob_spec.trace import Trace
 
 __all__ = ["Cause", "Alarm", "CrossCheck", "Stay", "crosscheck", "stays", "forget"]
@@ -170,20 +165,7 @@ def _assumption_alarms(spec: Spec, events: dict[str, list[int]], dt: float,
                        last: int) -> list[Alarm]:
     out = []
     for a in spec.assumptions:
-        ts = events.get(a.event, [])
-        tick: int | None = None
-        if isinstance(a, AtMost) and len(ts) > a.times:
-            tick = ts[a.times]
-        elif isinstance(a, NotBefore):
-            early = [t for t in ts if t * dt < a.seconds - 1e-9]
-            tick = early[0] if early else None
-        elif isinstance(a, MinSeparation):
-            close = [b for t, b in itertools.pairwise(ts) if (b - t) * dt < a.seconds - 1e-9]
-            tick = close[0] if close else None
-        elif isinstance(a, OccursWithin):
-            hi = math.floor(a.hi / dt + 1e-9)
-            if last >= hi and not any(a.lo - 1e-9 <= t * dt <= a.hi + 1e-9 for t in ts):
-                tick = hi
+        tick = a.broken_at(events.get(a.event, []), dt, horizon=last)  # the trace ends there
         if tick is not None:
             out.append(Alarm("assumption", tick, None,
                              f"the world broke the assumption '{a.describe()}' at "
@@ -323,7 +305,7 @@ def _property_alarms(spec: Spec, ticks: Sequence[dict[str, Any]], dt: float,
                     hit = rec["tick"], f"{c['effector']} written by {' and '.join(c['writers'])}"
                     break
         elif r.kind == "deadline" and r.property in deadlines:
-            n = math.floor(deadlines[r.property].seconds / dt + 1e-9)
+            n = last_tick_at_or_before(deadlines[r.property].seconds, dt)
             for rec in ticks:
                 if rec["tick"] >= n + SLACK and rec["status"] == "running":
                     hit = rec["tick"], f"still running at {rec['tick'] * dt:g} s"

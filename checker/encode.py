@@ -18,7 +18,6 @@ Two phases overlap iff both are active on some common tick.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -43,6 +42,7 @@ from checker.ir import (
 )
 from checker.ir import ends as _ends_ir
 from frob_spec.properties import Assumption, NotBefore, OccursWithin
+from frob_spec.ticks import first_tick_at_or_after, last_tick_at_or_before
 
 __all__ = ["Active", "Encoding", "encode", "executed", "overlap", "parallel", "NEVER"]
 
@@ -118,8 +118,8 @@ class _Encoder:
             for a in self.assumptions.get(event, []):
                 if isinstance(a, OccursWithin):
                     o = self.var(f"occ_{event}")
-                    self.add(o >= math.ceil(a.lo / self.dt - 1e-9))
-                    self.add(o <= math.floor(a.hi / self.dt + 1e-9))
+                    self.add(o >= first_tick_at_or_after(a.lo, self.dt))
+                    self.add(o <= last_tick_at_or_before(a.hi, self.dt))
                     vs.append(o)
             self.occ[event] = vs
             self.enc.occurrences.extend((event, v) for v in vs)
@@ -343,7 +343,7 @@ class _Encoder:
                 self.add(e <= s + p.hi)
             for a in self.assumptions.get(p.env or "", []):
                 if isinstance(a, NotBefore):
-                    self.add(e >= math.ceil(a.seconds / self.dt - 1e-9))
+                    self.add(e >= first_tick_at_or_after(a.seconds, self.dt))
             for ev in sorted(p.waits_on):
                 for o in self.occurrence(ev):
                     # the assumed occurrence o ends the wait if it comes after its start

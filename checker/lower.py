@@ -19,7 +19,6 @@ from __future__ import annotations
 import dis
 import functools
 import inspect
-import math
 from collections.abc import Iterator
 from dataclasses import dataclass, field, replace
 from typing import Any
@@ -46,7 +45,6 @@ from checker.ir import (
     spawns_in,
 )
 from frob_spec import primitives
-from frob_spec._signals import ticks_for
 from frob_spec.behavior import Behavior
 from frob_spec.controller import Controller
 from frob_spec.errors import FrobError
@@ -55,6 +53,7 @@ from frob_spec.explore import Unknown, requirements
 from frob_spec.node import Node
 from frob_spec.source import SourceLoc, attribute_to, is_internal
 from frob_spec.task import TIMED_OUT, Task, TaskException
+from frob_spec.ticks import first_tick_at_or_after, last_tick_at_or_before, ticks_for
 
 __all__ = ["Unsupported", "Timelock", "Raised", "LowerCtx", "lower"]
 
@@ -270,8 +269,8 @@ def _primitive(t: Task, ctx: LowerCtx) -> list[Alt] | None:
         why = f"{t.name}: its size depends on a value the checker does not track"
         return [Alt(Phase(t.data[3], t.loc, frozenset(res), effs, 1, None, True, None, why,
                           data=True), None, data=True)]
-    lo = max(1, math.floor(contract.lo / ctx.dt + 1e-9))
-    hi = None if contract.hi is None else math.ceil(contract.hi / ctx.dt - 1e-9)
+    lo = max(1, last_tick_at_or_before(contract.lo, ctx.dt))
+    hi = None if contract.hi is None else first_tick_at_or_after(contract.hi, ctx.dt)
     return [Alt(Phase(_call_name(t), t.loc, frozenset(res), effs, lo, hi, True, None,
                       contract.source, contract=contract.source), None)]
 

@@ -16,7 +16,6 @@ evaluator's back end for the node types of :mod:`frob_spec.behavior` and
 from __future__ import annotations
 
 import abc
-import math
 from collections import deque
 from collections.abc import Callable
 from typing import Any
@@ -26,8 +25,9 @@ from frob_spec.errors import FrobError, SpecError
 from frob_spec.event import Event
 from frob_spec.node import NO_EVENT, Node
 from frob_spec.source import SourceLoc
+from frob_spec.ticks import nearest_tick, ticks_for
 
-__all__ = ["Ctx", "Instantiation", "ticks_for"]
+__all__ = ["Ctx", "Instantiation"]
 
 _NO = NO_EVENT
 
@@ -52,11 +52,6 @@ class Ctx:
         # names of the event inputs started so far: the scripted backend needs them to
         # read a list as an event stream when the event is only built inside a task body
         self.event_inputs: set[str] = set()
-
-
-def ticks_for(seconds: float, dt: float) -> int:
-    """Whole ticks for a duration: the first tick at which ``seconds`` have passed."""
-    return max(1, math.ceil(seconds / dt - 1e-9))
 
 
 def _user_error(node: Node, exc: Exception) -> SpecError:
@@ -691,7 +686,7 @@ _BEHAVIOR_OPS: dict[str, Callable[[Instantiation, Any], Any]] = {
     "if": lambda i, b: _If(i.c, *(i.behavior(a) for a in b.args)),
     "integral": lambda i, b: _Integral(i.c, i.behavior(b.args[0]), b.data),
     "derivative": lambda i, b: _Derivative(i.c, i.behavior(b.args[0])),
-    "delay": lambda i, b: _Delay(i.c, i.behavior(b.args[0]), round(b.data[0] / i.c.dt),
+    "delay": lambda i, b: _Delay(i.c, i.behavior(b.args[0]), nearest_tick(b.data[0], i.c.dt),
                                  b.data[1]),
     "till": lambda i, b: _Till(i.c, i.behavior(b.args[0]), i.event(b.args[1]), i, b),
     "switch": lambda i, b: _Switch(i.c, i.behavior(b.args[0]), i.event(b.args[1]), i, b),

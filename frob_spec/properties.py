@@ -7,12 +7,18 @@ state (sensors, :func:`commanded` effector values, the database, task
 an uncontrolled event happens :func:`at_most` k times, :func:`not_before` t,
 with a :func:`min_separation`, or :func:`occurs_within` [a, b]. Proofs are
 relative to assumptions. Each records the spec line it was written on.
+
+When a schedule of occurrences breaks an assumption is decided in one place,
+:meth:`Assumption.broken_at` (the checker's counterexamples, the cross-check of a
+run and the fuzz randomiser all ask it), on ticks as :mod:`frob_spec.ticks` rounds
+the assumption's seconds.
 """
 
 from __future__ import annotations
 
+import itertools
 import sys
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -23,6 +29,7 @@ from frob_spec.evaluator import Monitor
 from frob_spec.event import Event
 from frob_spec.source import SourceLoc, caller_loc
 from frob_spec.task import Task, as_task
+from frob_spec.ticks import first_tick_at_or_after, last_tick_at_or_before
 
 __all__ = [
     "Property",
@@ -41,6 +48,7 @@ __all__ = [
     "not_before",
     "min_separation",
     "occurs_within",
+    "first_broken",
     "commanded",
     "commanding",
     "Spec",
@@ -151,12 +159,33 @@ def commanding(effector: Effector) -> Behavior:
 
 @dataclass(frozen=True)
 class Assumption:
+    """Something the environment is assumed to do with one event (its input name)."""
+
     event: str
     loc: SourceLoc
     kind = "assumption"
 
     def describe(self) -> str:
         return self.kind
+
+    def broken_at(self, ticks: Iterable[int], dt: float,
+                  horizon: int | None = None) -> int | None:
+        """The first tick at which occurrences of the event at ``ticks`` break this
+        assumption, or ``None`` if they keep it.
+
+        ``horizon`` is the last tick seen (occurrences after it are not looked at): a
+        finite trace that ends before a window closes has not broken it yet. ``None``
+        means the schedule is complete: the event never occurs again.
+
+        >>> a = occurs_within("stuck", 1.0, 2.0)
+        >>> a.broken_at([], 0.1), a.broken_at([], 0.1, horizon=15), a.broken_at([12], 0.1)
+        (20, None, None)
+        """
+        seen = sorted({t for t in ticks if horizon is None or t <= horizon})
+        return self._first_break(seen, dt, horizon)
+
+    def _first_break(self, ticks: list[int], dt: float, horizon: int | None) -> int | None:
+        raise NotImplementedError(type(self).__name__)
 
     def to_json(self) -> dict[str, Any]:
         return {"kind": self.kind, "event": self.event, "description": self.describe(),
@@ -171,6 +200,9 @@ class AtMost(Assumption):
     def describe(self) -> str:
         return f"{self.event} occurs at most {self.times} time(s)"
 
+    def _first_break(self, ticks: list[int], dt: float, horizon: int | None) -> int | None:
+        return ticks[self.times] if len(ticks) > self.times else None
+
 
 @dataclass(frozen=True)
 class NotBefore(Assumption):
@@ -179,6 +211,10 @@ class NotBefore(Assumption):
 
     def describe(self) -> str:
         return f"{self.event} does not occur before {self.seconds:g} s"
+
+    def _first_break(self, ticks: list[int], dt: float, horizon: int | None) -> int | None:
+        first = first_tick_at_or_after(self.seconds, dt)
+        return next((t for t in ticks if t < first), None)
 
 
 @dataclass(frozen=True)
@@ -189,6 +225,10 @@ class MinSeparation(Assumption):
     def describe(self) -> str:
         return f"occurrences of {self.event} are at least {self.seconds:g} s apart"
 
+    def _first_break(self, ticks: list[int], dt: float, horizon: int | None) -> int | None:
+        gap = first_tick_at_or_after(self.seconds, dt)
+        return next((b for a, b in itertools.pairwise(ticks) if b - a < gap), None)
+
 
 @dataclass(frozen=True)
 class OccursWithin(Assumption):
@@ -198,6 +238,14 @@ class OccursWithin(Assumption):
 
     def describe(self) -> str:
         return f"{self.event} occurs at least once within [{self.lo:g}, {self.hi:g}] s"
+
+    def _first_break(self, ticks: list[int], dt: float, horizon: int | None) -> int | None:
+        # broken once the window's last tick has passed with no occurrence in it; a
+        # trace that ends before that tick has not broken it (yet)
+        first, last = first_tick_at_or_after(self.lo, dt), last_tick_at_or_before(self.hi, dt)
+        if any(first <= t <= last for t in ticks):
+            return None
+        return last if horizon is None or horizon >= last else None
 
 
 def _event_name(e: Any, loc: SourceLoc) -> str:
@@ -239,6 +287,17 @@ def occurs_within(event: Any, lo: float, hi: float) -> OccursWithin:
         raise SpecError(f"occurs_within's interval is empty: [{a:g}, {b:g}]", loc,
                         "give the earlier time first")
     return OccursWithin(_event_name(event, loc), loc, a, b)
+
+
+def first_broken(assumptions: Iterable[Assumption], events: Mapping[str, Sequence[int]],
+                 dt: float, horizon: int | None = None) -> tuple[Assumption, int] | None:
+    """The first of ``assumptions`` (in their order) that the occurrences ``events`` (event
+    name -> ticks) break, with the tick it breaks at (:meth:`Assumption.broken_at`)."""
+    for a in assumptions:
+        tick = a.broken_at(events.get(a.event, ()), dt, horizon)
+        if tick is not None:
+            return a, tick
+    return None
 
 
 def check_assumptions(assumptions: Iterable[Assumption]) -> None:

@@ -20,6 +20,7 @@ from frob_spec.errors import FrobError
 from frob_spec.loader import load_path
 from frob_spec.properties import Spec
 from frob_spec.recording import spec_hash
+from frob_spec.ticks import last_tick_at_or_before
 from frob_spec.trace import Trace, read_trace
 
 __all__ = [
@@ -193,7 +194,7 @@ def load_counterexample(path: str | os.PathLike[str]) -> Counterexample:
         raise _fail(name, f"counterexample.tick {tick} is not a tick of the trace "
                     f"(it holds ticks 0..{n - 1})", "the header and the ticks do not belong "
                     "together: re-run `frob-check check` to get a fresh counterexample")
-    limit = int(MAX_SECONDS / dt)
+    limit = last_tick_at_or_before(MAX_SECONDS, dt)
     events: dict[str, tuple[int, ...]] = {}
     for ev, ticks in sorted(cex["events"].items()):
         bad = [t for t in ticks if t > limit]

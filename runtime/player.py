@@ -22,6 +22,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from frob_spec.atomic import write_atomically
+from frob_spec.ticks import nearest_tick
 from frob_spec.trace import Trace
 
 if TYPE_CHECKING:
@@ -118,7 +119,7 @@ def player_data(trace: Trace, world: World, *, marks: Sequence[tuple[float, str]
     """
     ticks = trace.ticks
     dt = float(trace.header.get("dt", 0.01))
-    mark_ticks = [math.floor(t / dt + 0.5) for t, _ in marks]
+    mark_ticks = [nearest_tick(t, dt) for t, _ in marks]
     chosen, stride = _frame_ticks(len(ticks), mark_ticks)
     active_sets: dict[str, int] = {}
     frames = []

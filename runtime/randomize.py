@@ -15,16 +15,15 @@ mean something, every run must be one the proof is about:
   (:func:`rng_for`), never on the process, the order runs are made in or hash
   randomisation, so a campaign gives the same runs on one worker or many.
 
-The assumptions are read as the checker reads them (:mod:`checker.check`): an
-occurrence at tick ``k`` is at time ``k * dt``, compared with a tolerance of 1e-9 s.
-Events are scheduled from tick 1 on, since a task does not see an event at the tick
-it starts.
+The assumptions are read as the checker reads them: whether a schedule keeps one
+is :meth:`~frob_spec.properties.Assumption.broken_at`, on ticks as
+:mod:`frob_spec.ticks` rounds seconds. Events are scheduled from tick 1 on, since a
+task does not see an event at the tick it starts.
 """
 
 from __future__ import annotations
 
 import ast
-import itertools
 import math
 import random
 from collections.abc import Iterable, Sequence
@@ -42,7 +41,9 @@ from frob_spec.properties import (
     NotBefore,
     OccursWithin,
     Spec,
+    first_broken,
 )
+from frob_spec.ticks import first_tick_at_or_after, last_tick_at_or_before
 from runtime.world import World, WorldError, world_from_data
 
 __all__ = [
@@ -62,8 +63,6 @@ __all__ = [
     "KEYS",
     "TOPICS",
 ]
-
-_EPS = 1e-9  # s: the tolerance the checker compares event times with
 
 FREE_EVENTS = 3
 """At most this many occurrences of an event the spec assumes nothing about (per run)."""
@@ -198,32 +197,14 @@ class _Bounds:
     windows: tuple[tuple[int, int], ...]  # an occurrence in each [lo, hi] (ticks)
 
 
-def _first_tick_at_or_after(seconds: float, dt: float) -> int:
-    k = max(0, math.ceil(seconds / dt - 1e-6))
-    while k * dt < seconds - _EPS:
-        k += 1
-    while k > 0 and (k - 1) * dt >= seconds - _EPS:
-        k -= 1
-    return k
-
-
-def _last_tick_at_or_before(seconds: float, dt: float) -> int:
-    k = math.floor(seconds / dt + 1e-6)
-    while k * dt > seconds + _EPS:
-        k -= 1
-    while (k + 1) * dt <= seconds + _EPS:
-        k += 1
-    return k
-
-
 def _bounds(event: str, assumptions: Iterable[Assumption], dt: float) -> _Bounds:
     mine = [a for a in assumptions if a.event == event]
     limit = min((a.times for a in mine if isinstance(a, AtMost)), default=None)
-    earliest = max([1] + [_first_tick_at_or_after(a.seconds, dt)
+    earliest = max([1] + [first_tick_at_or_after(a.seconds, dt)
                           for a in mine if isinstance(a, NotBefore)])
-    separation = max([1] + [_first_tick_at_or_after(a.seconds, dt)
+    separation = max([1] + [first_tick_at_or_after(a.seconds, dt)
                             for a in mine if isinstance(a, MinSeparation)])
-    windows = tuple(sorted(((_first_tick_at_or_after(a.lo, dt), _last_tick_at_or_before(a.hi, dt))
+    windows = tuple(sorted(((first_tick_at_or_after(a.lo, dt), last_tick_at_or_before(a.hi, dt))
                             for a in mine if isinstance(a, OccursWithin)),
                            key=lambda w: (w[1], w[0])))
     return _Bounds(limit, earliest, separation, windows)
@@ -238,21 +219,8 @@ def schedule_breaks(event: str, ticks: Sequence[int], assumptions: Iterable[Assu
     >>> schedule_breaks("stuck", [5, 9], [at_most("stuck", 1)], 0.01)
     'stuck occurs at most 1 time(s)'
     """
-    ts = sorted(ticks)
-    for a in assumptions:
-        if a.event != event:
-            continue
-        if isinstance(a, AtMost) and len(ts) > a.times:
-            return a.describe()
-        if isinstance(a, NotBefore) and any(t * dt < a.seconds - _EPS for t in ts):
-            return a.describe()
-        if isinstance(a, MinSeparation) and any((b - t) * dt < a.seconds - _EPS
-                                                for t, b in itertools.pairwise(ts)):
-            return a.describe()
-        if isinstance(a, OccursWithin) and not any(a.lo - _EPS <= t * dt <= a.hi + _EPS
-                                                   for t in ts):
-            return a.describe()
-    return None
+    broken = first_broken([a for a in assumptions if a.event == event], {event: ticks}, dt)
+    return None if broken is None else broken[0].describe()
 
 
 def _free_ticks(lo: int, hi: int, taken: Sequence[int], sep: int) -> list[tuple[int, int]]:
@@ -422,7 +390,7 @@ def random_scenario(spec: Spec, rng: random.Random, *, dt: float, duration: floa
     AssumptionsUnsatisfiable
         When the assumptions about some event cannot all hold.
     """
-    horizon = max(1, _last_tick_at_or_before(duration, dt))
+    horizon = max(1, last_tick_at_or_before(duration, dt))
     entries: list[tuple[int, str, Any]] = []
     words = spec_words(spec)
     for event in environment_events(spec):

@@ -38,6 +38,7 @@ from frob_spec.atomic import write_atomically
 from frob_spec.errors import FrobError, SpecError
 from frob_spec.properties import Spec
 from frob_spec.recording import trace_header
+from frob_spec.ticks import last_tick_at_or_before
 from frob_spec.trace import Trace, TraceWriter, read_trace
 from runtime.counterexample import (
     Counterexample,
@@ -177,7 +178,7 @@ def _near(ticks: Sequence[int], target: int, within: int) -> int | None:
 def judge(cex: Counterexample, phys: PhysicsRun, slack: float) -> Verdict:
     """Whether the physics run shows the counterexample's violation within ``slack`` s."""
     dt = cex.dt
-    within = math.floor(slack / dt + 1e-9)
+    within = last_tick_at_or_before(slack, dt)
     ticks = phys.trace.ticks
     if cex.kind == "timelock":
         from frob_spec.errors import InstantaneousLoopError

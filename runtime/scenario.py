@@ -66,6 +66,7 @@ from typing import Any, Protocol
 from frob_spec.capabilities import ALL_CAPABILITIES, event_input_names
 from frob_spec.errors import FrobError
 from frob_spec.source import SourceLoc
+from frob_spec.ticks import nearest_tick
 from frob_spec.trace import finite_float, no_duplicate_keys
 
 __all__ = [
@@ -119,7 +120,7 @@ def round_to_tick(t: float, dt: float) -> int:
     >>> round_to_tick(0.3, 0.01), round_to_tick(0.005, 0.01), round_to_tick(2, 0.5)
     (30, 1, 4)
     """
-    return math.floor(t / dt + 0.5)
+    return nearest_tick(t, dt)
 
 
 def load_schema() -> dict[str, Any]:

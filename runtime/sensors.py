@@ -31,6 +31,7 @@ from typing import Any
 import pymunk
 
 from frob_spec.primitives import angle_diff
+from frob_spec.ticks import nearest_tick
 from runtime.body import ROBOT_CATEGORY, STATIC_CATEGORY, RobotBody
 from runtime.shapes import disc_penetration
 from runtime.world import RobotParams
@@ -188,7 +189,7 @@ class StuckDetector:
 
     def __init__(self, dt: float, radius: float, window: float = 0.5, ratio: float = 0.2,
                  min_travel: float = 0.05) -> None:
-        self.n = max(1, round(window / dt))
+        self.n = max(1, nearest_tick(window, dt))
         self.radius = radius
         self.ratio = ratio
         self.min_travel = min_travel
