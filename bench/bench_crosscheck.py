@@ -22,7 +22,7 @@ sys.path[:0] = [str(ROOT), str(ROOT / "examples")]
 
 from checker.check import CheckOptions, check_spec  # noqa: E402
 from checker.crosscheck import crosscheck, forget  # noqa: E402
-from frob_spec.loader import load_path  # noqa: E402
+from frob_spec.loader import find_spec, load_path  # noqa: E402
 from runtime import load_world, run  # noqa: E402
 
 CASES = [
@@ -45,7 +45,7 @@ def main() -> None:
         if not w.exists():
             w = ROOT / "worlds" / "open_floor.toml"
         m = load_path(ROOT / "examples" / file)
-        s = next(x for x in m.specs if x.name == name)
+        s = find_spec(m, name)
         results = check_spec(s, m.name, CheckOptions(out=out))
         t0 = time.perf_counter()
         r = run(s, load_world(w), None, duration=duration, seed=0, conflict_policy="first")

@@ -22,7 +22,7 @@ from typing import Any
 
 from frob_spec import Evaluator, HeadingControl, after, lift_t, task, wait
 from frob_spec.kinematic import KinematicRobot
-from frob_spec.loader import load_path
+from frob_spec.loader import find_spec, load_path
 
 ROOT = Path(__file__).resolve().parent.parent
 DT = 0.01
@@ -30,7 +30,7 @@ DT = 0.01
 
 def example_task(file: str, name: str) -> Any:
     """The task of spec ``name`` in ``examples/<file>``."""
-    return next(s.task for s in load_path(ROOT / "examples" / file).specs if s.name == name)
+    return find_spec(load_path(ROOT / "examples" / file), name).task
 
 
 def record_inputs(t: Any, robot: Any, ticks: int) -> list[dict[str, Any]]:

@@ -21,7 +21,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from checker.check import CheckOptions, check_spec  # noqa: E402
-from frob_spec.loader import load_path  # noqa: E402
+from frob_spec.loader import find_spec, load_path  # noqa: E402
 from runtime.replay import ReplayReport, replay_counterexample  # noqa: E402
 
 REPEAT = 3
@@ -35,7 +35,7 @@ WRONG = [
 
 def counterexample(file: str, task: str, prop: str, out: Path) -> Path:
     module = load_path(ROOT / "examples" / file)
-    spec = next(s for s in module.specs if s.name == task)
+    spec = find_spec(module, task)
     r = next(r for r in check_spec(spec, module.name, CheckOptions(out=out))
              if r.property == prop)
     assert r.counterexample is not None, r.reason

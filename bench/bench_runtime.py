@@ -38,7 +38,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_evaluator import active_then_many  # noqa: E402
 
 from frob_spec import RangeDetection, Robot, holds, spec  # noqa: E402
-from frob_spec.loader import load_path  # noqa: E402
+from frob_spec.loader import find_spec, load_path  # noqa: E402
 from frob_spec.primitives import HEADING_TOL, POSITION_TOL, SPEED, TURN_RATE, angle_diff  # noqa: E402
 from runtime import PhysicsPlant, load_world, run  # noqa: E402
 
@@ -49,8 +49,8 @@ MONITOR_RANGE = 0.05  # m: the monitor's threshold; nothing comes that close in 
 
 
 def example(file: str, name: str | None = None) -> Any:
-    specs = load_path(ROOT / "examples" / file).specs
-    return specs[0] if name is None else next(s for s in specs if s.name == name)
+    m = load_path(ROOT / "examples" / file)
+    return m.specs[0] if name is None else find_spec(m, name)
 
 
 def best_of(n: int, f: Callable[[], float]) -> float:

@@ -3,6 +3,10 @@
 Specs are Python code and do not pickle, so a worker loads the spec file
 itself and checks the one spec it was given by name; results (plain data)
 come back and are put in spec order, so ``--jobs`` never changes the report.
+
+A spec error costs only that spec: it is its :class:`~checker.result.SpecCheck`'s one
+``ERROR`` result, and a file that does not import is one ``ERROR`` result for the file
+(:func:`check_files`); the other specs are checked and reported as usual.
 """
 
 from __future__ import annotations
@@ -15,38 +19,60 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from checker.cache import Cache
-from checker.check import CheckOptions, check_spec, checked_properties
-from checker.result import Result
+from checker.check import CheckOptions, check, checked_properties
+from checker.result import Result, SpecCheck, failed, results_of
 from frob_spec.errors import FrobError
-from frob_spec.loader import SpecModule, load_path
+from frob_spec.loader import LoadFailure, SpecModule, find_spec, load_path
 from frob_spec.properties import Spec
+from frob_spec.source import SourceLoc
+from frob_spec.validation import validate_spec
 
-__all__ = ["check_modules", "Mismatch", "compare_expected"]
+__all__ = ["check_modules", "check_files", "Mismatch", "compare_expected"]
 
 
-def _one(path: str, name: str, opts: CheckOptions) -> list[Result]:
+def _one(path: str, name: str, opts: CheckOptions) -> SpecCheck:
     os.environ.setdefault("PYTHONHASHSEED", "0")
     # whatever a solver prints from C++ (assertion messages) must not mix into the report:
     # results travel back by pipe, so the worker's own stdout can go
     null = os.open(os.devnull, os.O_WRONLY)
     os.dup2(null, 1)
     m = load_path(Path(path))
-    s = next(s for s in m.specs if s.name == name)
-    return check_spec(s, m.name, opts)
+    return check(find_spec(m, name), m.name, opts)
+
+
+def check_files(items: list[SpecModule | LoadFailure], opts: CheckOptions, jobs: int = 1,
+                progress: bool = False, cache: Cache | None = None) -> list[SpecCheck]:
+    """:func:`check_modules` of the modules among ``items`` (from
+    :func:`frob_spec.loader.load_each`), each file that failed to import one ``ERROR``
+    check in its place."""
+    modules = [m for m in items if isinstance(m, SpecModule)]
+    checks = iter(check_modules(modules, opts, jobs, progress, cache))
+    out: list[SpecCheck] = []
+    for item in items:
+        if isinstance(item, LoadFailure):
+            out.append(failed(item.name, "", SourceLoc(str(item.path), 0), item.error))
+        else:
+            out.extend(next(checks) for _ in item.specs)
+    return out
 
 
 def check_modules(modules: list[SpecModule], opts: CheckOptions, jobs: int = 1,
-                  progress: bool = False, cache: Cache | None = None) -> list[Result]:
-    """Every property of every spec of ``modules``, in spec order. With ``cache`` (a
+                  progress: bool = False, cache: Cache | None = None) -> list[SpecCheck]:
+    """The check of every spec of ``modules``, in spec order. With ``cache`` (a
     :class:`checker.cache.Cache`), unchanged specs reuse their re-checked verdicts:
     entries are looked up here, only the misses are checked (in the pool with ``jobs``)."""
     specs = [(m, s) for m in modules for s in m.specs]
-    done: dict[int, list[Result]] = {}
+    done: dict[int, SpecCheck] = {}
     prints: dict[int, str] = {}
-    if cache is not None:
+    if cache is not None:  # (without it, no spec code runs here: a worker's crash is its own)
         from checker.fingerprint import fingerprint
 
         for i, (m, s) in enumerate(specs):
+            try:  # first: a stored verdict must never stand for a spec now refused
+                validate_spec(s)
+            except FrobError as e:
+                done[i] = failed(m.name, s.name, s.loc, e)
+                continue
             prints[i] = fingerprint(s, opts)
             hit = cache.lookup(s, m.name, prints[i], opts)
             if hit is not None:
@@ -56,19 +82,19 @@ def check_modules(modules: list[SpecModule], opts: CheckOptions, jobs: int = 1,
         done[i] = res
         if cache is not None:
             cache.store(specs[i][1], specs[i][0].name, prints[i], res, opts)
-    return [r for i in range(len(specs)) for r in done[i]]
+    return [done[i] for i in range(len(specs))]
 
 
 def _check(specs: list[tuple[SpecModule, Spec]], todo: list[int], opts: CheckOptions,
-           jobs: int, progress: bool) -> dict[int, list[Result]]:
-    """The results of the specs at the indices ``todo``."""
-    done: dict[int, list[Result]] = {}
+           jobs: int, progress: bool) -> dict[int, SpecCheck]:
+    """The checks of the specs at the indices ``todo``."""
+    done: dict[int, SpecCheck] = {}
     if jobs <= 1 or len(todo) <= 1:
         for n, i in enumerate(todo, 1):
             m, s = specs[i]
             if progress:
                 print(f"[{n}/{len(todo)}] {m.name} {s.name}", flush=True, file=sys.stderr)
-            done[i] = check_spec(s, m.name, opts)
+            done[i] = check(s, m.name, opts)
         return done
     broken: list[int] = []
     with ProcessPoolExecutor(max_workers=jobs) as pool:
@@ -97,10 +123,11 @@ def _check(specs: list[tuple[SpecModule, Spec]], todo: list[int], opts: CheckOpt
     return done
 
 
-def _crashed(m: SpecModule, s: Spec, e: BaseException) -> list[Result]:
+def _crashed(m: SpecModule, s: Spec, e: BaseException) -> SpecCheck:
     why = f"the checking process failed ({type(e).__name__}: {e}); nothing is claimed"
-    return [Result(m.name, s.name, name, kind, "UNKNOWN", why, 0.0, s.loc.to_json(),
-                   engine="worker") for name, kind, _ in checked_properties(s)]
+    return SpecCheck(m.name, s.name, s.loc.to_json(), [
+        Result(m.name, s.name, name, kind, "UNKNOWN", why, 0.0, s.loc.to_json(), engine="worker")
+        for name, kind, _ in checked_properties(s)])
 
 
 @dataclass(frozen=True)
@@ -112,18 +139,22 @@ class Mismatch:
     got: str | None
 
 
-def compare_expected(modules: list[SpecModule], results: list[Result]) -> list[Mismatch]:
+def compare_expected(modules: list[SpecModule], checks: list[SpecCheck]) -> list[Mismatch]:
     """Where the verdicts differ from the modules' recorded ``EXPECTED`` ones.
 
     Modules without ``EXPECTED`` are not compared; in a module with it, every
-    result must be recorded and every record must have a result.
+    result must be recorded and every record must have a result. A spec with an error
+    has no verdicts to compare (its error is reported on its own).
     """
     out = []
+    failing = {(c.spec, c.task) for c in checks if c.error is not None}
     for m in modules:
         if not m.expected:
             continue
-        got = {(r.task, r.property): r.verdict for r in results if r.spec == m.name}
+        got = {(r.task, r.property): r.verdict for r in results_of(checks) if r.spec == m.name}
         for key in sorted(set(got) | set(m.expected)):
+            if (m.name, key[0]) in failing:
+                continue
             if got.get(key) != m.expected.get(key):
                 out.append(Mismatch(m.name, key[0], key[1], m.expected.get(key), got.get(key)))
     return out

@@ -1,7 +1,8 @@
 """The verdict cache: unchanged specs reuse their verdicts, each one earned again.
 
 One JSON file per spec, named by its :func:`checker.fingerprint.fingerprint`, holds
-the spec's results and the text of every certificate and counterexample they name.
+the spec's results and warnings and the text of every certificate and counterexample
+they name.
 Nothing read back is trusted: on a hit every PROVEN result's certificate is
 re-checked by a fresh solver and every counterexample is read back as a trace,
 both are written to the current ``--out`` folder (the results point there), and
@@ -11,7 +12,7 @@ does not re-check) is reported on stderr and ignored, so the spec is checked afr
 and the entry rebuilt.
 
 Results that may come out differently with more time (timeouts, a crashed worker)
-are never stored: the spec is checked again next time.
+are never stored, nor is a spec error: the spec is checked again next time.
 """
 
 from __future__ import annotations
@@ -27,9 +28,9 @@ import jsonschema
 
 import frob_spec
 from checker.certificate import recheck
-from checker.check import CheckOptions
-from checker.report import load_schema
-from checker.result import Result
+from checker.check import CheckOptions, checked_properties
+from checker.report import result_schema, warning_schema
+from checker.result import Note, Result, SpecCheck
 from frob_spec.atomic import write_atomically
 from frob_spec.errors import FrobError
 from frob_spec.properties import Spec
@@ -38,7 +39,7 @@ from frob_spec.trace import read_trace
 __all__ = ["Cache", "CacheEntryError", "entry_checksum", "FORMAT", "VERSION"]
 
 FORMAT = "frob-check-cache"
-VERSION = 2  # 2: entries carry a checksum
+VERSION = 3  # 2: entries carry a checksum; 3: and the spec's warnings
 _TRANSIENT = ("timeout", "inconclusive", "could not show")  # reasons more time may change
 
 
@@ -56,8 +57,8 @@ class Cache:
         return self.folder / f"{fingerprint}.json"
 
     def lookup(self, spec: Spec, module: str, fingerprint: str,
-               opts: CheckOptions) -> list[Result] | None:
-        """The spec's results re-earned from its entry, or ``None`` (no usable entry).
+               opts: CheckOptions) -> SpecCheck | None:
+        """The spec's check re-earned from its entry, or ``None`` (no usable entry).
 
         A corrupt entry is reported on stderr and treated as missing."""
         path = self.entry_path(fingerprint)
@@ -70,11 +71,12 @@ class Cache:
                   f"{module} {spec.name} afresh", file=sys.stderr)
             return None
 
-    def store(self, spec: Spec, module: str, fingerprint: str, results: list[Result],
+    def store(self, spec: Spec, module: str, fingerprint: str, checked: SpecCheck,
               opts: CheckOptions) -> bool:
-        """Keep ``results`` (with the files they name, read from ``opts.out``) for
-        ``fingerprint``; False if they are not to be cached (see the module doc)."""
-        if any(_transient(r) for r in results):
+        """Keep ``checked`` (with the files its results name, read from ``opts.out``) for
+        ``fingerprint``; False if it is not to be cached (see the module doc)."""
+        results = checked.results
+        if checked.error is not None or any(_transient(r) for r in results):
             return False
         files: dict[str, str] = {}
         stored = []
@@ -94,7 +96,8 @@ class Cache:
         entry: dict[str, Any] = {
             "format": FORMAT, "version": VERSION, "tool_version": frob_spec.__version__,
             "fingerprint": fingerprint, "module": module, "spec": spec.name,
-            "file": spec.loc.file, "results": stored, "files": files}
+            "file": spec.loc.file, "results": stored, "files": files,
+            "warnings": [w.to_json() for w in checked.warnings]}
         entry["checksum"] = entry_checksum(entry)
         try:
             write_atomically(self.entry_path(fingerprint),
@@ -118,14 +121,8 @@ def _transient(r: Result) -> bool:
     return r.verdict == "UNKNOWN" and any(w in r.reason for w in _TRANSIENT)
 
 
-def _expected(spec: Spec) -> list[tuple[str, str]]:
-    """The (name, kind) of every result :func:`checker.check.check_spec` gives, in order."""
-    return ([("no effector conflict", "conflict"), ("no deadlock", "deadlock"),
-             ("no timelock", "timelock")] + [(p.name, p.kind) for p in spec.properties])
-
-
 def _restore(path: Path, spec: Spec, module: str, fingerprint: str,
-             opts: CheckOptions) -> list[Result]:
+             opts: CheckOptions) -> SpecCheck:
     try:
         entry = json.loads(path.read_text())
     except (OSError, UnicodeDecodeError, ValueError) as e:
@@ -143,18 +140,25 @@ def _restore(path: Path, spec: Spec, module: str, fingerprint: str,
         raise CacheEntryError(f"it is the entry of {entry.get('module')!r} "
                               f"{entry.get('spec')!r} (fingerprint {entry.get('fingerprint')!r})")
     results, files, old_file = entry.get("results"), entry.get("files"), entry.get("file")
-    if not isinstance(results, list) or not isinstance(files, dict) or not isinstance(old_file,
-                                                                                      str):
-        raise CacheEntryError("results, files or file missing or of the wrong type")
-    item_schema = load_schema()["properties"]["results"]["items"]
-    errors = [e for r in results for e in jsonschema.Draft202012Validator(item_schema)
+    warnings = entry.get("warnings")
+    if not isinstance(results, list) or not isinstance(files, dict) or not isinstance(
+            old_file, str) or not isinstance(warnings, list):
+        raise CacheEntryError("results, files, file or warnings missing or of the wrong type")
+    errors = [e for r in results for e in jsonschema.Draft202012Validator(result_schema())
               .iter_errors(r)]
+    errors += [e for w in warnings for e in jsonschema.Draft202012Validator(warning_schema())
+               .iter_errors(w)]
     if errors:
-        raise CacheEntryError(f"a result does not match the report schema: {errors[0].message}")
+        raise CacheEntryError(f"a result or warning does not match the report schema: "
+                              f"{errors[0].message}")
     got = [(r["property"], r["kind"]) for r in results]
-    if got != _expected(spec):
+    if got != [(name, kind) for name, kind, _ in checked_properties(spec)]:
         raise CacheEntryError("its properties are not the spec's")
-    return [_earn(r, files, old_file, spec, module, fingerprint, opts) for r in results]
+    moved = _moved(old_file, spec.loc.file)  # the lines are the fingerprint's, the folder not
+    return SpecCheck(module, spec.name, spec.loc.to_json(),
+                     [_earn(r, files, old_file, spec, module, fingerprint, opts)
+                      for r in results],
+                     [Note(w["message"], moved(w["source"])) for w in warnings])
 
 
 def _earn(d: dict[str, Any], files: dict[str, Any], old_file: str, spec: Spec, module: str,

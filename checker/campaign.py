@@ -214,16 +214,13 @@ _WORLDS: dict[tuple[str, int], World] = {}
 
 def _spec(path: str, task: str, module: str) -> Spec:
     """The spec ``task`` of the file, loaded once per process (and again if it changed)."""
-    from frob_spec.loader import load_path
+    from frob_spec.loader import find_spec, load_path
 
     key = (path, os.stat(path).st_mtime_ns, task, module)
     if key not in _SPECS:
-        m = load_path(Path(path))
-        found = [s for s in m.specs if s.name == task]
-        if not found:
-            raise SpecError(f"{path} has no spec named {task!r}")
+        found = find_spec(load_path(Path(path)), task)
         # named as the campaign names it, whatever folder this worker runs in
-        _SPECS[key] = dataclasses.replace(found[0], module=module)
+        _SPECS[key] = dataclasses.replace(found, module=module)
     return _SPECS[key]
 
 
@@ -379,19 +376,14 @@ def targets(paths: Sequence[str], world: Path | None = None) -> list[Target]:
         A path that does not exist, a file that does not load, an unknown task, or no
         spec at all.
     """
-    from frob_spec.loader import load_path, spec_files
+    from frob_spec.loader import find_spec, load_path, spec_files, split_target
 
     out: list[Target] = []
-    for p in paths:
-        task = None
-        if not os.path.exists(p) and ":" in p:
-            p, _, task = p.rpartition(":")
+    for target in paths:
+        p, task = split_target(target)
         for f in spec_files(p):
             m = load_path(f)
-            specs = [s for s in m.specs if task is None or s.name == task]
-            if task is not None and not specs:
-                listing = ", ".join(s.name for s in m.specs) or "none"
-                raise SpecError(f"{f} has no spec named {task!r}", None, f"its specs: {listing}")
+            specs = list(m.specs) if task is None else [find_spec(m, task)]
             out.extend(Target(m, s, world_for(m.path, world)) for s in specs)
     if not out:
         raise SpecError(f"no specs found in {', '.join(paths)}", None,
@@ -405,20 +397,20 @@ def _check(t: Target, dt: float, out: Path, cache: Any) -> list[Result]:
 
     one = dataclasses.replace(t.module, specs=(t.spec,))
     # absolute, so a worker elsewhere finds the certificates it re-checks
-    return check_modules([one], CheckOptions(dt=dt, out=(out / "check").resolve()), jobs=1,
-                         cache=cache)
+    (checked,) = check_modules([one], CheckOptions(dt=dt, out=(out / "check").resolve()),
+                               jobs=1, cache=cache)
+    checked.raise_error()
+    return checked.results
 
 
 def _preflight(t: Target, dt: float, duration: float) -> None:
     """Refuse, before any run, what every run would refuse: a world that does not load,
     a robot without what the spec needs, assumptions no schedule meets."""
-    from frob_spec.explore import requirements
+    from frob_spec.validation import validate_spec
     from runtime.world import load_world
 
     load_world(t.world)
-    if t.spec.robot is not None:
-        req = requirements(t.spec.task)
-        t.spec.robot.require(req.sensor_capabilities, req.effector_capabilities, t.spec.loc)
+    validate_spec(t.spec)
     random_scenario(t.spec, rng_for(0, 0, "scenario"), dt=dt, duration=duration)
 
 

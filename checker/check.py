@@ -20,29 +20,28 @@ from typing import Any
 import z3
 
 from checker.certificate import recheck, script
-from checker.encode import NEVER, Active, Encoding, encode, overlap, parallel
-from checker.ir import Alt, Phase
-from checker.lower import LowerCtx, Timelock, Unsupported, lower
+from checker.encode import NEVER, Active, Encoding, overlap, parallel
+from checker.ir import Phase
+from checker.lower import Timelock, Unsupported
+from checker.lowering import automaton, external_messages
 from checker.predicate import Translation, translate
-from checker.result import Result
+from checker.result import Note, Result, SpecCheck, failed
 from checker.witness import replay, write_counterexample
 from frob_spec.atomic import write_atomically
-from frob_spec.errors import InstantaneousLoopError, SpecError
+from frob_spec.errors import FrobError, InstantaneousLoopError
 from frob_spec.evaluator import Evaluator, Step
-from frob_spec.explore import requirements
 from frob_spec.properties import (
     Always,
-    AtMost,
     Deadline,
     Never,
     Spec,
     first_broken,
 )
 from frob_spec.source import SourceLoc
-from frob_spec.task import Task
 from frob_spec.ticks import last_tick_at_or_before
+from frob_spec.validation import validate_spec
 
-__all__ = ["CheckOptions", "check_spec", "checked_properties", "automaton"]
+__all__ = ["CheckOptions", "check", "check_spec", "checked_properties"]
 
 
 @dataclass
@@ -349,8 +348,7 @@ class _Checker:
         return self.result(p.name, p.kind, "UNKNOWN", "the solver's model matched no case",
                            t0, p.loc)
 
-    def idle_limits(self, encs: list[Encoding], limits: dict[Any, list[Phase]]
-                    ) -> list[dict[str, Any]]:
+    def idle_limits(self, encs: list[Encoding], limits: dict[Any, list[Phase]]) -> list[Note]:
         """Time limits that can never fire: in no possible run does the limit end its race."""
         out = []
         for (file, line), phases in sorted(limits.items()):
@@ -359,8 +357,8 @@ class _Checker:
             self.until = time.perf_counter() + self.opts.timeout
             if any(self.solve(e.formula())[0] != "unsat" for e in fires):
                 continue  # it can fire (or we cannot tell): no warning
-            out.append({"message": f"{phases[0].name} can never fire: the task inside always "
-                        "ends first", "source": {"file": file, "line": line}})
+            out.append(Note(f"{phases[0].name} can never fire: the task inside always ends "
+                            "first", {"file": file, "line": line}))
         return out
 
     def wcet(self, encs: list[Encoding]) -> float | None:
@@ -451,20 +449,6 @@ def _witness(model: _Model, enc: Encoding, dt: float) -> list[dict[str, Any]]:
     return rows
 
 
-def _check_names(spec: Spec) -> None:
-    """An assumption about an event the task never looks at is a spec error (a typo, or a
-    stale assumption): refuse it with its line, when the task could be explored whole."""
-    req = requirements(spec.task)
-    if not req.complete:
-        return
-    for a in spec.assumptions:
-        if a.event not in req.sensors and a.event != "messages":
-            known = ", ".join(sorted(req.sensors)) or "none"
-            raise SpecError(f"the assumption '{a.describe()}' is about {a.event!r}, which the "
-                            f"task {spec.name!r} never reads", a.loc,
-                            f"the events and inputs it reads: {known}")
-
-
 def checked_properties(spec: Spec) -> list[tuple[str, str, SourceLoc]]:
     """``(name, kind, where)`` of every property :func:`check_spec` reports, in its order:
     the three it always checks, then the declared ones."""
@@ -473,40 +457,45 @@ def checked_properties(spec: Spec) -> list[tuple[str, str, SourceLoc]]:
                                                       for p in spec.properties]
 
 
-def automaton(spec: Spec, dt: float) -> tuple[list[Encoding], LowerCtx]:
-    """The spec lowered (the run is a scope) and encoded, one encoding per alternative.
-    Raises :class:`~checker.lower.Unsupported` (or its :class:`~checker.lower.Timelock`)."""
-    never = frozenset(a.event for a in spec.assumptions if isinstance(a, AtMost) and a.times == 0)
-    external = spec.robot is not None and spec.robot.has("Messages")
-    top = Task("scope", (spec.task,), None, spec.task.loc)
-    lctx = LowerCtx(dt, env_never=never)
-    alts: list[Alt] = lower(top, lctx)
-    return [encode(a, i, list(spec.assumptions), dt, external)
-            for i, a in enumerate(alts)], lctx
+def check(spec: Spec, module: str, opts: CheckOptions) -> SpecCheck:
+    """Check every property of ``spec`` (conflict, deadlock and timelock freedom always, then
+    the declared ones), with the spec's warnings. A spec error (the spec is refused by
+    :func:`~frob_spec.validation.validate_spec`, or fails while it is lowered or replayed)
+    is not raised: it is the one result, ``ERROR`` at its line."""
+    try:
+        return _check(spec, module, opts)
+    except FrobError as e:
+        return failed(module, spec.name, spec.loc, e)
 
 
 def check_spec(spec: Spec, module: str, opts: CheckOptions) -> list[Result]:
-    """Check every property of ``spec`` (conflict freedom always; declared deadlines)."""
+    """The results of :func:`check` alone, for callers that want only the verdicts; a spec
+    error is raised (:class:`~frob_spec.errors.FrobError`)."""
+    return _check(spec, module, opts).results
+
+
+def _check(spec: Spec, module: str, opts: CheckOptions) -> SpecCheck:
     c = _Checker(spec, module, opts)
     t0 = time.perf_counter()
-    _check_names(spec)
-    external = spec.robot is not None and spec.robot.has("Messages")
+    validate_spec(spec)
+    external = external_messages(spec)
     props = checked_properties(spec)
+    done = SpecCheck(module, spec.name, spec.loc.to_json(), [])
     try:
         encs, lctx = automaton(spec, opts.dt)
     except Timelock as e:
-        return [c.timelocked(e) if kind == "timelock" else c.result(
+        done.results = [c.timelocked(e) if kind == "timelock" else c.result(
             name, kind, "UNKNOWN", f"cannot be lowered: {e.render()}", t0, loc,
             engine="lowering") for name, kind, loc in props]
+        return done
     except Unsupported as e:
-        return [c.result(name, kind, "UNKNOWN", f"cannot be lowered: {e.render()}", t0, loc,
-                         engine="lowering") for name, kind, loc in props]
-    out = [c.conflicts(encs), c.deadlock(encs, external), c.timelock(encs)]
-    warnings = [{"message": m, "source": loc.to_json()}
-                for loc, m in lctx.notes.get("warnings", [])]
-    warnings += c.idle_limits(encs, lctx.notes.get("limits", {}))
-    if warnings:
-        out[0].details["warnings"] = warnings
+        done.results = [c.result(name, kind, "UNKNOWN", f"cannot be lowered: {e.render()}", t0,
+                                 loc, engine="lowering") for name, kind, loc in props]
+        return done
+    out = done.results
+    out += [c.conflicts(encs), c.deadlock(encs, external), c.timelock(encs)]
+    done.warnings = [Note(m, loc.to_json()) for loc, m in lctx.notes.get("warnings", [])]
+    done.warnings += c.idle_limits(encs, lctx.notes.get("limits", {}))
     for p in spec.properties:
         if isinstance(p, Deadline):
             out.append(c.deadline(p, encs))
@@ -515,5 +504,5 @@ def check_spec(spec: Spec, module: str, opts: CheckOptions) -> list[Result]:
         else:
             out.append(c.result(p.name, p.kind, "UNKNOWN", f"{p.kind} properties are not checked",
                                 t0, p.loc))
-    return out
+    return done
 

@@ -36,10 +36,11 @@ from typing import Any, NoReturn
 import frob_spec
 from frob_spec.errors import FrobError
 from frob_spec.explore import requirements
-from frob_spec.loader import SpecModule, load_paths
+from frob_spec.loader import SpecModule, load_each, load_paths
 from frob_spec.properties import Spec
 
-__all__ = ["main", "check_options", "EXIT_OK", "EXIT_VIOLATED", "EXIT_UNKNOWN", "EXIT_ERROR"]
+__all__ = ["main", "check_options", "print_spec_errors", "EXIT_OK", "EXIT_VIOLATED",
+           "EXIT_UNKNOWN", "EXIT_ERROR"]
 
 EXIT_OK = 0
 EXIT_VIOLATED = 1
@@ -201,36 +202,52 @@ def check_options(args: argparse.Namespace, out: Path) -> Any:
     return CheckOptions(dt=args.dt, timeout=args.timeout, out=out)
 
 
+def print_spec_errors(checks: Sequence[Any]) -> int:
+    """Print each spec error of ``checks`` as every command prints an error (``error:
+    file:line: message`` and the hint, on stderr); how many there were."""
+    errors = [c.error for c in checks if c.error is not None]
+    for r in errors:
+        where = f"{r.source['file']}:{r.source['line']}" if r.source.get("line") else \
+            r.source["file"]
+        hint = f"\n  hint: {r.details['hint']}" if r.details.get("hint") else ""
+        print(f"error: {where}: {r.reason}{hint}", file=sys.stderr)
+    return len(errors)
+
+
 def _cmd_check(args: argparse.Namespace) -> int:
-    from checker.batch import check_modules, compare_expected
+    from checker.batch import check_files, compare_expected
     from checker.report import exit_code, report_json, table
+    from checker.result import results_of
     from frob_spec.atomic import write_atomically
 
     opts = check_options(args, Path(args.out))
-    modules = load_paths(args.paths)
-    results = check_modules(modules, opts, args.jobs, progress=sys.stderr.isatty(),
-                            cache=cache_of(args))
-    print(table(results))
+    items = load_each(args.paths)  # a file that does not import is one error, not the end
+    checks = check_files(items, opts, args.jobs, progress=sys.stderr.isatty(),
+                         cache=cache_of(args))
+    print(table(checks))
     if args.json:
         write_atomically(Path(args.json),
-                         json.dumps(report_json(results, frob_spec.__version__), indent=2) + "\n")
+                         json.dumps(report_json(checks, frob_spec.__version__), indent=2) + "\n")
     if args.sarif:
         from checker.sarif import write_sarif
 
-        write_sarif(Path(args.sarif), results, frob_spec.__version__)
+        write_sarif(Path(args.sarif), checks, frob_spec.__version__)
     if args.junit:
         from checker.junit import write_junit
 
-        write_junit(Path(args.junit), results)
+        write_junit(Path(args.junit), checks)
+    errors = print_spec_errors(checks)
     if args.expected:
-        wrong = compare_expected(modules, results)
+        wrong = compare_expected([m for m in items if isinstance(m, SpecModule)], checks)
         for w in wrong:
             print(f"MISMATCH {w.module} {w.task} / {w.property}: expected {w.expected}, "
                   f"got {w.got}")
         print("every verdict as expected" if not wrong else f"{len(wrong)} verdict(s) differ "
               "from EXPECTED")
-        return EXIT_VIOLATED if wrong else EXIT_OK
-    return exit_code(results)
+        if errors:
+            print(f"{errors} spec error(s): those specs were not checked")
+        return EXIT_ERROR if errors else EXIT_VIOLATED if wrong else EXIT_OK
+    return exit_code(results_of(checks))
 
 
 def main(argv: Sequence[str] | None = None) -> int:

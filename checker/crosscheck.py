@@ -39,10 +39,11 @@ from typing import Any, Literal
 import z3
 
 from checker.certificate import recheck
-from checker.check import automaton
 from checker.encode import Active, Encoding
 from checker.ir import Iter, Loop, Phase, Seq, min_ticks, nodes
 from checker.lower import Unsupported
+from checker.lowering import automaton
+from checker.lowering import forget as forget_lowerings
 from checker.result import Result
 from frob_spec.errors import FrobError
 from frob_spec.properties import (
@@ -344,7 +345,7 @@ def crosscheck(spec: Spec, trace: Trace, results: Sequence[Result], *,
     out.checked.append(f"{len(spec.assumptions)} assumption(s) on the environment events")
     proven = [r for r in results if r.task == spec.name and r.verdict == "PROVEN"]
     try:
-        encs = _automaton(spec, dt)
+        encs, _ = automaton(spec, dt)
     except Unsupported as e:
         out.notes.append(f"the spec cannot be lowered ({e.message}): its run is not compared "
                          "with an automaton")
@@ -374,28 +375,15 @@ def crosscheck(spec: Spec, trace: Trace, results: Sequence[Result], *,
     return out
 
 
-# A campaign cross-checks many runs of one spec: its automaton and the verdicts of its
-# certificates (by content) are kept for the process's life (the spec object is kept with
-# its automaton, so its id cannot be reused while the entry lives).
-_AUTOMATA: dict[tuple[int, float], tuple[Spec, list[Encoding]]] = {}
+# A campaign cross-checks many runs of one spec: the verdicts of its certificates (by
+# content) are kept for the process's life, as its automaton is (checker.lowering).
 _RECHECKED: dict[tuple[str, float], tuple[bool, str]] = {}
 
 
 def forget() -> None:
     """Drop the kept automata and certificate verdicts (after the lowering changed)."""
-    _AUTOMATA.clear()
+    forget_lowerings()
     _RECHECKED.clear()
-
-
-def _automaton(spec: Spec, dt: float) -> list[Encoding]:
-    hit = _AUTOMATA.get((id(spec), dt))
-    if hit is not None and hit[0] is spec:
-        return hit[1]
-    encs, _ = automaton(spec, dt)
-    if len(_AUTOMATA) >= 16:
-        _AUTOMATA.pop(next(iter(_AUTOMATA)))
-    _AUTOMATA[(id(spec), dt)] = (spec, encs)
-    return encs
 
 
 def _recheck(text: str, timeout: float) -> tuple[bool, str]:

@@ -50,7 +50,8 @@ def add_parser(sub: Any) -> None:
 def spec_of_trace(trace: Trace, path: str, spec_file: str | None = None
                   ) -> tuple[Any, Spec]:
     """The spec module and spec a trace's header names (``spec_file`` overrides the file)."""
-    from frob_spec.loader import load_path
+    from frob_spec.errors import SpecError
+    from frob_spec.loader import find_spec, load_path
     from frob_spec.recording import spec_hash
 
     head = trace.header
@@ -60,11 +61,11 @@ def spec_of_trace(trace: Trace, path: str, spec_file: str | None = None
         raise FrobError(f"{path}: the spec file {file} the trace was recorded from is not there",
                         hint="give it with --spec FILE")
     module = load_path(Path(file))
-    spec = next((s for s in module.specs if s.name == task), None)
-    if spec is None:
-        names = ", ".join(s.name for s in module.specs) or "none"
-        raise FrobError(f"{path}: the trace is a run of {task!r}, which {file} does not declare",
-                        hint=f"the specs there: {names}")
+    try:
+        spec = find_spec(module, task)
+    except SpecError as e:
+        raise FrobError(f"{path}: the trace is a run of {task!r}: {e.message}",
+                        hint=e.hint) from None
     if spec_hash(spec.loc.file, spec.name, spec.params) != head["spec_hash"]:
         print(f"warning: {path}: {file} has changed since the trace was recorded; it is "
               "cross-checked against the spec as it is now", file=sys.stderr)
@@ -79,8 +80,9 @@ def check_and_crosscheck(module: Any, spec: Spec, trace: Trace, *, cache: Any, o
 
     only = dataclasses.replace(module, specs=(spec,))
     opts = CheckOptions(dt=float(trace.header["dt"]), timeout=timeout, out=out)
-    results = check_modules([only], opts, 1, cache=cache)
-    return crosscheck(spec, trace, results, timeout=timeout), results
+    (checked,) = check_modules([only], opts, 1, cache=cache)
+    checked.raise_error()  # a spec check refuses is no spec to cross-check a run against
+    return crosscheck(spec, trace, checked.results, timeout=timeout), checked.results
 
 
 def print_crosscheck(x: CrossCheck, name: str, dt: float) -> None:

@@ -1,7 +1,8 @@
 """``frob-check explain SPEC:TASK``: what the checker sees of one spec.
 
-The spec's task is lowered exactly as ``check`` lowers it, and the result is
-shown phase by phase: each distinct phase (one per name and spec line, however
+The spec's task is lowered exactly as ``check`` lowers it
+(:func:`checker.lowering.lowered`: as a scope, under the spec's assumptions), and the
+result is shown phase by phase: each distinct phase (one per name and spec line, however
 many alternatives and loop rounds repeat it) with the effectors and actuator
 resources it claims, its dwell window in seconds and where that window comes
 from (a primitive's contract, a timer, an environment event), then the
@@ -9,70 +10,31 @@ alternatives (the ways the task can go) and which of them depend on data the
 checker does not track. A spec the checker cannot lower is reported with the
 construct and its line, and exit code 2 (the same as an UNKNOWN verdict).
 
-The target helpers (:func:`resolve`, :func:`lowered`) are shared with
-:mod:`checker.graph`.
+The target is found by :func:`frob_spec.loader.load_target`, as every command finds it.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from frob_spec.errors import SpecError
-from frob_spec.properties import AtMost, Spec
+from frob_spec.properties import Spec
 from frob_spec.source import SourceLoc
 
 if TYPE_CHECKING:  # the lowering pulls in the control models; import it only when run
     from checker.ir import Alt
     from checker.lower import Unsupported
 
-__all__ = ["resolve", "lowered", "shown_file", "result_text", "PhaseInfo", "explain_data",
+__all__ = ["shown_file", "result_text", "PhaseInfo", "explain_data",
            "explain_text", "unsupported_data", "unsupported_text", "add_parser", "run"]
 
 EXIT_OK = 0
 EXIT_UNKNOWN = 2  # the CLI's code for "cannot decide", used when the spec cannot be lowered
-
-
-def resolve(target: str) -> Spec:
-    """The spec named by ``FILE.py:NAME`` (or ``FILE.py`` when it declares exactly one)."""
-    from frob_spec.loader import load_path, spec_files
-
-    path, name = target, None
-    if not os.path.isfile(target) and ":" in target:
-        path, _, name = target.rpartition(":")
-    if not path:
-        raise SpecError(f"no spec file in {target!r}", None,
-                        "write SPEC:TASK, e.g. examples/colbert_patrol.py:patrol")
-    p = Path(path)
-    if p.is_dir():
-        raise SpecError(f"{p} is a folder, not a spec file", None,
-                        "write SPEC:TASK with a .py file, e.g. examples/colbert_patrol.py:patrol")
-    files = spec_files(p)  # checks that it exists and is a .py file
-    module = load_path(files[0])
-    names = [s.name for s in module.specs]
-    listing = ", ".join(names) if names else "none"
-    if name is None or name == "":
-        if len(module.specs) == 1:
-            return module.specs[0]
-        raise SpecError(f"{p} declares {len(names)} specs; say which one", None,
-                        f"write {p}:NAME; its specs: {listing}")
-    for s in module.specs:
-        if s.name == name:
-            return s
-    raise SpecError(f"{p} has no spec named {name!r}", None, f"its specs: {listing}")
-
-
-def lowered(spec: Spec, dt: float) -> list[Alt]:
-    """``spec``'s alternatives, lowered as ``check`` lowers them (raises ``Unsupported``)."""
-    from checker.lower import LowerCtx, lower
-
-    never = frozenset(a.event for a in spec.assumptions if isinstance(a, AtMost) and a.times == 0)
-    return lower(spec.task, LowerCtx(dt, env_never=never))
 
 
 def shown_file(file: str) -> str:
@@ -191,8 +153,9 @@ def _window_text(w: tuple[int, int | None, bool, str, str | None, bool], dt: flo
 def explain_data(spec: Spec, dt: float) -> dict[str, Any]:
     """What ``explain`` shows, as JSON-ready data (raises ``Unsupported``)."""
     from checker.ir import Phase
+    from checker.lowering import lowered
 
-    alts = lowered(spec, dt)
+    alts = lowered(spec, dt).alts
     phases, commands = _phases(alts)
     return {
         "spec": spec.name,
@@ -285,8 +248,12 @@ def run(args: argparse.Namespace) -> int:
     """The ``explain`` command; returns the exit code."""
     if not args.dt > 0:
         raise SpecError("--dt must be a positive number of seconds")
-    spec = resolve(args.target)
-    from checker.lower import Unsupported  # after resolving: a bad target fails fast
+    from frob_spec.loader import load_target
+    from frob_spec.validation import validate_spec
+
+    _, spec = load_target(args.target)
+    validate_spec(spec)  # what check refuses, explain refuses
+    from checker.lower import Unsupported  # after loading: a bad target fails fast
 
     try:
         d = explain_data(spec, args.dt)

@@ -2,7 +2,7 @@
 
 The hash (hex SHA-256) covers a canonical serialisation of
 
-* the lowered alternatives (lowered as :func:`checker.check.check_spec` lowers them:
+* the lowered alternatives (:func:`checker.lowering.lowered`, as every command lowers:
   every IR node's type and fields; a source location as the file's base name and the
   line, so moving the repository keeps the fingerprint and editing a line changes it),
   and what lowering noticed (warnings, time limits);
@@ -35,13 +35,12 @@ from typing import Any
 import frob_spec
 from checker.check import CheckOptions
 from checker.ir import Alt
-from checker.lower import LowerCtx, lower
+from checker.lowering import lowered
 from frob_spec.errors import FrobError
 from frob_spec.node import Node
-from frob_spec.properties import AtMost, Spec
+from frob_spec.properties import Spec
 from frob_spec.recording import spec_hash
 from frob_spec.source import SourceLoc
-from frob_spec.task import Task
 
 __all__ = ["fingerprint", "canonical"]
 
@@ -50,7 +49,6 @@ FORMAT = "frob-fingerprint-1"  # bump when the serialisation changes
 
 def fingerprint(spec: Spec, opts: CheckOptions) -> str:
     """The hex SHA-256 of what ``spec``'s verdicts at ``opts.dt`` depend on."""
-    never = frozenset(a.event for a in spec.assumptions if isinstance(a, AtMost) and a.times == 0)
     body: dict[str, Any] = {
         "format": FORMAT,
         "tool_version": frob_spec.__version__,
@@ -66,12 +64,11 @@ def fingerprint(spec: Spec, opts: CheckOptions) -> str:
         "assumptions": canonical(spec.assumptions),
     }
     try:
-        lctx = LowerCtx(opts.dt, env_never=never)
-        alts = lower(Task("scope", (spec.task,), None, spec.task.loc), lctx)
-        body["lowered"] = canonical(alts)
+        low = lowered(spec, opts.dt)
+        body["lowered"] = canonical(low.alts)
         # what check_spec reads of the notes (the rest is lowering's own memo)
-        limits = {SourceLoc(*k): v for k, v in lctx.notes.get("limits", {}).items()}
-        body["notes"] = canonical([lctx.notes.get("warnings"), limits])
+        limits = {SourceLoc(*k): v for k, v in low.ctx.notes.get("limits", {}).items()}
+        body["notes"] = canonical([low.ctx.notes.get("warnings"), limits])
     except FrobError as e:  # Unsupported, Timelock, a spec error: the error is the content
         body["error"] = [type(e).__name__, e.message, canonical(e.loc), e.hint]
     text = json.dumps(body, sort_keys=True, separators=(",", ":"), ensure_ascii=True)

@@ -55,7 +55,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from checker.explain import lowered, resolve, result_text, shown_file, unsupported_text
+from checker.explain import result_text, shown_file, unsupported_text
 from frob_spec.errors import SpecError
 from frob_spec.properties import Spec
 
@@ -253,7 +253,9 @@ class _Builder:
 
 def automaton(spec: Spec, dt: float) -> nx.MultiDiGraph:
     """``spec``'s lowered task as one automaton graph (raises ``Unsupported``)."""
-    return _Builder(spec, dt).build(lowered(spec, dt))
+    from checker.lowering import lowered
+
+    return _Builder(spec, dt).build(lowered(spec, dt).alts)
 
 
 # -- DOT -----------------------------------------------------------------------------------------
@@ -378,8 +380,12 @@ def run(args: argparse.Namespace) -> int:
     """The ``graph`` command; returns the exit code."""
     if not args.dt > 0:
         raise SpecError("--dt must be a positive number of seconds")
-    spec = resolve(args.target)
-    from checker.lower import Unsupported  # after resolving: a bad target fails fast
+    from frob_spec.loader import load_target
+    from frob_spec.validation import validate_spec
+
+    _, spec = load_target(args.target)
+    validate_spec(spec)  # what check refuses, graph refuses
+    from checker.lower import Unsupported  # after loading: a bad target fails fast
 
     try:
         g = automaton(spec, args.dt)

@@ -9,7 +9,12 @@ PROVEN     passes; ``<system-out>`` names the certificate
 VIOLATED   ``<failure type="VIOLATED" message=REASON>``, the body giving the
            counterexample path, the events and the active branches
 UNKNOWN    ``<skipped message=REASON>``: CI decides whether unknown fails
+ERROR      ``<error type="SpecError" message=MESSAGE>``, the body giving the
+           hint: the spec (the case ``spec error``) could not be checked
 =========  ===============================================================
+
+A spec's warnings are written, one a line with their spec and line, in its suite's
+``<system-err>``.
 
 The format is the common one of Ant and Jenkins, with the ``file`` and ``line``
 attributes on test cases that pytest and GitLab write; the bundled
@@ -26,7 +31,7 @@ import xml.etree.ElementTree as ET
 from collections.abc import Sequence
 from pathlib import Path, PurePosixPath
 
-from checker.result import Result
+from checker.result import Result, SpecCheck, results_of
 from frob_spec.atomic import write_atomically
 
 __all__ = ["xml_text", "junit_xml", "write_junit"]
@@ -89,6 +94,11 @@ def _case(suite: ET.Element, r: Result, root: Path) -> None:
         el = ET.SubElement(case, "failure")
         _set(el, message=r.reason, type="VIOLATED")
         el.text = xml_text(_failure_body(r))
+    elif r.verdict == "ERROR":
+        el = ET.SubElement(case, "error")
+        _set(el, message=r.reason, type="SpecError")
+        el.text = xml_text("\n".join([r.reason] + ([f"hint: {r.details['hint']}"]
+                                                    if r.details.get("hint") else [])))
     elif r.verdict == "UNKNOWN":
         _set(ET.SubElement(case, "skipped"), message=r.reason)
     out = [f"verdict: {r.verdict}", f"engine: {r.engine}"]
@@ -100,44 +110,51 @@ def _case(suite: ET.Element, r: Result, root: Path) -> None:
 def _counts(el: ET.Element, results: Sequence[Result]) -> None:
     total = sum(r.seconds for r in results if math.isfinite(r.seconds) and r.seconds >= 0)
     _set(el, tests=str(len(results)),
-         failures=str(sum(r.verdict == "VIOLATED" for r in results)), errors="0",
+         failures=str(sum(r.verdict == "VIOLATED" for r in results)),
+         errors=str(sum(r.verdict == "ERROR" for r in results)),
          skipped=str(sum(r.verdict == "UNKNOWN" for r in results)), time=_time(total))
 
 
-def junit_xml(results: Sequence[Result], root: Path | None = None) -> str:
-    """The JUnit XML document of ``results`` (ASCII text, non-ASCII as character
+def junit_xml(checks: Sequence[SpecCheck], root: Path | None = None) -> str:
+    """The JUnit XML document of the specs' ``checks`` (ASCII text, non-ASCII as character
     references, so the file reads the same under any locale).
 
     ``root`` is the folder ``file`` attributes are relative to (default: the working
     folder).
 
-    >>> from checker.result import Result
+    >>> from checker.result import Result, SpecCheck
     >>> r = Result("m", "t", "no deadlock", "deadlock", "UNKNOWN", "timeout", 0.5,
     ...            {"file": "/src/m.py", "line": 3})
-    >>> print(junit_xml([r], root=Path("/src")).splitlines()[3].strip())
+    >>> print(junit_xml([SpecCheck("m", "t", r.source, [r])], root=Path("/src"))
+    ...       .splitlines()[3].strip())
     <testcase classname="m.t" name="no deadlock" time="0.500" file="m.py" line="3">
     """
     base = Path(os.path.normpath(root.absolute() if root is not None else Path.cwd()))
     top = ET.Element("testsuites")
     _set(top, name="frob-check")
-    _counts(top, results)
-    modules: dict[str, list[Result]] = {}
-    for r in results:  # insertion order: the order the modules were checked in
-        modules.setdefault(r.spec, []).append(r)
-    for name, rs in modules.items():
+    _counts(top, results_of(checks))
+    modules: dict[str, list[SpecCheck]] = {}
+    for c in checks:  # insertion order: the order the modules were checked in
+        modules.setdefault(c.spec, []).append(c)
+    for name, cs in modules.items():
+        rs = results_of(cs)
         suite = ET.SubElement(top, "testsuite")
         _set(suite, name=name)
         _counts(suite, rs)
-        f = rs[0].source.get("file")
+        f = cs[0].source.get("file")
         if isinstance(f, str) and f and not f.startswith("<"):
             _set(suite, file=_rel(f, base))
         for r in rs:
             _case(suite, r, base)
+        said = [f"warning: {c.task}: {w.message} ({_rel(w.source['file'], base)}:"
+                f"{w.source['line']})" for c in cs for w in c.warnings]
+        if said:
+            ET.SubElement(suite, "system-err").text = xml_text("\n".join(said))
     ET.indent(top)
     body = ET.tostring(top, encoding="us-ascii", xml_declaration=False).decode("ascii")
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + body + "\n"
 
 
-def write_junit(path: Path, results: Sequence[Result], root: Path | None = None) -> None:
+def write_junit(path: Path, checks: Sequence[SpecCheck], root: Path | None = None) -> None:
     """Write :func:`junit_xml` to ``path`` atomically."""
-    write_atomically(path, junit_xml(results, root))
+    write_atomically(path, junit_xml(checks, root))

@@ -88,16 +88,21 @@ def add_parser(sub: Any) -> None:
 
 def _cmd_prove(args: argparse.Namespace) -> int:
     from checker.batch import check_modules
-    from checker.cli import cache_of, check_options
+    from checker.cli import EXIT_ERROR, cache_of, check_options, print_spec_errors
+    from checker.result import results_of
     from frob_spec.loader import load_paths
 
     given = check_options(args, Path("."))  # refuses bad values before anything is loaded
     modules = load_paths(args.paths)
     with tempfile.TemporaryDirectory(prefix="frob-prove-") as out:
         opts = dataclasses.replace(given, out=Path(out))
-        results = check_modules(modules, opts, args.jobs, progress=sys.stderr.isatty(),
-                                cache=cache_of(args))
-        manifest = write_proofs(Path(args.write), modules, results, opts)
+        checks = check_modules(modules, opts, args.jobs, progress=sys.stderr.isatty(),
+                               cache=cache_of(args))
+        if print_spec_errors(checks):  # proofs of a folder with a wrong spec are not written
+            print(f"{args.write}: not written: fix the spec error(s) above first",
+                  file=sys.stderr)
+            return EXIT_ERROR
+        manifest = write_proofs(Path(args.write), modules, results_of(checks), opts)
     n = sum(len(s["properties"]) for s in manifest["specs"])
     left = sum(len(s["not_proven"]) for s in manifest["specs"])
     print(f"{args.write}: {n} certificate(s) of {len(manifest['specs'])} spec(s)"
@@ -234,7 +239,8 @@ def verify_proofs(folder: Path, timeout_s: float = 60.0, use_cvc5: bool = True
     from checker.check import CheckOptions
     from checker.cvc5_recheck import available, recheck_cvc5
     from checker.fingerprint import fingerprint
-    from frob_spec.loader import load_path
+    from frob_spec.errors import SpecError
+    from frob_spec.loader import find_spec, load_path
 
     manifest = load_manifest(folder)
     cvc5 = use_cvc5 and available()
@@ -250,14 +256,17 @@ def verify_proofs(folder: Path, timeout_s: float = 60.0, use_cvc5: bool = True
         else:
             try:
                 m = load_path(spec_file)
-                s = next((s for s in m.specs if s.name == e["spec"]), None)
-                if s is None:
-                    stale.append(f"{e['file']} has no spec {e['spec']!r} any more")
-                elif fingerprint(s, CheckOptions(dt=e["dt"])) != e["fingerprint"]:
-                    stale.append("the spec changed since it was proven (its fingerprint "
-                                 "differs)")
             except FrobError as err:
                 stale.append(f"its spec file no longer loads: {err.message}")
+            else:
+                try:
+                    s = find_spec(m, e["spec"])
+                except SpecError as err:
+                    stale.append(f"{err.message} any more")
+                else:
+                    if fingerprint(s, CheckOptions(dt=e["dt"])) != e["fingerprint"]:
+                        stale.append("the spec changed since it was proven (its fingerprint "
+                                     "differs)")
         out.append(Verification(e["module"], e["spec"], None, not stale,
                                 problems=tuple(f"STALE: {p}" for p in stale)))
         for p in e["properties"]:

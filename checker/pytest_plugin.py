@@ -131,6 +131,7 @@ class SpecFile(pytest.File):
 
     module: SpecModule
     _results: dict[tuple[str, str], Result] | None = None
+    _errors: dict[str, Result] | None = None  # a spec error, by spec: its items fail with it
 
     def collect(self) -> Iterator[SpecTask]:
         from frob_spec.errors import FrobError
@@ -152,13 +153,21 @@ class SpecFile(pytest.File):
             opts = CheckOptions(timeout=self.config.getoption("frob_timeout"),
                                 out=_out_dir(self.config))
             got = check_modules([self.module], opts, jobs=1, cache=None)
-            self._results = {(r.task, r.property): r for r in got}
+            self._errors = {c.task: c.error for c in got if c.error is not None}
+            self._results = {(r.task, r.property): r for c in got for r in c.results
+                             if c.error is None}
             collected = {(s.name, p) for s in self.module.specs for p, _, _ in property_names(s)}
             extra = sorted(set(self._results) - collected)
             if extra:  # a verdict no item reports must not go unseen
                 self.warn(pytest.PytestWarning(
                     f"{self.path}: results without a test item: {extra}"))
         return self._results
+
+    def error(self, task: str) -> Result | None:
+        """The spec error of ``task``, if it could not be checked."""
+        self.results()
+        assert self._errors is not None
+        return self._errors.get(task)
 
 
 def _out_dir(config: pytest.Config) -> Path:
@@ -197,6 +206,11 @@ class PropertyItem(pytest.Item):
     def runtest(self) -> None:
         f = self.spec_file
         task = self.parent.name if self.parent is not None else ""
+        err = f.error(task)
+        if err is not None:  # not a verdict: the spec is wrong, and every item says so
+            hint = f"\n  hint: {err.details['hint']}" if err.details.get("hint") else ""
+            raise PropertyFailure(f"spec error: {err.source['file']}:{err.source['line']}: "
+                                  f"{err.reason}{hint}")
         self.result = f.results().get((task, self.name))
         use = bool(f.module.expected) and not self.config.getoption("frob_no_expected")
         outcome, why = judge(self.result, f.module.expected.get((task, self.name)), use,

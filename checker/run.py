@@ -80,14 +80,14 @@ def exit_code(ending: str) -> int:
 
 def run(args: argparse.Namespace) -> int:
     """The ``run`` command; returns the exit code."""
-    from checker.explain import resolve
+    from frob_spec.loader import load_target
 
     for name in ("dt", "duration"):
         v = getattr(args, name)
         if not (math.isfinite(v) and (v > 0 if name == "dt" else v >= 0)):
             raise SpecError(f"--{name} must be a {'positive' if name == 'dt' else 'non-negative'}"
                             f" finite number of seconds, got {v:g}")
-    spec = resolve(args.target)
+    module, spec = load_target(args.target)  # loaded once: the run and its check share it
     from runtime.executor import run as execute
     from runtime.world import load_world
 
@@ -119,9 +119,7 @@ def run(args: argparse.Namespace) -> int:
 
         from checker.cli import cache_of
         from checker.crosscheck_command import check_and_crosscheck, print_crosscheck
-        from frob_spec.loader import load_path
 
-        module = load_path(Path(spec.loc.file))
         x, _ = check_and_crosscheck(module, spec, trace, cache=cache_of(args),
                                     out=Path(args.out), timeout=30.0)
         print_crosscheck(x, "of the run", args.dt)

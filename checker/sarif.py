@@ -1,14 +1,17 @@
 """The ``check`` results as SARIF 2.1.0, the log format code-scanning views read.
 
 One run of the tool ``frob-check``, one rule per property kind
-(:data:`checker.result.KINDS`) and one SARIF result per property checked:
+(:data:`checker.result.KINDS`, with ``error`` for specs that cannot be checked) and one
+for warnings, one SARIF result per property checked and one per warning:
 
 =========  ===============  ===========  ======================================
 verdict    ``kind``         ``level``    why
 =========  ===============  ===========  ======================================
 VIOLATED   ``fail``         ``error``    a counterexample shows the property broken
+ERROR      ``fail``         ``error``    the spec cannot be checked (rule ``frob/error``)
 UNKNOWN    ``fail``         ``warning``  nothing shows the property holds; CI must see it
 PROVEN     ``pass``         ``none``     logged so the file is complete
+warning    ``fail``         ``warning``  a spec's warning at its line (``frob/warning``)
 =========  ===============  ===========  ======================================
 
 A PROVEN result has level ``none`` because SARIF §3.27.10 requires ``none`` for
@@ -34,10 +37,11 @@ from pathlib import Path, PurePosixPath
 from typing import Any
 from urllib.parse import quote
 
-from checker.result import KINDS, Result
+from checker.result import KINDS, Note, Result, SpecCheck
 from frob_spec.atomic import write_atomically
 
-__all__ = ["SARIF_VERSION", "SARIF_SCHEMA_URI", "TOOL_NAME", "RULES", "SRCROOT", "rule_id",
+__all__ = ["SARIF_VERSION", "SARIF_SCHEMA_URI", "TOOL_NAME", "RULES", "WARNING", "SRCROOT",
+           "rule_id",
            "fingerprint", "sarif_log", "write_sarif", "load_schema"]
 
 SARIF_VERSION = "2.1.0"
@@ -92,10 +96,26 @@ RULES: dict[str, tuple[str, str, str, str]] = {
         "never_: the declared predicate holds on no tick of any run.",
         "The counterexample trace shows the first tick where the predicate holds; change the "
         "task or the predicate."),
+    "error": (
+        "SpecError",
+        "The spec cannot be checked: it is wrong whatever tool reads it.",
+        "Spec error: the spec asks for a capability its robot does not have, has a property "
+        "about an effector it cannot have or an assumption about an event it never reads, or "
+        "its file does not import. No property of it is checked; `frob-check run` refuses it "
+        "too.",
+        "The message says what is wrong and the location where; the hint says what to do."),
+    "warning": (
+        "SpecWarning",
+        "Part of the spec can never take effect.",
+        "A warning about a spec that holds whatever the verdicts: a time limit that can never "
+        "fire (the task inside always ends first), an exception handler that can never run.",
+        "Remove the construct or change the task so that it matters."),
 }
+WARNING = "warning"
+"""The rule (``frob/warning``) of the results that are a spec's warnings."""
 
-_LEVEL = {"VIOLATED": "error", "UNKNOWN": "warning", "PROVEN": "none"}
-_KIND = {"VIOLATED": "fail", "UNKNOWN": "fail", "PROVEN": "pass"}
+_LEVEL = {"VIOLATED": "error", "ERROR": "error", "UNKNOWN": "warning", "PROVEN": "none"}
+_KIND = {"VIOLATED": "fail", "ERROR": "fail", "UNKNOWN": "fail", "PROVEN": "pass"}
 
 
 def rule_id(kind: str) -> str:
@@ -109,7 +129,8 @@ def _rule(kind: str) -> dict[str, Any]:
         f"A property of kind {kind!r}.", "See the result's message."))
     return {"id": rule_id(kind), "name": name,
             "shortDescription": {"text": short}, "fullDescription": {"text": full},
-            "help": {"text": help_text}, "defaultConfiguration": {"level": "error"},
+            "help": {"text": help_text},
+            "defaultConfiguration": {"level": "warning" if kind == WARNING else "error"},
             "properties": {"tags": ["frob", kind]}}
 
 
@@ -157,6 +178,20 @@ def fingerprint(r: Result) -> str:
     return hashlib.sha256(key).hexdigest()[:32]
 
 
+def _warning(c: SpecCheck, w: Note, index: int, root: Path) -> dict[str, Any]:
+    # tracked across runs by spec and text: a warning that moves a line is the same one
+    key = "\0".join((c.spec, c.task, w.message)).encode("utf-8", "surrogatepass")
+    out: dict[str, Any] = {
+        "ruleId": rule_id(WARNING), "ruleIndex": index, "kind": "fail", "level": "warning",
+        "message": {"text": w.message},
+        "partialFingerprints": {"frobWarning/v1": hashlib.sha256(key).hexdigest()[:32]},
+        "properties": {"module": c.spec, "task": c.task},
+    }
+    if _real_file(w.source):
+        out["locations"] = [_location(w.source, root)]
+    return out
+
+
 def _seconds(x: float) -> float:
     return round(x, 4) if math.isfinite(x) and x >= 0 else 0.0
 
@@ -197,6 +232,8 @@ def _result(r: Result, index: int, root: Path) -> dict[str, Any]:
             related.append(loc)
     if related:
         out["relatedLocations"] = related
+    if r.details.get("hint"):
+        props["hint"] = r.details["hint"]
     events = r.details.get("events")
     if r.counterexample and isinstance(events, dict) and events:
         props["events"] = {str(k): v for k, v in sorted(events.items())}
@@ -204,23 +241,25 @@ def _result(r: Result, index: int, root: Path) -> dict[str, Any]:
     return out
 
 
-def sarif_log(results: Sequence[Result], tool_version: str,
+def sarif_log(checks: Sequence[SpecCheck], tool_version: str,
               root: Path | None = None) -> dict[str, Any]:
-    """The SARIF log (a JSON-ready dict) of ``results``.
+    """The SARIF log (a JSON-ready dict) of the specs' ``checks``: their results, then
+    their warnings.
 
     ``root`` is the folder file URIs are relative to (default: the working folder);
     it is recorded as ``%SRCROOT%`` in ``originalUriBaseIds``.
 
-    >>> from checker.result import Result
+    >>> from checker.result import Result, SpecCheck
     >>> r = Result("m", "t", "no deadlock", "deadlock", "VIOLATED", "stuck", 0.1,
     ...            {"file": "/src/m.py", "line": 3})
-    >>> log = sarif_log([r], "0.1.0", root=Path("/src"))
+    >>> log = sarif_log([SpecCheck("m", "t", r.source, [r])], "0.1.0", root=Path("/src"))
     >>> res = log["runs"][0]["results"][0]
     >>> res["level"], res["locations"][0]["physicalLocation"]["artifactLocation"]["uri"]
     ('error', 'm.py')
     """
     base = Path(os.path.normpath(root.absolute() if root is not None else Path.cwd()))
-    kinds = list(KINDS) + sorted({r.kind for r in results} - set(KINDS))
+    results = [r for c in checks for r in c.results]
+    kinds = list(KINDS) + sorted({r.kind for r in results} - set(KINDS)) + [WARNING]
     index = {k: i for i, k in enumerate(kinds)}
     return {
         "$schema": SARIF_SCHEMA_URI,
@@ -233,15 +272,16 @@ def sarif_log(results: Sequence[Result], tool_version: str,
             }},
             "originalUriBaseIds": {SRCROOT: {"uri": base.as_uri().rstrip("/") + "/"}},
             "columnKind": "unicodeCodePoints",
-            "results": [_result(r, index[r.kind], base) for r in results],
+            "results": [_result(r, index[r.kind], base) for r in results]
+            + [_warning(c, w, index[WARNING], base) for c in checks for w in c.warnings],
         }],
     }
 
 
-def write_sarif(path: Path, results: Sequence[Result], tool_version: str,
+def write_sarif(path: Path, checks: Sequence[SpecCheck], tool_version: str,
                 root: Path | None = None) -> None:
     """Write :func:`sarif_log` to ``path`` atomically (ASCII JSON, keys sorted)."""
-    text = json.dumps(sarif_log(results, tool_version, root), indent=2, sort_keys=True)
+    text = json.dumps(sarif_log(checks, tool_version, root), indent=2, sort_keys=True)
     write_atomically(path, text + "\n")
 
 

@@ -104,6 +104,9 @@ class Requirements:
     tasks: dict[str, SourceLoc] = field(default_factory=dict)
     complete: bool = True
     notes: list[str] = field(default_factory=list)
+    # where each sensor input / effector (by name) is first used: the task that reads it
+    # or writes it, so an error about it can point at that line
+    used_at: dict[str, SourceLoc] = field(default_factory=dict)
 
     @property
     def sensor_capabilities(self) -> set[str]:
@@ -136,16 +139,22 @@ class _Explorer:
         self.seen_calls: dict[tuple[int, str], Any] = {}
         self.seen_nodes: dict[int, Task] = {}
 
-    def signals(self, *roots: Any) -> None:
+    def signals(self, *roots: Any, at: SourceLoc) -> None:
         for n in iter_nodes(*roots):
             if n.op == "sensor" and isinstance(n, (Behavior, Event)):
                 self.req.sensors.add(n.data)
+                self.req.used_at.setdefault(f"sensor:{n.data}", at)
 
-    def controller(self, c: Controller | None) -> None:
+    def effectors(self, effectors: Any, at: SourceLoc) -> None:
+        for e in effectors:
+            self.req.effectors.add(e)
+            self.req.used_at.setdefault(f"effector:{e.name}", at)
+
+    def controller(self, c: Controller | None, at: SourceLoc) -> None:
         if c is None:
             return
-        self.req.effectors.update(c.writes)
-        self.signals(*c.writes.values())
+        self.effectors(c.writes, at)
+        self.signals(*c.writes.values(), at=at)
 
     def call(self, f: Callable[..., Any], *args: Any) -> Any:
         try:
@@ -166,11 +175,11 @@ class _Explorer:
         op = t.op
         if op == "prim":
             self.req.tasks.setdefault(t.name, t.loc)
-            self.controller(t.args[0])
-            self.signals(t.args[1])
+            self.controller(t.args[0], t.loc)
+            self.signals(t.args[1], at=t.loc)
             return
         if op == "command":
-            self.req.effectors.add(t.data[0])
+            self.effectors((t.data[0],), t.loc)
             return
         if op == "do":
             self.do(t, depth)
@@ -179,7 +188,7 @@ class _Explorer:
             if isinstance(a, Task):
                 self.task(a, depth + 1)
             elif isinstance(a, Node):
-                self.signals(a)
+                self.signals(a, at=t.loc)
         if op == "named":
             self.req.tasks.setdefault(t.data[0], t.loc)
         elif op == "spawn":
@@ -187,7 +196,7 @@ class _Explorer:
         elif op == "then":
             self.task(self.call(t.data, Unknown(_Oracle([]))), depth + 1)
         elif op == "till_b":
-            self.signals(self.call(t.data, Behavior("observe", (), None, t.loc)))
+            self.signals(self.call(t.data, Behavior("observe", (), None, t.loc)), at=t.loc)
         elif op == "par_obs":
             for h in t.data:
                 self.task(self.call(h, Behavior("observe", (), None, t.loc)), depth + 1)

@@ -4,6 +4,10 @@ A spec module is a Python file; its module-level :class:`~frob_spec.properties.S
 objects are the specs. Folders are searched recursively for ``*.py`` files
 (skipping ``_*.py`` and hidden folders). A file that fails to import is
 reported with the file and line where it failed.
+
+Finding a spec by name is here too, for every command: :func:`find_spec` (a name in a
+loaded module), :func:`split_target` and :func:`load_target` (``FILE.py[:NAME]``, the
+file loaded once).
 """
 
 from __future__ import annotations
@@ -21,7 +25,8 @@ from frob_spec.errors import FrobError, SpecError
 from frob_spec.properties import Spec
 from frob_spec.source import SourceLoc
 
-__all__ = ["SpecModule", "load_path", "load_paths", "spec_files"]
+__all__ = ["SpecModule", "LoadFailure", "load_path", "load_paths", "load_each", "spec_files",
+           "display_name", "split_target", "find_spec", "load_target"]
 
 
 @dataclass(frozen=True)
@@ -33,6 +38,15 @@ class SpecModule:
     specs: tuple[Spec, ...]
     doc: str
     expected: dict[tuple[str, str], str] = dataclasses.field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class LoadFailure:
+    """A spec file that could not be imported, and why (see :func:`load_each`)."""
+
+    path: Path
+    name: str
+    error: FrobError
 
 
 def spec_files(path: str | os.PathLike[str]) -> list[Path]:
@@ -133,9 +147,71 @@ def _expected(raw: object, path: Path) -> dict[tuple[str, str], str]:
 
 
 def load_paths(paths: list[str]) -> list[SpecModule]:
-    """Load every spec file under ``paths``, in order."""
+    """Load every spec file under ``paths``, in order; the first that fails to load raises."""
     out = []
     for p in paths:
         for f in spec_files(p):
             out.append(load_path(f))
     return out
+
+
+def load_each(paths: list[str]) -> list[SpecModule | LoadFailure]:
+    """Every spec file under ``paths``, in order, loaded, or the reason it could not be (so
+    one broken file does not hide the others' results). A path that does not exist is
+    still raised: that is a usage error, not a broken spec."""
+    out: list[SpecModule | LoadFailure] = []
+    for p in paths:
+        for f in spec_files(p):
+            try:
+                out.append(load_path(f))
+            except FrobError as e:
+                out.append(LoadFailure(f, display_name(f), e))
+    return out
+
+
+def split_target(target: str) -> tuple[str, str | None]:
+    """``FILE[:NAME]`` as ``(FILE, NAME)``, ``NAME`` ``None`` when not given. A path that
+    exists as written is taken whole (a file name may hold a colon).
+
+    >>> split_target("examples/fsa.py:find_object"), split_target("examples/fsa.py")
+    (('examples/fsa.py', 'find_object'), ('examples/fsa.py', None))
+    """
+    if not os.path.exists(target) and ":" in target:
+        path, _, name = target.rpartition(":")
+        return path, name or None
+    return target, None
+
+
+def find_spec(module: SpecModule, name: str | None) -> Spec:
+    """The spec called ``name`` in ``module`` (``None``: its only spec).
+
+    Raises
+    ------
+    SpecError
+        No spec of that name (or, without a name, not exactly one spec); the hint lists
+        the specs there.
+    """
+    listing = ", ".join(s.name for s in module.specs) or "none"
+    if name is None:
+        if len(module.specs) == 1:
+            return module.specs[0]
+        raise SpecError(f"{module.path} declares {len(module.specs)} specs; say which one", None,
+                        f"write {module.path}:NAME; its specs: {listing}")
+    for s in module.specs:
+        if s.name == name:
+            return s
+    raise SpecError(f"{module.path} has no spec named {name!r}", None, f"its specs: {listing}")
+
+
+def load_target(target: str) -> tuple[SpecModule, Spec]:
+    """The spec file and the spec ``FILE.py[:NAME]`` names, the file imported once."""
+    path, name = split_target(target)
+    if not path:
+        raise SpecError(f"no spec file in {target!r}", None,
+                        "write SPEC:TASK, e.g. examples/colbert_patrol.py:patrol")
+    p = Path(path)
+    if p.is_dir():
+        raise SpecError(f"{p} is a folder, not a spec file", None,
+                        "write SPEC:TASK with a .py file, e.g. examples/colbert_patrol.py:patrol")
+    module = load_path(spec_files(p)[0])  # spec_files: it exists and is a .py file
+    return module, find_spec(module, name)

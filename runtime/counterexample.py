@@ -16,8 +16,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from frob_spec.errors import FrobError
-from frob_spec.loader import load_path
+from frob_spec.errors import FrobError, SpecError
+from frob_spec.loader import find_spec, load_path
 from frob_spec.properties import Spec
 from frob_spec.recording import spec_hash
 from frob_spec.ticks import last_tick_at_or_before
@@ -238,13 +238,12 @@ def load_spec(cex: Counterexample) -> tuple[Spec, bool]:
         raise _fail(cex.path, f"its spec file {file} is missing",
                     "replay it where the spec is, or check the spec again")
     module = load_path(Path(file))
-    for s in module.specs:
-        if s.name == task:
-            changed = spec_hash(s.loc.file, s.name, s.params) != cex.trace.header["spec_hash"]
-            return s, changed
-    names = ", ".join(s.name for s in module.specs) or "none"
-    raise _fail(cex.path, f"its spec {task!r} is not in {file} any more",
-                f"the specs there: {names}; check the spec again")
+    try:
+        s = find_spec(module, task)
+    except SpecError as e:
+        raise _fail(cex.path, f"its spec {task!r} is not in {file} any more",
+                    f"{e.hint}; check the spec again") from None
+    return s, spec_hash(s.loc.file, s.name, s.params) != cex.trace.header["spec_hash"]
 
 
 def default_slack(seconds: float) -> float:

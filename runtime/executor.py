@@ -43,11 +43,11 @@ from typing import TYPE_CHECKING, Any, Literal, Protocol
 
 from frob_spec.errors import SpecError
 from frob_spec.evaluator import Conflict, ConflictPolicy, Evaluator, Step
-from frob_spec.explore import requirements
 from frob_spec.properties import Spec
 from frob_spec.recording import trace_header
 from frob_spec.task import Task, as_task
 from frob_spec.trace import FORMAT_NAME, TRACE_VERSION, Trace, TraceWriter, to_json_value
+from frob_spec.validation import validate_spec
 from runtime.scenario import Scenario, load_scenario, round_to_tick
 
 if TYPE_CHECKING:
@@ -150,15 +150,12 @@ def task_and_robot(target: Spec | Task | Any) -> tuple[Task, Any, tuple[Any, ...
     return as_task(target), None, ()
 
 
-def _refuse_missing_capabilities(target: Spec | Task, task: Task, robot: Any) -> None:
-    """Refuse, before the first tick, a spec that needs what its robot lacks. What
-    exploration cannot see (a branch it could not take) the evaluator still checks when
-    that part starts."""
-    if robot is None:
-        return
-    req = requirements(task)
-    loc = target.loc if isinstance(target, Spec) else task.loc
-    robot.require(req.sensor_capabilities, req.effector_capabilities, loc)
+def _refuse_wrong_spec(target: Spec | Task) -> None:
+    """Refuse, before the first tick, a spec ``check`` refuses too (one that needs what its
+    robot lacks, :func:`frob_spec.validation.validate_spec`). What exploration cannot see
+    (a branch it could not take) the evaluator still checks when that part starts."""
+    if isinstance(target, Spec):
+        validate_spec(target)
 
 
 def _file_ref(name: str, file: str, data: bytes) -> dict[str, str]:
@@ -230,8 +227,11 @@ def run(target: Spec | Task, world: World | str | os.PathLike[str],
 
     Raises
     ------
-    CapabilityError
-        Before the first tick, if the spec needs a capability its robot lacks.
+    CapabilityError, SpecError
+        Before the first tick, if the spec is one ``check`` refuses too
+        (:func:`frob_spec.validation.validate_spec`): it needs a capability its robot
+        lacks, a property names an effector it cannot have, an assumption is about an
+        event the task never reads.
     WorldError, ScenarioError
         If the world or scenario file is malformed or the scenario names something the
         world lacks.
@@ -261,7 +261,7 @@ def run(target: Spec | Task, world: World | str | os.PathLike[str],
     if scen is not None:
         scen.check_world(w)
     task, robot, monitors = task_and_robot(target)
-    _refuse_missing_capabilities(target, task, robot)
+    _refuse_wrong_spec(target)
     # "error" is decided here, after the tick is recorded: the evaluator keeps the first
     # writer so the conflicting tick still has a complete record
     ev = Evaluator(task, dt=dt, robot=robot, monitors=monitors,

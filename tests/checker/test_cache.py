@@ -19,7 +19,7 @@ from checker.cache import VERSION, Cache, entry_checksum
 from checker.check import CheckOptions
 from checker.cli import main
 from checker.fingerprint import canonical, fingerprint
-from checker.result import Result
+from checker.result import Result, SpecCheck, results_of
 from frob_spec.loader import load_paths
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -41,9 +41,14 @@ def verdicts(results: list[Result]) -> dict[tuple[str, str], str]:
     return {(r.task, r.property): r.verdict for r in results}
 
 
-def run(paths: list[Path], cache: Cache | None, out: Path, jobs: int = 1) -> list[Result]:
+def checks(paths: list[Path], cache: Cache | None, out: Path, jobs: int = 1
+           ) -> list[SpecCheck]:
     return check_modules(load_paths([str(p) for p in paths]), CheckOptions(out=out), jobs,
                          cache=cache)
+
+
+def run(paths: list[Path], cache: Cache | None, out: Path, jobs: int = 1) -> list[Result]:
+    return results_of(checks(paths, cache, out, jobs))
 
 
 def test_a_second_check_of_unchanged_examples_is_a_hit_with_the_same_verdicts(
@@ -169,8 +174,29 @@ def test_timeouts_and_crashes_are_not_cached(tmp_path: Path) -> None:
     crash = Result(property="in time", verdict="UNKNOWN", reason="the checking process failed",
                    engine="worker", **base)  # type: ignore[arg-type]
     for r in (timed, crash):
-        assert not cache.store(s, m.name, fingerprint(s, opts), [r], opts)
+        assert not cache.store(s, m.name, fingerprint(s, opts),
+                               SpecCheck(m.name, s.name, s.loc.to_json(), [r]), opts)
     assert not cache.folder.exists()
+
+
+def test_warnings_come_back_from_the_cache_and_spec_errors_are_not_stored(
+        tmp_path: Path) -> None:
+    f = tmp_path / "w.py"
+    f.write_text("from frob_spec import *\n"
+                 "t = time_limit(5, wait(after(1)))\n"
+                 "w = spec(t, name='w')\n"
+                 "bad = spec(beep(), name='bad', robot=Robot('r', [WheelControl]))\n")
+    cache = Cache(tmp_path / "cache")
+    first = checks([f], cache, tmp_path / "o")
+    second = checks([f], cache, tmp_path / "o")
+    w1, bad1 = first
+    w2, bad2 = second
+    assert [x.message for x in w1.warnings] == [x.message for x in w2.warnings] != []
+    assert w2.warnings[0].source == {"file": str(f), "line": 2}
+    assert all(r.engine.startswith("cache+") for r in w2.results)
+    assert bad1.error is not None and bad2.error is not None  # refused both times, not stored
+    assert bad2.error.source == {"file": str(f), "line": 4}
+    assert len(list(cache.folder.glob("*.json"))) == 1
 
 
 _FP = ("import sys; from checker.check import CheckOptions; from checker.fingerprint import "

@@ -13,6 +13,7 @@ from hypothesis import strategies as st
 
 from checker.certificate import recheck
 from checker.check import CheckOptions, check_spec
+from checker.check import check as check_one
 from checker.cli import main
 from checker.report import load_schema
 from frob_spec import (
@@ -205,7 +206,7 @@ def test_a_crashed_worker_is_contained(tmp_path: Path) -> None:
                  "a = spec(dies(), name='dies')\n"
                  "b = spec(wait(after(1)), name='fine', properties=[deadline(2, 'd')])\n")
     rs = check_modules(load_paths([str(f)]), CheckOptions(out=tmp_path / "o"), jobs=2)
-    by = {(r.task, r.property): r for r in rs}
+    by = {(r.task, r.property): r for c in rs for r in c.results}
     assert by[("dies", "no effector conflict")].verdict == "UNKNOWN"
     assert "process failed" in by[("dies", "no effector conflict")].reason
     assert by[("fine", "d")].verdict == "PROVEN"  # the crash costs only its own verdicts
@@ -220,11 +221,10 @@ def test_limits_that_never_fire_and_handlers_that_never_run_are_warned_about(
 
     t = catch(time_limit(5, wait(after(1))), Oops, lambda e: wait(after(1)))
     here = sys._getframe().f_lineno - 1
-    rs = check_spec(spec(t, name="w"), "w", CheckOptions(out=tmp_path))
-    warnings = rs[0].details["warnings"]
-    assert {w["source"]["line"] for w in warnings} == {here}
-    texts = " / ".join(w["message"] for w in warnings)
+    got = check_one(spec(t, name="w"), "w", CheckOptions(out=tmp_path))
+    assert {w.source["line"] for w in got.warnings} == {here}
+    texts = " / ".join(w.message for w in got.warnings)
     assert "time_limit(5) can never fire" in texts and "Oops can never run" in texts
+    assert not any("warnings" in r.details for r in got.results)  # the spec's, not a result's
     t2 = time_limit(1, wait(after(5)))
-    assert "warnings" not in check_spec(spec(t2, name="f"), "f", CheckOptions(out=tmp_path))[
-        0].details
+    assert check_one(spec(t2, name="f"), "f", CheckOptions(out=tmp_path)).warnings == []

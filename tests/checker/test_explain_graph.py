@@ -15,9 +15,11 @@ from pathlib import Path
 import pytest
 
 from checker.cli import main
-from checker.explain import lowered, resolve
 from checker.graph import automaton, to_dot
 from checker.ir import Phase
+from checker.lowering import lowered
+from frob_spec.loader import load_target
+from frob_spec.properties import Spec
 
 ROOT = Path(__file__).resolve().parents[2]
 PATROL = ROOT / "examples" / "colbert_patrol.py"
@@ -26,6 +28,10 @@ PATROL = ROOT / "examples" / "colbert_patrol.py"
 @pytest.fixture(autouse=True)
 def _at_root(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.chdir(ROOT)
+
+
+def resolve(target: str) -> Spec:
+    return load_target(target)[1]
 
 
 def line_of(path: Path, text: str) -> int:
@@ -145,8 +151,9 @@ def test_explain_patrol_lists_turns_and_moves_with_contract_windows_and_lines(
     assert len(got) == 4  # two moves on two lines, deduplicated across the loop's rounds
     # the windows are the lowered phases' windows, in seconds, with the contract's reason
     spec = resolve(f"{PATROL}:patrol")
-    (alt,) = lowered(spec, 0.01)
-    phases = {(p.name, p.loc.line): p for p in alt.node.items if isinstance(p, Phase)}
+    (alt,) = lowered(spec, 0.01).alts
+    phases = {(p.name, p.loc.line): p for p in alt.node.body.items
+              if isinstance(p, Phase)}  # the run is a scope, as check lowers it
     for key, p in got.items():
         (w,) = p["windows"]
         ph = phases[key]
@@ -168,8 +175,8 @@ def test_explain_text_shows_names_lines_windows_and_reasons(
     out = capsys.readouterr().out
     line = line_of(PATROL, "yield turn_to(180)")
     spec = resolve(f"{PATROL}:patrol")
-    (alt,) = lowered(spec, 0.01)
-    turn = alt.node.items[0]
+    (alt,) = lowered(spec, 0.01).alts
+    turn = alt.node.body.items[0]  # inside the run's scope
     assert f"turn_to(180)  line {line}" in out
     assert f"window [{turn.lo * 0.01:g} s, {turn.hi * 0.01:g} s]" in out
     assert f"from {turn.why}" in out
@@ -187,7 +194,7 @@ def test_explain_shows_timers_events_and_data_dependent_alternatives(
     stuck = [w for p in d["phases"] for w in p["windows"] if w["event"] == "stuck"]
     assert stuck and all(w["hi_seconds"] is None and w["why"] == "event stuck" for w in stuck)
     spec = resolve(f"{PATROL}:approach")
-    alts = lowered(spec, 0.01)
+    alts = lowered(spec, 0.01).alts
     assert d["data_dependent"] == [i for i, a in enumerate(alts) if a.data] != []
     assert len(d["alternatives"]) == len(alts)
     assert any(w["data"] for p in d["phases"] for w in p["windows"])  # move(x - STANDOFF)
@@ -274,8 +281,8 @@ def test_graph_writes_dot_that_parses_with_spec_lines(tmp_path: Path,
     seq = [a for _, _, a in edges if a["kind"] == "seq"]
     assert len(seq) == 7 and all("x := 0" in a["label"] and "x >= " in a["label"] for a in seq)
     move = next(a for a in nodes.values() if a["label"].startswith("move(1)"))
-    hi = next(p.hi for p in lowered(resolve(f"{PATROL}:patrol"), 0.01)[0].node.items
-              if p.name == "move(1)")
+    top = lowered(resolve(f"{PATROL}:patrol"), 0.01).alts[0].node  # the run's scope
+    hi = next(p.hi for p in top.body.items if p.name == "move(1)")
     assert f"inv x <= {hi}" in move["label"]
     if shutil.which("dot"):
         assert (out / "patrol.svg").stat().st_size > 0

@@ -14,7 +14,7 @@ from lxml import etree  # type: ignore[import-untyped]
 from checker.batch import check_modules
 from checker.check import CheckOptions
 from checker.junit import junit_xml, write_junit, xml_text
-from checker.result import KINDS, Result, Verdict
+from checker.result import KINDS, Note, Result, SpecCheck, Verdict, results_of
 from frob_spec.loader import load_paths
 
 REPO = Path(__file__).resolve().parents[2]
@@ -23,9 +23,19 @@ XSD = etree.XMLSchema(etree.parse(str(REPO / "checker/schemas/junit.xsd")))
 
 
 @pytest.fixture(scope="module")
-def checked(tmp_path_factory: pytest.TempPathFactory) -> list[Result]:
+def checks(tmp_path_factory: pytest.TempPathFactory) -> list[SpecCheck]:
     modules = load_paths([str(REPO / e) for e in EXAMPLES])
     return check_modules(modules, CheckOptions(out=tmp_path_factory.mktemp("junit")), jobs=1)
+
+
+@pytest.fixture(scope="module")
+def checked(checks: list[SpecCheck]) -> list[Result]:
+    return results_of(checks)
+
+
+def one(r: Result) -> SpecCheck:
+    """``r`` as the check of a spec of its own."""
+    return SpecCheck(r.spec, r.task, r.source, [r])
 
 
 def parse(text: str) -> Any:
@@ -34,8 +44,9 @@ def parse(text: str) -> Any:
     return doc
 
 
-def test_a_real_check_validates_with_a_suite_per_module(checked: list[Result]) -> None:
-    doc = parse(junit_xml(checked, root=REPO))
+def test_a_real_check_validates_with_a_suite_per_module(checks: list[SpecCheck],
+                                                        checked: list[Result]) -> None:
+    doc = parse(junit_xml(checks, root=REPO))
     assert doc.tag == "testsuites"
     suites = doc.findall("testsuite")
     assert [s.get("name") for s in suites] == ["examples.wrong_conflict", "examples.wrong_never"]
@@ -47,8 +58,9 @@ def test_a_real_check_validates_with_a_suite_per_module(checked: list[Result]) -
     assert doc.get("tests") == str(len(checked)) and doc.get("failures") == "2"
 
 
-def test_cases_name_the_property_and_point_at_its_line(checked: list[Result]) -> None:
-    cases = parse(junit_xml(checked, root=REPO)).iter("testcase")
+def test_cases_name_the_property_and_point_at_its_line(checks: list[SpecCheck],
+                                                       checked: list[Result]) -> None:
+    cases = parse(junit_xml(checks, root=REPO)).iter("testcase")
     for r, case in zip(checked, cases, strict=True):
         assert case.get("classname") == f"{r.spec}.{r.task}"
         assert case.get("name") == r.property
@@ -69,14 +81,14 @@ def test_cases_name_the_property_and_point_at_its_line(checked: list[Result]) ->
 def test_unknown_is_skipped_with_its_reason() -> None:
     r = Result("m", "t", "no deadlock", "deadlock", "UNKNOWN", "timeout: 30 s ran out", 30.0,
                {"file": "/src/m.py", "line": 4})
-    case = parse(junit_xml([r], root=Path("/src"))).find("testsuite/testcase")
+    case = parse(junit_xml([one(r)], root=Path("/src"))).find("testsuite/testcase")
     assert case.find("skipped").get("message") == "timeout: 30 s ran out"
     assert case.find("failure") is None
     assert case.get("file") == "m.py"
 
 
-def test_the_xsd_rejects_malformed_reports(checked: list[Result]) -> None:
-    text = junit_xml(checked, root=REPO)
+def test_the_xsd_rejects_malformed_reports(checks: list[SpecCheck]) -> None:
+    text = junit_xml(checks, root=REPO)
     for bad in (text.replace('failures="1"', 'failures="one"', 1),
                 text.replace('<testcase classname=', '<testcase kind="x" classname=', 1),
                 text.replace('time="', 'time="-', 1)):
@@ -88,9 +100,9 @@ def test_control_characters_become_visible_escapes() -> None:
     assert xml_text("a\x00b\x1b\ud800\ufffe\tc\n") == "a\\x00b\\x1b\\ud800\\ufffe\tc\n"
 
 
-def test_the_written_file_is_deterministic(checked: list[Result], tmp_path: Path) -> None:
-    write_junit(tmp_path / "a.xml", checked, root=REPO)
-    write_junit(tmp_path / "b.xml", checked, root=REPO)
+def test_the_written_file_is_deterministic(checks: list[SpecCheck], tmp_path: Path) -> None:
+    write_junit(tmp_path / "a.xml", checks, root=REPO)
+    write_junit(tmp_path / "b.xml", checks, root=REPO)
     data = (tmp_path / "a.xml").read_bytes()
     assert data == (tmp_path / "b.xml").read_bytes()
     XSD.assertValid(etree.fromstring(data))
@@ -102,7 +114,7 @@ ODD = st.text(st.one_of(st.sampled_from(list("\"'<>&\x00\x07\x1b\t\n\ud800\ufffe
 
 @st.composite
 def results(draw: st.DrawFn) -> Result:
-    verdict: Verdict = draw(st.sampled_from(["PROVEN", "VIOLATED", "UNKNOWN"]))
+    verdict: Verdict = draw(st.sampled_from(["PROVEN", "VIOLATED", "UNKNOWN", "ERROR"]))
     cex = "/repo/out/x.cex.jsonl" if verdict == "VIOLATED" else None
     details: dict[str, Any] = {}
     if cex and draw(st.booleans()):
@@ -110,7 +122,8 @@ def results(draw: st.DrawFn) -> Result:
                    "active": [{"branch": "1", "task": draw(ODD), "file": "/repo/s.py",
                                "line": 2}]}
     return Result(draw(st.sampled_from(["mod.a", "mod.b", draw(ODD)])), draw(ODD), draw(ODD),
-                  draw(st.sampled_from(KINDS)), verdict, draw(ODD), draw(st.floats()),
+                  "error" if verdict == "ERROR" else draw(st.sampled_from(KINDS[:-1])), verdict,
+                  draw(ODD), draw(st.floats()),
                   {"file": draw(st.sampled_from(["/repo/a b/s.py", "/x.py", "<unknown>"])),
                    "line": draw(st.integers(0, 999))},
                   engine=draw(ODD), counterexample=cex,
@@ -121,10 +134,11 @@ def results(draw: st.DrawFn) -> Result:
 @settings(max_examples=60, deadline=None)
 @given(st.lists(results(), max_size=8))
 def test_random_results_validate_and_count_right(rs: list[Result]) -> None:
-    doc = parse(junit_xml(rs, root=Path("/repo")))
+    doc = parse(junit_xml([one(r) for r in rs], root=Path("/repo")))
     total = Counter(r.verdict for r in rs)
     assert doc.get("tests") == str(len(rs))
     assert doc.get("failures") == str(total["VIOLATED"])
+    assert doc.get("errors") == str(total["ERROR"])
     assert doc.get("skipped") == str(total["UNKNOWN"])
     suites = doc.findall("testsuite")
     assert [s.get("name") for s in suites] == [xml_text(m) for m in dict.fromkeys(
@@ -141,5 +155,23 @@ def test_random_results_validate_and_count_right(rs: list[Result]) -> None:
             assert case.find("failure").get("message") == xml_text(r.reason)
         elif r.verdict == "UNKNOWN":
             assert case.find("skipped").get("message") == xml_text(r.reason)
+        elif r.verdict == "ERROR":
+            error = case.find("error")
+            assert error.get("type") == "SpecError" and error.get("message") == xml_text(r.reason)
         else:
             assert case.find("failure") is None and case.find("skipped") is None
+
+
+def test_a_spec_error_is_an_error_case_and_warnings_go_to_the_suite() -> None:
+    err = Result("m", "bad", "spec error", "error", "ERROR", "needs Buzzer", 0.0,
+                 {"file": "/src/m.py", "line": 6}, details={"hint": "give the robot Buzzer"})
+    ok = Result("m", "w", "no deadlock", "deadlock", "PROVEN", "proven", 0.1,
+                {"file": "/src/m.py", "line": 9}, certificate="/src/out/x.smt2")
+    warned = SpecCheck("m", "w", ok.source, [ok],
+                       [Note("time_limit(5) can never fire", {"file": "/src/m.py", "line": 8})])
+    doc = parse(junit_xml([one(err), warned], root=Path("/src")))
+    (suite,) = doc.findall("testsuite")
+    assert suite.get("errors") == "1" and suite.get("tests") == "2"
+    error = suite.find("testcase/error")
+    assert error.get("message") == "needs Buzzer" and "hint: give the robot Buzzer" in error.text
+    assert suite.find("system-err").text == "warning: w: time_limit(5) can never fire (m.py:8)"

@@ -20,10 +20,11 @@ from hypothesis import strategies as st
 from checker.batch import check_modules
 from checker.check import CheckOptions
 from checker.cli import main
-from checker.result import KINDS, Result, Verdict
+from checker.result import KINDS, Note, Result, SpecCheck, Verdict, results_of
 from checker.sarif import (
     SARIF_SCHEMA_URI,
     SRCROOT,
+    WARNING,
     fingerprint,
     load_schema,
     rule_id,
@@ -55,9 +56,19 @@ def validate(log: dict[str, Any]) -> None:
 
 
 @pytest.fixture(scope="module")
-def checked(tmp_path_factory: pytest.TempPathFactory) -> list[Result]:
+def checks(tmp_path_factory: pytest.TempPathFactory) -> list[SpecCheck]:
     modules = load_paths([str(REPO / e) for e in EXAMPLES])
     return check_modules(modules, CheckOptions(out=tmp_path_factory.mktemp("sarif")), jobs=1)
+
+
+@pytest.fixture(scope="module")
+def checked(checks: list[SpecCheck]) -> list[Result]:
+    return results_of(checks)
+
+
+def one(r: Result, warnings: list[Note] | None = None) -> SpecCheck:
+    """``r`` as the check of a spec of its own."""
+    return SpecCheck(r.spec, r.task, r.source, [r], warnings or [])
 
 
 def resolve(loc: dict[str, Any], root: Path) -> Path:
@@ -75,8 +86,9 @@ def test_the_schema_is_a_valid_draft7_schema() -> None:
     jsonschema.Draft7Validator.check_schema(load_schema())
 
 
-def test_a_real_check_validates_and_points_at_the_spec_lines(checked: list[Result]) -> None:
-    log = sarif_log(checked, "9.9.9", root=REPO)
+def test_a_real_check_validates_and_points_at_the_spec_lines(checks: list[SpecCheck],
+                                                             checked: list[Result]) -> None:
+    log = sarif_log(checks, "9.9.9", root=REPO)
     validate(log)
     assert log["$schema"] == SARIF_SCHEMA_URI and log["version"] == "2.1.0"
     (run,) = log["runs"]
@@ -102,16 +114,18 @@ def test_a_real_check_validates_and_points_at_the_spec_lines(checked: list[Resul
             assert f"{r.kind}_(" in text
 
 
-def test_levels_and_kinds_follow_the_verdicts(checked: list[Result]) -> None:
-    results = sarif_log(checked, "0", root=REPO)["runs"][0]["results"]
+def test_levels_and_kinds_follow_the_verdicts(checks: list[SpecCheck],
+                                              checked: list[Result]) -> None:
+    results = sarif_log(checks, "0", root=REPO)["runs"][0]["results"]
     verdicts = Counter(r.verdict for r in checked)
     assert verdicts["VIOLATED"] == 2 and verdicts["PROVEN"] == len(checked) - 2
     got = Counter((s["level"], s["kind"]) for s in results)
     assert got == {("error", "fail"): verdicts["VIOLATED"], ("none", "pass"): verdicts["PROVEN"]}
 
 
-def test_counterexamples_and_certificates_are_attached(checked: list[Result]) -> None:
-    results = sarif_log(checked, "0", root=REPO)["runs"][0]["results"]
+def test_counterexamples_and_certificates_are_attached(checks: list[SpecCheck],
+                                                       checked: list[Result]) -> None:
+    results = sarif_log(checks, "0", root=REPO)["runs"][0]["results"]
     for r, s in zip(checked, results, strict=True):
         attached = [resolve(a["artifactLocation"], REPO) for a in s.get("attachments", [])]
         wanted = [Path(p) for p in (r.counterexample, r.certificate) if p]
@@ -126,12 +140,12 @@ def test_counterexamples_and_certificates_are_attached(checked: list[Result]) ->
             assert lines == {a["line"] for a in r.details["active"]}
 
 
-def test_one_rule_per_property_kind(checked: list[Result]) -> None:
-    driver = sarif_log(checked, "0")["runs"][0]["tool"]["driver"]
-    assert [rule["id"] for rule in driver["rules"]] == [rule_id(k) for k in KINDS]
+def test_one_rule_per_property_kind(checks: list[SpecCheck]) -> None:
+    driver = sarif_log(checks, "0")["runs"][0]["tool"]["driver"]
+    assert [rule["id"] for rule in driver["rules"]] == [rule_id(k) for k in (*KINDS, WARNING)]
     for rule in driver["rules"]:
         assert all(rule[k]["text"] for k in ("shortDescription", "fullDescription", "help"))
-    for s in sarif_log(checked, "0")["runs"][0]["results"]:
+    for s in sarif_log(checks, "0")["runs"][0]["results"]:
         assert driver["rules"][s["ruleIndex"]]["id"] == s["ruleId"]
 
 
@@ -145,8 +159,9 @@ def test_fingerprints_are_stable_per_property_and_distinct_between_them(
     assert [fingerprint(r) for r in moved] == prints
 
 
-def test_the_schema_rejects_what_sarif_forbids(checked: list[Result]) -> None:
-    log = sarif_log(checked, "0", root=REPO)
+def test_the_schema_rejects_what_sarif_forbids(checks: list[SpecCheck],
+                                               checked: list[Result]) -> None:
+    log = sarif_log(checks, "0", root=REPO)
     proven = next(i for i, r in enumerate(checked) if r.verdict == "PROVEN")
     bad = copy.deepcopy(log)
     bad["runs"][0]["results"][proven]["level"] = "note"  # kind pass needs level none
@@ -168,20 +183,20 @@ def test_files_outside_the_root_get_absolute_uris_and_odd_names_are_encoded(
     outside = Path("/elsewhere/x.py")
     rs = [Result("m", "t", "no deadlock", "deadlock", "UNKNOWN", "r", 0.0,
                  {"file": str(f), "line": 1}) for f in (inside, outside)]
-    results = sarif_log(rs, "0", root=tmp_path)["runs"][0]["results"]
+    results = sarif_log([one(r) for r in rs], "0", root=tmp_path)["runs"][0]["results"]
     first, second = (s["locations"][0]["physicalLocation"]["artifactLocation"] for s in results)
     assert first["uriBaseId"] == SRCROOT and " " not in first["uri"]
     assert resolve(first, tmp_path) == inside
     assert "uriBaseId" not in second and resolve(second, tmp_path) == outside
 
 
-def test_written_file_is_deterministic_ascii_json(checked: list[Result], tmp_path: Path) -> None:
+def test_written_file_is_deterministic_ascii_json(checks: list[SpecCheck], tmp_path: Path) -> None:
     a, b = tmp_path / "a.sarif", tmp_path / "b.sarif"
-    write_sarif(a, checked, "0", root=REPO)
-    write_sarif(b, checked, "0", root=REPO)
+    write_sarif(a, checks, "0", root=REPO)
+    write_sarif(b, checks, "0", root=REPO)
     assert a.read_bytes() == b.read_bytes()
     a.read_bytes().decode("ascii")
-    assert json.loads(a.read_text()) == sarif_log(checked, "0", root=REPO)
+    assert json.loads(a.read_text()) == sarif_log(checks, "0", root=REPO)
 
 
 ODD = st.text(st.one_of(st.sampled_from(list("\"'<>&\x00\x07\x1b\t\n\r\ud800\ufffe]]>é漢🤖")),
@@ -190,7 +205,7 @@ ODD = st.text(st.one_of(st.sampled_from(list("\"'<>&\x00\x07\x1b\t\n\r\ud800\uff
 
 @st.composite
 def results(draw: st.DrawFn, root: Path) -> Result:
-    verdict: Verdict = draw(st.sampled_from(["PROVEN", "VIOLATED", "UNKNOWN"]))
+    verdict: Verdict = draw(st.sampled_from(["PROVEN", "VIOLATED", "UNKNOWN", "ERROR"]))
     where = draw(st.sampled_from([str(root / "a b" / "spec.py"), str(root / "ü.py"),
                                   "/elsewhere/x.py", "<unknown>"]))
     cex = str(root / "out" / "x.cex.jsonl") if verdict == "VIOLATED" else None
@@ -200,22 +215,34 @@ def results(draw: st.DrawFn, root: Path) -> Result:
         details = {"events": {draw(ODD): [1, 2]},
                    "active": [{"branch": "0", "task": draw(ODD), "file": where,
                                "line": draw(st.integers(0, 50))}]}
-    return Result(draw(ODD), draw(ODD), draw(ODD), draw(st.sampled_from(KINDS)), verdict,
+    kind = "error" if verdict == "ERROR" else draw(st.sampled_from(KINDS[:-1]))
+    return Result(draw(ODD), draw(ODD), draw(ODD), kind, verdict,
                   draw(ODD), draw(st.floats()), {"file": where, "line": draw(st.integers(0, 999))},
                   engine=draw(ODD), certificate=cert, counterexample=cex, details=details)
 
 
+warnings = st.builds(Note, ODD.filter(bool), st.fixed_dictionaries(
+    {"file": st.sampled_from(["/repo/ü.py", "/elsewhere/x.py", "<unknown>"]),
+     "line": st.integers(0, 999)}))
+
+
 @settings(max_examples=60, deadline=None)
-@given(st.lists(results(Path("/repo")), max_size=8))
-def test_random_results_validate_and_count_right(rs: list[Result]) -> None:
-    log = sarif_log(rs, "0", root=Path("/repo"))
+@given(st.lists(st.tuples(results(Path("/repo")), st.lists(warnings, max_size=2)), max_size=8))
+def test_random_results_validate_and_count_right(drawn: list[tuple[Result, list[Note]]]) -> None:
+    rs = [r for r, _ in drawn]
+    said = [w for _, ws in drawn for w in ws]
+    log = sarif_log([one(r, ws) for r, ws in drawn], "0", root=Path("/repo"))
     validate(log)
     back = json.loads(json.dumps(log, sort_keys=True))  # what a reader of the file gets
     got = back["runs"][0]["results"]
-    assert len(got) == len(rs)
+    assert len(got) == len(rs) + len(said)
+    level = {"VIOLATED": "error", "ERROR": "error", "UNKNOWN": "warning", "PROVEN": "none"}
     assert Counter(s["level"] for s in got) == Counter(
-        {"VIOLATED": "error", "UNKNOWN": "warning", "PROVEN": "none"}[r.verdict] for r in rs)
-    for r, s in zip(rs, got, strict=True):
+        [level[r.verdict] for r in rs] + ["warning"] * len(said))
+    for w, s in zip(said, got[len(rs):], strict=True):  # the warnings come after the results
+        assert s["ruleId"] == rule_id(WARNING) and s["message"]["text"] == w.message
+        assert ("locations" in s) == (w.source["file"] != "<unknown>")
+    for r, s in zip(rs, got[:len(rs)], strict=True):
         assert s["message"]["text"] == (r.reason or f"{r.property}: {r.verdict}")
         assert s["properties"]["property"] == r.property
         assert ("locations" in s) == (r.source["file"] != "<unknown>")
