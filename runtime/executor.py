@@ -46,9 +46,10 @@ from frob_spec.evaluator import Conflict, ConflictPolicy, Evaluator, Step
 from frob_spec.properties import Spec
 from frob_spec.recording import trace_header
 from frob_spec.task import Task, as_task
+from frob_spec.ticks import nearest_tick
 from frob_spec.trace import FORMAT_NAME, TRACE_VERSION, Trace, TraceWriter, to_json_value
 from frob_spec.validation import validate_spec
-from runtime.scenario import Scenario, load_scenario, round_to_tick
+from runtime.scenario import Scenario, load_scenario
 
 if TYPE_CHECKING:
     from runtime.world import World
@@ -272,7 +273,7 @@ def run(target: Spec | Task, world: World | str | os.PathLike[str],
         plant = PhysicsPlant(w, dt=dt, seed=seed)
     header = {**trace_header(target, dt, robot), "world": _world_ref(w),
               "scenario": _scenario_ref(scen), "seed": seed}
-    limit = None if duration is None else round_to_tick(duration, dt)
+    limit = None if duration is None else nearest_tick(duration, dt)
     loop = _Loop(ev, plant, scen, dt, conflict_policy, limit, realtime, live)
     t0 = wallclock.perf_counter()
     if trace is not None:

@@ -178,3 +178,17 @@ def test_judge(verdict: str, expected: str | None, use: bool, strict: bool,
     r = Result("m", "t", "p", "deadlock", verdict, "why", 0.0, {})  # type: ignore[arg-type]
     assert judge(r, expected, use, strict)[0] == outcome
     assert judge(None, expected, use, strict)[0] == "failed"  # no verdict never passes
+
+
+def test_the_items_of_a_wrong_spec_fail_with_its_error_and_the_others_are_checked(
+        pytester: pytest.Pytester) -> None:
+    pytester.makepyfile(specs=SPECS + textwrap.dedent('''
+        from frob_spec import Robot, WheelControl, beep
+        loud = spec(beep(), name="loud", robot=Robot("r", [WheelControl]))
+        '''))
+    res = run(pytester, "--frob", "specs.py", "-rA")
+    outcomes = res.parseoutcomes()
+    assert outcomes["failed"] == 1 + 3  # clash's conflict, and loud's three items
+    text = res.stdout.str()
+    assert text.count("spec error: ") >= 3 and "needs effector capability Buzzer" in text
+    assert "PASSED specs.py::calm::deadline 2s" in text
