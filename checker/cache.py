@@ -1,8 +1,8 @@
 """The verdict cache: unchanged specs reuse their verdicts, each one earned again.
 
 One JSON file per spec, named by its :func:`checker.fingerprint.fingerprint`, holds
-the spec's results and the text of every certificate and counterexample they name.
-Nothing read back is trusted (the checksum only catches accidents: anyone can
+the spec's results and warnings and the text of every certificate and counterexample
+they name. Nothing read back is trusted (the checksum only catches accidents: anyone can
 recompute it), each verdict is earned again from its evidence (:mod:`checker.trust`):
 
 * a PROVEN only if its certificate is exactly the obligation ``check`` states for that
@@ -21,7 +21,7 @@ its property) is reported on stderr and ignored, so the spec is checked afresh a
 entry rebuilt.
 
 Results that may come out differently with more time (timeouts, a crashed worker)
-are never stored: the spec is checked again next time.
+are never stored, nor is a spec error: the spec is checked again next time.
 """
 
 from __future__ import annotations
@@ -36,9 +36,9 @@ from typing import Any
 import jsonschema
 
 import frob_spec
-from checker.check import CheckOptions, check_spec
-from checker.report import load_schema
-from checker.result import Result
+from checker.check import CheckOptions, check_spec, checked_properties
+from checker.report import result_schema, warning_schema
+from checker.result import Note, Result, SpecCheck
 from checker.trust import Rebuilt, recheck_both, refutation_problem
 from frob_spec.atomic import write_atomically
 from frob_spec.errors import FrobError
@@ -48,7 +48,7 @@ from frob_spec.trace import read_trace
 __all__ = ["Cache", "CacheEntryError", "entry_checksum", "FORMAT", "VERSION"]
 
 FORMAT = "frob-check-cache"
-VERSION = 2  # 2: entries carry a checksum
+VERSION = 3  # 2: entries carry a checksum; 3: and the spec's warnings
 _TRANSIENT = ("timeout", "inconclusive", "could not show")  # reasons more time may change
 
 
@@ -66,8 +66,8 @@ class Cache:
         return self.folder / f"{fingerprint}.json"
 
     def lookup(self, spec: Spec, module: str, fingerprint: str,
-               opts: CheckOptions) -> list[Result] | None:
-        """The spec's results re-earned from its entry, or ``None`` (no usable entry).
+               opts: CheckOptions) -> SpecCheck | None:
+        """The spec's check re-earned from its entry, or ``None`` (no usable entry).
 
         A corrupt entry is reported on stderr and treated as missing."""
         path = self.entry_path(fingerprint)
@@ -80,11 +80,12 @@ class Cache:
                   f"{module} {spec.name} afresh", file=sys.stderr)
             return None
 
-    def store(self, spec: Spec, module: str, fingerprint: str, results: list[Result],
+    def store(self, spec: Spec, module: str, fingerprint: str, checked: SpecCheck,
               opts: CheckOptions) -> bool:
-        """Keep ``results`` (with the files they name, read from ``opts.out``) for
-        ``fingerprint``; False if they are not to be cached (see the module doc)."""
-        if any(_transient(r) for r in results):
+        """Keep ``checked`` (with the files its results name, read from ``opts.out``) for
+        ``fingerprint``; False if it is not to be cached (see the module doc)."""
+        results = checked.results
+        if checked.error is not None or any(_transient(r) for r in results):
             return False
         files: dict[str, str] = {}
         stored = []
@@ -104,7 +105,8 @@ class Cache:
         entry: dict[str, Any] = {
             "format": FORMAT, "version": VERSION, "tool_version": frob_spec.__version__,
             "fingerprint": fingerprint, "module": module, "spec": spec.name,
-            "file": spec.loc.file, "results": stored, "files": files}
+            "file": spec.loc.file, "results": stored, "files": files,
+            "warnings": [w.to_json() for w in checked.warnings]}
         entry["checksum"] = entry_checksum(entry)
         try:
             write_atomically(self.entry_path(fingerprint),
@@ -128,14 +130,8 @@ def _transient(r: Result) -> bool:
     return r.verdict == "UNKNOWN" and any(w in r.reason for w in _TRANSIENT)
 
 
-def _expected(spec: Spec) -> list[tuple[str, str]]:
-    """The (name, kind) of every result :func:`checker.check.check_spec` gives, in order."""
-    return ([("no effector conflict", "conflict"), ("no deadlock", "deadlock"),
-             ("no timelock", "timelock")] + [(p.name, p.kind) for p in spec.properties])
-
-
 def _restore(path: Path, spec: Spec, module: str, fingerprint: str,
-             opts: CheckOptions) -> list[Result]:
+             opts: CheckOptions) -> SpecCheck:
     try:
         entry = json.loads(path.read_text())
     except (OSError, UnicodeDecodeError, ValueError) as e:
@@ -153,16 +149,19 @@ def _restore(path: Path, spec: Spec, module: str, fingerprint: str,
         raise CacheEntryError(f"it is the entry of {entry.get('module')!r} "
                               f"{entry.get('spec')!r} (fingerprint {entry.get('fingerprint')!r})")
     results, files, old_file = entry.get("results"), entry.get("files"), entry.get("file")
-    if not isinstance(results, list) or not isinstance(files, dict) or not isinstance(old_file,
-                                                                                      str):
-        raise CacheEntryError("results, files or file missing or of the wrong type")
-    item_schema = load_schema()["properties"]["results"]["items"]
-    errors = [e for r in results for e in jsonschema.Draft202012Validator(item_schema)
+    warnings = entry.get("warnings")
+    if not isinstance(results, list) or not isinstance(files, dict) or not isinstance(
+            old_file, str) or not isinstance(warnings, list):
+        raise CacheEntryError("results, files, file or warnings missing or of the wrong type")
+    errors = [e for r in results for e in jsonschema.Draft202012Validator(result_schema())
               .iter_errors(r)]
+    errors += [e for w in warnings for e in jsonschema.Draft202012Validator(warning_schema())
+               .iter_errors(w)]
     if errors:
-        raise CacheEntryError(f"a result does not match the report schema: {errors[0].message}")
+        raise CacheEntryError(f"a result or warning does not match the report schema: "
+                              f"{errors[0].message}")
     got = [(r["property"], r["kind"]) for r in results]
-    if got != _expected(spec):
+    if got != [(name, kind) for name, kind, _ in checked_properties(spec)]:
         raise CacheEntryError("its properties are not the spec's")
     rebuilt = Rebuilt(spec, opts.dt) if any(r["verdict"] == "PROVEN" for r in results) \
         else None
@@ -176,7 +175,9 @@ def _restore(path: Path, spec: Spec, module: str, fingerprint: str,
                 raise CacheEntryError(f"it says {name!r} is UNKNOWN, but checked afresh it is "
                                       f"{fresh[name].verdict}")
         earned = [fresh.get(r.property, r) if r.verdict == "UNKNOWN" else r for r in earned]
-    return earned
+    moved = _moved(old_file, spec.loc.file)  # the lines are the fingerprint's, the folder not
+    return SpecCheck(module, spec.name, spec.loc.to_json(), earned,
+                     [Note(w["message"], moved(w["source"])) for w in warnings])
 
 
 def _earn(d: dict[str, Any], files: dict[str, Any], old_file: str, spec: Spec, module: str,

@@ -11,7 +11,6 @@ checked yet"), never dropped.
 
 from __future__ import annotations
 
-import itertools
 import re
 import time
 from collections.abc import Collection
@@ -23,32 +22,29 @@ import z3
 
 from checker import obligation
 from checker.certificate import recheck
-from checker.encode import Encoding, encode, overlap
-from checker.ir import Alt, Phase, Terminate, nodes
-from checker.lower import LowerCtx, Timelock, Unsupported, lower
+from checker.encode import Encoding, overlap
+from checker.ir import Phase
+from checker.lower import Timelock, Unsupported
+from checker.lowering import automaton, external_messages
 from checker.obligation import Obligation
-from checker.result import Result
+from checker.result import Note, Result, SpecCheck, failed
 from checker.solver_limit import interrupt_after
 from checker.witness import replay, write_counterexample
 from frob_spec.atomic import write_atomically
-from frob_spec.errors import InstantaneousLoopError, SpecError
+from frob_spec.errors import FrobError, InstantaneousLoopError
 from frob_spec.evaluator import Evaluator, Step
-from frob_spec.explore import requirements
 from frob_spec.properties import (
     Always,
-    AtMost,
     Deadline,
-    MinSeparation,
     Never,
-    NotBefore,
-    OccursWithin,
     Spec,
+    first_broken,
 )
 from frob_spec.source import SourceLoc
-from frob_spec.task import Task
+from frob_spec.ticks import last_tick_at_or_before
+from frob_spec.validation import validate_spec
 
-__all__ = ["CheckOptions", "check_spec", "checked_properties", "automaton", "lower_spec",
-           "obligations"]
+__all__ = ["CheckOptions", "check", "check_spec", "checked_properties", "obligations"]
 
 
 @dataclass
@@ -285,7 +281,7 @@ class _Checker:
                     since.append(s.tick)
                     return len(since) > 50
 
-                at = max(_eval(model, a.start) + 51, int(60 / self.opts.dt))
+                at = max(_eval(model, a.start) + 51, last_tick_at_or_before(60, self.opts.dt))
                 return self.confirm(name, "deadlock", model, e, at, stuck, t0, a.item.loc,
                                     f"{label} (line {a.item.loc.line}) {a.item.blocked}; still "
                                     "waiting"), e, []
@@ -403,8 +399,7 @@ class _Checker:
         return self.search(p.name, p.kind, z3.Or(*[c for *_, c in cases]), encs, attempt, t0,
                            p.loc)
 
-    def idle_limits(self, encs: list[Encoding], limits: dict[Any, list[Phase]]
-                    ) -> list[dict[str, Any]]:
+    def idle_limits(self, encs: list[Encoding], limits: dict[Any, list[Phase]]) -> list[Note]:
         """Time limits that can never fire: in no possible run does the limit end its race."""
         out = []
         for (file, line), phases in sorted(limits.items()):
@@ -413,8 +408,8 @@ class _Checker:
             self.until = time.perf_counter() + self.opts.timeout
             if any(self.solve(e.formula())[0] != "unsat" for e in fires):
                 continue  # it can fire (or we cannot tell): no warning
-            out.append({"message": f"{phases[0].name} can never fire: the task inside always "
-                        "ends first", "source": {"file": file, "line": line}})
+            out.append(Note(f"{phases[0].name} can never fire: the task inside always ends "
+                            "first", {"file": file, "line": line}))
         return out
 
     def wcet(self, encs: list[Encoding]) -> float | None:
@@ -524,20 +519,10 @@ def _events(model: _Model, enc: Encoding) -> dict[str, list[int]]:
 
 def _breaks(events: dict[str, list[int]], assumptions: Any, dt: float) -> str | None:
     """The assumption a witness's event schedule breaks, if any (then it is no
-    counterexample: the proof is relative to the assumptions)."""
-    for a in assumptions:
-        ticks = events.get(a.event, [])
-        if isinstance(a, AtMost) and len(ticks) > a.times:
-            return a.describe()
-        if isinstance(a, NotBefore) and any(t * dt < a.seconds - 1e-9 for t in ticks):
-            return a.describe()
-        if isinstance(a, MinSeparation) and any((b - t) * dt < a.seconds - 1e-9
-                                                for t, b in itertools.pairwise(ticks)):
-            return a.describe()
-        if isinstance(a, OccursWithin) and not any(a.lo - 1e-9 <= t * dt <= a.hi + 1e-9
-                                                   for t in ticks):
-            return a.describe()
-    return None
+    counterexample: the proof is relative to the assumptions). The schedule is complete:
+    the model gives every occurrence the run has."""
+    broken = first_broken(assumptions, events, dt)
+    return None if broken is None else broken[0].describe()
 
 
 def _witness(model: _Model, enc: Encoding, dt: float) -> list[dict[str, Any]]:
@@ -550,20 +535,6 @@ def _witness(model: _Model, enc: Encoding, dt: float) -> list[dict[str, Any]]:
     return rows
 
 
-def _check_names(spec: Spec) -> None:
-    """An assumption about an event the task never looks at is a spec error (a typo, or a
-    stale assumption): refuse it with its line, when the task could be explored whole."""
-    req = requirements(spec.task)
-    if not req.complete:
-        return
-    for a in spec.assumptions:
-        if a.event not in req.sensors and a.event != "messages":
-            known = ", ".join(sorted(req.sensors)) or "none"
-            raise SpecError(f"the assumption '{a.describe()}' is about {a.event!r}, which the "
-                            f"task {spec.name!r} never reads", a.loc,
-                            f"the events and inputs it reads: {known}")
-
-
 def checked_properties(spec: Spec) -> list[tuple[str, str, SourceLoc]]:
     """``(name, kind, where)`` of every property :func:`check_spec` reports, in its order:
     the three it always checks, then the declared ones."""
@@ -572,41 +543,11 @@ def checked_properties(spec: Spec) -> list[tuple[str, str, SourceLoc]]:
                                                       for p in spec.properties]
 
 
-def _external(spec: Spec) -> bool:
-    """Messages may come from outside the task (the robot has Messages)."""
-    return spec.robot is not None and spec.robot.has("Messages")
-
-
-def automaton(spec: Spec, dt: float) -> tuple[list[Encoding], LowerCtx]:
-    """The spec lowered (the run is a scope) and encoded, one encoding per alternative.
-    Raises :class:`~checker.lower.Unsupported` (or its :class:`~checker.lower.Timelock`)."""
-    external = _external(spec)
-    alts, lctx = lower_spec(spec, dt)
-    return [encode(a, i, list(spec.assumptions), dt, external)
-            for i, a in enumerate(alts)], lctx
-
-
-def lower_spec(spec: Spec, dt: float) -> tuple[list[Alt], LowerCtx]:
-    """The spec's task lowered as a scope (the run is one, as in the evaluator). A named task
-    that some ``terminate`` of its name may end is lowered with that way too; the terminates
-    are found by lowering, so it is lowered again until no new name turns up."""
-    never = frozenset(a.event for a in spec.assumptions if isinstance(a, AtMost) and a.times == 0)
-    top = Task("scope", (spec.task,), None, spec.task.loc)
-    terminable: frozenset[str] = frozenset()
-    while True:
-        lctx = LowerCtx(dt, env_never=never, terminable=terminable)
-        alts: list[Alt] = lower(top, lctx)
-        found = frozenset(x.name for a in alts for x in nodes(a.node) if isinstance(x, Terminate))
-        if found <= terminable:
-            return alts, lctx
-        terminable |= found
-
-
 def _obligations(spec: Spec, encs: list[Encoding], dt: float
                  ) -> dict[tuple[str, str], Obligation]:
     """The obligation of every property check proves with a certificate, by (name, kind)."""
     out = {("no effector conflict", "conflict"): obligation.conflicts(spec, encs),
-           ("no deadlock", "deadlock"): obligation.deadlock(spec, encs, _external(spec)),
+           ("no deadlock", "deadlock"): obligation.deadlock(spec, encs, external_messages(spec)),
            ("no timelock", "timelock"): obligation.timelock(spec, encs)}
     for p in spec.properties:
         if isinstance(p, Deadline):
@@ -618,47 +559,62 @@ def _obligations(spec: Spec, encs: list[Encoding], dt: float
 
 def obligations(spec: Spec, dt: float) -> dict[tuple[str, str], Obligation]:
     """What :func:`check_spec` states in the certificate of each property it can prove, by
-    (name, kind), built as it builds them: the spec's names checked, lowered and encoded
-    by :func:`automaton`. A stored certificate is one of these, or nobody's.
+    (name, kind), built as it builds them: the spec validated, lowered and encoded by
+    :func:`checker.lowering.automaton`. A stored certificate is one of these, or nobody's.
 
     Raises :class:`~frob_spec.errors.SpecError` (the spec is refused) or
     :class:`~checker.lower.Unsupported` (it cannot be lowered: nothing is proven).
     """
-    _check_names(spec)
+    validate_spec(spec)
     encs, _ = automaton(spec, dt)
     return _obligations(spec, encs, dt)
 
 
+def check(spec: Spec, module: str, opts: CheckOptions) -> SpecCheck:
+    """Check every property of ``spec`` (conflict, deadlock and timelock freedom always, then
+    the declared ones), with the spec's warnings. A spec error (the spec is refused by
+    :func:`~frob_spec.validation.validate_spec`, or fails while it is lowered or replayed)
+    is not raised: it is the one result, ``ERROR`` at its line."""
+    try:
+        return _check(spec, module, opts)
+    except FrobError as e:
+        return failed(module, spec.name, spec.loc, e)
+
+
 def check_spec(spec: Spec, module: str, opts: CheckOptions,
                only: Collection[str] | None = None) -> list[Result]:
-    """Check every property of ``spec`` (conflict freedom always; declared deadlines), or
-    with ``only`` just the properties of those names (in the same order)."""
+    """The results of :func:`check` alone (with ``only``: just the properties of those
+    names, in the same order), for callers that want only the verdicts; a spec error is
+    raised (:class:`~frob_spec.errors.FrobError`)."""
+    return _check(spec, module, opts, only).results
+
+
+def _check(spec: Spec, module: str, opts: CheckOptions,
+           only: Collection[str] | None = None) -> SpecCheck:
     c = _Checker(spec, module, opts)
     t0 = time.perf_counter()
-    _check_names(spec)
+    validate_spec(spec)
     props = [p for p in checked_properties(spec) if only is None or p[0] in only]
+    done = SpecCheck(module, spec.name, spec.loc.to_json(), [])
     try:
         encs, lctx = automaton(spec, opts.dt)
     except Timelock as e:
-        return [c.timelocked(e) if kind == "timelock" else c.result(
+        done.results = [c.timelocked(e) if kind == "timelock" else c.result(
             name, kind, "UNKNOWN", f"cannot be lowered: {e.render()}", t0, loc,
             engine="lowering") for name, kind, loc in props]
+        return done
     except Unsupported as e:
-        return [c.result(name, kind, "UNKNOWN", f"cannot be lowered: {e.render()}", t0, loc,
-                         engine="lowering") for name, kind, loc in props]
+        done.results = [c.result(name, kind, "UNKNOWN", f"cannot be lowered: {e.render()}", t0,
+                                 loc, engine="lowering") for name, kind, loc in props]
+        return done
     obs = _obligations(spec, encs, opts.dt)
     by_name = {p.name: p for p in spec.properties}
-    out = []
+    out = done.results
     for name, kind, loc in props:
         ob = obs.get((name, kind))
         p = by_name.get(name)
         if kind == "conflict" and ob is not None:
             out.append(c.conflicts(encs, ob))
-            warnings = [{"message": m, "source": w.to_json()}
-                        for w, m in lctx.notes.get("warnings", [])]
-            warnings += c.idle_limits(encs, lctx.notes.get("limits", {}))
-            if warnings:
-                out[-1].details["warnings"] = warnings
         elif kind == "deadlock" and ob is not None:
             out.append(c.deadlock(encs, ob))
         elif kind == "timelock" and ob is not None:
@@ -670,4 +626,7 @@ def check_spec(spec: Spec, module: str, opts: CheckOptions,
         else:
             out.append(c.result(name, kind, "UNKNOWN", f"{kind} properties are not checked",
                                 t0, loc))
-    return out
+    if only is None:
+        done.warnings = [Note(m, w.to_json()) for w, m in lctx.notes.get("warnings", [])]
+        done.warnings += c.idle_limits(encs, lctx.notes.get("limits", {}))
+    return done

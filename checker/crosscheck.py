@@ -29,8 +29,6 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
-import itertools
-import math
 import os
 import time
 from collections.abc import Sequence
@@ -41,21 +39,18 @@ from typing import Any, Literal
 import z3
 
 from checker.certificate import recheck
-from checker.check import automaton
 from checker.encode import Active, Encoding
 from checker.ir import Iter, Loop, Phase, Seq, min_ticks, nodes
 from checker.lower import Unsupported
-from checker.obligation import deadline_tick
+from checker.lowering import automaton
+from checker.lowering import forget as forget_lowerings
 from checker.result import Result
 from frob_spec.errors import FrobError
 from frob_spec.properties import (
-    AtMost,
     Deadline,
-    MinSeparation,
-    NotBefore,
-    OccursWithin,
     Spec,
 )
+from frob_spec.ticks import last_tick_at_or_before
 from frob_spec.trace import Trace
 
 __all__ = ["Cause", "Alarm", "CrossCheck", "Stay", "crosscheck", "stays", "forget"]
@@ -171,20 +166,7 @@ def _assumption_alarms(spec: Spec, events: dict[str, list[int]], dt: float,
                        last: int) -> list[Alarm]:
     out = []
     for a in spec.assumptions:
-        ts = events.get(a.event, [])
-        tick: int | None = None
-        if isinstance(a, AtMost) and len(ts) > a.times:
-            tick = ts[a.times]
-        elif isinstance(a, NotBefore):
-            early = [t for t in ts if t * dt < a.seconds - 1e-9]
-            tick = early[0] if early else None
-        elif isinstance(a, MinSeparation):
-            close = [b for t, b in itertools.pairwise(ts) if (b - t) * dt < a.seconds - 1e-9]
-            tick = close[0] if close else None
-        elif isinstance(a, OccursWithin):
-            hi = math.floor(a.hi / dt + 1e-9)
-            if last >= hi and not any(a.lo - 1e-9 <= t * dt <= a.hi + 1e-9 for t in ts):
-                tick = hi
+        tick = a.broken_at(events.get(a.event, []), dt, horizon=last)  # the trace ends there
         if tick is not None:
             out.append(Alarm("assumption", tick, None,
                              f"the world broke the assumption '{a.describe()}' at "
@@ -324,7 +306,7 @@ def _property_alarms(spec: Spec, ticks: Sequence[dict[str, Any]], dt: float,
                     hit = rec["tick"], f"{c['effector']} written by {' and '.join(c['writers'])}"
                     break
         elif r.kind == "deadline" and r.property in deadlines:
-            n = deadline_tick(deadlines[r.property].seconds, dt)
+            n = last_tick_at_or_before(deadlines[r.property].seconds, dt)
             for rec in ticks:
                 if rec["tick"] >= n + SLACK and rec["status"] == "running":
                     hit = rec["tick"], f"still running at {rec['tick'] * dt:g} s"
@@ -363,7 +345,7 @@ def crosscheck(spec: Spec, trace: Trace, results: Sequence[Result], *,
     out.checked.append(f"{len(spec.assumptions)} assumption(s) on the environment events")
     proven = [r for r in results if r.task == spec.name and r.verdict == "PROVEN"]
     try:
-        encs = _automaton(spec, dt)
+        encs, _ = automaton(spec, dt)
     except Unsupported as e:
         out.notes.append(f"the spec cannot be lowered ({e.message}): its run is not compared "
                          "with an automaton")
@@ -393,28 +375,15 @@ def crosscheck(spec: Spec, trace: Trace, results: Sequence[Result], *,
     return out
 
 
-# A campaign cross-checks many runs of one spec: its automaton and the verdicts of its
-# certificates (by content) are kept for the process's life (the spec object is kept with
-# its automaton, so its id cannot be reused while the entry lives).
-_AUTOMATA: dict[tuple[int, float], tuple[Spec, list[Encoding]]] = {}
+# A campaign cross-checks many runs of one spec: the verdicts of its certificates (by
+# content) are kept for the process's life, as its automaton is (checker.lowering).
 _RECHECKED: dict[tuple[str, float], tuple[bool, str]] = {}
 
 
 def forget() -> None:
     """Drop the kept automata and certificate verdicts (after the lowering changed)."""
-    _AUTOMATA.clear()
+    forget_lowerings()
     _RECHECKED.clear()
-
-
-def _automaton(spec: Spec, dt: float) -> list[Encoding]:
-    hit = _AUTOMATA.get((id(spec), dt))
-    if hit is not None and hit[0] is spec:
-        return hit[1]
-    encs, _ = automaton(spec, dt)
-    if len(_AUTOMATA) >= 16:
-        _AUTOMATA.pop(next(iter(_AUTOMATA)))
-    _AUTOMATA[(id(spec), dt)] = (spec, encs)
-    return encs
 
 
 def _recheck(text: str, timeout: float) -> tuple[bool, str]:

@@ -26,7 +26,6 @@ stored certificate can be matched with the one rebuilt from the spec.
 
 from __future__ import annotations
 
-import math
 import os
 import re
 from dataclasses import dataclass, field
@@ -38,6 +37,7 @@ from checker.encode import NEVER, Active, Encoding, overlap, parallel
 from checker.ir import Phase
 from checker.predicate import Translation, translate
 from frob_spec.properties import Always, Deadline, Never, Spec
+from frob_spec.ticks import last_tick_at_or_before
 
 __all__ = ["Definition", "Case", "Obligation", "conflicts", "deadlock", "timelock", "deadline",
            "state_property", "deadline_tick", "stated", "FORMAT"]
@@ -47,7 +47,7 @@ FORMAT = "frob-obligation-1"  # the second comment line of every certificate
 
 def deadline_tick(seconds: float, dt: float) -> int:
     """The last tick a run may still be running on to meet a deadline of ``seconds``."""
-    return math.floor(seconds / dt + 1e-9)
+    return last_tick_at_or_before(seconds, dt)
 
 
 @dataclass(frozen=True)

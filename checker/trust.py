@@ -26,9 +26,10 @@ from typing import Any
 import z3
 
 from checker.certificate import recheck
-from checker.check import automaton, checked_properties, obligations
+from checker.check import checked_properties, obligations
 from checker.ir import Phase
 from checker.lower import Timelock
+from checker.lowering import automaton
 from checker.obligation import Obligation, deadline_tick
 from frob_spec.errors import FrobError
 from frob_spec.properties import Deadline, Spec

@@ -243,7 +243,8 @@ def test_the_same_windows_further_apart_are_not_vacuous(tmp_path: Path) -> None:
 
 def test_a_refuted_candidate_is_blocked_and_the_next_one_tried(tmp_path: Path) -> None:
     """The candidate loop: a first model the evaluator refutes does not end the search."""
-    from checker.check import _Checker, automaton
+    from checker.check import _Checker
+    from checker.lowering import automaton
 
     s = spec(both(lift_t(W).till(sensor_event("e")), lift_t(W2).till(after(0.1))), name="two")
     c = _Checker(s, "two", CheckOptions(out=tmp_path))
