@@ -50,7 +50,6 @@ import os
 import re
 import shutil
 import subprocess
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -332,7 +331,7 @@ def _slug(s: str) -> str:
 
 def write_graph(g: nx.MultiDiGraph, out: Path) -> tuple[Path, Path | None, str]:
     """Write ``<out>/<task>.dot`` (and ``.svg`` with Graphviz): (dot, svg or None, a note)."""
-    from frob_spec.atomic import write_atomically
+    from frob_spec.atomic import temporary_for, write_atomically
 
     dot_path = out / f"{_slug(str(g.graph.get('name', 'task')))}.dot"
     write_atomically(dot_path, to_dot(g))
@@ -342,7 +341,7 @@ def write_graph(g: nx.MultiDiGraph, out: Path) -> tuple[Path, Path | None, str]:
                                 "install it (e.g. `apt-get install graphviz`) or run "
                                 f"`dot -Tsvg {dot_path} -o {dot_path.with_suffix('.svg')}`")
     svg_path = dot_path.with_suffix(".svg")
-    fd, tmp = tempfile.mkstemp(dir=out, prefix=f".{svg_path.name}.", suffix=".part")
+    fd, tmp = temporary_for(svg_path)
     os.close(fd)
     try:
         r = subprocess.run([exe, "-Tsvg", str(dot_path), "-o", tmp], capture_output=True,
