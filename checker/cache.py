@@ -33,7 +33,7 @@ from checker.result import Result
 from frob_spec.atomic import write_atomically
 from frob_spec.errors import FrobError
 from frob_spec.properties import Spec
-from frob_spec.trace import read_trace
+from frob_spec.trace import load_json, read_trace
 
 __all__ = ["Cache", "CacheEntryError", "entry_checksum", "FORMAT", "VERSION"]
 
@@ -127,7 +127,7 @@ def _expected(spec: Spec) -> list[tuple[str, str]]:
 def _restore(path: Path, spec: Spec, module: str, fingerprint: str,
              opts: CheckOptions) -> list[Result]:
     try:
-        entry = json.loads(path.read_text())
+        entry = load_json(path.read_bytes())  # too deep, NaN, a key twice: damaged
     except (OSError, UnicodeDecodeError, ValueError) as e:
         raise CacheEntryError(f"not readable JSON ({e})") from None
     if not isinstance(entry, dict):

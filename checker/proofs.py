@@ -37,6 +37,7 @@ import jsonschema
 import frob_spec
 from frob_spec.errors import FrobError
 from frob_spec.source import SourceLoc
+from frob_spec.trace import load_json
 
 __all__ = ["add_parser", "ProofsError", "write_proofs", "load_manifest", "verify_proofs",
            "Verification", "MANIFEST"]
@@ -205,7 +206,7 @@ def load_manifest(folder: Path) -> dict[str, Any]:
     except (OSError, UnicodeDecodeError) as e:
         raise ProofsError(f"cannot read the manifest: {e}", loc) from None
     try:
-        data = json.loads(text)
+        data = load_json(text)
     except ValueError as e:
         raise ProofsError(f"the manifest is not valid JSON ({e})",
                           SourceLoc(str(path), getattr(e, "lineno", 0)),

@@ -34,6 +34,7 @@ from frob_spec._signals import Ctx, Instantiation
 from frob_spec.behavior import Behavior
 from frob_spec.capabilities import Robot, capability_of_sensor, event_input_names
 from frob_spec.errors import FrobError, InstantaneousLoopError, SpecError
+from frob_spec.limits import dt_problem
 from frob_spec.source import SourceLoc, caller_loc
 from frob_spec.task import Task, as_task
 
@@ -152,6 +153,9 @@ class Evaluator:
                  max_depth: int = 200, monitors: Iterable[Monitor] = ()) -> None:
         if not (isinstance(dt, (int, float)) and dt > 0 and dt == dt and dt != float("inf")):
             raise SpecError(f"dt must be a positive number of seconds, got {dt!r}", caller_loc())
+        why = dt_problem(dt)
+        if why is not None:
+            raise SpecError(why, caller_loc(), "the limits are frob_spec.limits.MIN_DT and MAX_DT")
         if conflict_policy not in ("first", "last", "error"):
             raise SpecError(f"conflict_policy is 'first', 'last' or 'error', got "
                             f"{conflict_policy!r}", caller_loc())

@@ -52,13 +52,15 @@ import importlib.resources
 import json
 import math
 import os
-import tempfile
+import re
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from types import TracebackType
 from typing import IO, Any, TypeAlias
 
+from frob_spec.atomic import temporary_for
 from frob_spec.errors import TraceError
+from frob_spec.limits import MAX_JSON_DEPTH, dt_problem
 from frob_spec.source import SourceLoc
 
 __all__ = [
@@ -69,7 +71,10 @@ __all__ = [
     "JsonValue",
     "Trace",
     "TraceWriter",
+    "check_nesting",
     "iter_trace",
+    "load_json",
+    "load_toml",
     "no_duplicate_keys",
     "finite_float",
     "load_schema",
@@ -420,12 +425,13 @@ def _keys_problem(what: str, got: object, want: frozenset[str],
 class TraceWriter:
     """Write a trace file atomically: it appears, complete, only on :meth:`close`.
 
-    The records are streamed to a temporary file ``.NAME.*.part`` in the folder
-    of ``path``; :meth:`close` writes the end record, flushes, fsyncs and renames
-    it to ``path``. If the ``with`` block is left by an exception (including
-    ``KeyboardInterrupt``), the temporary file is removed and ``path`` is left as
-    it was. A ``with`` block left normally without :meth:`close` closes the
-    trace with status ``stopped``. The same records give byte-identical files.
+    The records are streamed to a temporary file ``.NAME.*.frob-part`` in the
+    folder of ``path`` (:func:`frob_spec.atomic.temporary_for`); :meth:`close`
+    writes the end record, flushes, fsyncs and renames it to ``path``. If the
+    ``with`` block is left by an exception (including ``KeyboardInterrupt``), the
+    temporary file is removed and ``path`` is left as it was. A ``with`` block
+    left normally without :meth:`close` closes the trace with status ``stopped``.
+    The same records give byte-identical files.
 
     Parameters
     ----------
@@ -467,24 +473,18 @@ class TraceWriter:
                 f"bad trace header: {problem or keys}",
                 loc=SourceLoc(self.path, 1),
             )
+        why = dt_problem(record["dt"])
+        if why is not None:
+            raise TraceError(f"bad trace header: {why}", loc=SourceLoc(self.path, 1))
         self.header: dict[str, JsonValue] = record
-        folder, name = os.path.split(os.path.abspath(self.path))
-        os.makedirs(folder, exist_ok=True)  # asking for out/run/x.jsonl makes out/run
-        self._file: IO[str] | None = tempfile.NamedTemporaryFile(  # noqa: SIM115 (closed in close/abort)
-            mode="w",
-            encoding="utf-8",
-            newline="\n",
-            dir=folder,
-            prefix=f".{name}.",
-            suffix=".part",
-            delete=False,
-        )
-        self.temp_path: str = self._file.name
+        # asking for out/run/x.jsonl makes out/run; an unwritable folder is told by self.path
+        fd, self.temp_path = temporary_for(self.path)
+        self._file: IO[str] | None = os.fdopen(fd, "w", encoding="utf-8", newline="\n")
         self._next_tick: int | None = None
         self._ticks = 0
         self._closed = False
         try:
-            self._file.write(_dumps(record) + "\n")
+            self._file.write(self._line(record, 1))
         except BaseException:
             self.abort()
             raise
@@ -556,7 +556,7 @@ class TraceWriter:
             )
         if problem is not None:
             raise TraceError(f"bad tick record: {problem}", loc=SourceLoc(self.path, line))
-        file.write(_dumps(rec) + "\n")
+        file.write(self._line(rec, line))
         tick = rec["tick"]
         assert type(tick) is int  # checked by _tick_problem
         self._next_tick = tick + 1
@@ -604,13 +604,16 @@ class TraceWriter:
             "result": result_value,
             "reason": reason,
         }
-        file.write(_dumps(end) + "\n")
+        file.write(self._line(end, line))
         file.flush()
         os.fsync(file.fileno())
         file.close()
         self._file = None
-        os.chmod(self.temp_path, 0o644)
-        os.replace(self.temp_path, self.path)
+        try:
+            os.replace(self.temp_path, self.path)
+        except OSError as e:  # told by the trace's own name (a folder there, say)
+            self.abort()
+            raise OSError(e.errno, e.strerror, self.path) from None
         self._closed = True
         _fsync_folder(os.path.dirname(os.path.abspath(self.path)))
 
@@ -629,6 +632,14 @@ class TraceWriter:
         finally:
             with contextlib.suppress(FileNotFoundError):
                 os.unlink(self.temp_path)
+
+    def _line(self, record: JsonValue, line: int) -> str:
+        """The record as its line, refused if no reader would take it back."""
+        text = _dumps(record)
+        if _too_deep(text.encode(), MAX_JSON_DEPTH):
+            raise TraceError(f"cannot write this record: {_nesting_problem(MAX_JSON_DEPTH)}",
+                             loc=SourceLoc(self.path, line))
+        return text + "\n"
 
     def _open_file(self, line: int) -> IO[str]:
         if self._file is None:
@@ -705,6 +716,106 @@ def no_duplicate_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
     return out
 
 
+_JSON_STRING = re.compile(rb'"[^"\\]*(?:\\.[^"\\]*)*"')
+# brackets of either kind become "[" and "]" (the depth is the same), all else goes
+_BRACKETS = bytes.maketrans(b"{}", b"[]")
+_NOT_BRACKETS = bytes(c for c in range(256) if c not in b"[]{}")
+
+
+def _too_deep(text: bytes, limit: int) -> bool:
+    """Whether the JSON ``text`` nests arrays and objects deeper than ``limit``: each pass
+    drops the innermost pairs of brackets (outside strings), all in C, so a line of a
+    trace costs microseconds and a 100,000-deep file a few milliseconds."""
+    if text.count(b"[") + text.count(b"{") <= limit:
+        return False
+    rest = _JSON_STRING.sub(b"", text).translate(_BRACKETS, _NOT_BRACKETS)
+    for _ in range(limit):
+        shorter = rest.replace(b"[]", b"")
+        if len(shorter) == len(rest) or not shorter:
+            return False  # shallow enough, or unbalanced: the parser says what is wrong
+        rest = shorter
+    return b"[]" in rest
+
+
+def _nesting_problem(limit: int) -> str:
+    return (f"it nests deeper than {limit} levels (the limit of the files this tool reads: "
+            "frob_spec.limits.MAX_JSON_DEPTH)")
+
+
+def load_json(text: str | bytes, *, non_finite: bool = False) -> Any:
+    """Parse JSON text as every reader of the project does, refusing what it must not meet.
+
+    Refused, each with a :class:`ValueError` that says why: a syntax error
+    (:class:`json.JSONDecodeError`, with its line), ``NaN`` and ``Infinity`` (unless
+    ``non_finite``: for a reader that refuses them itself, naming the entry, as it must
+    for TOML's ``nan`` anyway), a number too large for a float, a key written twice in
+    one object, and values nested deeper than :data:`frob_spec.limits.MAX_JSON_DEPTH`
+    (which would crash the parser or a reader walking the value with a
+    ``RecursionError``).
+
+    >>> load_json('{"a": [1, 2.5]}')
+    {'a': [1, 2.5]}
+    >>> load_json("[" * 200 + "]" * 200)
+    Traceback (most recent call last):
+    ...
+    ValueError: it nests deeper than 100 levels (the limit of the files this tool reads: \
+frob_spec.limits.MAX_JSON_DEPTH)
+    """
+    if isinstance(text, str):
+        raw = text.encode("utf-8", "surrogatepass")
+    else:
+        raw, text = bytes(text), bytes(text).decode("utf-8")  # UTF-8 only, as written
+    if _too_deep(raw, MAX_JSON_DEPTH):
+        raise ValueError(_nesting_problem(MAX_JSON_DEPTH))
+    try:
+        return json.loads(text, parse_constant=None if non_finite else _reject_constant,
+                          parse_float=finite_float, object_pairs_hook=no_duplicate_keys)
+    except RecursionError:  # unbalanced brackets the scan above let through
+        raise ValueError(_nesting_problem(MAX_JSON_DEPTH)) from None
+
+
+def load_toml(text: str) -> Any:
+    """Parse TOML text (a world or scenario file) with the same limit on nesting as
+    :func:`load_json`; a :class:`ValueError` (``tomllib.TOMLDecodeError`` is one) if not.
+
+    >>> load_toml("a = [[1]]")
+    {'a': [[1]]}
+    """
+    import tomllib
+
+    try:
+        data = tomllib.loads(text)
+    except RecursionError:  # tomllib parses nested arrays and tables by recursion
+        raise ValueError(_nesting_problem(MAX_JSON_DEPTH)) from None
+    check_nesting(data)
+    return data
+
+
+def check_nesting(value: Any, limit: int = MAX_JSON_DEPTH) -> None:
+    """Refuse (:class:`ValueError`) parsed data nested deeper than ``limit``: for data
+    that :func:`load_json` did not parse (a TOML file). Walks without recursing.
+
+    >>> check_nesting({"a": [[1]]}, limit=3)
+    >>> check_nesting({"a": [[[1]]]}, limit=3)
+    Traceback (most recent call last):
+    ...
+    ValueError: it nests deeper than 3 levels (the limit of the files this tool reads: \
+frob_spec.limits.MAX_JSON_DEPTH)
+    """
+    todo: list[tuple[Any, int]] = [(value, 1)]
+    while todo:
+        v, depth = todo.pop()
+        if isinstance(v, dict):
+            children: Any = v.values()
+        elif isinstance(v, list | tuple):
+            children = v
+        else:
+            continue
+        if depth > limit:
+            raise ValueError(_nesting_problem(limit))
+        todo.extend((c, depth + 1) for c in children)
+
+
 def iter_trace(
     path: str | os.PathLike[str], *, allow_incomplete: bool = False
 ) -> Iterator[dict[str, Any]]:
@@ -767,6 +878,11 @@ def iter_trace(
             if kind == "header":
                 if lineno != 1:
                     raise TraceError("a second header record", loc=loc)
+                why = dt_problem(record["dt"])
+                if why is not None:
+                    raise TraceError(f"the header's {why}: no run of this tool has that tick",
+                                     loc=loc, hint="a trace's dt is the tick it was recorded "
+                                     "at; this one was damaged or made by another tool")
             elif kind == "tick":
                 tick = record["tick"]
                 if type(tick) is not int:
@@ -805,10 +921,7 @@ def _parse_line(raw: bytes, loc: SourceLoc) -> dict[str, Any]:
     if not text.strip():
         raise TraceError("bad JSON: a blank line", loc=loc)
     try:
-        record = json.loads(
-            text, parse_constant=_reject_constant, parse_float=finite_float,
-            object_pairs_hook=no_duplicate_keys,
-        )
+        record = load_json(text)
     except ValueError as e:
         raise TraceError(f"bad JSON: {e}", loc=loc) from None
     if type(record) is not dict:

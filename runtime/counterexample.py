@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from frob_spec import limits
 from frob_spec.errors import FrobError
 from frob_spec.loader import load_path
 from frob_spec.properties import Spec
@@ -42,8 +43,9 @@ KINDS = ("conflict", "deadlock", "timelock", "deadline", "always", "never")
 MAX_SECONDS = 3600.0
 """A counterexample longer than this (ticks x dt) is refused: no witness needs an hour."""
 
-MAX_COORD = 1e4
-"""Metres: positions and readings beyond this are refused as corrupt, not staged."""
+MAX_COORD = limits.MAX_COORD
+"""Metres: positions and readings beyond this are refused as corrupt, not staged (the
+limit of world files, :data:`frob_spec.limits.MAX_COORD`)."""
 
 
 class ReplayError(FrobError, ValueError):
@@ -178,10 +180,10 @@ def load_counterexample(path: str | os.PathLike[str]) -> Counterexample:
                     "for run traces", "counterexamples are the *.cex.jsonl files "
                     "`frob-check check` writes for a VIOLATED property")
     n = len(trace.ticks)
-    dt = float(trace.header["dt"])
-    if not (math.isfinite(dt) and 0 < dt <= 1.0) or n * dt > MAX_SECONDS:
+    dt = float(trace.header["dt"])  # within frob_spec.limits: read_trace checked it
+    if n * dt > MAX_SECONDS:
         raise _fail(name, f"dt = {dt!r} s over {n} ticks is no counterexample this tool wrote "
-                    f"(dt must be in (0, 1] s and the trace at most {MAX_SECONDS:g} s long)")
+                    f"(a counterexample is at most {MAX_SECONDS:g} s long)")
     kind = cex["kind"]
     if kind not in KINDS:
         raise _fail(name, f"counterexample.kind {kind!r} is not one of {', '.join(KINDS)}")

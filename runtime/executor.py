@@ -44,6 +44,7 @@ from typing import TYPE_CHECKING, Any, Literal, Protocol
 from frob_spec.errors import SpecError
 from frob_spec.evaluator import Conflict, ConflictPolicy, Evaluator, Step
 from frob_spec.explore import requirements
+from frob_spec.limits import MAX_RUN_TICKS, dt_problem
 from frob_spec.properties import Spec
 from frob_spec.recording import trace_header
 from frob_spec.task import Task, as_task
@@ -203,7 +204,8 @@ def run(target: Spec | Task, world: World | str | os.PathLike[str],
     dt:
         The tick length in seconds.
     duration:
-        Stop after this many simulated seconds (``None``: when the task ends).
+        Stop after this many simulated seconds (``None``: when the task ends, or after
+        :data:`frob_spec.limits.MAX_RUN_TICKS` ticks).
     seed:
         Seeds the plant's random numbers (sensor noise, odometry drift).
     trace:
@@ -236,8 +238,10 @@ def run(target: Spec | Task, world: World | str | os.PathLike[str],
         If the world or scenario file is malformed or the scenario names something the
         world lacks.
     SpecError
-        For a bad ``dt``, ``duration`` or ``conflict_policy``, or if the spec itself
-        fails while running; a trace file is not written then.
+        For a bad ``dt`` (outside :data:`frob_spec.limits.MIN_DT` ..
+        :data:`~frob_spec.limits.MAX_DT`), a ``duration`` of more than
+        :data:`~frob_spec.limits.MAX_RUN_TICKS` ticks, a bad ``conflict_policy``, or if
+        the spec itself fails while running; a trace file is not written then.
     """
     if isinstance(dt, bool) or not isinstance(dt, int | float) or not (math.isfinite(dt)
                                                                        and dt > 0):
@@ -250,6 +254,15 @@ def run(target: Spec | Task, world: World | str | os.PathLike[str],
         raise SpecError(f"conflict_policy is 'error', 'first' or 'last', got {conflict_policy!r}")
     if isinstance(seed, bool) or not isinstance(seed, int):
         raise SpecError(f"seed must be an int, got {seed!r}")
+    why = dt_problem(dt)
+    if why is not None:
+        raise SpecError(why, None, "the limits are frob_spec.limits.MIN_DT and MAX_DT")
+    if duration is not None and duration / dt >= MAX_RUN_TICKS + 0.5:  # no int of 1e308 / dt
+        raise SpecError(f"a run of {duration:g} s at dt = {dt:g} s is {duration / dt:,.0f} "
+                        f"ticks; a run lasts at most {MAX_RUN_TICKS:,} ticks "
+                        f"({MAX_RUN_TICKS * dt:g} s at this dt)", None,
+                        "give a shorter duration (the limit is frob_spec.limits.MAX_RUN_TICKS: "
+                        "a run is kept in memory for its cross-check)")
     from runtime.world import World, load_world
 
     w = world if isinstance(world, World) else load_world(world)
@@ -272,7 +285,7 @@ def run(target: Spec | Task, world: World | str | os.PathLike[str],
         plant = PhysicsPlant(w, dt=dt, seed=seed)
     header = {**trace_header(target, dt, robot), "world": _world_ref(w),
               "scenario": _scenario_ref(scen), "seed": seed}
-    limit = None if duration is None else round_to_tick(duration, dt)
+    limit = MAX_RUN_TICKS if duration is None else round_to_tick(duration, dt)
     loop = _Loop(ev, plant, scen, dt, conflict_policy, limit, realtime, live)
     t0 = wallclock.perf_counter()
     if trace is not None:

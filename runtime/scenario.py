@@ -57,16 +57,16 @@ import json
 import math
 import os
 import re
-import tomllib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Protocol
 
+from frob_spec import limits
 from frob_spec.capabilities import ALL_CAPABILITIES, event_input_names
 from frob_spec.errors import FrobError
 from frob_spec.source import SourceLoc
-from frob_spec.trace import finite_float, no_duplicate_keys
+from frob_spec.trace import load_json, load_toml
 
 __all__ = [
     "ScenarioError",
@@ -367,13 +367,13 @@ def load_scenario(path: str | os.PathLike[str], *, dt: float = 0.01,
         raise _fail(name, "", f"cannot read scenario file: {e.strerror or e}") from e
     if p.suffix == ".toml":
         try:
-            data: Any = tomllib.loads(raw.decode("utf-8"))
-        except (UnicodeDecodeError, tomllib.TOMLDecodeError) as e:
+            data: Any = load_toml(raw.decode("utf-8"))
+        except (UnicodeDecodeError, ValueError) as e:  # a TOMLDecodeError is a ValueError
             raise _fail(name, "", f"not valid TOML: {e}") from None
     elif p.suffix == ".json":
         try:
-            data = json.loads(raw, object_pairs_hook=no_duplicate_keys, parse_float=finite_float)
-        except ValueError as e:
+            data = load_json(raw, non_finite=True)  # refused below, by entry
+        except (UnicodeDecodeError, ValueError) as e:
             raise _fail(name, "", f"not valid JSON: {e}") from None
     else:
         raise _fail(name, "", f"a scenario file ends in .toml or .json, not {p.suffix!r}")
@@ -420,6 +420,13 @@ def _check_schema(data: Any, path: str) -> None:
     if extra:
         raise _fail(path, "", f"unknown key {extra[0]!r} at the top level",
                     f"a scenario has the keys {', '.join(sorted(_TOP_KEYS))}")
+    for section in ("events", "overrides", "actions"):
+        items = data.get(section)
+        most, name = ((limits.MAX_OVERRIDES, "MAX_OVERRIDES") if section == "overrides"
+                      else (limits.MAX_ITEMS, "MAX_ITEMS"))
+        if isinstance(items, list) and len(items) > most:
+            raise _fail(path, section, f"{len(items)} entries; a scenario holds at most {most}",
+                        f"the limit is frob_spec.limits.{name}")
     for section, keys in _ENTRY_KEYS.items():
         for i, entry in enumerate(data.get(section, []) if isinstance(data.get(section), list)
                                   else []):
@@ -449,6 +456,11 @@ def _check_schema(data: Any, path: str) -> None:
 def _time(x: Any, path: str, entry: str, what: str) -> float:
     if isinstance(x, bool) or not isinstance(x, int | float) or not math.isfinite(x) or x < 0:
         raise _fail(path, entry, f"{what} must be a finite number of seconds >= 0, not {x!r}")
+    if x > limits.MAX_SCENARIO_SECONDS:
+        raise _fail(path, entry, f"{what} = {x:g} s is beyond any run (at most "
+                    f"{limits.MAX_SCENARIO_SECONDS:g} s)",
+                    "the limit is frob_spec.limits.MAX_SCENARIO_SECONDS; leave until out to "
+                    "hold an override to the end")
     return float(x)
 
 

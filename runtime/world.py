@@ -28,7 +28,6 @@ import bisect
 import json
 import math
 import os
-import tomllib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from functools import cache
@@ -36,8 +35,9 @@ from typing import Any
 
 import jsonschema
 
+from frob_spec import limits
 from frob_spec.errors import FrobError
-from frob_spec.trace import finite_float, no_duplicate_keys
+from frob_spec.trace import load_json, load_toml
 
 __all__ = [
     "WorldError",
@@ -337,10 +337,9 @@ def load_world(path: str | os.PathLike[str]) -> World:
         raise WorldError(p, "", f"cannot read the world file: {exc.strerror}") from None
     try:
         if p.endswith(".json"):
-            data = json.loads(raw.decode("utf-8"), object_pairs_hook=no_duplicate_keys,
-                              parse_float=finite_float)
+            data = load_json(raw, non_finite=True)  # refused below, by entry
         else:
-            data = tomllib.loads(raw.decode("utf-8"))
+            data = load_toml(raw.decode("utf-8"))
     except (ValueError, UnicodeDecodeError) as exc:  # tomllib/json errors are ValueErrors
         kind = "JSON" if p.endswith(".json") else "TOML"
         raise WorldError(p, "", f"not valid {kind}: {exc}",
@@ -352,6 +351,7 @@ def world_from_data(data: Any, source: str = "<data>") -> World:
     """Validate parsed world data (as :func:`load_world` reads it) and build the :class:`World`."""
     if not isinstance(data, dict):
         raise WorldError(source, "", "a world is a table of keys (room, robot, obstacles, ...)")
+    _check_counts(data, source)
     _check_finite(data, [], source)
     errors = sorted(_validator().iter_errors(data), key=lambda e: list(map(str, e.path)))
     if errors:
@@ -386,6 +386,113 @@ def _schema_message(err: jsonschema.ValidationError) -> str:
         return (f"{err.message}: an obstacle is either a box (shape, x, y, width, height, "
                 f"angle) or a circle (shape, x, y, radius), with an optional name")
     return str(err.message)
+
+
+# the lists of a world file, and how many entries each may hold (frob_spec.limits)
+_COUNTS: dict[str, tuple[int, str]] = {
+    "walls": (limits.MAX_ITEMS, "MAX_ITEMS"), "obstacles": (limits.MAX_ITEMS, "MAX_ITEMS"),
+    "objects": (limits.MAX_OBJECTS, "MAX_OBJECTS"), "doors": (limits.MAX_ITEMS, "MAX_ITEMS"),
+    "points": (limits.MAX_ITEMS, "MAX_ITEMS"), "targets": (limits.MAX_ITEMS, "MAX_ITEMS"),
+}
+
+
+def _check_counts(data: Mapping[str, Any], source: str) -> None:
+    """Refuse lists too long to run (before the schema, which would walk each entry)."""
+    robot, ball = data.get("robot"), data.get("ball")
+    lists: list[tuple[str, Any, int, str]] = [
+        (key, data.get(key), n, name) for key, (n, name) in _COUNTS.items()]
+    if isinstance(robot, dict):
+        lists.append(("robot.sonar_angles", robot.get("sonar_angles"), limits.MAX_SONARS,
+                      "MAX_SONARS"))
+    if isinstance(ball, dict):
+        lists.append(("ball.path", ball.get("path"), limits.MAX_ITEMS, "MAX_ITEMS"))
+    for entry, items, n, name in lists:
+        if isinstance(items, list | dict) and len(items) > n:
+            raise WorldError(source, entry, f"{len(items)} entries; a world holds at most {n}",
+                             f"the limit is frob_spec.limits.{name}")
+
+
+def _within(source: str, entry: str, value: float, lo: float, hi: float, unit: str,
+            name: str) -> None:
+    """Refuse ``value`` outside ``[lo, hi]``; ``name`` is the limits' constants, ``LO / HI``
+    (or one name for both), and the message names the one broken."""
+    if not lo <= value <= hi:
+        low, _, high = name.partition(" / ")
+        raise WorldError(source, entry, f"{value:g} {unit} is outside the limits "
+                                        f"[{lo:g}, {hi:g}] {unit}",
+                         f"the limit is frob_spec.limits.{(high or low) if value > hi else low}")
+
+
+def _coords(source: str, entry: str, *values: float) -> None:
+    for v in values:
+        _within(source, entry, v, -limits.MAX_COORD, limits.MAX_COORD, "m", "MAX_COORD")
+
+
+def _size(source: str, entry: str, value: float) -> None:
+    _within(source, entry, value, limits.MIN_SIZE, limits.MAX_COORD, "m", "MIN_SIZE / MAX_COORD")
+
+
+def _mass(source: str, entry: str, value: float) -> None:
+    _within(source, entry, value, limits.MIN_MASS, limits.MAX_MASS, "kg", "MIN_MASS / MAX_MASS")
+
+
+def _angle(source: str, entry: str, value: float) -> None:
+    _within(source, entry, value, -limits.MAX_DEGREES, limits.MAX_DEGREES, "deg", "MAX_DEGREES")
+
+
+def _check_limits(world: World, source: str) -> None:
+    """Every number within the bounds the physics can run with (:mod:`frob_spec.limits`):
+    after the sign checks, so a negative size is still told as one."""
+    room, r = world.room, world.robot
+    _coords(source, "room.min", *room.min)
+    _coords(source, "room.max", *room.max)
+    _size(source, "room.wall_thickness", room.wall_thickness)
+    _coords(source, "robot.x", r.x)
+    _coords(source, "robot.y", r.y)
+    _angle(source, "robot.heading", r.heading)
+    _size(source, "robot.radius", r.radius)
+    _mass(source, "robot.mass", r.mass)
+    _within(source, "robot.max_wheel_speed", r.max_wheel_speed, 0.0, limits.MAX_WHEEL_SPEED,
+            "m/s", "MAX_WHEEL_SPEED")
+    _within(source, "robot.max_wheel_accel", r.max_wheel_accel, 0.0, limits.MAX_WHEEL_ACCEL,
+            "m/s^2", "MAX_WHEEL_ACCEL")
+    for i, a in enumerate(r.sonar_angles):
+        _angle(source, f"robot.sonar_angles[{i}]", a)
+    for key in ("sonar_range", "sonar_noise", "camera_range", "gripper_reach"):
+        _within(source, f"robot.{key}", getattr(r, key), 0.0, limits.MAX_COORD, "m",
+                "MAX_COORD")
+    _within(source, "robot.odometry_drift", r.odometry_drift, 0.0, limits.MAX_DEGREES,
+            "deg/m", "MAX_DEGREES")
+    lines: list[tuple[str, Wall | Door]] = [
+        *((f"walls[{i}]", w) for i, w in enumerate(world.walls)),
+        *((f"doors[{i}]", d) for i, d in enumerate(world.doors))]
+    for entry, line in lines:
+        _coords(source, entry, *line.a, *line.b)
+        _size(source, f"{entry}.thickness", line.thickness)
+    for i, o in enumerate(world.obstacles):
+        _coords(source, f"obstacles[{i}]", o.x, o.y)
+        if isinstance(o, Circle):
+            _size(source, f"obstacles[{i}].radius", o.radius)
+        else:
+            _size(source, f"obstacles[{i}].width", o.width)
+            _size(source, f"obstacles[{i}].height", o.height)
+            _angle(source, f"obstacles[{i}].angle", o.angle)
+    for i, m in enumerate(world.objects):
+        _coords(source, f"objects[{i}]", m.x, m.y)
+        _size(source, f"objects[{i}].radius", m.radius)
+        _mass(source, f"objects[{i}].mass", m.mass)
+    for name, (x, y) in world.points.items():
+        _coords(source, f"points.{name}", x, y)
+    for i, target in enumerate(world.targets):
+        _coords(source, f"targets[{i}]", target.x, target.y)
+    if world.ball is not None:
+        b = world.ball
+        _coords(source, "ball", b.x, b.y)
+        _size(source, "ball.radius", b.radius)
+        for i, (t, x, y) in enumerate(b.path):
+            _coords(source, f"ball.path[{i}]", x, y)
+            _within(source, f"ball.path[{i}]", t, 0.0, limits.MAX_SCENARIO_SECONDS, "s",
+                    "MAX_SCENARIO_SECONDS")
 
 
 def _check_finite(v: Any, path: list[Any], source: str) -> None:
@@ -497,6 +604,7 @@ def _check(world: World, source: str) -> None:
                                  f"waypoint times must be >= 0 and strictly increasing, "
                                  f"got t={t:g} after {last:g}")
             last = t
+    _check_limits(world, source)
     _check_names(world, source)
     _check_overlaps(world, source)
 

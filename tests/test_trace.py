@@ -16,6 +16,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from frob_spec.errors import TraceError
+from frob_spec.limits import MAX_DT, MIN_DT
 from frob_spec.source import SourceLoc
 from frob_spec.trace import (
     TRACE_VERSION,
@@ -128,7 +129,7 @@ tick_bodies = st.fixed_dictionaries(
 headers = st.builds(
     make_header,
     parameters=json_objects,
-    dt=st.floats(min_value=1e-9, max_value=1e3),
+    dt=st.floats(min_value=MIN_DT, max_value=MAX_DT),
     tool_version=names,
 )
 
@@ -339,7 +340,7 @@ def test_final_file_appears_only_on_close(tmp_path: Path) -> None:
         writer.write_tick(make_tick(0))
         assert not path.exists()
         (part,) = leftovers(tmp_path)
-        assert part.startswith(".run.jsonl.") and part.endswith(".part")
+        assert part.startswith(".run.jsonl.") and part.endswith(".frob-part")
         assert writer.temp_path == str(tmp_path / part)
         writer.close("done", None, "")
         assert writer.closed

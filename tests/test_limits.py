@@ -1,0 +1,122 @@
+"""The time guard of stages that run the user's Python (``frob_spec.limits.time_limit``)
+and the one rule for a tick's length (issue 11)."""
+
+from __future__ import annotations
+
+import contextlib
+import signal
+import threading
+import time
+from typing import Any
+
+import pytest
+
+from frob_spec.limits import MAX_DT, MIN_DT, StageTimeout, dt_problem, time_limit
+
+
+def spin_forever() -> None:
+    n = 0
+    while True:  # the line a timeout names
+        n += 1
+
+
+def test_a_python_loop_ends_as_a_timeout_naming_the_stage_and_the_line() -> None:
+    t0 = time.perf_counter()
+    with pytest.raises(StageTimeout) as info, time_limit(0.2, stage="lowering"):
+        spin_forever()
+    assert 0.2 <= time.perf_counter() - t0 < 2.0
+    e = info.value
+    assert e.message == "lowering ran out of time (0.2 s)" and e.stage == "lowering"
+    assert e.where is not None and e.where[0] == __file__
+    assert e.where[1] in range(spin_forever.__code__.co_firstlineno,
+                               spin_forever.__code__.co_firstlineno + 4)
+
+
+def test_code_that_swallows_exceptions_is_still_stopped() -> None:
+    def stubborn() -> None:
+        while True:
+            with contextlib.suppress(Exception):  # the point: it swallows all it can
+                time.sleep(0.01)
+
+    with pytest.raises(StageTimeout), time_limit(0.1, stage="importing"):
+        stubborn()
+
+
+def test_a_block_that_ends_in_time_is_untouched_and_leaves_no_timer() -> None:
+    before = signal.getsignal(signal.SIGALRM)
+    with time_limit(5.0, stage="quick"):
+        x = sum(range(1000))
+    assert x == 499500
+    assert signal.getitimer(signal.ITIMER_REAL) == (0.0, 0.0)
+    assert signal.getsignal(signal.SIGALRM) is before
+
+
+def test_the_nearest_deadline_fires_and_the_outermost_expired_limit_owns_it() -> None:
+    with pytest.raises(StageTimeout) as inner, time_limit(5.0, stage="outer"), \
+            time_limit(0.1, stage="inner"):
+        spin_forever()
+    assert inner.value.stage == "inner"
+    with pytest.raises(StageTimeout) as outer, time_limit(0.1, stage="outer"), \
+            time_limit(5.0, stage="inner"):
+        spin_forever()
+    assert outer.value.stage == "outer"
+    # the outer limit still holds after an inner one ended in time
+    with pytest.raises(StageTimeout) as later, time_limit(0.3, stage="outer"):
+        with time_limit(5.0, stage="inner"):
+            pass
+        spin_forever()
+    assert later.value.stage == "outer"
+
+
+def test_a_timer_someone_else_set_still_fires() -> None:
+    fired: list[int] = []
+
+    def theirs(signum: int, frame: Any) -> None:
+        fired.append(signum)
+
+    old = signal.signal(signal.SIGALRM, theirs)
+    try:
+        signal.setitimer(signal.ITIMER_REAL, 0.3)
+        with time_limit(5.0, stage="ours"):
+            time.sleep(0.05)
+        assert signal.getsignal(signal.SIGALRM) is theirs
+        assert 0 < signal.getitimer(signal.ITIMER_REAL)[0] <= 0.3
+        time.sleep(0.5)
+        assert fired == [signal.SIGALRM]
+        fired.clear()
+        # and theirs fires even while ours runs, if it comes first
+        signal.setitimer(signal.ITIMER_REAL, 0.1)
+        with time_limit(5.0, stage="ours"):
+            time.sleep(0.3)
+        assert fired == [signal.SIGALRM]
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0.0)
+        signal.signal(signal.SIGALRM, old)
+
+
+def test_outside_the_main_thread_the_block_runs_unbounded() -> None:
+    done: list[bool] = []
+
+    def work() -> None:
+        with time_limit(0.01, stage="elsewhere"):
+            time.sleep(0.1)
+        done.append(True)
+
+    t = threading.Thread(target=work)
+    t.start()
+    t.join()
+    assert done == [True]
+
+
+def test_no_limit_is_no_limit() -> None:
+    with time_limit(None, stage="x"), time_limit(float("inf"), stage="y"):
+        time.sleep(0.01)
+    with pytest.raises(ValueError), time_limit(0, stage="z"):
+        pass
+
+
+@pytest.mark.parametrize(("dt", "ok"), [(MIN_DT, True), (MAX_DT, True), (0.01, True),
+                                        (MIN_DT / 2, False), (1e-9, False), (MAX_DT * 1.01, False),
+                                        (float("nan"), False), (True, False), ("0.01", False)])
+def test_one_rule_for_the_tick(dt: Any, ok: bool) -> None:
+    assert (dt_problem(dt) is None) == ok
