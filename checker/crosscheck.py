@@ -47,6 +47,7 @@ from checker.ir import Iter, Loop, Phase, Seq, min_ticks, nodes
 from checker.lower import Unsupported
 from checker.result import Result
 from frob_spec.errors import FrobError
+from frob_spec.limits import StageTimeout, time_limit
 from frob_spec.properties import (
     AtMost,
     Deadline,
@@ -57,7 +58,8 @@ from frob_spec.properties import (
 )
 from frob_spec.trace import Trace
 
-__all__ = ["Cause", "Alarm", "CrossCheck", "Stay", "crosscheck", "stays", "forget"]
+__all__ = ["Cause", "Alarm", "CrossCheck", "Stay", "ForeignTrace", "refuse_foreign", "crosscheck",
+           "stays", "forget"]
 
 Cause = Literal["assumption", "contract", "soundness"]
 
@@ -338,18 +340,57 @@ def _property_alarms(spec: Spec, ticks: Sequence[dict[str, Any]], dt: float,
     return out
 
 
+class ForeignTrace(FrobError, ValueError):
+    """The trace is not a run of the spec as it is now: of another spec (*foreign*), of an
+    older version of it or of the tool (*stale*), or with a header that does not fit its
+    ticks. Nothing it shows is about the proofs, so no alarm is computed."""
+
+
+def refuse_foreign(spec: Spec, trace: Trace, name: str = "the trace") -> None:
+    """Raise :class:`ForeignTrace` unless ``trace`` (read from ``name``) is a run of
+    ``spec`` as its file is now, recorded by this version of the tool from its first tick,
+    with ticks at the times its ``dt`` says: the entrance of the cross-check, before any
+    alarm, so that a trace that does not belong is never blamed on the lowering."""
+    from frob_spec.recording import TOOL_VERSION, spec_hash
+
+    head = trace.header
+    ran, file = head["spec"]["task"], head["spec"]["file"]
+    again = "record the run again (frob-check run ... --trace FILE)"
+    if ran != spec.name or os.path.basename(file) != os.path.basename(spec.loc.file):
+        raise ForeignTrace(f"{name} is a foreign trace: a run of {ran!r} ({file}), not of "
+                           f"{spec.name!r} ({spec.loc.file})",
+                           hint="cross-check a trace against the spec it was recorded from")
+    if head["spec_hash"] != spec_hash(spec.loc.file, spec.name, spec.params):
+        raise ForeignTrace(f"{name} is a stale (or foreign) trace: {spec.loc.file} is not the "
+                           f"file {spec.name!r} was run from (it has changed since, or it is "
+                           "another file of that name), so the automaton the proofs are "
+                           "about is not the one that ran", hint=again)
+    if head["tool_version"] != TOOL_VERSION:
+        raise ForeignTrace(f"{name} is a stale trace: recorded by version "
+                           f"{head['tool_version']!r} of the tool, this is {TOOL_VERSION!r}, "
+                           "whose lowering may differ", hint=again)
+    dt = float(head["dt"])
+    ticks = trace.ticks
+    if ticks and ticks[0]["tick"] != 0:
+        raise ForeignTrace(f"{name} starts at tick {ticks[0]['tick']}, not 0: it is cut, and "
+                           "a cross-check follows a run from its start", hint=again)
+    for rec in ticks:
+        k, t = rec["tick"], rec["time"]
+        if abs(t - k * dt) > 1e-9 * max(1.0, abs(t)):
+            raise ForeignTrace(f"{name}: tick {k} is at {t:g} s, but the header's dt = {dt:g} "
+                               f"s puts it at {k * dt:g} s: the header was changed or the "
+                               "trace damaged", hint=again)
+
+
 def crosscheck(spec: Spec, trace: Trace, results: Sequence[Result], *,
                timeout: float = 10.0) -> CrossCheck:
     """Cross-check ``trace`` (a run of ``spec``) against ``results`` (its check).
 
-    Raises :class:`~frob_spec.errors.FrobError` if the trace is of another spec.
+    Raises :class:`ForeignTrace` (see :func:`refuse_foreign`) if the trace is not a run of
+    the spec as it is now.
     """
+    refuse_foreign(spec, trace)
     head = trace.header
-    if head["spec"]["task"] != spec.name or \
-            os.path.basename(head["spec"]["file"]) != os.path.basename(spec.loc.file):
-        raise FrobError(f"the trace is a run of {head['spec']['task']!r} "
-                        f"({head['spec']['file']}), not of {spec.name!r} ({spec.loc.file})",
-                        hint="cross-check a trace against the spec it was recorded from")
     dt = float(head["dt"])
     ticks = trace.ticks
     out = CrossCheck(spec.name, len(ticks))
@@ -362,8 +403,9 @@ def crosscheck(spec: Spec, trace: Trace, results: Sequence[Result], *,
     out.checked.append(f"{len(spec.assumptions)} assumption(s) on the environment events")
     proven = [r for r in results if r.task == spec.name and r.verdict == "PROVEN"]
     try:
-        encs = _automaton(spec, dt)
-    except Unsupported as e:
+        with time_limit(timeout, stage="lowering"):
+            encs = _automaton(spec, dt)
+    except (Unsupported, StageTimeout) as e:
         out.notes.append(f"the spec cannot be lowered ({e.message}): its run is not compared "
                          "with an automaton")
         encs = []

@@ -4,7 +4,9 @@ Each trace names its spec (file and task) in its header; the spec is checked (fr
 the verdict cache when unchanged) and the trace cross-checked with
 :func:`checker.crosscheck.crosscheck`. Exit codes: 0 no alarm, 1 some alarm (the
 world broke an assumption, a controller broke its contract, or — a bug — the run
-left the automaton or broke a proven property), 3 a bad trace or spec.
+left the automaton or broke a proven property), 3 a bad trace or spec, or a trace that
+is not a run of the spec as it is now (stale or foreign: see
+:func:`checker.crosscheck.refuse_foreign`).
 """
 
 from __future__ import annotations
@@ -12,12 +14,11 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
-import sys
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from checker.crosscheck import CrossCheck, crosscheck
+from checker.crosscheck import CrossCheck, crosscheck, refuse_foreign
 from checker.result import Result
 from frob_spec.errors import FrobError
 from frob_spec.properties import Spec
@@ -51,7 +52,6 @@ def spec_of_trace(trace: Trace, path: str, spec_file: str | None = None
                   ) -> tuple[Any, Spec]:
     """The spec module and spec a trace's header names (``spec_file`` overrides the file)."""
     from frob_spec.loader import load_path
-    from frob_spec.recording import spec_hash
 
     head = trace.header
     file = spec_file or str(head["spec"]["file"])
@@ -65,9 +65,7 @@ def spec_of_trace(trace: Trace, path: str, spec_file: str | None = None
         names = ", ".join(s.name for s in module.specs) or "none"
         raise FrobError(f"{path}: the trace is a run of {task!r}, which {file} does not declare",
                         hint=f"the specs there: {names}")
-    if spec_hash(spec.loc.file, spec.name, spec.params) != head["spec_hash"]:
-        print(f"warning: {path}: {file} has changed since the trace was recorded; it is "
-              "cross-checked against the spec as it is now", file=sys.stderr)
+    refuse_foreign(spec, trace, path)  # before the spec is checked: a stale trace stops here
     return module, spec
 
 
