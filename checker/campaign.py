@@ -6,9 +6,12 @@ then makes ``N`` runs, each in a randomly perturbed world with environment event
 random ticks within the spec's assumptions and a random noise seed
 (:mod:`runtime.randomize`), and cross-checks every trace against the proofs
 (:func:`checker.crosscheck.crosscheck`). Any alarm (an assumption the world broke, a
-contract a controller broke, or a run that contradicts a proof) is a finding: the run's
-world, scenario and trace are written under ``out`` with the commands that replay it
-(:func:`replay_commands`). Runs with no alarm write nothing.
+contract a controller broke, or a run that contradicts a proof) is a finding, and so is an
+effector conflict (runs go on under the policy ``first`` to see what follows, but two
+writers on one actuator is a fault of the spec whether or not a proof claimed otherwise)
+and a run that crashed: the run's world, scenario and trace are written under ``out``
+with the commands that replay it (:func:`replay_commands`). Runs without a finding write
+nothing.
 
 One code path, three back ends. A run is a pure function of plain data,
 :func:`run_one` of a :class:`RunJob` (the spec file and task name, the run index and
@@ -141,8 +144,10 @@ class RunJob:
 class RunOutcome:
     """What one run gave: how it ended, the alarms (as JSON) and what it ran in.
 
-    ``trace`` is kept only when the run raised an alarm (it is written to replay it);
-    ``error`` says why a run could not be made or cross-checked (then it has no trace).
+    ``trace`` is kept only when the run has a finding (it is written to replay it);
+    ``error`` says why a run could not be made or cross-checked (then it has no trace);
+    ``conflicts`` counts the ticks two writers drove one effector, the first of them
+    ``first_conflict`` (``tick``, ``effector``, ``writers``).
     """
 
     index: int
@@ -157,11 +162,13 @@ class RunOutcome:
     scenario: dict[str, Any]
     trace: Trace | None = None
     wall_seconds: float = 0.0
+    conflicts: int = 0
+    first_conflict: dict[str, Any] | None = None
 
     @property
     def finding(self) -> bool:
-        """Whether the run is worth replaying: an alarm, or a crash."""
-        return bool(self.alarms) or self.error is not None
+        """Whether the run is worth replaying: an alarm, an effector conflict, or a crash."""
+        return bool(self.alarms) or self.error is not None or self.conflicts > 0
 
 
 @dataclass
@@ -195,6 +202,11 @@ class SpecCampaign:
     @property
     def errors(self) -> int:
         return sum(o.error is not None for o in self.outcomes)
+
+    @property
+    def conflicted(self) -> int:
+        """Runs with an effector conflict."""
+        return sum(o.conflicts > 0 for o in self.outcomes)
 
     @property
     def runs_per_second(self) -> float:
@@ -296,9 +308,13 @@ def run_one(job: RunJob, crosscheck: CrossCheckFn | None = None) -> RunOutcome:
         alarms = tuple(a.to_json() for a in check(spec, trace, job.results).alarms)
     except Exception as e:
         return failed("the cross-check", e)
+    first = None
+    if r.first_conflict is not None:
+        tick, c = r.first_conflict
+        first = {"tick": tick, "effector": c.effector, "writers": list(c.writers)}
     return RunOutcome(job.index, seed, r.ending, r.reason, r.ticks, r.duration, alarms, None,
-                      world_data, scenario_data, trace if alarms else None,
-                      time.perf_counter() - t0)
+                      world_data, scenario_data, trace if alarms or r.conflicts else None,
+                      time.perf_counter() - t0, r.conflicts, first)
 
 
 def _run_job(job: RunJob, crosscheck: CrossCheckFn | None) -> RunOutcome:
@@ -529,6 +545,7 @@ def _run_json(c: SpecCampaign, o: RunOutcome) -> dict[str, Any]:
             "ticks": o.ticks, "duration": o.duration, "error": o.error,
             "start": None if r is None else [r["x"], r["y"], r["heading"]],
             "events": o.scenario.get("events", []), "alarms": list(o.alarms),
+            "conflicts": o.conflicts, "first_conflict": o.first_conflict,
             "files": c.files.get(o.index), "replay": replay_commands(c, o)}
 
 
@@ -545,7 +562,7 @@ def report_json(campaigns: Sequence[SpecCampaign], *, backend: str = "") -> dict
             "properties": [{"property": r.property, "kind": r.kind, "verdict": r.verdict}
                            for r in c.results],
             "runs": [_run_json(c, o) for o in c.outcomes],
-            "alarms": c.alarms_by_cause(), "errors": c.errors,
+            "alarms": c.alarms_by_cause(), "errors": c.errors, "conflicts": c.conflicted,
         })
     first = campaigns[0] if campaigns else None
     total = {cause: sum(c.alarms_by_cause()[cause] for c in campaigns) for cause in CAUSES}
@@ -559,6 +576,7 @@ def report_json(campaigns: Sequence[SpecCampaign], *, backend: str = "") -> dict
         "specs": specs,
         "summary": {"specs": len(campaigns), "runs": sum(len(c.outcomes) for c in campaigns),
                     "alarms": total, "errors": sum(c.errors for c in campaigns),
+                    "conflicts": sum(c.conflicted for c in campaigns),
                     "runs_with_findings": sum(o.finding for c in campaigns for o in c.outcomes),
                     "exit_code": exit_code(campaigns)},
         "timing": {"backend": backend,
@@ -571,6 +589,6 @@ def report_json(campaigns: Sequence[SpecCampaign], *, backend: str = "") -> dict
 
 
 def exit_code(campaigns: Sequence[SpecCampaign]) -> int:
-    """0 when no run raised an alarm or crashed, else 1."""
+    """0 when no run has a finding (an alarm, an effector conflict, a crash), else 1."""
     return EXIT_ALARM if any(o.finding for c in campaigns for o in c.outcomes) else EXIT_OK
 

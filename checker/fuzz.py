@@ -7,8 +7,8 @@ replay it, and writes the whole report (:func:`checker.campaign.report_json`) to
 the campaign in ``J`` worker processes, ``--ray ADDRESS`` on Ray (an address, ``auto``
 or ``local``); the report is the same on every back end.
 
-Exit codes: 0 no alarm, 1 an alarm or a run that crashed, 3 bad input (a spec,
-world or argument error).
+Exit codes: 0 no finding, 1 an alarm, an effector conflict or a run that crashed, 3 bad
+input (a spec, world or argument error).
 """
 
 from __future__ import annotations
@@ -51,7 +51,7 @@ def _print(campaigns: Sequence[SpecCampaign]) -> None:
     console = Console(highlight=False, soft_wrap=True,
                       width=None if sys.stdout.isatty() else 160)
     table = Table(title="fuzz", title_justify="left")
-    for col in ("spec", "task", "proven", "runs", *CAUSES, "errors", "runs/s"):
+    for col in ("spec", "task", "proven", "runs", *CAUSES, "conflicts", "errors", "runs/s"):
         table.add_column(col, justify="left" if col in ("spec", "task") else "right")
     for c in campaigns:
         by = c.alarms_by_cause()
@@ -60,6 +60,7 @@ def _print(campaigns: Sequence[SpecCampaign]) -> None:
         table.add_row(escape(c.module), escape(c.task), f"{proven}/{len(c.results)}",
                       str(len(c.outcomes)),
                       *(f"[red]{by[k]}[/red]" if by[k] else "0" for k in CAUSES),
+                      f"[red]{c.conflicted}[/red]" if c.conflicted else "0",
                       f"[red]{c.errors}[/red]" if c.errors else "0", rate)
     console.print(table)
     for c in campaigns:
@@ -70,6 +71,12 @@ def _print(campaigns: Sequence[SpecCampaign]) -> None:
                           f"(seed {o.seed}, ended {escape(o.ending)})")
             if o.error:
                 console.print(f"  [red]error[/red] {escape(o.error)}")
+            if o.first_conflict is not None:
+                f = o.first_conflict
+                console.print(f"  [red]conflict[/red] at tick {f['tick']}: "
+                              f"{escape(str(f['effector']))} written by "
+                              f"{escape(' and '.join(map(str, f['writers'])))} "
+                              f"({o.conflicts} tick(s) in all)")
             for a in o.alarms:
                 prop = f" {a['property']!r}" if a.get("property") else ""
                 console.print(f"  [red]{escape(str(a['cause']))}[/red] at tick {a['tick']}"
@@ -78,7 +85,8 @@ def _print(campaigns: Sequence[SpecCampaign]) -> None:
                 console.print(f"  replay: {escape(cmd)}")
     n = sum(o.finding for c in campaigns for o in c.outcomes)
     runs = sum(len(c.outcomes) for c in campaigns)
-    console.print(f"{runs} run(s), {n} with findings" if n else f"{runs} run(s), no alarm")
+    console.print(f"{runs} run(s), {n} with findings" if n else
+                  f"{runs} run(s), no finding (no alarm, conflict or crash)")
 
 
 # --------------------------------------------------------------------------- the command
@@ -93,9 +101,9 @@ def add_parser(sub: Any) -> None:
         description="Check each spec, then run it N times in randomly perturbed worlds with "
                     "environment events at random times within its assumptions and random "
                     "noise seeds, and cross-check every run against the proofs. Every run "
-                    "with an alarm is written under --out with the commands that replay it. "
-                    "Exit 0 if no run raised an alarm, 1 if one did (or a run crashed), 3 for "
-                    "a usage, spec or world error.")
+                    "with a finding (an alarm, an effector conflict, a crash) is written "
+                    "under --out with the commands that replay it. Exit 0 if no run has a "
+                    "finding, 1 if one has, 3 for a usage, spec or world error.")
     fp.add_argument("paths", nargs="+", metavar="SPEC",
                     help="spec files or folders, or FILE:TASK for one spec")
     fp.add_argument("--runs", metavar="N", type=int, required=True, help="runs per spec")

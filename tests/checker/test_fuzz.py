@@ -208,6 +208,29 @@ def test_a_spec_whose_run_breaks_a_property_marked_proven_raises_an_alarm(
     assert o.trace is not None and any(t["conflicts"] for t in o.trace.ticks)
 
 
+def test_an_effector_conflict_in_a_run_is_a_finding(tmp_path: Path, capsys: Any) -> None:
+    # goto_with_nudge's "no effector conflict" is VIOLATED, so no proof is contradicted and
+    # the cross-check raises nothing; still, two writers drive the wheels on every tick
+    target = f"{EXAMPLES / 'wrong_conflict.py'}:goto_with_nudge"
+    code = main(["fuzz", target, "--runs", "2", "--duration", "3", "--out",
+                 str(tmp_path / "out"), "--json", str(tmp_path / "f.json"),
+                 "--cache", str(tmp_path / "cache")])
+    out = capsys.readouterr().out
+    report = json.loads((tmp_path / "f.json").read_text())
+    assert code == 1 and report["summary"]["exit_code"] == 1
+    assert report["summary"]["alarms"] == {"assumption": 0, "contract": 0, "soundness": 0}
+    assert report["summary"]["conflicts"] == 2 == report["summary"]["runs_with_findings"]
+    [spec] = report["specs"]
+    assert spec["conflicts"] == 2
+    for run in spec["runs"]:
+        assert run["conflicts"] > 0 and run["first_conflict"]["tick"] == 0
+        assert "set_wheel_speeds" in " ".join(run["first_conflict"]["writers"])
+        assert set(run["files"]) == {"world", "scenario", "trace"}
+        assert any(t["conflicts"] for t in read_trace(run["files"]["trace"]).ticks)
+    assert "conflicts" in out and "conflict at tick 0" in out and "no alarm" not in out
+    assert "2 run(s), 2 with findings" in out
+
+
 def test_a_run_that_crashes_is_a_finding_not_a_stopped_campaign(tmp_path: Path) -> None:
     def broken(spec: Any, trace: Any, results: Any) -> Any:
         raise RuntimeError("the cross-check fell over")
