@@ -18,6 +18,7 @@ from checker.cache import Cache
 from checker.check import CheckOptions, check_spec, checked_properties
 from checker.result import Result
 from frob_spec.errors import FrobError
+from frob_spec.limits import StageTimeout
 from frob_spec.loader import SpecModule, load_path
 from frob_spec.properties import Spec
 
@@ -47,14 +48,17 @@ def check_modules(modules: list[SpecModule], opts: CheckOptions, jobs: int = 1,
         from checker.fingerprint import fingerprint
 
         for i, (m, s) in enumerate(specs):
-            prints[i] = fingerprint(s, opts)
+            try:
+                prints[i] = fingerprint(s, opts)
+            except StageTimeout:
+                continue  # its lowering ran out of time: checked (UNKNOWN), never cached
             hit = cache.lookup(s, m.name, prints[i], opts)
             if hit is not None:
                 done[i] = hit
     todo = [i for i in range(len(specs)) if i not in done]
     for i, res in _check(specs, todo, opts, jobs, progress).items():
         done[i] = res
-        if cache is not None:
+        if cache is not None and i in prints:
             cache.store(specs[i][1], specs[i][0].name, prints[i], res, opts)
     return [r for i in range(len(specs)) for r in done[i]]
 

@@ -32,6 +32,7 @@ from frob_spec.atomic import write_atomically
 from frob_spec.errors import InstantaneousLoopError, SpecError
 from frob_spec.evaluator import Evaluator, Step
 from frob_spec.explore import requirements
+from frob_spec.limits import StageTimeout, time_limit
 from frob_spec.properties import (
     Always,
     AtMost,
@@ -502,11 +503,16 @@ def check_spec(spec: Spec, module: str, opts: CheckOptions) -> list[Result]:
     """Check every property of ``spec`` (conflict freedom always; declared deadlines)."""
     c = _Checker(spec, module, opts)
     t0 = time.perf_counter()
-    _check_names(spec)
     external = spec.robot is not None and spec.robot.has("Messages")
     props = checked_properties(spec)
     try:
-        encs, lctx = automaton(spec, opts.dt)
+        with time_limit(opts.timeout, stage="lowering"):  # a task generator that never yields
+            _check_names(spec)
+            encs, lctx = automaton(spec, opts.dt)
+    except StageTimeout as e:
+        where = f" (it was running {e.where[0]}:{e.where[1]})" if e.where else ""
+        return [c.result(name, kind, "UNKNOWN", f"timeout: {e.message}{where}", t0, loc,
+                         engine="lowering") for name, kind, loc in props]
     except Timelock as e:
         return [c.timelocked(e) if kind == "timelock" else c.result(
             name, kind, "UNKNOWN", f"cannot be lowered: {e.render()}", t0, loc,

@@ -36,6 +36,7 @@ from typing import Any, NoReturn
 import frob_spec
 from frob_spec.errors import FrobError
 from frob_spec.explore import requirements
+from frob_spec.limits import EXPLORE_SECONDS
 from frob_spec.loader import SpecModule, load_paths
 from frob_spec.properties import Spec
 
@@ -129,7 +130,7 @@ def cache_of(args: argparse.Namespace) -> Any:
 
 def spec_summary(s: Spec) -> dict[str, Any]:
     """What ``list`` shows of one spec, as JSON-ready data."""
-    req = requirements(s.task)
+    req = requirements(s.task, seconds=EXPLORE_SECONDS)  # a generator that loops: listed
     robot = None if s.robot is None else {"name": s.robot.name,
                                           "sensors": s.robot.sensor_names,
                                           "effectors": s.robot.effector_names}

@@ -37,6 +37,7 @@ from checker.check import CheckOptions
 from checker.ir import Alt
 from checker.lower import LowerCtx, lower
 from frob_spec.errors import FrobError
+from frob_spec.limits import StageTimeout, time_limit
 from frob_spec.node import Node
 from frob_spec.properties import AtMost, Spec
 from frob_spec.recording import spec_hash
@@ -49,7 +50,11 @@ FORMAT = "frob-fingerprint-1"  # bump when the serialisation changes
 
 
 def fingerprint(spec: Spec, opts: CheckOptions) -> str:
-    """The hex SHA-256 of what ``spec``'s verdicts at ``opts.dt`` depend on."""
+    """The hex SHA-256 of what ``spec``'s verdicts at ``opts.dt`` depend on.
+
+    Raises :class:`~frob_spec.limits.StageTimeout` when the lowering does not end within
+    ``opts.timeout`` (a task generator that never yields): such a spec has no fingerprint.
+    """
     never = frozenset(a.event for a in spec.assumptions if isinstance(a, AtMost) and a.times == 0)
     body: dict[str, Any] = {
         "format": FORMAT,
@@ -67,11 +72,14 @@ def fingerprint(spec: Spec, opts: CheckOptions) -> str:
     }
     try:
         lctx = LowerCtx(opts.dt, env_never=never)
-        alts = lower(Task("scope", (spec.task,), None, spec.task.loc), lctx)
+        with time_limit(opts.timeout, stage="lowering"):
+            alts = lower(Task("scope", (spec.task,), None, spec.task.loc), lctx)
         body["lowered"] = canonical(alts)
         # what check_spec reads of the notes (the rest is lowering's own memo)
         limits = {SourceLoc(*k): v for k, v in lctx.notes.get("limits", {}).items()}
         body["notes"] = canonical([lctx.notes.get("warnings"), limits])
+    except StageTimeout:  # more time may lower it: no content to name it by
+        raise
     except FrobError as e:  # Unsupported, Timelock, a spec error: the error is the content
         body["error"] = [type(e).__name__, e.message, canonical(e.loc), e.hint]
     text = json.dumps(body, sort_keys=True, separators=(",", ":"), ensure_ascii=True)

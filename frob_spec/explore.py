@@ -18,6 +18,7 @@ from frob_spec.capabilities import Effector, capability_of_sensor
 from frob_spec.controller import Controller
 from frob_spec.errors import FrobError
 from frob_spec.event import Event
+from frob_spec.limits import StageTimeout, time_limit
 from frob_spec.node import Node
 from frob_spec.source import SourceLoc
 from frob_spec.task import Task
@@ -120,10 +121,20 @@ class Requirements:
 
 
 def requirements(t: Task, max_runs: int = 64, max_yields: int = 400,
-                 max_depth: int = 12) -> Requirements:
-    """Explore ``t`` and collect its sensors, effectors and subtasks."""
+                 max_depth: int = 12, seconds: float | None = None) -> Requirements:
+    """Explore ``t`` and collect its sensors, effectors and subtasks.
+
+    With ``seconds``, exploration stops after that long (a task function that loops
+    without yielding) and the result is incomplete, saying so: for a listing, never for
+    what a verdict stands on (the checker bounds its own lowering instead).
+    """
     req = Requirements()
-    _Explorer(req, max_runs, max_yields, max_depth).task(t, 0)
+    try:
+        with time_limit(seconds, stage="exploring the task"):
+            _Explorer(req, max_runs, max_yields, max_depth).task(t, 0)
+    except StageTimeout as e:
+        where = f" (in {e.where[0]}:{e.where[1]})" if e.where else ""
+        req.incomplete(f"{e.message}{where}")
     return req
 
 

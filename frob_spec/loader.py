@@ -3,7 +3,8 @@
 A spec module is a Python file; its module-level :class:`~frob_spec.properties.Spec`
 objects are the specs. Folders are searched recursively for ``*.py`` files
 (skipping ``_*.py`` and hidden folders). A file that fails to import is
-reported with the file and line where it failed.
+reported with the file and line where it failed, and so is one whose import
+does not end (:data:`frob_spec.limits.IMPORT_SECONDS`).
 """
 
 from __future__ import annotations
@@ -17,7 +18,9 @@ import traceback
 from dataclasses import dataclass
 from pathlib import Path
 
+from frob_spec import limits
 from frob_spec.errors import FrobError, SpecError
+from frob_spec.limits import StageTimeout, time_limit
 from frob_spec.properties import Spec
 from frob_spec.source import SourceLoc
 
@@ -78,8 +81,17 @@ def _where(path: Path, exc: BaseException) -> SourceLoc:
     return SourceLoc(str(path), line)
 
 
-def load_path(path: Path) -> SpecModule:
-    """Import one spec file and collect its specs."""
+def load_path(path: Path, *, timeout: float | None = None) -> SpecModule:
+    """Import one spec file and collect its specs.
+
+    The import runs in this process (specs are Python values, which do not cross to
+    another) under :func:`frob_spec.limits.time_limit`: a module that does not finish
+    importing within ``timeout`` seconds (``None``: :data:`frob_spec.limits.IMPORT_SECONDS`;
+    ``math.inf``: no limit) is a :class:`~frob_spec.limits.StageTimeout` naming the line
+    it was running.
+    """
+    if timeout is None:
+        timeout = limits.IMPORT_SECONDS
     name = _module_name(path)
     spec = importlib.util.spec_from_file_location(name, path)
     if spec is None or spec.loader is None:
@@ -92,7 +104,15 @@ def load_path(path: Path) -> SpecModule:
     if added:
         sys.path.insert(0, folder)  # let a spec import its sibling helper modules
     try:
-        spec.loader.exec_module(module)
+        with time_limit(timeout, stage=f"importing {path}"):
+            spec.loader.exec_module(module)
+    except StageTimeout as e:
+        sys.modules.pop(name, None)
+        file, line = e.where or (str(path), 0)
+        raise StageTimeout(e.stage, e.seconds, SourceLoc(file, line),
+                           "a spec module must import quickly: look for a loop at module "
+                           "level (or in a function it calls) that does not end",
+                           e.where) from None
     except FrobError:
         sys.modules.pop(name, None)
         raise
@@ -132,10 +152,10 @@ def _expected(raw: object, path: Path) -> dict[tuple[str, str], str]:
     return out
 
 
-def load_paths(paths: list[str]) -> list[SpecModule]:
-    """Load every spec file under ``paths``, in order."""
+def load_paths(paths: list[str], *, timeout: float | None = None) -> list[SpecModule]:
+    """Load every spec file under ``paths``, in order (each import within ``timeout``)."""
     out = []
     for p in paths:
         for f in spec_files(p):
-            out.append(load_path(f))
+            out.append(load_path(f, timeout=timeout))
     return out
