@@ -32,7 +32,7 @@ from frob_spec.atomic import write_atomically
 from frob_spec.errors import InstantaneousLoopError, SpecError
 from frob_spec.evaluator import Evaluator, Step
 from frob_spec.explore import requirements
-from frob_spec.limits import StageTimeout, time_limit
+from frob_spec.limits import StageTimeout, dt_problem, time_limit
 from frob_spec.properties import (
     Always,
     AtMost,
@@ -54,6 +54,12 @@ class CheckOptions:
     dt: float = 0.01
     timeout: float = 30.0  # seconds per solver call
     out: Path = Path("out/check")
+
+    def __post_init__(self) -> None:  # a tick no stage can work at (1e-9 s) is refused here
+        why = dt_problem(self.dt)
+        if why is not None:
+            raise SpecError(f"--dt: {why}", None, "the limits are frob_spec.limits.MIN_DT and "
+                            "MAX_DT")
 
 
 def _slug(s: str) -> str:

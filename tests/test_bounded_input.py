@@ -255,3 +255,11 @@ def test_a_deep_cache_entry_is_damaged_so_it_is_rebuilt(
     assert json.loads(entry.read_text())["format"] == "frob-check-cache"  # rebuilt
     code3, _, err3, _ = cli(capsys, *args)
     assert code3 == 0 and "warning" not in err3  # and used again
+
+
+def test_check_refuses_a_tick_no_stage_can_work_at(tmp_path: Path,
+                                                   capsys: pytest.CaptureFixture[str]) -> None:
+    spec_file = tmp_path / "clicks.py"
+    spec_file.write_text(CLICKS)
+    refused(cli(capsys, "check", str(spec_file), "--dt", "1e-9", "--out", str(tmp_path / "o")),
+            "--dt: dt = 1e-09 s is outside [0.001, 1] s")
