@@ -22,6 +22,7 @@ waiting ran out of time (0.05 s)
 from __future__ import annotations
 
 import math
+import os
 import signal
 import threading
 import time
@@ -221,6 +222,9 @@ class _Guard:
             self.arm()
             if callable(handler):
                 handler(signum, frame)
+            elif handler == signal.SIG_DFL:  # the default ends the process: so be it
+                signal.signal(signal.SIGALRM, signal.SIG_DFL)
+                os.kill(os.getpid(), signal.SIGALRM)
             return
         self.arm()  # early (a timer rounding): wait again
 
@@ -270,7 +274,9 @@ def time_limit(seconds: float | None, *, stage: str, loc: SourceLoc | None = Non
     outermost = not _GUARD.stack
     if outermost:
         old_left, _ = signal.getitimer(signal.ITIMER_REAL)
-        _GUARD.previous = signal.signal(signal.SIGALRM, _GUARD.fire)
+        previous = signal.signal(signal.SIGALRM, _GUARD.fire)
+        # None: a handler installed from C, which cannot be put back: the default then
+        _GUARD.previous = signal.SIG_DFL if previous is None else previous
         _GUARD.previous_deadline = time.monotonic() + old_left if old_left > 0 else None
     _GUARD.stack.append((time.monotonic() + seconds, token))
     try:
@@ -300,7 +306,6 @@ def time_limit(seconds: float | None, *, stage: str, loc: SourceLoc | None = Non
 def _user_line(e: BaseException) -> tuple[str, int] | None:
     """The innermost frame of ``e``'s traceback in the user's code: outside this project's
     packages, the standard library and installed packages."""
-    import os
     import sysconfig
 
     ours = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))

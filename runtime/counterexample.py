@@ -180,6 +180,9 @@ def load_counterexample(path: str | os.PathLike[str]) -> Counterexample:
                     "for run traces", "counterexamples are the *.cex.jsonl files "
                     "`frob-check check` writes for a VIOLATED property")
     n = len(trace.ticks)
+    if n and trace.ticks[0]["tick"] != 0:  # its ticks are indexed from the run's start
+        raise _fail(name, f"the trace starts at tick {trace.ticks[0]['tick']}, not 0: a "
+                    "counterexample runs from the start")
     dt = float(trace.header["dt"])  # within frob_spec.limits: read_trace checked it
     if n * dt > MAX_SECONDS:
         raise _fail(name, f"dt = {dt!r} s over {n} ticks is no counterexample this tool wrote "

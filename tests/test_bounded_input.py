@@ -263,3 +263,21 @@ def test_check_refuses_a_tick_no_stage_can_work_at(tmp_path: Path,
     spec_file.write_text(CLICKS)
     refused(cli(capsys, "check", str(spec_file), "--dt", "1e-9", "--out", str(tmp_path / "o")),
             "--dt: dt = 1e-09 s is outside [0.001, 1] s")
+
+
+@pytest.mark.parametrize(("change", "words"), [
+    (lambda r: r[0].update(dt=1e-9), ("dt = 1e-09 s is outside [0.001, 1] s",)),
+    (lambda r: [t.update(tick=t["tick"] + 7) for t in r[1:-1]], ("starts at tick 7, not 0",)),
+], ids=["a tick of 1e-9 s", "an odd first tick"])
+def test_replay_refuses_a_counterexample_beyond_the_limits(
+        change: Any, words: tuple[str, ...], clicks_trace: Path, tmp_path: Path,
+        capsys: pytest.CaptureFixture[str]) -> None:
+    def as_counterexample(records: list[Any]) -> None:
+        records[0]["counterexample"] = {"property": "within 3 s", "kind": "deadline",
+                                        "tick": 10, "what": "late", "events": {},
+                                        "readings": {}}
+        change(records)
+
+    bad = edit_trace(clicks_trace, tmp_path / "bad.cex.jsonl", as_counterexample)
+    refused(cli(capsys, "replay", str(bad), "--out", str(tmp_path / "r")), str(bad), *words)
+    assert not (tmp_path / "r").exists()
