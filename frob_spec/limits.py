@@ -72,7 +72,7 @@ not react, and the cross-check allows one tick of slack at every phase boundary.
 MAX_RUN_TICKS = 100_000
 """Ticks a physics run lasts at most (1,000 s at the default 0.01 s, three times the default
 duration). A run is kept in memory for its cross-check at about 6 KB a tick with the
-default eight sonars: 100,000 ticks are about 600 MB."""
+default eight sonars (11 KB with :data:`MAX_SONARS`): 100,000 ticks are 0.6 to 1.1 GB."""
 
 MAX_SCENARIO_SECONDS = MAX_RUN_TICKS * MAX_DT
 """Seconds: no run lasts longer, so a scripted time beyond it is a mistake (and one near
@@ -122,8 +122,8 @@ MAX_WHEEL_ACCEL = 100.0
 
 MAX_SONARS = 32
 """Sonars on the ring (a Pioneer has 16, a B21 24). Each is a ray cast every tick, and a
-reading and a hit point in every tick record of the trace: 32 keep a default run's trace
-in memory near 300 MB, where 100,000 wrote 1.5 GB for 3 s simulated."""
+reading and a hit point in every tick record of the trace: 32 keep a default run (300 s)
+in memory near 340 MB, where 100,000 wrote a 1.5 GB trace for 3 s simulated."""
 
 MAX_OBJECTS = 100
 """Movable objects: each is a body the physics steps at every substep, and a position in
