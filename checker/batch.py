@@ -22,6 +22,7 @@ from checker.cache import Cache
 from checker.check import CheckOptions, check, checked_properties
 from checker.result import Result, SpecCheck, failed, results_of
 from frob_spec.errors import FrobError
+from frob_spec.limits import StageTimeout
 from frob_spec.loader import LoadFailure, SpecModule, find_spec, load_path
 from frob_spec.properties import Spec
 from frob_spec.source import SourceLoc
@@ -73,14 +74,17 @@ def check_modules(modules: list[SpecModule], opts: CheckOptions, jobs: int = 1,
             except FrobError as e:
                 done[i] = failed(m.name, s.name, s.loc, e)
                 continue
-            prints[i] = fingerprint(s, opts)
+            try:
+                prints[i] = fingerprint(s, opts)
+            except StageTimeout:
+                continue  # its lowering ran out of time: checked (UNKNOWN), never cached
             hit = cache.lookup(s, m.name, prints[i], opts)
             if hit is not None:
                 done[i] = hit
     todo = [i for i in range(len(specs)) if i not in done]
     for i, res in _check(specs, todo, opts, jobs, progress).items():
         done[i] = res
-        if cache is not None:
+        if cache is not None and i in prints:
             cache.store(specs[i][1], specs[i][0].name, prints[i], res, opts)
     return [done[i] for i in range(len(specs))]
 

@@ -43,7 +43,7 @@ from checker.trust import Rebuilt, recheck_both, refutation_problem
 from frob_spec.atomic import write_atomically
 from frob_spec.errors import FrobError
 from frob_spec.properties import Spec
-from frob_spec.trace import read_trace
+from frob_spec.trace import load_json, read_trace
 
 __all__ = ["Cache", "CacheEntryError", "entry_checksum", "FORMAT", "VERSION"]
 
@@ -133,7 +133,7 @@ def _transient(r: Result) -> bool:
 def _restore(path: Path, spec: Spec, module: str, fingerprint: str,
              opts: CheckOptions) -> SpecCheck:
     try:
-        entry = json.loads(path.read_text())
+        entry = load_json(path.read_bytes())  # too deep, NaN, a key twice: damaged
     except (OSError, UnicodeDecodeError, ValueError) as e:
         raise CacheEntryError(f"not readable JSON ({e})") from None
     if not isinstance(entry, dict):

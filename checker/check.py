@@ -31,8 +31,9 @@ from checker.result import Note, Result, SpecCheck, failed
 from checker.solver_limit import interrupt_after
 from checker.witness import replay, write_counterexample
 from frob_spec.atomic import write_atomically
-from frob_spec.errors import FrobError, InstantaneousLoopError
+from frob_spec.errors import FrobError, InstantaneousLoopError, SpecError
 from frob_spec.evaluator import Evaluator, Step
+from frob_spec.limits import StageTimeout, dt_problem, time_limit
 from frob_spec.properties import (
     Always,
     Deadline,
@@ -52,6 +53,12 @@ class CheckOptions:
     dt: float = 0.01
     timeout: float = 30.0  # seconds per solver call
     out: Path = Path("out/check")
+
+    def __post_init__(self) -> None:  # a tick no stage can work at (1e-9 s) is refused here
+        why = dt_problem(self.dt)
+        if why is not None:
+            raise SpecError(f"--dt: {why}", None, "the limits are frob_spec.limits.MIN_DT and "
+                            "MAX_DT")
 
 
 def _slug(s: str) -> str:
@@ -593,11 +600,17 @@ def _check(spec: Spec, module: str, opts: CheckOptions,
            only: Collection[str] | None = None) -> SpecCheck:
     c = _Checker(spec, module, opts)
     t0 = time.perf_counter()
-    validate_spec(spec)
     props = [p for p in checked_properties(spec) if only is None or p[0] in only]
     done = SpecCheck(module, spec.name, spec.loc.to_json(), [])
     try:
-        encs, lctx = automaton(spec, opts.dt)
+        with time_limit(opts.timeout, stage="lowering"):  # a task generator that never yields
+            validate_spec(spec)
+            encs, lctx = automaton(spec, opts.dt)
+    except StageTimeout as e:
+        where = f" (it was running {e.where[0]}:{e.where[1]})" if e.where else ""
+        done.results = [c.result(name, kind, "UNKNOWN", f"timeout: {e.message}{where}", t0,
+                                 loc, engine="lowering") for name, kind, loc in props]
+        return done
     except Timelock as e:
         done.results = [c.timelocked(e) if kind == "timelock" else c.result(
             name, kind, "UNKNOWN", f"cannot be lowered: {e.render()}", t0, loc,

@@ -46,6 +46,7 @@ from checker.check import CheckOptions
 from checker.ir import Alt
 from checker.lowering import lowered
 from frob_spec.errors import FrobError
+from frob_spec.limits import StageTimeout, time_limit
 from frob_spec.node import Node
 from frob_spec.properties import Spec
 from frob_spec.recording import spec_hash
@@ -65,7 +66,11 @@ _ROOT = Path(__file__).resolve().parents[1]  # the folder holding checker/ and f
 
 
 def fingerprint(spec: Spec, opts: CheckOptions) -> str:
-    """The hex SHA-256 of what ``spec``'s verdicts at ``opts.dt`` depend on."""
+    """The hex SHA-256 of what ``spec``'s verdicts at ``opts.dt`` depend on.
+
+    Raises :class:`~frob_spec.limits.StageTimeout` when the lowering does not end within
+    ``opts.timeout`` (a task generator that never yields): such a spec has no fingerprint.
+    """
     body: dict[str, Any] = {
         "format": FORMAT,
         "tool_version": frob_spec.__version__,
@@ -82,11 +87,14 @@ def fingerprint(spec: Spec, opts: CheckOptions) -> str:
         "code": code_hash(),
     }
     try:
-        low = lowered(spec, opts.dt)
+        with time_limit(opts.timeout, stage="lowering"):
+            low = lowered(spec, opts.dt)
         body["lowered"] = canonical(low.alts)
         # what check_spec reads of the notes (the rest is lowering's own memo)
         limits = {SourceLoc(*k): v for k, v in low.ctx.notes.get("limits", {}).items()}
         body["notes"] = canonical([low.ctx.notes.get("warnings"), limits])
+    except StageTimeout:  # more time may lower it: no content to name it by
+        raise
     except FrobError as e:  # Unsupported, Timelock, a spec error: the error is the content
         body["error"] = [type(e).__name__, e.message, canonical(e.loc), e.hint]
     text = json.dumps(body, sort_keys=True, separators=(",", ":"), ensure_ascii=True)
