@@ -85,6 +85,12 @@ class Encoding:
 
 NEVER = z3.IntVal(10**9)  # a tick no run of interest reaches: "not cut"
 
+# A cut: the tick something is cut off at, and how a command on that very tick fares: True,
+# it comes first (left of a race's winner: it has been issued); False, it does not happen;
+# EITHER, the order within the tick decides (a terminate from another branch).
+EITHER = "either"
+Cut = tuple[z3.ArithRef, bool | str]
+
 
 @dataclass
 class _ScopeCtx:
@@ -160,7 +166,7 @@ class _Encoder:
         self.add(z3.Or(*[m == x for x in xs]))
         return m
 
-    def walk(self, n: Any, s: z3.ArithRef, cuts: list[tuple[z3.ArithRef, bool]],
+    def walk(self, n: Any, s: z3.ArithRef, cuts: list[Cut],
              branch: Branch) -> z3.ArithRef | None:
         """``cuts``: the ends of the races around ``n`` that ``n`` loses, each with
         whether ``n`` lies left of the winner."""
@@ -169,7 +175,7 @@ class _Encoder:
         if isinstance(n, Instant):
             # the evaluator looks at a race's branches left to right, so a command issued
             # left of the winner on the tick the race ends has already been issued
-            bounds = [s + 1] + [c + 1 if left else c for c, left in cuts]
+            bounds = [s + 1] + [self.cut_for_commands(c, left) for c, left in cuts]
             self.enc.actives.append(Active(n, s, s, self.minimum(bounds, "stop"), branch))
             return s
         if isinstance(n, Scope):
@@ -245,15 +251,15 @@ class _Encoder:
             return e2
         raise TypeError(f"not an IR node: {n!r}")
 
-    def tie(self, at: z3.ArithRef, what: str) -> z3.ArithRef:
-        """Where a ``terminate`` at tick ``at`` cuts what it ends: on that tick, or (when the
-        ended task's command came first on that tick, which the evaluator's order within a
-        tick decides) just after it."""
-        c = self.var(what)
-        self.add(z3.Or(c == at, z3.And(at < NEVER, c == at + 1)))
-        return c
+    def cut_for_commands(self, c: z3.ArithRef, left: bool | str) -> z3.ArithRef:
+        """The first tick a command under the cut ``(c, left)`` no longer happens on."""
+        if left == EITHER:
+            t = self.var("tie")
+            self.add(z3.Or(t == c, z3.And(c < NEVER, t == c + 1)))
+            return t
+        return c + 1 if left else c
 
-    def optional(self, n: Any, s: z3.ArithRef, cuts: list[tuple[z3.ArithRef, bool]],
+    def optional(self, n: Any, s: z3.ArithRef, cuts: list[Cut],
                  branch: Branch, what: str) -> None:
         """``n`` walked as a copy that may or may not run: one way of a handler or restoring
         task among several, only some of which can happen. Its constraints hold only if it
@@ -268,12 +274,12 @@ class _Encoder:
         for a in self.enc.actives[before_a:]:
             a.stop = z3.If(runs, NEVER if a.stop is None else a.stop, a.start)
 
-    def executed_at(self, s: z3.ArithRef, cuts: list[tuple[z3.ArithRef, bool]]) -> z3.BoolRef:
+    def executed_at(self, s: z3.ArithRef, cuts: list[Cut]) -> z3.BoolRef:
         """Whether something that takes no time, at ``s``, happens at all under ``cuts``."""
-        conds = [s < (c + 1 if left else c) for c, left in cuts]
+        conds = [s < self.cut_for_commands(c, left) for c, left in cuts]
         return z3.And(*conds) if conds else z3.BoolVal(True)
 
-    def scope(self, n: Scope, s: z3.ArithRef, cuts: list[tuple[z3.ArithRef, bool]],
+    def scope(self, n: Scope, s: z3.ArithRef, cuts: list[Cut],
               branch: Branch) -> z3.ArithRef | None:
         """The body, then each task spawned in it, in parallel from its spawn tick until it
         ends, is terminated, or the body ends (the spawn's own surroundings do not cut it:
@@ -313,7 +319,7 @@ class _Encoder:
             self.add(z3.Or(stopped == NEVER,
                            *[z3.And(ok, stopped == t, t >= at) for t, ok in terms]))
             self.add(stopped <= NEVER)
-            inner.append((self.tie(stopped, f"cut_{sp.name}"), False))
+            inner.append((stopped, EITHER))
             not_spawned = self.var(f"nospawn_{sp.name}")  # a spawn cut off never starts it
             self.add(not_spawned == z3.If(happened, NEVER, at))
             inner.append((not_spawned, False))
@@ -332,7 +338,7 @@ class _Encoder:
             return raised
         return end
 
-    def named(self, n: Named, s: z3.ArithRef, cuts: list[tuple[z3.ArithRef, bool]],
+    def named(self, n: Named, s: z3.ArithRef, cuts: list[Cut],
               branch: Branch) -> z3.ArithRef | None:
         """Exact when nothing interrupts it. When something may (an ``interrupt`` of this
         name anywhere in the run), over-approximated: the body runs from the start until an
@@ -342,7 +348,7 @@ class _Encoder:
         kill = self.var(f"killed_{n.name}") if n.killed is not None else None
         if n.killed:  # a terminate ends it: nothing of it runs from that tick on
             assert kill is not None
-            cuts = [*cuts, (self.tie(kill, f"cut_{n.name}"), False)]
+            cuts = [*cuts, (kill, EITHER)]
         if n.name not in self.interrupted:
             e = self.walk(n.body, s, cuts, branch)
             if kill is None:
@@ -396,7 +402,7 @@ class _Encoder:
                     inside = [t > s] + ([t < e] if e is not None else [])
                     self.add(z3.Not(z3.And(ok, *inside)))
 
-    def maintain(self, n: Maintain, s: z3.ArithRef, cuts: list[tuple[z3.ArithRef, bool]],
+    def maintain(self, n: Maintain, s: z3.ArithRef, cuts: list[Cut],
                  branch: Branch) -> z3.ArithRef | None:
         """Over-approximated: the body as it runs when never frozen (exact among its own
         parallel parts, whose clocks a freeze stops together), the body again shifted to

@@ -186,7 +186,7 @@ def refutation_problem(spec: Spec, refutes: Mapping[str, Any],
         return f"its tick {tick!r} is not a tick of its trace"
     rec = ticks[tick]
     if kind == "deadline":
-        p = next(p for p in spec.properties if p.name == name)
+        p = {q.name: q for q in spec.properties}[name]
         assert isinstance(p, Deadline)
         n = deadline_tick(p.seconds, dt)
         if tick != n:
