@@ -47,6 +47,7 @@ from checker.ir import Iter, Loop, Phase, Seq, min_ticks, nodes
 from checker.lower import Unsupported
 from checker.result import Result
 from frob_spec.errors import FrobError
+from frob_spec.event import occurs
 from frob_spec.properties import (
     AtMost,
     Deadline,
@@ -155,12 +156,14 @@ def stays(ticks: Sequence[dict[str, Any]]) -> list[Stay]:
 def _events(ticks: Sequence[dict[str, Any]], names: set[str]) -> dict[str, list[int]]:
     """The ticks each event occurred at: the tick's ``events``, and for the ``names`` the
     assumptions are about, an input present on the tick (an event input is there only on
-    the tick it occurs, which is how an event of the spec's own making shows)."""
+    the tick it occurs, which is how an event of the spec's own making shows), by the
+    evaluator's rule of what an occurrence is (:func:`frob_spec.event.occurs`: a value of
+    ``0`` or ``False``, a bump straight ahead, is one)."""
     out: dict[str, list[int]] = {}
     for rec in ticks:
         inputs = rec.get("inputs", {})
         seen = set(rec.get("events", {}))
-        seen |= {n for n in names if inputs.get(n) not in (None, False)}
+        seen |= {n for n in names if occurs(inputs.get(n))}
         for name in seen:
             out.setdefault(name, []).append(rec["tick"])
     return out

@@ -23,7 +23,7 @@ from typing import Any
 
 from frob_spec.behavior import Behavior, as_behavior
 from frob_spec.errors import FrobError, SpecError
-from frob_spec.event import Event
+from frob_spec.event import Event, occurs
 from frob_spec.node import NO_EVENT, Node
 from frob_spec.source import SourceLoc
 
@@ -409,7 +409,7 @@ class _SensorE:
 
     def get(self) -> Any:
         v = self.c.inputs.get(self.name, _NO)
-        return _NO if v is None else v  # a None input is "no occurrence", as in the streams
+        return v if v is not _NO and occurs(v) else _NO
 
 
 class _Never:

@@ -34,6 +34,7 @@ from frob_spec._signals import Ctx, Instantiation
 from frob_spec.behavior import Behavior
 from frob_spec.capabilities import Robot, capability_of_sensor, event_input_names
 from frob_spec.errors import FrobError, InstantaneousLoopError, SpecError
+from frob_spec.event import occurs
 from frob_spec.source import SourceLoc, caller_loc
 from frob_spec.task import Task, as_task
 
@@ -270,7 +271,7 @@ class Evaluator:
                 ) -> dict[str, Any]:
         ev: dict[str, Any] = {}
         for k, v in inputs.items():
-            if k in _EVENT_INPUTS:
+            if k in _EVENT_INPUTS and occurs(v):
                 ev[k] = v
         if arrived:
             ev["messages"] = [list(m) for m in arrived]

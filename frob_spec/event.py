@@ -47,7 +47,18 @@ __all__ = [
     "merge_with",
     "lift_e",
     "message",
+    "occurs",
 ]
+
+
+def occurs(value: Any) -> bool:
+    """Whether an event input with this value is an occurrence: every value but ``None``
+    is (``0`` and ``False`` are values like any other), as in the scripted streams.
+
+    >>> [occurs(v) for v in (None, 0, False, "q")]
+    [False, True, True, True]
+    """
+    return value is not None
 
 
 class Event(Node):

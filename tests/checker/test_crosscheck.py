@@ -198,6 +198,24 @@ def test_a_controller_slower_than_its_contract_is_a_contract_alarm(tmp_path: Pat
     assert not [a for a in x.alarms if a.cause == "soundness"]
 
 
+@pytest.mark.parametrize("value", [0, False, 2])
+def test_an_occurrence_valued_0_or_false_is_an_occurrence_for_the_assumptions(
+        value: Any, tmp_path: Path) -> None:
+    # the evaluator ends the wait on any value but None (a bump straight ahead has bearing 0),
+    # so the cross-check must count it against not_before (found by the differential harness)
+    from frob_spec import not_before, sensor_event, wait
+
+    e = sensor_event("e")
+    s = spec(wait(e), name="early", assumptions=[not_before(e, 0.05)],
+             properties=[deadline(0.05, "d")])
+    results = checked(s, "tests", tmp_path)
+    steps = replay(s, {}, 10, 0.01, lambda step: False, {3: {"e": value}}).steps
+    assert steps[-1].status == "done" and steps[-1].tick == 3
+    x = crosscheck(s, _trace_of(s, steps, 0.01), results)
+    assert [a.cause for a in x.alarms][:1] == ["assumption"], x.to_json()
+    assert not [a for a in x.alarms if a.cause == "soundness"]
+
+
 # -- the over-approximation, on generated event schedules ------------------------------------
 
 def _trace_of(s: Spec, steps: list[Any], dt: float) -> Trace:
