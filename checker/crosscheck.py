@@ -153,6 +153,20 @@ def stays(ticks: Sequence[dict[str, Any]]) -> list[Stay]:
     return sorted(out, key=lambda s: (s.first, s.line, s.path))
 
 
+def _before(seen: list[Stay], tick: int) -> list[Stay]:
+    """The stays as the run had them before ``tick``: what goes on from ``tick`` (where the
+    world broke an assumption, which may end a task early or late) is not covered, so a
+    stay that lasts until then is still open there, and a later one is not there at all."""
+    out = []
+    for s in seen:
+        if s.first >= tick:
+            continue
+        if s.open or s.last + 1 >= tick:
+            s = dataclasses.replace(s, open=True, last=min(s.last, tick - 1))
+        out.append(s)
+    return out
+
+
 def _events(ticks: Sequence[dict[str, Any]], names: set[str]) -> dict[str, list[int]]:
     """The ticks each event occurred at: the tick's ``events``, and for the ``names`` the
     assumptions are about, an input present on the tick (an event input is there only on
@@ -371,7 +385,12 @@ def crosscheck(spec: Spec, trace: Trace, results: Sequence[Result], *,
                          "with an automaton")
         encs = []
     if encs:
-        _conformance(out, encs, stays(ticks), dt, timeout)
+        broken = min((a.tick for a in out.alarms), default=None)
+        seen = stays(ticks) if broken is None else _before(stays(ticks), broken)
+        if broken is not None:
+            out.notes.append(f"the run is compared with the automaton up to tick {broken}, "
+                             "where the world broke an assumption")
+        _conformance(out, encs, seen, dt, timeout)
     for r, tick, what in _property_alarms(spec, ticks, dt, proven):
         out.alarms.append(Alarm("soundness", tick, r.property,
                                 f"BUG: {r.property!r} was PROVEN but this run breaks it at "

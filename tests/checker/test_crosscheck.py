@@ -216,6 +216,28 @@ def test_an_occurrence_valued_0_or_false_is_an_occurrence_for_the_assumptions(
     assert not [a for a in x.alarms if a.cause == "soundness"]
 
 
+def test_what_follows_a_broken_assumption_is_not_a_soundness_alarm(tmp_path: Path) -> None:
+    # e1 at tick 5 breaks not_before and ends the till (and the drive in it) early; the
+    # run leaves the automaton there, which the assumption alarm covers: no soundness alarm
+    # may be placed before it (found by the differential harness)
+    from frob_spec import both, lift_t, no_command, not_before, receive, send, sensor_event
+    from frob_spec import task as task_fn
+
+    @task_fn
+    def seq():  # type: ignore[no-untyped-def]
+        yield send("t2", 1)
+        yield lift_t(no_command()).till(after(0.1))
+
+    e1 = sensor_event("e1")
+    s = spec(both(receive("t2"), seq()).till(e1.map(lambda v: v * 2)), name="early_e1",
+             assumptions=[not_before(e1, 0.08)], properties=[deadline(0.05, "d")])
+    results = checked(s, "tests", tmp_path)
+    steps = replay(s, {}, 20, 0.01, lambda step: False, {5: {"e1": 2}}).steps
+    assert steps[-1].status == "done" and steps[-1].tick == 5
+    x = crosscheck(s, _trace_of(s, steps, 0.01), results)
+    assert [(a.cause, a.tick) for a in x.alarms] == [("assumption", 5)], x.to_json()
+
+
 # -- the over-approximation, on generated event schedules ------------------------------------
 
 def _trace_of(s: Spec, steps: list[Any], dt: float) -> Trace:
