@@ -17,9 +17,10 @@ campaign seed, the options, the check's results), giving a plain-data
 (as :mod:`checker.batch` does). It is called in this process (``jobs=1``), in a
 ``ProcessPoolExecutor`` (``jobs=J``) or as a Ray task (``ray=ADDRESS``, ``auto`` or
 ``local``); both pickle it by reference, so it stays a module-level function of this
-module. Outcomes come back in run order and the random choices of run ``i`` depend
-only on the campaign seed and ``i``, so :func:`report_json` is the same on every back
-end. The command is :mod:`checker.fuzz`.
+module. The back ends are :func:`backend`, which maps any such function (the
+differential soak, :mod:`checker.difftest.soak`, uses them too). Outcomes come back in
+run order and the random choices of run ``i`` depend only on the campaign seed and ``i``,
+so :func:`report_json` is the same on every back end. The command is :mod:`checker.fuzz`.
 """
 
 from __future__ import annotations
@@ -34,11 +35,11 @@ import sys
 import time
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor
-from contextlib import contextmanager
+from contextlib import AbstractContextManager, contextmanager
 from dataclasses import dataclass, field
 from functools import partial
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import frob_spec
 from checker.result import Result
@@ -73,6 +74,7 @@ __all__ = [
     "targets",
     "run_dir",
     "run_one",
+    "backend",
     "campaign",
     "replay_commands",
     "report_json",
@@ -302,24 +304,27 @@ def run_one(job: RunJob, crosscheck: CrossCheckFn | None = None) -> RunOutcome:
 
 
 def _run_job(job: RunJob, crosscheck: CrossCheckFn | None) -> RunOutcome:
-    """:func:`run_one` for back ends that take a plain function of its arguments (Ray)."""
+    """:func:`run_one` with the cross-check as a keyword (what the back ends map)."""
     return run_one(job, crosscheck)
 
 
 # --------------------------------------------------------------------------- back ends
 
-Mapper = Callable[[Sequence[RunJob]], list[RunOutcome]]
+J = TypeVar("J")
+R = TypeVar("R")
 
 
 @contextmanager
-def _backend(jobs: int, ray: str | None, crosscheck: CrossCheckFn | None) -> Iterator[Mapper]:
-    """A function mapping jobs to outcomes in job order: in this process, in ``jobs``
-    worker processes, or on Ray."""
+def backend(fn: Callable[[J], R], jobs: int = 1, ray: str | None = None
+            ) -> Iterator[Callable[[Sequence[J]], list[R]]]:
+    """A function mapping jobs to ``fn``'s outcomes in job order: in this process
+    (``jobs=1``), in ``jobs`` worker processes, or on Ray at ``ray``. ``fn`` must pickle by
+    reference (a module-level function, or a ``functools.partial`` of one) and take and
+    give plain data. Used by the fuzz campaign and the differential soak."""
     if ray is not None:
-        with _ray(ray, jobs, crosscheck) as mapper:
+        with _ray(ray, jobs, fn) as mapper:
             yield mapper
         return
-    fn = partial(run_one, crosscheck=crosscheck)
     if jobs <= 1:
         yield lambda js: [fn(j) for j in js]
         return
@@ -327,8 +332,20 @@ def _backend(jobs: int, ray: str | None, crosscheck: CrossCheckFn | None) -> Ite
         yield lambda js: list(pool.map(fn, js))
 
 
+def _backend(jobs: int, ray: str | None, crosscheck: CrossCheckFn | None
+             ) -> AbstractContextManager[Callable[[Sequence[RunJob]], list[RunOutcome]]]:
+    """The campaign's runs on :func:`backend`."""
+    return backend(partial(_run_job, crosscheck=crosscheck), jobs, ray)
+
+
+def _call(fn: Callable[[Any], Any], job: Any) -> Any:
+    """``fn(job)``, as a Ray task (Ray remotes a plain module-level function)."""
+    return fn(job)
+
+
 @contextmanager
-def _ray(address: str, jobs: int, crosscheck: CrossCheckFn | None) -> Iterator[Mapper]:
+def _ray(address: str, jobs: int, fn: Callable[[Any], Any]
+         ) -> Iterator[Callable[[Sequence[Any]], list[Any]]]:
     try:
         import ray
     except ImportError:
@@ -346,9 +363,9 @@ def _ray(address: str, jobs: int, crosscheck: CrossCheckFn | None) -> Iterator[M
                             "give the address of a running cluster (ray start --head), "
                             "'auto' for the one this machine belongs to, or 'local'") from None
         started = True
-    remote = ray.remote(_run_job)
+    remote = ray.remote(_call)
     try:
-        yield lambda js: list(ray.get([remote.remote(j, crosscheck) for j in js]))
+        yield lambda js: list(ray.get([remote.remote(fn, j) for j in js]))
     finally:
         if started:
             ray.shutdown()
