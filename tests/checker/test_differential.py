@@ -1,0 +1,234 @@
+"""The differential harness (checker.difftest) on a fixed slice, and the wrong verdicts it
+found as named regressions.
+
+Each spec of the grammar is checked, run in the reference evaluator within its assumptions
+and outside them, and judged (:func:`checker.difftest.oracle.judge`): no PROVEN property
+broken by a run, every run a member of the automaton, every VIOLATED counterexample
+reproduced, the worst case covering every run, assumption alarms (never soundness ones)
+for runs outside the assumptions. The slice is an explicit list of soak seeds, so it is
+the same on every machine; a seed that hits a wrong verdict not fixed yet is listed with
+its class (``xfail``, strict: the fix flips it), as is each regression. The soak
+(``bench/soak_differential.py``) runs the same oracle on tens of thousands of seeds.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+
+from checker.difftest.environment import Env, draw_env
+from checker.difftest.grammar import RandomChooser, SpecTerm
+from checker.difftest.oracle import Finding, judge, run_env
+from checker.difftest.render import build, render
+from checker.difftest.soak import SoakJob, soak_one, spec_of
+from checker.difftest.strategies import specs
+
+TIMEOUT = 5.0  # per property: generous, so a loaded machine gives the same verdicts
+
+
+def _no_findings(findings: list[Finding]) -> None:
+    assert not findings, "\n".join(f"[{f.kind}] env {f.env}, {f.prop}: {f.message}"
+                                   for f in findings)
+
+
+# -- the fixed slice -------------------------------------------------------------------------
+
+# known wrong verdicts in the slice, by the class of FINDINGS (fixed by the lowering's
+# fixes; remove the mark when the seed passes)
+KNOWN: dict[int, str] = {}
+
+SLICE = [pytest.param(s, marks=pytest.mark.xfail(strict=True, reason=KNOWN[s]))
+         if s in KNOWN else s for s in range(40)]
+
+
+@pytest.mark.parametrize("seed", SLICE)
+def test_a_drawn_spec_agrees_with_the_reference_semantics(seed: int) -> None:
+    o = soak_one(SoakJob(seed, timeout=TIMEOUT, wall=120.0))
+    assert o.error is None, o.error
+    assert not o.signatures, (render(spec_of(seed)), o.judgement and o.judgement["findings"])
+
+
+# -- the grammar -----------------------------------------------------------------------------
+
+@settings(max_examples=30, deadline=None, derandomize=True, database=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@given(term=specs())
+def test_every_drawn_spec_loads_and_runs_without_a_python_error(term: SpecTerm,
+                                                                tmp_path_factory: Any) -> None:
+    # the Python drawn around untracked values (arithmetic, int(), range(), is None ...)
+    # must run in the evaluator: a type error there is the grammar's fault, not a finding
+    spec, _ = build(term, tmp_path_factory.mktemp("g"))
+    env = draw_env(RandomChooser(repr(term)), term, spec)
+    if env is not None:
+        run = run_env(spec, env)
+        assert run.crashed is None, (render(term), run.crashed)
+
+
+# -- the oracle's own judgements ---------------------------------------------------------------
+
+def _term(task: Any, **kw: Any) -> SpecTerm:
+    return SpecTerm(task, **kw)
+
+
+def _env(events: dict[str, tuple[tuple[int, Any], ...]] | None = None) -> Env:
+    return Env(events or {}, {"x": ((0, 1),)})
+
+
+def test_a_run_stuck_for_ever_in_a_wait_is_a_deadlock_and_a_live_one_is_not(
+        tmp_path: Path) -> None:
+    spec, _ = build(_term(("wait", ("msg", "t1"))), tmp_path, "stuck")
+    assert "waits for a message" in (run_env(spec, _env()).deadlock or "")
+    spec, _ = build(_term(("both", "both", ("wait", ("msg", "t1")),
+                           ("run", ("wheels", None)))), tmp_path, "live")
+    assert run_env(spec, _env()).deadlock is None  # the other branch still runs
+    spec, _ = build(_term(("wait", ("ev", "e1"))), tmp_path, "free")
+    assert run_env(spec, _env()).deadlock is None  # e1 may come any time
+
+
+def test_a_wait_for_an_event_the_assumptions_allow_no_more_of_is_a_deadlock(
+        tmp_path: Path) -> None:
+    spec, _ = build(_term(("then", ("wait", ("ev", "e2")), ("wait", ("ev", "e2"))),
+                          assumptions=(("at_most", "e2", 1),)), tmp_path, "used_up")
+    assert "can never occur" in (run_env(spec, _env({"e2": ((29, 3),)})).deadlock or "")
+    assert run_env(spec, _env()).deadlock is None  # its one occurrence may still come
+
+
+def test_a_violated_verdict_is_replayed_from_its_counterexample() -> None:
+    # two writers of the wheels side by side: VIOLATED, and the counterexample fed back to
+    # the evaluator shows the conflict (the oracle checks it for every VIOLATED)
+    term = _term(("both", "both", ("drive", ("wheels", None), 5, "lift_t"),
+                  ("drive", ("wheels", None), 5, "lift_t")), properties=(("deadline", 3),))
+    j = judge(term, envs=[_env()], timeout=TIMEOUT)
+    assert j.verdicts["no effector conflict"] == "VIOLATED"
+    assert j.verdicts["d0"] == "VIOLATED"
+    _no_findings(j.findings)
+
+
+def test_a_run_outside_the_assumptions_gets_an_assumption_alarm_not_a_soundness_one() -> None:
+    term = _term(("wait", ("ev", "e1")), assumptions=(("not_before", "e1", 20),),
+                 properties=(("deadline", 40),))
+    early = _env({"e1": ((5, 2),)})
+    j = judge(term, envs=[early], timeout=TIMEOUT)
+    assert j.envs[0].broken is not None and j.envs[0].broken[1] == 5
+    assert j.verdicts["d0"] == "VIOLATED"  # e1 may never come
+    _no_findings(j.findings)
+
+
+def test_the_oracle_reports_a_proof_a_run_refutes() -> None:
+    # a deadline the run exceeds, given as PROVEN by a checker that is wrong on purpose
+    from checker.difftest import oracle
+    from checker.result import Result
+
+    term = _term(("drive", ("none",), 20, "lift_t"), properties=(("deadline", 10),))
+    real = oracle.check_spec
+
+    def lying(spec: Any, module: str, opts: Any) -> list[Result]:
+        out = real(spec, module, opts)
+        for r in out:
+            if r.property == "d0":
+                r.verdict = "PROVEN"
+        return out
+
+    oracle.check_spec = lying  # type: ignore[assignment]
+    try:
+        j = judge(term, envs=[_env()], timeout=TIMEOUT)
+    finally:
+        oracle.check_spec = real
+    assert any(f.kind == "proven-broken" and f.prop == "d0" for f in j.findings), j.findings
+
+
+# -- named regressions: what the harness found ----------------------------------------------
+#
+# Each is the minimal spec the harness shrank a finding to (checker/difftest, FINDINGS),
+# with the environment that shows it. Those not fixed on this branch are xfail (strict),
+# with their class; the lowering's fixes flip them.
+
+def _regression(term: SpecTerm, *envs: Env) -> None:
+    _no_findings(judge(term, envs=list(envs) or [_env()], timeout=TIMEOUT).findings)
+
+
+def test_an_occurrence_valued_0_is_one_for_the_assumptions() -> None:
+    # F0 (the cross-check dropped occurrences valued 0 or False): an early e2 = 0 breaks
+    # not_before, and that is an assumption alarm, never a soundness one
+    _regression(_term(("wait", ("emap", ("filter", ("ev", "e2"), "lambda v: v % 2 == 0"),
+                                "lambda v: v + 1")),
+                      assumptions=(("not_before", "e2", 5),), properties=(("deadline", 5),)),
+                _env({"e2": ((3, 0),)}))
+
+
+def test_a_run_that_leaves_the_automaton_after_a_broken_assumption_is_covered_by_it() -> None:
+    # F7 (the cross-check placed the soundness alarm before the assumption alarm)
+    seq = ("gen_seq", (("send", "t2", 1), ("drive", ("none",), 10, "lift_t")))
+    _regression(_term(("till", ("both", "both", ("recv", "t2"), seq),
+                       ("emap", ("ev", "e1"), "lambda v: v * 2")),
+                      assumptions=(("not_before", "e1", 8),),
+                      properties=(("deadline", 57), ("deadline", 5))),
+                _env({"e1": ((5, 2),)}))
+
+
+@pytest.mark.xfail(strict=True, reason="class 3 (FINDINGS F1): wait(message(topic)) is a "
+                   "free environment event, not tied to any send")
+def test_a_wait_for_a_message_nobody_sends_is_a_deadlock() -> None:
+    _regression(_term(("wait", ("msg", "t1"))))
+
+
+@pytest.mark.xfail(strict=True, reason="class 5 (FINDINGS F3): forever(t) is refused as a "
+                   "timelock only when every way of t takes no time")
+def test_forever_of_a_task_that_can_take_no_time_is_a_timelock() -> None:
+    _regression(_term(("forever", ("limit", "method", 1, ("pure", 0)))))
+
+
+@pytest.mark.xfail(strict=True, reason="FINDINGS F2: a race where on some way no branch "
+                   "ends is dropped when on another way one does")
+def test_a_race_of_two_receives_nobody_sends_to_is_a_run_of_the_automaton() -> None:
+    _regression(_term(("race", "or", (("recv", "t2"), ("call", "g0", 0))),
+                      defs=(("def", "g0", (("bind", "v0", ("recv", "t1")),)),)))
+
+
+@pytest.mark.xfail(strict=True, reason="FINDINGS F4: a terminate before the spawn of its "
+                   "name on one tick cuts the spawned task in the encoding")
+def test_a_terminate_before_the_spawn_on_one_tick_does_not_end_it() -> None:
+    seq = ("gen_seq", (("spawn", "s2", ("wait", ("after", 5))), ("wait", ("after", 50))))
+    _regression(_term(("both", "both", ("signal", "terminate", "s2"), seq),
+                      properties=(("deadline", 123),)))
+
+
+@pytest.mark.xfail(strict=True, reason="FINDINGS F4: a spawned task's command issued before "
+                   "the terminate on the same tick is dropped by the encoding")
+def test_a_command_of_a_spawned_task_before_its_terminate_is_a_conflict() -> None:
+    left = ("gen_seq", (("spawn", "s2", ("cmd", "speed")),
+                        ("drive", ("wheels", None), 3, "as_task")))
+    right = ("gen_seq", (("signal", "terminate", "s2"),))
+    _regression(_term(("both", "both", left, right), properties=(("deadline", 35),)))
+
+
+@pytest.mark.xfail(strict=True, reason="FINDINGS F5: a spawn inside a spawned task crashes "
+                   "the encoding (a spawn outside any scope)")
+def test_a_spawn_inside_a_spawned_task_is_checked() -> None:
+    _regression(_term(("spawn", "s1", ("spawn", "s1", ("pure", 0)))))
+
+
+@pytest.mark.xfail(strict=True, reason="FINDINGS F6: every way of a maintain's restoring "
+                   "task is walked into one encoding; an impossible one empties it")
+def test_a_maintain_whose_restore_cannot_go_some_way_still_has_runs() -> None:
+    _regression(_term(("maintain", ("true",), ("recv", "t1"),
+                       ("drive", ("none",), 5, "lift_t")), properties=(("deadline", 83),)))
+
+
+@pytest.mark.xfail(strict=True, reason="FINDINGS F9: a body maintain keeps frozen stays "
+                   "active past its phase's window")
+def test_a_body_frozen_by_maintain_is_a_run_of_the_automaton() -> None:
+    _regression(_term(("maintain", ("cmding", "SPEAKER"), ("pure", 0),
+                       ("drive", ("none",), 5, "lift_t")), properties=(("deadline", 45),)))
+
+
+@pytest.mark.xfail(strict=True, reason="FINDINGS F8: at_most(e, k) with k >= 1 is not in the "
+                   "encoding; a wait for e once k have come never ends")
+def test_a_wait_for_an_event_used_up_by_the_assumptions_is_a_deadlock() -> None:
+    _regression(_term(("then", ("wait", ("ev", "e2")), ("wait", ("ev", "e2"))),
+                      assumptions=(("at_most", "e2", 1),)),
+                _env({"e2": ((29, 3),)}))
+
