@@ -46,6 +46,7 @@ from checker.lowering import automaton
 from checker.lowering import forget as forget_lowerings
 from checker.result import Result
 from frob_spec.errors import FrobError
+from frob_spec.event import occurs
 from frob_spec.limits import StageTimeout, time_limit
 from frob_spec.properties import (
     Deadline,
@@ -150,15 +151,31 @@ def stays(ticks: Sequence[dict[str, Any]]) -> list[Stay]:
     return sorted(out, key=lambda s: (s.first, s.line, s.path))
 
 
+def _before(seen: list[Stay], tick: int) -> list[Stay]:
+    """The stays as the run had them before ``tick``: what goes on from ``tick`` (where the
+    world broke an assumption, which may end a task early or late) is not covered, so a
+    stay that lasts until then is still open there, and a later one is not there at all."""
+    out = []
+    for s in seen:
+        if s.first >= tick:
+            continue
+        if s.open or s.last + 1 >= tick:
+            s = dataclasses.replace(s, open=True, last=min(s.last, tick - 1))
+        out.append(s)
+    return out
+
+
 def _events(ticks: Sequence[dict[str, Any]], names: set[str]) -> dict[str, list[int]]:
     """The ticks each event occurred at: the tick's ``events``, and for the ``names`` the
     assumptions are about, an input present on the tick (an event input is there only on
-    the tick it occurs, which is how an event of the spec's own making shows)."""
+    the tick it occurs, which is how an event of the spec's own making shows), by the
+    evaluator's rule of what an occurrence is (:func:`frob_spec.event.occurs`: a value of
+    ``0`` or ``False``, a bump straight ahead, is one)."""
     out: dict[str, list[int]] = {}
     for rec in ticks:
         inputs = rec.get("inputs", {})
         seen = set(rec.get("events", {}))
-        seen |= {n for n in names if inputs.get(n) not in (None, False)}
+        seen |= {n for n in names if occurs(inputs.get(n))}
         for name in seen:
             out.setdefault(name, []).append(rec["tick"])
     return out
@@ -393,7 +410,12 @@ def crosscheck(spec: Spec, trace: Trace, results: Sequence[Result], *,
                          "with an automaton")
         encs = []
     if encs:
-        _conformance(out, encs, stays(ticks), dt, timeout)
+        broken = min((a.tick for a in out.alarms), default=None)
+        seen = stays(ticks) if broken is None else _before(stays(ticks), broken)
+        if broken is not None:
+            out.notes.append(f"the run is compared with the automaton up to tick {broken}, "
+                             "where the world broke an assumption")
+        _conformance(out, encs, seen, dt, timeout)
     for r, tick, what in _property_alarms(spec, ticks, dt, proven):
         out.alarms.append(Alarm("soundness", tick, r.property,
                                 f"BUG: {r.property!r} was PROVEN but this run breaks it at "
