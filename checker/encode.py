@@ -111,6 +111,7 @@ class _Encoder:
         self.terminates: dict[str, list[tuple[z3.ArithRef, z3.BoolRef]]] = {}
         # named tasks a terminate may end: (node, start, end or None, the kill tick variable)
         self.killable: list[tuple[Named, z3.ArithRef, z3.ArithRef | None, z3.ArithRef]] = []
+        self.frozen = 0  # inside a maintain's body: a freeze stops its clocks for any time
 
     def var(self, what: str) -> z3.ArithRef:
         self.n += 1
@@ -409,14 +410,18 @@ class _Encoder:
         any later start (a freeze delays what follows it; a delayed phase lies within the
         shifted copy), a restoring task at any time, and the end at some time after the
         start (the end is unbounded: nothing says how often the condition fails)."""
+        self.frozen += 1  # the body's phases may stay frozen past their windows
         self.walk(n.body, s, cuts, branch)
+        self.frozen -= 1
         for part in (n.body, *n.restores):
             k = self.var("maintain_at")
             stop = self.var("maintain_stop")
             self.add(k >= s)
             self.add(stop >= k)
             self.add(stop <= NEVER)
+            self.frozen += part is n.body
             self.optional(part, k, [*cuts, (stop, False)], branch, "maintain_runs")
+            self.frozen -= part is n.body
         if not _ends_ir(n.body):
             return None
         end = self.var("maintain_end")
@@ -432,7 +437,7 @@ class _Encoder:
         if p.ends:
             e = self.var(p.name)
             self.add(e >= s + p.lo)
-            if p.hi is not None:
+            if p.hi is not None and not self.frozen:
                 self.add(e <= s + p.hi)
             for a in self.assumptions.get(p.env or "", []):
                 if isinstance(a, NotBefore):

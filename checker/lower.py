@@ -76,6 +76,7 @@ class LowerCtx:
     max_depth: int = 40
     max_yields: int = 500
     env_never: frozenset[str] = frozenset()  # events assumed never to occur
+    env_bounded: frozenset[str] = frozenset()  # events assumed to occur at most k >= 1 times
     # names of named tasks a ``terminate`` in the run may end (found by an earlier pass)
     terminable: frozenset[str] = frozenset()
     xform: Any = None  # bmap's controller transformation, applied to every primitive
@@ -252,6 +253,15 @@ def _prim(t: Task, ctx: LowerCtx) -> list[Alt]:
             continue  # another source always ends it first
         out.append(Alt(Phase(t.name, t.loc, res, effs, lo, hi, True, s.env, s.why,
                              waits_on=envs, listens=s.listens), s.value))
+    bounded_env = [s.env for s in srcs if s.env in ctx.env_bounded]
+    if cap is None and c is None and t.data != "till" and srcs and \
+            len(bounded_env) == len(srcs):
+        # every event that would end it may have used up what the assumptions allow of it
+        shown = ", ".join(sorted({str(x) for x in bounded_env}))
+        out.append(Alt(Phase(t.name, t.loc, res, effs, 1, None, False, None,
+                             "no occurrence left", blocked=f"waits for {shown}, of which the "
+                             "assumptions allow no more once its last occurrence has come"),
+                       None))
     if cap is None and all(s.listens for s in srcs):
         # only messages end it: if none is sent after it starts, it waits for ever
         topics = tuple(x for s in srcs for x in s.listens)

@@ -83,10 +83,12 @@ def _alternatives(spec: Spec, dt: float) -> tuple[list[Alt], LowerCtx]:
     with that way too; the terminates are found by lowering, so it is lowered again until no
     new name turns up (each pass only adds ways, and names are finitely many)."""
     never = frozenset(a.event for a in spec.assumptions if isinstance(a, AtMost) and a.times == 0)
+    bounded = frozenset(a.event for a in spec.assumptions
+                        if isinstance(a, AtMost) and a.times > 0) - never
     top = Task("scope", (spec.task,), None, spec.task.loc)
     terminable: frozenset[str] = frozenset()
     while True:
-        ctx = LowerCtx(dt, env_never=never, terminable=terminable)
+        ctx = LowerCtx(dt, env_never=never, env_bounded=bounded, terminable=terminable)
         alts = lower(top, ctx)
         found = frozenset(x.name for a in alts for x in nodes(a.node) if isinstance(x, Terminate))
         if found <= terminable:

@@ -169,35 +169,25 @@ def test_a_run_that_leaves_the_automaton_after_a_broken_assumption_is_covered_by
                 _env({"e1": ((5, 2),)}))
 
 
-@pytest.mark.xfail(strict=True, reason="class 3 (FINDINGS F1): wait(message(topic)) is a "
-                   "free environment event, not tied to any send")
 def test_a_wait_for_a_message_nobody_sends_is_a_deadlock() -> None:
     _regression(_term(("wait", ("msg", "t1"))))
 
 
-@pytest.mark.xfail(strict=True, reason="class 5 (FINDINGS F3): forever(t) is refused as a "
-                   "timelock only when every way of t takes no time")
 def test_forever_of_a_task_that_can_take_no_time_is_a_timelock() -> None:
     _regression(_term(("forever", ("limit", "method", 1, ("pure", 0)))))
 
 
-@pytest.mark.xfail(strict=True, reason="FINDINGS F2: a race where on some way no branch "
-                   "ends is dropped when on another way one does")
 def test_a_race_of_two_receives_nobody_sends_to_is_a_run_of_the_automaton() -> None:
     _regression(_term(("race", "or", (("recv", "t2"), ("call", "g0", 0))),
                       defs=(("def", "g0", (("bind", "v0", ("recv", "t1")),)),)))
 
 
-@pytest.mark.xfail(strict=True, reason="FINDINGS F4: a terminate before the spawn of its "
-                   "name on one tick cuts the spawned task in the encoding")
 def test_a_terminate_before_the_spawn_on_one_tick_does_not_end_it() -> None:
     seq = ("gen_seq", (("spawn", "s2", ("wait", ("after", 5))), ("wait", ("after", 50))))
     _regression(_term(("both", "both", ("signal", "terminate", "s2"), seq),
                       properties=(("deadline", 123),)))
 
 
-@pytest.mark.xfail(strict=True, reason="FINDINGS F4: a spawned task's command issued before "
-                   "the terminate on the same tick is dropped by the encoding")
 def test_a_command_of_a_spawned_task_before_its_terminate_is_a_conflict() -> None:
     left = ("gen_seq", (("spawn", "s2", ("cmd", "speed")),
                         ("drive", ("wheels", None), 3, "as_task")))
@@ -205,28 +195,20 @@ def test_a_command_of_a_spawned_task_before_its_terminate_is_a_conflict() -> Non
     _regression(_term(("both", "both", left, right), properties=(("deadline", 35),)))
 
 
-@pytest.mark.xfail(strict=True, reason="FINDINGS F5: a spawn inside a spawned task crashes "
-                   "the encoding (a spawn outside any scope)")
 def test_a_spawn_inside_a_spawned_task_is_checked() -> None:
     _regression(_term(("spawn", "s1", ("spawn", "s1", ("pure", 0)))))
 
 
-@pytest.mark.xfail(strict=True, reason="FINDINGS F6: every way of a maintain's restoring "
-                   "task is walked into one encoding; an impossible one empties it")
 def test_a_maintain_whose_restore_cannot_go_some_way_still_has_runs() -> None:
     _regression(_term(("maintain", ("true",), ("recv", "t1"),
                        ("drive", ("none",), 5, "lift_t")), properties=(("deadline", 83),)))
 
 
-@pytest.mark.xfail(strict=True, reason="FINDINGS F9: a body maintain keeps frozen stays "
-                   "active past its phase's window")
 def test_a_body_frozen_by_maintain_is_a_run_of_the_automaton() -> None:
     _regression(_term(("maintain", ("cmding", "SPEAKER"), ("pure", 0),
                        ("drive", ("none",), 5, "lift_t")), properties=(("deadline", 45),)))
 
 
-@pytest.mark.xfail(strict=True, reason="FINDINGS F8: at_most(e, k) with k >= 1 is not in the "
-                   "encoding; a wait for e once k have come never ends")
 def test_a_wait_for_an_event_used_up_by_the_assumptions_is_a_deadlock() -> None:
     _regression(_term(("then", ("wait", ("ev", "e2")), ("wait", ("ev", "e2"))),
                       assumptions=(("at_most", "e2", 1),)),

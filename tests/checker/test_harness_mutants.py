@@ -106,7 +106,7 @@ def test_the_harness_kills_the_mutant(name: str, monkeypatch: pytest.MonkeyPatch
 
 def test_the_mutants_change_the_encoding() -> None:
     # each mutant really changes what the checker sees (else surviving it proves nothing)
-    from checker.check import automaton
+    from checker.lowering import automaton, forget
     from frob_spec import after, lift_t, race, receive, spec, wait
     from frob_spec.capabilities import WHEELS
     from frob_spec.controller import Controller
@@ -116,6 +116,7 @@ def test_the_mutants_change_the_encoding() -> None:
         lambda _: receive("t")), name="probe")
 
     def formulas() -> str:
+        forget()  # lowerings are kept per spec: a mutant must be lowered afresh
         encs, _ = automaton(s, 0.01)
         return "\n".join(str(z3.simplify(e.formula())) for e in encs)
 
