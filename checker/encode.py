@@ -501,22 +501,27 @@ def _messages(en: _Encoder) -> None:
         if p.topic is not None:  # a receive
             if p.ends:
                 assert a.end is not None
-                en.add(z3.Implies(executed(a), z3.Or(*[z3.And(executed(x), x.start + 1 <= a.end)
-                                                       for x in senders(p.topic)])))
+                en.add(z3.Implies(executed(a), _any([z3.And(executed(x), x.start + 1 <= a.end)
+                                                     for x in senders(p.topic)])))
             elif _blocked_for_ever(a):
                 rivals = [r for r in takers if p.topic == ANY_TOPIC or
                           r.item.topic in (p.topic, ANY_TOPIC)]
                 en.add(sent(senders(p.topic)) <= len(rivals))
         elif p.listens and p.ends and p.env is not None and p.env.startswith("message:"):
             assert a.end is not None
-            en.add(z3.Implies(executed(a), z3.Or(*[z3.And(executed(x), a.end == x.start + 1)
-                                                   for t in p.listens for x in senders(t)])))
+            en.add(z3.Implies(executed(a), _any([z3.And(executed(x), a.end == x.start + 1)
+                                                 for t in p.listens for x in senders(t)])))
         elif p.listens and not p.ends:
             for t in p.listens:
                 for x in senders(t):
                     gone = [x.start < a.start] + ([x.start + 1 >= a.stop] if a.stop is not None
                                                   else [])
                     en.add(z3.Implies(z3.And(executed(a), executed(x)), z3.Or(*gone)))
+
+
+def _any(xs: list[z3.BoolRef]) -> z3.BoolRef:
+    """Their disjunction; false for none (an empty ``or`` is no SMT-LIB every solver reads)."""
+    return z3.Or(*xs) if xs else z3.BoolVal(False)
 
 
 def _blocked_for_ever(a: Active) -> bool:

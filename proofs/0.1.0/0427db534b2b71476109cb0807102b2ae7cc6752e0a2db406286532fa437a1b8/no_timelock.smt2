@@ -1,0 +1,26 @@
+; disabling: every chain of instantaneous tasks is finite (the lowering terminated on every alternative) and no phase ends on the tick it starts
+; frob-obligation-1: property 'no timelock' (timelock) of disabling (lyons.py:317)
+; the constraints of every alternative of the lowered task (alt_N) and the
+; negated property over their tick variables (violation): unsat means no
+; alternative has a run that breaks the property
+; expected answer: unsat
+(declare-fun a0_1_race_end () Int)
+(declare-fun a0_2_wait () Int)
+
+; alternative 0 of 1
+;   #1 set_wheel_speeds (line 317, branch p1.body > p2.0): [0, never ends) (active until a0_1_race_end), window 1.., claims base.steer+base.throttle
+;   #2 wait (line 318, branch p1.body > p2.1): [0, a0_2_wait), window 1..
+;   the task ends at tick a0_1_race_end
+(define-fun alt_0 () Bool
+ (and (>= a0_2_wait (+ 0 1)) (= a0_1_race_end a0_2_wait)))
+
+; a phase of alternative 0 ends on the tick it starts, although its window (in alt_0) makes it
+;    take at least its lower bound: #2 1..
+(define-fun alt_0_instant () Bool
+ (and (>= a0_2_wait (+ 0 1)) (>= 0 a0_2_wait)))
+
+; the negated property: an alternative together with one of its cases
+(define-fun violation () Bool
+ (and alt_0 alt_0_instant))
+(assert violation)
+(check-sat)

@@ -1,0 +1,34 @@
+; concurrent: every chain of instantaneous tasks is finite (the lowering terminated on every alternative) and no phase ends on the tick it starts
+; frob-obligation-1: property 'no timelock' (timelock) of concurrent (lyons.py:314)
+; the constraints of every alternative of the lowered task (alt_N) and the
+; negated property over their tick variables (violation): unsat means no
+; alternative has a run that breaks the property
+; expected answer: unsat
+(declare-fun a0_1_forward () Int)
+(declare-fun a0_2_beeper () Int)
+(declare-fun a0_3_both_end () Int)
+
+; alternative 0 of 1
+;   #1 forward (line 152, branch p1.body > p2.0): [0, a0_1_forward), window 30..30, claims base.steer+base.throttle
+;   #2 beeper (line 166, branch p1.body > p2.1): [0, a0_2_beeper), window 50..50, claims buzzer
+;   the task ends at tick a0_3_both_end
+(define-fun alt_0 () Bool
+ (and (>= a0_1_forward (+ 0 30))
+     (<= a0_1_forward (+ 0 30))
+     (>= a0_2_beeper (+ 0 50))
+     (<= a0_2_beeper (+ 0 50))
+     (>= a0_3_both_end a0_1_forward)
+     (>= a0_3_both_end a0_2_beeper)
+     (or (= a0_3_both_end a0_1_forward) (= a0_3_both_end a0_2_beeper))))
+
+; a phase of alternative 0 ends on the tick it starts, although its window (in alt_0) makes it
+;    take at least its lower bound: #1 30.., #2 50..
+(define-fun alt_0_instant () Bool
+ (or (and (>= a0_1_forward (+ 0 30)) (>= 0 a0_1_forward))
+    (and (>= a0_2_beeper (+ 0 50)) (>= 0 a0_2_beeper))))
+
+; the negated property: an alternative together with one of its cases
+(define-fun violation () Bool
+ (and alt_0 alt_0_instant))
+(assert violation)
+(check-sat)
