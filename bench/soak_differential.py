@@ -243,7 +243,7 @@ def _module(j: dict[str, Any], seed: int, what: str) -> str:
                      f"{f['message'].splitlines()[0][:200]}")
     lines.append("# ENV: the environments (event -> [[tick, value]], sensor -> [[from tick, "
                  "reading]]); judge again with python -m checker.difftest replay FILE.json")
-    lines.append(f"ENV = {json.dumps(j.get('envs', []))}")
+    lines.append(f"ENV = {j.get('envs', [])!r}")  # Python, not JSON: null would not load
     return "\n".join(lines) + "\n"
 
 

@@ -793,21 +793,21 @@ def _outer_race(body: list[Alt], waits: list[Alt], ctx: LowerCtx, t: Task,
     out = []
     for b in body:
         for w in waits:
-            if isinstance(w.node, Phase) and w.node.ends:
+            w_ends = isinstance(w.node, Phase) and w.node.ends
+            if w_ends:
                 out.append(Alt(Race((w.node, b.node), 0),
                                on_timeout if on_timeout is not None else w.result,
                                b.data or w.data))
             if ends(b.node):
                 out.append(Alt(Race((w.node, b.node), 1), None if unit else b.result,
                                b.data or w.data))
-        if not waits:
-            out.append(b)
-        elif not ends(b.node) and not any(isinstance(w.node, Phase) and w.node.ends
-                                          for w in waits):
-            # neither can end: both run on for ever (this run must not be dropped)
-            for w in waits:
+            if not w_ends and not ends(b.node):
+                # on this way neither can end: both run on for ever (a run not to drop, even
+                # where another way of the termination ends: a message that never comes)
                 out.append(Alt(Seq((Race((w.node, b.node), -1),), cut=True), None,
                                b.data or w.data))
+        if not waits:
+            out.append(b)
     if len(out) > ctx.max_paths:
         raise Unsupported(f"more than {ctx.max_paths} ways this task can go", t.loc)
     return out

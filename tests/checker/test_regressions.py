@@ -385,3 +385,13 @@ def test_an_impossible_way_of_a_restoring_task_leaves_the_other_runs(tmp_path: P
     assert run(s, 10)[-1].status == "done"
     r = verdicts(s, tmp_path)
     assert all("vacuous" not in x.reason for x in r.values())
+
+
+def test_a_drive_till_a_message_nobody_sends_runs_on(tmp_path: Path) -> None:
+    """The termination's way that ends needs a send there is none of; the way where it never
+    comes (and the drive runs on) must stay (soak seed 49)."""
+    s = spec(lift_t(W).till(message("t2")), name="till_message", properties=[deadline(0.86, "d")])
+    assert run(s, 120)[-1].status == "running"
+    r = verdicts(s, tmp_path)
+    assert all("vacuous" not in x.reason for x in r.values())
+    assert_replays(r["d"])
