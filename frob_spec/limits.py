@@ -278,15 +278,28 @@ def time_limit(seconds: float | None, *, stage: str, loc: SourceLoc | None = Non
         # None: a handler installed from C, which cannot be put back: the default then
         _GUARD.previous = signal.SIG_DFL if previous is None else previous
         _GUARD.previous_deadline = time.monotonic() + old_left if old_left > 0 else None
-    _GUARD.stack.append((time.monotonic() + seconds, token))
+    deadline = time.monotonic() + seconds
+    _GUARD.stack.append((deadline, token))
     try:
         _GUARD.arm()
         yield
-    except _Expired as e:
+    except BaseException as e:
+        # the alarm, or an error it caused where it landed (inside a ctypes call into the
+        # solver it comes back as that call's ArgumentError)
+        expired = _expired_in(e)
         _GUARD.stack = [x for x in _GUARD.stack if x[1] is not token]  # no second alarm
-        if e.token is not token:
+        if isinstance(e, StageTimeout):
             raise
-        raise StageTimeout(stage, seconds, loc, hint, _user_line(e)) from None
+        if expired is None:
+            # ctypes reports an exception raised while it converts arguments as its own
+            # ArgumentError, with no chain: an error out of a block past its deadline is
+            # taken for the alarm (at worst an honest timeout)
+            if not (isinstance(e, Exception) and time.monotonic() >= deadline):
+                raise
+            raise StageTimeout(stage, seconds, loc, hint, _user_line(e)) from None
+        if expired.token is not token:
+            raise expired from None
+        raise StageTimeout(stage, seconds, loc, hint, _user_line(expired)) from None
     finally:
         try:
             _GUARD.stack = [x for x in _GUARD.stack if x[1] is not token]
@@ -301,6 +314,21 @@ def time_limit(seconds: float | None, *, stage: str, loc: SourceLoc | None = Non
                 _GUARD.previous, _GUARD.previous_deadline = None, None
             else:
                 _GUARD.arm()
+
+
+def _expired_in(e: BaseException) -> _Expired | None:
+    """The alarm ``e`` is, or was raised while handling (its chain of causes), if any."""
+    seen: set[int] = set()
+    x: BaseException | None = e
+    while x is not None and id(x) not in seen:
+        if isinstance(x, _Expired):
+            return x
+        if isinstance(x, StageTimeout):  # an inner limit's, already turned into its timeout
+            return None
+        seen.add(id(x))
+        x = x.__cause__ if x.__cause__ is not None else (
+            None if x.__suppress_context__ else x.__context__)
+    return None
 
 
 def _user_line(e: BaseException) -> tuple[str, int] | None:

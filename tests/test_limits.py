@@ -120,3 +120,26 @@ def test_no_limit_is_no_limit() -> None:
                                         (float("nan"), False), (True, False), ("0.01", False)])
 def test_one_rule_for_the_tick(dt: Any, ok: bool) -> None:
     assert (dt_problem(dt) is None) == ok
+
+
+def test_an_alarm_inside_a_ctypes_call_is_the_stage_timeout() -> None:
+    """ctypes turns an exception raised while it converts an argument into its own
+    ArgumentError, with no chain (as in the solver's bindings): still a timeout."""
+    import ctypes
+    import time as _time
+
+    from frob_spec.limits import StageTimeout, time_limit
+
+    class Slow:
+        def from_param(self, v: object) -> int:
+            _time.sleep(5)
+            return 1
+
+    f = ctypes.pythonapi.Py_IncRef
+    old = f.argtypes
+    try:
+        f.argtypes = [Slow()]
+        with pytest.raises(StageTimeout), time_limit(0.2, stage="lowering"):
+            f(1)
+    finally:
+        f.argtypes = old
