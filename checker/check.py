@@ -330,10 +330,14 @@ class _Checker:
             except InstantaneousLoopError as e:
                 path = self.dir / "no_timelock.cex.jsonl"
                 tick = len(steps)  # the tick that never ends
+                # the readings the run asked for, on every tick up to it, so that a replay
+                # feeds the same
+                held = {name: value for name in sorted(inputs.asked)}
                 write_counterexample(path, self.spec, self.opts.dt, steps, e.render(),
                                      {"property": "no timelock", "kind": "timelock",
                                       "tick": tick or None, "what": e.message, "events": {},
-                                      "readings": {}})
+                                      "readings": {str(k): dict(held)
+                                                   for k in range(tick + 1)} if held else {}})
                 return self.result("no timelock", "timelock", "VIOLATED",
                                    f"time cannot advance: {e.message} ({e.loc}), with every "
                                    f"sensor reading {value:g}", t0, err.loc or self.spec.loc,
@@ -455,8 +459,10 @@ class _AnyInputs(dict):  # type: ignore[type-arg]
     def __init__(self, value: float = 0.0) -> None:
         super().__init__()
         self.value = value
+        self.asked: set[str] = set()  # the sensors read (events are looked up with get)
 
     def __missing__(self, key: str) -> float:
+        self.asked.add(key)
         return self.value
 
     def get(self, key: str, default: Any = None) -> Any:

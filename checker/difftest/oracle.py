@@ -458,8 +458,14 @@ def _counterexample(spec: Spec, r: Result) -> list[Finding]:
         return [Finding("counterexample", r.property, f"its counterexample does not read: {e}")]
     ev = Evaluator(spec.task, dt=DT, monitors=spec.monitors())
     inputs = [rec.get("inputs", {}) for rec in trace.ticks]
-    if not inputs:  # a timelock on the first tick: the checker replays it with sensors at 0
-        inputs = [dict.fromkeys(SENSORS, 0.0)]
+    cex = trace.header.get("counterexample") or {}
+    if r.kind == "timelock":  # the tick that never ends is not in the trace: its readings are
+        k = cex.get("tick") or 0
+        held = (cex.get("readings") or {}).get(str(k))
+        # every sensor held at the one value the checker's replay gave them all
+        v = next(iter(held.values()), 0.0) if held else 0.0
+        base = {**dict.fromkeys(SENSORS, v), **(held or {})}
+        inputs = [*({**base, **x} for x in inputs[:k]), base]
     steps: list[Step] = []
     try:
         for inp in inputs:
