@@ -6,7 +6,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV).stamp
 
-.PHONY: venv check-examples test test-quick lint verify-proofs bench
+.PHONY: venv check-examples test test-quick lint verify-proofs bench soak
 
 venv: $(STAMP)
 
@@ -32,6 +32,10 @@ lint: venv
 
 verify-proofs: venv
 	$(BIN)/frob-check verify-proofs proofs/
+
+# the differential soak: 20,000 drawn specs on 2 local workers, resumable (out/soak/state.json)
+soak: venv
+	$(BIN)/python bench/soak_differential.py --specs 20000 --jobs 2 --out out/soak
 
 bench: venv
 	@$(BIN)/python -c "import py_trees" 2>/dev/null || $(BIN)/python -m pip install --disable-pip-version-check -q -e '.[bench]'

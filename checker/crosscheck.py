@@ -252,15 +252,16 @@ def _cuttable(a: Active) -> bool:
     return a.stop is not None and (a.end is None or not a.stop.eq(a.end))
 
 
-def _window_alarm(s: Stay, cands: list[tuple[int, Active]], dt: float) -> Alarm | None:
+def _window_alarm(s: Stay, cands: list[tuple[int, Active]], dt: float,
+                  slack: int = SLACK) -> Alarm | None:
     """The stay against its phase's windows: fine if some candidate phase allows it."""
     fails: list[tuple[Phase, str, int]] = []  # (phase, "long" / "short", the bound in ticks)
     for _, a in cands:
         p = a.item
         assert isinstance(p, Phase)
-        if p.hi is not None and s.ticks > p.hi + SLACK:
+        if p.hi is not None and s.ticks > p.hi + slack:
             fails.append((p, "long", p.hi))
-        elif not s.open and not _cuttable(a) and p.ends and s.ticks < p.lo - SLACK:
+        elif not s.open and not _cuttable(a) and p.ends and s.ticks < p.lo - slack:
             fails.append((p, "short", p.lo))
         else:
             return None
@@ -272,7 +273,7 @@ def _window_alarm(s: Stay, cands: list[tuple[int, Active]], dt: float) -> Alarm 
     details = {"task": s.task, "line": s.line, "first": s.first, "last": s.last,
                "seconds": round(s.ticks * dt, 6), "bound": bound, "by_seconds": round(by, 6)}
     # the first tick the window no longer allows: one past the bound (and its slack)
-    tick = s.first + (limit + SLACK + 1 if how == "long" else s.ticks)
+    tick = s.first + (limit + slack + 1 if how == "long" else s.ticks)
     if p.contract is not None:
         details["contract"] = p.contract
         pct = f" ({100 * by / max(dt, limit * dt):.0f} %)"
@@ -286,25 +287,26 @@ def _window_alarm(s: Stay, cands: list[tuple[int, Active]], dt: float) -> Alarm 
                  "lowering is wrong — please report this trace", details)
 
 
-def _covers(a: Active, s: Stay) -> z3.BoolRef:
+def _covers(a: Active, s: Stay, slack: int = SLACK) -> z3.BoolRef:
     """The encoding's occurrence ``a`` is active exactly on the stay's ticks (± slack)."""
-    terms = [a.start >= s.first - SLACK, a.start <= s.first + SLACK]
+    terms = [a.start >= s.first - slack, a.start <= s.first + slack]
     if s.open:
         if a.stop is not None:
-            terms.append(a.stop >= s.last + 1 - SLACK)
+            terms.append(a.stop >= s.last + 1 - slack)
     elif a.stop is None:
         return z3.BoolVal(False)  # it never stops in the automaton, but it did stop
     else:
-        terms += [a.stop >= s.last + 1 - SLACK, a.stop <= s.last + 1 + SLACK]
+        terms += [a.stop >= s.last + 1 - slack, a.stop <= s.last + 1 + slack]
     return z3.And(*terms)
 
 
 def _member(encs: list[Encoding], by_line: dict[tuple[str, int], list[tuple[int, Active]]],
-            pinned: list[Stay], until: float) -> str:
+            pinned: list[Stay], until: float, slack: int = SLACK) -> str:
     """``sat`` if some alternative has a run through every pinned stay, ``unsat`` if none,
     ``unknown`` if the solver could not tell by ``until`` (a ``perf_counter`` time)."""
     lines = {s.where for s in pinned}
     answer = "unsat"
+    ctx: z3.Context | None = None  # one per question (making a context costs more than a query)
     for i, e in enumerate(encs):
         mine = {key: [a for j, a in by_line.get(key, []) if j == i] for key in lines}
         if any(not v for v in mine.values()):
@@ -312,10 +314,10 @@ def _member(encs: list[Encoding], by_line: dict[tuple[str, int], list[tuple[int,
         left = until - time.perf_counter()
         if left <= 0:
             return "unknown"
-        ctx = z3.Context()
+        ctx = ctx or z3.Context()
         solver = z3.Solver(ctx=ctx)
         solver.set("timeout", max(1, int(left * 1000)))
-        f = z3.And(e.formula(), *[z3.Or(*[_covers(a, s) for a in mine[s.where]])
+        f = z3.And(e.formula(), *[z3.Or(*[_covers(a, s, slack) for a in mine[s.where]])
                                   for s in pinned])
         solver.add(f.translate(ctx))
         r = solver.check()
@@ -327,7 +329,7 @@ def _member(encs: list[Encoding], by_line: dict[tuple[str, int], list[tuple[int,
 
 
 def _property_alarms(spec: Spec, ticks: Sequence[dict[str, Any]], dt: float,
-                     proven: list[Result]) -> list[tuple[Result, int, str]]:
+                     proven: list[Result], slack: int = SLACK) -> list[tuple[Result, int, str]]:
     """(result, tick, what) for each PROVEN property the run visibly breaks."""
     deadlines = {p.name: p for p in spec.properties if isinstance(p, Deadline)}
     out = []
@@ -342,7 +344,7 @@ def _property_alarms(spec: Spec, ticks: Sequence[dict[str, Any]], dt: float,
         elif r.kind == "deadline" and r.property in deadlines:
             n = math.floor(deadlines[r.property].seconds / dt + 1e-9)
             for rec in ticks:
-                if rec["tick"] >= n + SLACK and rec["status"] == "running":
+                if rec["tick"] >= n + slack and rec["status"] == "running":
                     hit = rec["tick"], f"still running at {rec['tick'] * dt:g} s"
                     break
         elif r.kind in ("always", "never"):
@@ -356,8 +358,12 @@ def _property_alarms(spec: Spec, ticks: Sequence[dict[str, Any]], dt: float,
 
 
 def crosscheck(spec: Spec, trace: Trace, results: Sequence[Result], *,
-               timeout: float = 10.0) -> CrossCheck:
+               timeout: float = 10.0, slack: int = SLACK) -> CrossCheck:
     """Cross-check ``trace`` (a run of ``spec``) against ``results`` (its check).
+
+    ``slack``: ticks allowed at each phase boundary (:data:`SLACK` for a physics run;
+    ``0`` for a run of the reference evaluator on scripted inputs, which the encoding
+    claims exactly).
 
     Raises :class:`~frob_spec.errors.FrobError` if the trace is of another spec.
     """
@@ -390,8 +396,8 @@ def crosscheck(spec: Spec, trace: Trace, results: Sequence[Result], *,
         if broken is not None:
             out.notes.append(f"the run is compared with the automaton up to tick {broken}, "
                              "where the world broke an assumption")
-        _conformance(out, encs, seen, dt, timeout)
-    for r, tick, what in _property_alarms(spec, ticks, dt, proven):
+        _conformance(out, encs, seen, dt, timeout, slack)
+    for r, tick, what in _property_alarms(spec, ticks, dt, proven, slack):
         out.alarms.append(Alarm("soundness", tick, r.property,
                                 f"BUG: {r.property!r} was PROVEN but this run breaks it at "
                                 f"{tick * dt:g} s (tick {tick}): {what}, within the "
@@ -449,7 +455,7 @@ def _recheck(text: str, timeout: float) -> tuple[bool, str]:
 
 
 def _conformance(out: CrossCheck, encs: list[Encoding], seen: list[Stay], dt: float,
-                 timeout: float) -> None:
+                 timeout: float, slack: int = SLACK) -> None:
     by_line = _phases_by_line(encs)
     # a trace that says when each task started splits back-to-back runs itself; an older
     # one cannot, so a task that may follow itself at once is not pinned or bounded there
@@ -467,10 +473,10 @@ def _conformance(out: CrossCheck, encs: list[Encoding], seen: list[Stay], dt: fl
             continue
         windows += 1
         his = [a.item.hi for _, a in cands if isinstance(a.item, Phase)]
-        if s.where in again and all(hi is not None and s.ticks > hi + SLACK for hi in his):
+        if s.where in again and all(hi is not None and s.ticks > hi + slack for hi in his):
             merged += 1  # several runs back to back: their ends are not in the trace
             continue
-        alarm = _window_alarm(s, cands, dt)
+        alarm = _window_alarm(s, cands, dt, slack)
         if alarm is not None:
             out.alarms.append(alarm)
     out.checked.append(f"{windows - merged} phase stay(s) against their windows")
@@ -487,7 +493,7 @@ def _conformance(out: CrossCheck, encs: list[Encoding], seen: list[Stay], dt: fl
     if not pinned:
         return
     until = time.perf_counter() + timeout  # one budget for the whole search, not per query
-    if _member(encs, by_line, pinned, until) == "sat":
+    if _member(encs, by_line, pinned, until, slack) == "sat":
         out.checked.append(f"the run ({len(pinned)} pinned stay(s)) is a run of the automaton")
         return
     # the first stay from which no alternative has the run: a shortest failing prefix
@@ -497,13 +503,14 @@ def _conformance(out: CrossCheck, encs: list[Encoding], seen: list[Stay], dt: fl
     while lo < hi:
         mid = (lo + hi) // 2
         upto = [s for s in pinned if s.first <= firsts[mid]]
-        verdicts[mid] = _member(encs, by_line, upto, until)
+        verdicts[mid] = _member(encs, by_line, upto, until, slack)
         if verdicts[mid] == "sat":
             lo = mid + 1
         else:
             hi = mid
     if "unknown" in verdicts.values() or _member(
-            encs, by_line, [s for s in pinned if s.first <= firsts[lo]], until) == "unknown":
+            encs, by_line, [s for s in pinned if s.first <= firsts[lo]], until,
+            slack) == "unknown":
         out.notes.append("the solver could not decide whether the run is a run of the "
                          "automaton (timeout)")
         return
@@ -511,7 +518,7 @@ def _conformance(out: CrossCheck, encs: list[Encoding], seen: list[Stay], dt: fl
     before = [s for s in pinned if s.first < firsts[lo]]
     starts = [dataclasses.replace(s, open=True, last=s.first) for s in at]
     # where the run leaves: at the stay's start if even that cannot be, else at its end
-    tick = firsts[lo] if _member(encs, by_line, before + starts, until) != "sat" else \
+    tick = firsts[lo] if _member(encs, by_line, before + starts, until, slack) != "sat" else \
         min(s.last + 1 for s in at)
     what = ", ".join(f"{s.task} (line {s.line}, ticks {s.first}-{s.last})" for s in at)
     out.alarms.append(Alarm("soundness", tick, None,

@@ -3,6 +3,8 @@
     python -m checker.difftest show SEED           # the spec module of a soak seed
     python -m checker.difftest judge SEED          # judge it as the soak does
     python -m checker.difftest replay FINDING.json # judge a finding's spec on its environments
+    python -m checker.difftest hunt N [SIG ...]    # hypothesis: N examples, shrink the first
+                                                   # wrong verdict whose kind is not a SIG
 """
 
 from __future__ import annotations
@@ -40,6 +42,15 @@ def _print(j: Judgement) -> int:
 
 
 def main(argv: list[str]) -> int:
+    if len(argv) >= 2 and argv[0] == "hunt":
+        from checker.difftest.strategies import hunt  # hypothesis: a development dependency
+
+        known = set(argv[2:])
+        found = hunt(int(argv[1]), wanted=lambda f: f.soundness and f.signature() not in known)
+        if found is None:
+            print("nothing found")
+            return 0
+        return _print(found)
     if len(argv) != 2 or argv[0] not in ("show", "judge", "replay"):
         print(__doc__, file=sys.stderr)
         return 3

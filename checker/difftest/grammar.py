@@ -512,22 +512,28 @@ class _Draw:
             body, _ = sub()
             on_int = sub()[0] if _flag(ch, 40) else None
             on_res = sub()[0] if _flag(ch, 25) else None
-            left: Term = ("named", name, body, on_int, on_res, _pick(ch, (1, 0)))
-            signals = [("signal", "interrupt", name), ("signal", "resume", name)]
-            if _flag(ch, 30):
-                signals.append(("signal", "terminate", name))
+            target: Term = ("named", name, body, on_int, on_res, _pick(ch, (1, 0)))
+            # a supervisor: interrupt, resume and terminate in any order, some repeated
+            signals = [("signal", _pick(ch, ("interrupt", "resume", "terminate")), name)
+                       for _ in range(ch.int(1, 3))]
+            if _flag(ch, 50):
+                signals = [("signal", "interrupt", name), ("signal", "resume", name)]
         elif what == "spawn":
             name = _pick(ch, SPAWNED)
             body, _ = sub()
-            left = ("gen_seq", (("spawn", name, body), sub()[0]))
+            target = ("gen_seq", (("spawn", name, body), sub()[0]))
             signals = [("signal", "terminate", name)]
         else:
             topic = _pick(ch, TOPICS)
             waiter = _pick(ch, (("recv", topic), ("wait", ("msg", topic))))
-            left = ("gen_seq", (waiter, sub()[0])) if _flag(ch, 50) else waiter
+            target = ("gen_seq", (waiter, sub()[0])) if _flag(ch, 50) else waiter
             signals = [("send", topic, ch.int(0, 3))]
             if _flag(ch, 30):
                 signals.append(("send", topic, ch.int(0, 3)))
+        # the target may start late, so the other side's signal or message can come first
+        # (a terminate before the spawn, a message already waiting for the receive)
+        left = ("gen_seq", (("drive", ("none",), self.ticks(), "lift_t"), target)) \
+            if _flag(ch, 35) else target
         for s in signals:
             if _flag(ch, 70):
                 steps.append(("drive", ("none",), self.ticks(), "lift_t"))

@@ -141,9 +141,14 @@ def run_env(spec: Spec, env: Env, ticks: int = BOUND) -> Run:
     """Run ``spec`` in the evaluator on ``env`` for ``ticks`` ticks (or until it ends)."""
     ev = Evaluator(spec.task, dt=DT, robot=spec.robot, monitors=spec.monitors())
     run = Run(env, [])
+    # messages come from outside only on a robot with Messages (as the checker has it)
+    outside = spec.robot is not None and spec.robot.has("Messages")
     for k in range(ticks):
+        inputs = env.inputs(k)
+        if not outside:
+            inputs.pop("messages", None)
         try:
-            s = ev.step(env.inputs(k))
+            s = ev.step(inputs)
         except InstantaneousLoopError as e:
             run.timelock = e.render()
             return run
@@ -380,7 +385,10 @@ def _judge_run(spec: Spec, by: dict[str, Result], run: Run, i: int,
     try:
         from checker.crosscheck import crosscheck
 
-        x = crosscheck(spec, _trace(spec, run.steps), list(by.values()), timeout=xtimeout)
+        # an evaluator run on scripted inputs has no sampling slack: the encoding claims it
+        # to the tick
+        x = crosscheck(spec, _trace(spec, run.steps), list(by.values()), timeout=xtimeout,
+                       slack=0)
     except FrobError as e:
         return [*out, Finding("crash", None, f"the cross-check refused the run: {e.render()}",
                               i)]
