@@ -21,6 +21,7 @@ import traceback
 from dataclasses import dataclass
 from pathlib import Path
 
+from frob_spec.binding import bound_specs
 from frob_spec.errors import FrobError, SpecError
 from frob_spec.properties import Spec
 from frob_spec.source import SourceLoc
@@ -118,8 +119,7 @@ def load_path(path: Path) -> SpecModule:
         if added:
             sys.path.remove(folder)
     shown = display_name(path)
-    specs = [dataclasses.replace(v, module=shown) for v in vars(module).values()
-             if isinstance(v, Spec)]
+    specs = [dataclasses.replace(v, module=shown) for v in bound_specs(vars(module), path)]
     specs.sort(key=lambda s: s.loc.line)
     seen: dict[str, Spec] = {}
     for s in specs:

@@ -53,6 +53,7 @@ __all__ = [
     "commanding",
     "Spec",
     "spec",
+    "spec_field_problem",
 ]
 
 
@@ -360,6 +361,41 @@ class Spec:
         return out
 
 
+# what each field of a Spec must be, and how a person reads that
+_FIELDS: tuple[tuple[str, Any, str], ...] = (
+    ("name", lambda v: isinstance(v, str) and bool(v), "a non-empty str"),
+    ("task", lambda v: isinstance(v, Task), "a task"),
+    ("loc", lambda v: isinstance(v, SourceLoc), "a SourceLoc"),
+    ("module", lambda v: isinstance(v, str), "a str"),
+    ("robot", lambda v: v is None or isinstance(v, Robot), "a Robot or None"),
+    ("properties", lambda v: isinstance(v, tuple) and all(isinstance(p, Property) for p in v),
+     "a tuple of properties (deadline(...), always(...), never_(...))"),
+    ("assumptions",
+     lambda v: isinstance(v, tuple) and all(isinstance(a, Assumption) for a in v),
+     "a tuple of assumptions (at_most(...), not_before(...), ...)"),
+    ("params", lambda v: isinstance(v, Mapping) and all(isinstance(k, str) for k in v),
+     "a mapping with str keys"),
+    ("description", lambda v: isinstance(v, str), "a str"),
+)
+
+
+def spec_field_problem(s: Spec) -> str | None:
+    """What is wrong with the types of ``s``'s fields (``None``: nothing). A ``Spec`` made
+    by :func:`spec` is right; one built directly may hold anything, and the tools read
+    its fields without asking again.
+
+    >>> spec_field_problem(Spec("x", "not a task", SourceLoc("f.py", 1), "m"))  # doctest: +ELLIPSIS
+    "task is 'not a task' (a str), but must be a task"
+    """
+    for name, ok, want in _FIELDS:
+        v = getattr(s, name)
+        if not ok(v):
+            shown = repr(v)
+            shown = shown if len(shown) <= 60 else shown[:57] + "..."
+            return f"{name} is {shown} (a {type(v).__name__}), but must be {want}"
+    return None
+
+
 def spec(task: Any, *, name: str | None = None, robot: Robot | None = None,
          properties: Iterable[Property] = (), assumptions: Iterable[Assumption] = (),
          params: Mapping[str, Any] | None = None, description: str = "") -> Spec:
@@ -386,7 +422,15 @@ def spec(task: Any, *, name: str | None = None, robot: Robot | None = None,
     check_assumptions(assm)
     if robot is not None and not isinstance(robot, Robot):
         raise SpecTypeError(f"robot= takes a Robot, got {type(robot).__name__}", loc)
+    if params is not None and not isinstance(params, Mapping):
+        raise SpecTypeError(f"params= takes a dict, got {type(params).__name__}", loc)
     frame = sys._getframe(1)
     module = str(frame.f_globals.get("__name__", "<spec>"))
-    return Spec(name or t.name, t, loc, module, robot, props, assm, dict(params or {}),
-                description)
+    made = Spec(t.name if name is None or name == "" else name, t, loc, module, robot, props,
+                assm, dict(params or {}), description)
+    problem = spec_field_problem(made)
+    if problem is not None:
+        raise SpecTypeError(f"spec(...): {problem}", loc,
+                            "write spec(task, name=\"...\", description=\"...\", "
+                            "params={...})")
+    return made
