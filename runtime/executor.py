@@ -330,6 +330,8 @@ class _Loop:
             snap = plant.snapshot() if record is not None or self.live is not None else None
             inputs = plant.inputs()
             if scenario is not None:
+                if k == 0:  # an override of the wrong kind is the scenario's fault, not the spec's
+                    scenario.check_readings(inputs)
                 inputs.update(scenario.inputs_at(k, t))
             step = ev.step(inputs)
             self.last = step

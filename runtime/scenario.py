@@ -313,6 +313,24 @@ class Scenario:
             ticks.extend([lo] if hi is None else [lo, hi])
         return max(ticks, default=0)
 
+    def check_readings(self, readings: Mapping[str, Any]) -> None:
+        """Refuse an override whose value is not of the kind of the plant's reading it
+        replaces (a word where the plant gives a number): the spec would fail on it, and be
+        blamed, at the first line that reads the sensor. ``readings`` are the plant's of one
+        tick; a sensor it reads as ``None`` (nothing seen) is not judged.
+
+        Raises
+        ------
+        ScenarioError
+            Naming the entry, the value and the kind the sensor reads.
+        """
+        for o in self.overrides:
+            want, got = _kind(readings.get(o.sensor)), _kind(o.value)
+            if want is not None and got != want:
+                raise self._error(f"overrides[{o.index}]", f"{o.sensor} reads {want}, but the "
+                                  f"override holds it at {o.value!r} ({got})",
+                                  f"give {o.sensor} a value of the kind the plant reads")
+
     def check_world(self, world: _NamedWorld) -> None:
         """Refuse actions naming a door or object the world does not have.
 
@@ -451,6 +469,21 @@ def _time(x: Any, path: str, entry: str, what: str) -> float:
     if isinstance(x, bool) or not isinstance(x, int | float) or not math.isfinite(x) or x < 0:
         raise _fail(path, entry, f"{what} must be a finite number of seconds >= 0, not {x!r}")
     return float(x)
+
+
+def _kind(x: Any) -> str | None:
+    """The kind of a sensor value, as an override must match it (``None``: no value)."""
+    if x is None:
+        return None
+    if isinstance(x, bool):
+        return "a boolean"
+    if isinstance(x, int | float):
+        return "a number"
+    if isinstance(x, str):
+        return "a string"
+    if isinstance(x, tuple | list):
+        return "a list"
+    return f"a {type(x).__name__}"
 
 
 def _value(x: Any, path: str, entry: str) -> Any:

@@ -129,3 +129,20 @@ def test_a_trace_that_cannot_be_written_exits_3_naming_it(tmp_path: Path,
     err = capsys.readouterr().err
     assert code == 3
     assert "cannot use" in err and str(blocker) in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize(("value", "said"), [
+    ('"near"', "front reads a number, but the override holds it at 'near' (a string)"),
+    ("true", "front reads a number, but the override holds it at True (a boolean)"),
+])
+def test_a_wrongly_typed_override_is_blamed_on_the_scenario(
+        value: str, said: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(f'version = 1\n\n[[overrides]]\nsensor = "front"\nvalue = {value}\n'
+                        'from = 0.0\nuntil = 1.0\n')
+    code = main(["run", f"{PATROL}:approach", "--world", WORLD, "--scenario", str(scenario),
+                 "--duration", "2", "--no-crosscheck"])
+    err = capsys.readouterr().err
+    assert code == 3
+    assert f"error: {scenario}:3: overrides[0]: {said}" in err
+    assert "colbert_patrol.py" not in err and "Traceback" not in err
