@@ -15,12 +15,12 @@ import os
 import sys
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
-from dataclasses import dataclass
 from pathlib import Path
 
 from checker.cache import Cache
 from checker.check import CheckOptions, check, checked_properties
-from checker.result import Result, SpecCheck, failed, results_of
+from checker.expected import Expected, Mismatch
+from checker.result import Result, SpecCheck, failed
 from frob_spec.errors import FrobError
 from frob_spec.loader import LoadFailure, SpecModule, find_spec, load_path
 from frob_spec.properties import Spec
@@ -130,31 +130,7 @@ def _crashed(m: SpecModule, s: Spec, e: BaseException) -> SpecCheck:
         for name, kind, _ in checked_properties(s)])
 
 
-@dataclass(frozen=True)
-class Mismatch:
-    module: str
-    task: str
-    property: str
-    expected: str | None
-    got: str | None
-
-
 def compare_expected(modules: list[SpecModule], checks: list[SpecCheck]) -> list[Mismatch]:
-    """Where the verdicts differ from the modules' recorded ``EXPECTED`` ones.
-
-    Modules without ``EXPECTED`` are not compared; in a module with it, every
-    result must be recorded and every record must have a result. A spec with an error
-    has no verdicts to compare (its error is reported on its own).
-    """
-    out = []
-    failing = {(c.spec, c.task) for c in checks if c.error is not None}
-    for m in modules:
-        if not m.expected:
-            continue
-        got = {(r.task, r.property): r.verdict for r in results_of(checks) if r.spec == m.name}
-        for key in sorted(set(got) | set(m.expected)):
-            if (m.name, key[0]) in failing:
-                continue
-            if got.get(key) != m.expected.get(key):
-                out.append(Mismatch(m.name, key[0], key[1], m.expected.get(key), got.get(key)))
-    return out
+    """Where the verdicts differ from the modules' recorded ``EXPECTED`` ones
+    (:meth:`checker.expected.Expected.mismatches`)."""
+    return Expected.of(modules).mismatches(checks)

@@ -35,10 +35,13 @@ def add_parser(sub: Any) -> None:
                     "stay within its phase's window and the run as a whole against the "
                     "automaton, and evaluate every PROVEN property on every tick. Exit 0 if "
                     "nothing is found, 1 for any alarm, 3 for a bad trace or spec.")
-    p.add_argument("traces", nargs="+", metavar="TRACE", help="trace files (JSON Lines)")
+    p.add_argument("traces", nargs="+", metavar="TRACE",
+                   help="trace files (JSON Lines; - for standard input)")
     p.add_argument("--spec", metavar="FILE",
-                   help="the spec file, if not where the trace's header says")
-    p.add_argument("--json", metavar="FILE", help="also write the findings as JSON to FILE")
+                   help="the spec file, if not where the trace's header says (a file the "
+                        "header names is imported only inside the working folder)")
+    p.add_argument("--json", metavar="FILE",
+                   help="also write the findings as JSON to FILE (- for standard output)")
     p.add_argument("--out", metavar="DIR", default="out/check",
                    help="where the check's certificates go (default: out/check)")
     p.add_argument("--timeout", metavar="S", type=float, default=30.0,
@@ -51,16 +54,14 @@ def spec_of_trace(trace: Trace, path: str, spec_file: str | None = None
                   ) -> tuple[Any, Spec]:
     """The spec module and spec a trace's header names (``spec_file`` overrides the file)."""
     from frob_spec.errors import SpecError
-    from frob_spec.loader import find_spec, load_path
+    from frob_spec.import_policy import load_named_spec
+    from frob_spec.loader import find_spec
     from frob_spec.recording import spec_hash
 
     head = trace.header
     file = spec_file or str(head["spec"]["file"])
     task = str(head["spec"]["task"])
-    if not Path(file).is_file():
-        raise FrobError(f"{path}: the spec file {file} the trace was recorded from is not there",
-                        hint="give it with --spec FILE")
-    module = load_path(Path(file))
+    module = load_named_spec(file, path, given=spec_file)  # not code a data file chose
     try:
         spec = find_spec(module, task)
     except SpecError as e:
@@ -107,7 +108,15 @@ def print_crosscheck(x: CrossCheck, name: str, dt: float) -> None:
 
 
 def command(args: argparse.Namespace) -> int:
+    from frob_spec.stdio import people_to_stderr, stdout_option
+
+    with people_to_stderr(stdout_option({"--json": args.json}) is not None):
+        return _command(args)
+
+
+def _command(args: argparse.Namespace) -> int:
     from checker.cli import cache_of
+    from checker.exits import Exit
     from frob_spec.trace import read_trace
 
     if not args.timeout > 0:
@@ -123,12 +132,12 @@ def command(args: argparse.Namespace) -> int:
         alarms += len(x.alarms)
         found.append({"trace": path, **x.to_json()})
     if args.json:
-        from frob_spec.atomic import write_atomically
+        from frob_spec.stdio import write_output
 
-        write_atomically(Path(args.json), json.dumps(
+        write_output(args.json, json.dumps(
             {"format": "frob-crosscheck", "version": 1, "traces": found}, indent=2,
             sort_keys=True) + "\n")
-    return 1 if alarms else 0
+    return Exit.FAILED if alarms else Exit.OK
 
 
 def main(argv: Sequence[str]) -> int:  # pragma: no cover - python -m entry

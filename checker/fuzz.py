@@ -115,15 +115,25 @@ def add_parser(sub: Any) -> None:
     fp.add_argument("--world", metavar="W",
                     help="the world of specs without their own worlds/<module>.toml "
                          "(default: worlds/open_floor.toml)")
-    fp.add_argument("--json", metavar="FILE", help="also write the whole report as JSON")
+    fp.add_argument("--json", metavar="FILE",
+                    help="also write the whole report as JSON (- for standard output)")
     add_cache_arguments(fp)
     fp.set_defaults(run=run)
 
 
 def run(args: argparse.Namespace) -> int:
     """The ``fuzz`` command; returns the exit code."""
+    from frob_spec.stdio import people_to_stderr, refuse_folder, stdout_option
+
+    refuse_folder("--out", args.out)
+    with people_to_stderr(stdout_option({"--json": args.json}) is not None):
+        return _run(args)
+
+
+def _run(args: argparse.Namespace) -> int:
     from checker.cli import cache_of
     from frob_spec.atomic import write_atomically
+    from frob_spec.stdio import write_output
 
     world = None
     if args.world is not None:
@@ -140,7 +150,7 @@ def run(args: argparse.Namespace) -> int:
     report = json.dumps(report_json(campaigns, backend=backend), indent=2, sort_keys=True) + "\n"
     write_atomically(Path(args.out) / "summary.json", report)
     if args.json:
-        write_atomically(Path(args.json), report)
+        write_output(args.json, report)
     return exit_code(campaigns)
 
 

@@ -16,6 +16,12 @@ ERROR      ``<error type="SpecError" message=MESSAGE>``, the body giving the
 A spec's warnings are written, one a line with their spec and line, in its suite's
 ``<system-err>``.
 
+Judged against the modules' recorded verdicts (``check --expected``, with
+:class:`checker.expected.Expected`), a case passes when its verdict is the one
+``EXPECTED`` records (a deliberately wrong example's VIOLATED too; ``<system-out>``
+says it was expected) and fails, ``<failure type="NOT_EXPECTED">``, when it is another
+one; the failures and skips counted are those of the judgement.
+
 The format is the common one of Ant and Jenkins, with the ``file`` and ``line``
 attributes on test cases that pytest and GitLab write; the bundled
 ``schemas/junit.xsd`` describes it. XML 1.0 cannot carry most control characters,
@@ -28,11 +34,12 @@ import math
 import os
 import re
 import xml.etree.ElementTree as ET
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path, PurePosixPath
 
+from checker.expected import Expected, Judgement
 from checker.result import Result, SpecCheck, results_of
-from frob_spec.atomic import write_atomically
+from frob_spec.stdio import write_output
 
 __all__ = ["xml_text", "junit_xml", "write_junit"]
 
@@ -82,7 +89,7 @@ def _set(el: ET.Element, **attrs: str) -> None:
         el.set(k, xml_text(v))
 
 
-def _case(suite: ET.Element, r: Result, root: Path) -> None:
+def _case(suite: ET.Element, r: Result, root: Path, j: Judgement) -> None:
     case = ET.SubElement(suite, "testcase")
     _set(case, classname=f"{r.spec}.{r.task}", name=r.property, time=_time(r.seconds))
     f, line = r.source.get("file"), r.source.get("line")
@@ -90,37 +97,46 @@ def _case(suite: ET.Element, r: Result, root: Path) -> None:
         _set(case, file=_rel(f, root))
     if isinstance(line, int) and line >= 1:
         _set(case, line=str(line))
-    if r.verdict == "VIOLATED":
+    if j.outcome == "failed":
         el = ET.SubElement(case, "failure")
-        _set(el, message=r.reason, type="VIOLATED")
-        el.text = xml_text(_failure_body(r))
-    elif r.verdict == "ERROR":
+        _set(el, message=j.why if j.by_record else r.reason,
+             type="NOT_EXPECTED" if j.by_record else r.verdict)
+        el.text = xml_text(_failure_body(r) if not j.by_record else
+                           "\n".join([j.why, _failure_body(r)]))
+    elif j.outcome == "error":
         el = ET.SubElement(case, "error")
         _set(el, message=r.reason, type="SpecError")
         el.text = xml_text("\n".join([r.reason] + ([f"hint: {r.details['hint']}"]
                                                     if r.details.get("hint") else [])))
-    elif r.verdict == "UNKNOWN":
+    elif j.outcome == "unknown":
         _set(ET.SubElement(case, "skipped"), message=r.reason)
     out = [f"verdict: {r.verdict}", f"engine: {r.engine}"]
+    if j.by_record:
+        out.append(f"expected: {j.recorded}" + (" (as EXPECTED)" if j.as_recorded else ""))
     if r.certificate:
         out.append(f"certificate: {r.certificate}")
     ET.SubElement(case, "system-out").text = xml_text("\n".join(out))
 
 
-def _counts(el: ET.Element, results: Sequence[Result]) -> None:
+def _counts(el: ET.Element, results: Sequence[Result], judge: _Judge) -> None:
     total = sum(r.seconds for r in results if math.isfinite(r.seconds) and r.seconds >= 0)
-    _set(el, tests=str(len(results)),
-         failures=str(sum(r.verdict == "VIOLATED" for r in results)),
-         errors=str(sum(r.verdict == "ERROR" for r in results)),
-         skipped=str(sum(r.verdict == "UNKNOWN" for r in results)), time=_time(total))
+    outcomes = [judge(r).outcome for r in results]
+    _set(el, tests=str(len(results)), failures=str(outcomes.count("failed")),
+         errors=str(outcomes.count("error")), skipped=str(outcomes.count("unknown")),
+         time=_time(total))
 
 
-def junit_xml(checks: Sequence[SpecCheck], root: Path | None = None) -> str:
+_Judge = Callable[[Result], Judgement]
+
+
+def junit_xml(checks: Sequence[SpecCheck], root: Path | None = None,
+              expected: Expected | None = None) -> str:
     """The JUnit XML document of the specs' ``checks`` (ASCII text, non-ASCII as character
     references, so the file reads the same under any locale).
 
     ``root`` is the folder ``file`` attributes are relative to (default: the working
-    folder).
+    folder); ``expected`` the recorded verdicts to judge by (default none: by the verdicts
+    alone).
 
     >>> from checker.result import Result, SpecCheck
     >>> r = Result("m", "t", "no deadlock", "deadlock", "UNKNOWN", "timeout", 0.5,
@@ -130,9 +146,10 @@ def junit_xml(checks: Sequence[SpecCheck], root: Path | None = None) -> str:
     <testcase classname="m.t" name="no deadlock" time="0.500" file="m.py" line="3">
     """
     base = Path(os.path.normpath(root.absolute() if root is not None else Path.cwd()))
+    judge = (expected or Expected()).judge
     top = ET.Element("testsuites")
     _set(top, name="frob-check")
-    _counts(top, results_of(checks))
+    _counts(top, results_of(checks), judge)
     modules: dict[str, list[SpecCheck]] = {}
     for c in checks:  # insertion order: the order the modules were checked in
         modules.setdefault(c.spec, []).append(c)
@@ -140,12 +157,12 @@ def junit_xml(checks: Sequence[SpecCheck], root: Path | None = None) -> str:
         rs = results_of(cs)
         suite = ET.SubElement(top, "testsuite")
         _set(suite, name=name)
-        _counts(suite, rs)
+        _counts(suite, rs, judge)
         f = cs[0].source.get("file")
         if isinstance(f, str) and f and not f.startswith("<"):
             _set(suite, file=_rel(f, base))
         for r in rs:
-            _case(suite, r, base)
+            _case(suite, r, base, judge(r))
         said = [f"warning: {c.task}: {w.message} ({_rel(w.source['file'], base)}:"
                 f"{w.source['line']})" for c in cs for w in c.warnings]
         if said:
@@ -155,6 +172,7 @@ def junit_xml(checks: Sequence[SpecCheck], root: Path | None = None) -> str:
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + body + "\n"
 
 
-def write_junit(path: Path, checks: Sequence[SpecCheck], root: Path | None = None) -> None:
-    """Write :func:`junit_xml` to ``path`` atomically."""
-    write_atomically(path, junit_xml(checks, root))
+def write_junit(path: str | os.PathLike[str], checks: Sequence[SpecCheck],
+                root: Path | None = None, expected: Expected | None = None) -> None:
+    """Write :func:`junit_xml` to ``path`` atomically, or to standard output for ``-``."""
+    write_output(path, junit_xml(checks, root, expected))

@@ -15,9 +15,13 @@ its fingerprint recomputed, and every certificate must be exactly the obligation
 a fresh Z3 and, when the ``cvc5`` package is installed, by cvc5 too. A certificate
 that is not the rebuilt obligation, does not re-check or differs from its recorded
 hash, and a spec whose file is gone or whose fingerprint changed (it is *stale*: prove
-it again) are errors. Exit 0 when all is
-verified, 1 on any error, 3 for a folder that cannot be read as one (a missing or
-malformed manifest, a certificate file that cannot be read or is another spec's).
+it again) are errors. The manifest is data: a spec file it names is imported only inside
+the working folder (:mod:`frob_spec.import_policy`), so run ``verify-proofs`` in the
+project's folder. Exit 0 when all is verified, 1 on any error, 3 for a folder that
+cannot be read as one (a missing or malformed manifest, one naming a spec file outside
+the working folder, a certificate file that cannot be read or is another spec's).
+``prove`` refuses a path that holds no spec (exit 3) rather than write a folder of
+nothing and remove the certificates it held.
 """
 
 from __future__ import annotations
@@ -39,6 +43,7 @@ from typing import Any
 import jsonschema
 
 import frob_spec
+from checker.exits import Exit, worst
 from frob_spec.errors import FrobError
 from frob_spec.source import SourceLoc
 
@@ -92,12 +97,18 @@ def add_parser(sub: Any) -> None:
 
 def _cmd_prove(args: argparse.Namespace) -> int:
     from checker.batch import check_modules
-    from checker.cli import EXIT_ERROR, cache_of, check_options, print_spec_errors
+    from checker.cli import cache_of, check_options, no_specs, print_no_specs, print_spec_errors
     from checker.result import results_of
     from frob_spec.loader import load_paths
+    from frob_spec.stdio import refuse_folder
 
     given = check_options(args, Path("."))  # refuses bad values before anything is loaded
+    refuse_folder("--write", args.write)
     modules = load_paths(args.paths)
+    if print_no_specs(no_specs(args.paths, modules)):  # a typo must not empty proofs/
+        print(f"{args.write}: not written: nothing to prove at the path(s) above",
+              file=sys.stderr)
+        return Exit.ERROR
     with tempfile.TemporaryDirectory(prefix="frob-prove-") as out:
         opts = dataclasses.replace(given, out=Path(out))
         checks = check_modules(modules, opts, args.jobs, progress=sys.stderr.isatty(),
@@ -105,13 +116,13 @@ def _cmd_prove(args: argparse.Namespace) -> int:
         if print_spec_errors(checks):  # proofs of a folder with a wrong spec are not written
             print(f"{args.write}: not written: fix the spec error(s) above first",
                   file=sys.stderr)
-            return EXIT_ERROR
+            return Exit.ERROR
         manifest = write_proofs(Path(args.write), modules, results_of(checks), opts)
     n = sum(len(s["properties"]) for s in manifest["specs"])
     left = sum(len(s["not_proven"]) for s in manifest["specs"])
     print(f"{args.write}: {n} certificate(s) of {len(manifest['specs'])} spec(s)"
           + (f"; {left} not proven (nothing stored for those)" if left else ""))
-    return 0
+    return Exit.OK
 
 
 def _slug(s: str) -> str:
@@ -243,9 +254,12 @@ def verify_proofs(folder: Path, timeout_s: float = 60.0, use_cvc5: bool = True
     from checker.fingerprint import fingerprint
     from checker.trust import Rebuilt, recheck_both
     from frob_spec.errors import SpecError
-    from frob_spec.loader import find_spec, load_path
+    from frob_spec.import_policy import load_named_spec, refuse_outside
+    from frob_spec.loader import find_spec
 
     manifest = load_manifest(folder)
+    for e in manifest["specs"]:  # before anything is imported: none, then, if one is foreign
+        refuse_outside(e["file"], str(folder / MANIFEST), option=None)
     out: list[Verification] = []
     for e in manifest["specs"]:
         stale: list[str] = []
@@ -258,7 +272,7 @@ def verify_proofs(folder: Path, timeout_s: float = 60.0, use_cvc5: bool = True
             stale.append(f"its spec file {e['file']} is gone")
         else:
             try:
-                m = load_path(spec_file)
+                m = load_named_spec(e["file"], str(folder / MANIFEST), option=None)
             except FrobError as err:
                 stale.append(f"its spec file no longer loads: {err.message}")
             else:
@@ -338,4 +352,4 @@ def _cmd_verify(args: argparse.Namespace) -> int:
     for why in wrong:
         print(f"error: {why}\n  hint: the proofs folder is damaged; write it again with "
               "frob-check prove PATH --write FOLDER", file=sys.stderr)
-    return 3 if wrong else 1 if bad else 0
+    return worst(Exit.ERROR if wrong else Exit.OK, Exit.FAILED if bad else Exit.OK)

@@ -12,10 +12,12 @@ Outcomes:
 * PROVEN passes; VIOLATED fails with the reason and the counterexample path;
   UNKNOWN is skipped with the reason, or fails with ``--frob-strict``.
 * A module with ``EXPECTED = {(spec, property): verdict}`` is judged against it
-  instead (the default): an item passes when its verdict is the recorded one, so
-  the deliberately wrong examples pass by being refuted, and fails on any other
-  verdict or when the property is not recorded. ``--frob-no-expected`` ignores
-  ``EXPECTED``.
+  instead (the default, by the rule ``check --expected`` uses,
+  :class:`checker.expected.Expected`): an item passes when its verdict is the
+  recorded one, so the deliberately wrong examples pass by being refuted, and fails
+  on any other verdict or when the property is not recorded. ``--frob-no-expected``
+  ignores ``EXPECTED``. ``--frob-strict`` fails every UNKNOWN, also one that
+  ``EXPECTED`` records: nothing shows such a property holds.
 
 A ``*.py`` file is taken for a spec module when ``--frob`` is given, it imports
 ``frob_spec``, and it is none of: a test file (``python_files``), a
@@ -110,20 +112,18 @@ def judge(result: Result | None, expected: str | None, use_expected: bool,
     >>> judge(r, "VIOLATED", True, False)[0], judge(r, None, False, False)[0]
     ('passed', 'failed')
     """
+    from checker.expected import Expected
+
     if result is None:
         return "failed", "the checker returned no verdict for this property"
-    said = f"{result.verdict}: {result.reason}"
-    if use_expected:
-        if expected is None:
-            return "failed", f"not recorded in the module's EXPECTED; got {said}"
-        if expected == result.verdict:
-            return "passed", f"{said} (as EXPECTED)"
-        return "failed", f"expected {expected} (EXPECTED), got {said}"
-    if result.verdict == "PROVEN":
-        return "passed", said
-    if result.verdict == "UNKNOWN" and not strict:
-        return "skipped", said
-    return "failed", said
+    key = (result.spec, result.task, result.property)
+    records = Expected({key: expected} if expected is not None else {},
+                       frozenset({result.spec}) if use_expected else frozenset())
+    j = records.judge(result)
+    if strict and result.verdict == "UNKNOWN":
+        return "failed", j.why + (" (--frob-strict fails an UNKNOWN, recorded or not)"
+                                  if j.as_recorded else "")
+    return {"passed": "passed", "unknown": "skipped"}.get(j.outcome, "failed"), j.why
 
 
 class SpecFile(pytest.File):

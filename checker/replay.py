@@ -24,12 +24,13 @@ import math
 import sys
 from typing import Any
 
+from checker.exits import Exit
 from frob_spec.errors import FrobError
 
 __all__ = ["add_parser", "run", "EXIT_REPRODUCED", "EXIT_NOT_REPRODUCED"]
 
-EXIT_REPRODUCED = 0
-EXIT_NOT_REPRODUCED = 1
+EXIT_REPRODUCED = Exit.OK
+EXIT_NOT_REPRODUCED = Exit.FAILED
 
 
 def add_parser(sub: Any) -> None:
@@ -40,7 +41,11 @@ def add_parser(sub: Any) -> None:
                     "run it and say whether the same violation happens near the same time. "
                     "Exit 0 REPRODUCED, 1 NOT REPRODUCED (with the first tick the physics "
                     "run left the counterexample's path), 3 bad input.")
-    rp.add_argument("cex", metavar="CEX", help="the counterexample trace (*.cex.jsonl)")
+    rp.add_argument("cex", metavar="CEX",
+                    help="the counterexample trace (*.cex.jsonl; - for standard input)")
+    rp.add_argument("--spec", metavar="FILE",
+                    help="the spec file, if not where the counterexample's header says (a file "
+                         "the header names is imported only inside the working folder)")
     rp.add_argument("--world", metavar="W",
                     help="the world to replay in (default: an open floor around the path)")
     rp.add_argument("--out", metavar="DIR",
@@ -55,14 +60,16 @@ def add_parser(sub: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """The ``replay`` command; returns the exit code."""
+    from frob_spec.stdio import refuse_folder
     from runtime.replay import replay_counterexample
     from runtime.world import load_world
 
     if args.slack is not None and not (math.isfinite(args.slack) and args.slack >= 0):
         raise FrobError(f"--slack must be a finite number of seconds >= 0, got {args.slack:g}")
+    refuse_folder("--out", args.out)
     world = None if args.world is None else load_world(args.world)
     report = replay_counterexample(args.cex, world=world, out=args.out, seed=args.seed,
-                                   slack=args.slack, belongs=_belongs)
+                                   slack=args.slack, belongs=_belongs, spec_file=args.spec)
     ref = report.cex.spec_ref
     if report.spec_changed:
         print(f"warning: {args.cex}: the spec {ref['task']!r} in {ref['file']} has changed "

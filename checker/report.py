@@ -1,9 +1,10 @@
 """The ``check`` report: a table for people, JSON (with a published schema) for CI.
 
 Both take the checks of the specs (:class:`~checker.result.SpecCheck`): each spec's
-results and its warnings. The exit code is the CLI's (:mod:`checker.cli`): 0 all proven,
+results and its warnings. The exit code is the CLI's (:mod:`checker.exits`): 0 all proven,
 1 something violated, 2 something unknown, 3 a spec could not be checked (an ``ERROR``
-result, reported with the others).
+result, reported with the others); the report's ``summary.exit_code`` is the one the
+command exits with (with ``--expected``, judged by the recorded verdicts).
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ import json
 from collections.abc import Sequence
 from typing import Any
 
+from checker.exits import of_verdict, worst
 from checker.result import VERDICTS, Result, SpecCheck, results_of
 
 __all__ = ["FORMAT", "VERSION", "summary", "exit_code", "report_json", "load_schema",
@@ -27,16 +29,19 @@ def summary(results: Sequence[Result]) -> dict[str, int]:
 
 
 def exit_code(results: Sequence[Result]) -> int:
-    """3 a spec error, else 1 something violated, 2 something unknown, 0 all proven."""
-    s = summary(results)
-    return 3 if s["ERROR"] else 1 if s["VIOLATED"] else 2 if s["UNKNOWN"] else 0
+    """3 a spec error, else 1 something violated, 2 something unknown, 0 all proven (the
+    most severe verdict, :func:`checker.exits.worst`)."""
+    return int(worst(*(of_verdict(r.verdict) for r in results)))
 
 
-def report_json(checks: Sequence[SpecCheck], tool_version: str) -> dict[str, Any]:
+def report_json(checks: Sequence[SpecCheck], tool_version: str,
+                code: int | None = None) -> dict[str, Any]:
+    """The JSON report; ``code`` is the exit code the command gives (default: the one of
+    the verdicts, :func:`exit_code`)."""
     results = results_of(checks)
     return {"format": FORMAT, "version": VERSION, "tool_version": tool_version,
             "summary": {**summary(results), "warnings": sum(len(c.warnings) for c in checks),
-                        "exit_code": exit_code(results)},
+                        "exit_code": exit_code(results) if code is None else int(code)},
             "specs": [c.to_json() for c in checks],
             "results": [r.to_json() for r in results]}
 

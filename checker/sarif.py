@@ -18,7 +18,18 @@ A PROVEN result has level ``none`` because SARIF §3.27.10 requires ``none`` for
 every kind other than ``fail``; code-scanning views therefore show only what
 needs attention. Each result points at the spec file (relative to ``root``,
 under the ``%SRCROOT%`` base) and the line of the spec or property, so the view
-annotates the task; the certificate or counterexample is attached.
+annotates the task; the certificate or counterexample is attached. The log holds no
+absolute path of the checkout: ``%SRCROOT%`` is described, not given a URI, so the
+consumer (code scanning: the repository's root) resolves it; only a file outside
+``root`` gets an absolute ``file:`` URI.
+
+Judged against the modules' recorded verdicts (``check --expected``, with
+:class:`checker.expected.Expected`), a VIOLATED or UNKNOWN result that ``EXPECTED``
+records keeps its level but is *suppressed* (``suppressions: [{kind: "inSource",
+status: "accepted", justification: ...}]``: the record is in the spec file), so code
+scanning does not raise an alert for a deliberately wrong example; a verdict other than
+the recorded one (a PROVEN where VIOLATED was recorded too) is a ``fail`` at level
+``error`` saying so.
 
 The log validates against ``schemas/sarif-2.1.0-subset.schema.json``, a
 transcription of the parts of the official OASIS schema that this writer uses
@@ -37,8 +48,9 @@ from pathlib import Path, PurePosixPath
 from typing import Any
 from urllib.parse import quote
 
+from checker.expected import Expected, Judgement
 from checker.result import KINDS, Note, Result, SpecCheck
-from frob_spec.atomic import write_atomically
+from frob_spec.stdio import write_output
 
 __all__ = ["SARIF_VERSION", "SARIF_SCHEMA_URI", "TOOL_NAME", "RULES", "WARNING", "SRCROOT",
            "rule_id",
@@ -196,16 +208,26 @@ def _seconds(x: float) -> float:
     return round(x, 4) if math.isfinite(x) and x >= 0 else 0.0
 
 
-def _result(r: Result, index: int, root: Path) -> dict[str, Any]:
+def _result(r: Result, index: int, root: Path, j: Judgement) -> dict[str, Any]:
     props: dict[str, Any] = {"verdict": r.verdict, "module": r.spec, "task": r.task,
                              "property": r.property, "engine": r.engine,
                              "seconds": _seconds(r.seconds)}
+    kind, level = _KIND[r.verdict], _LEVEL[r.verdict]
+    text = r.reason or f"{r.property}: {r.verdict}"  # text must not be empty
+    if j.by_record:
+        props["expected"] = j.recorded
+        if j.outcome == "failed":  # not the recorded verdict: what --expected fails on
+            kind, level, text = "fail", "error", j.why
     out: dict[str, Any] = {
-        "ruleId": rule_id(r.kind), "ruleIndex": index, "kind": _KIND[r.verdict],
-        "level": _LEVEL[r.verdict],
-        "message": {"text": r.reason or f"{r.property}: {r.verdict}"},  # text must not be empty
+        "ruleId": rule_id(r.kind), "ruleIndex": index, "kind": kind, "level": level,
+        "message": {"text": text},
         "partialFingerprints": {"frobProperty/v1": fingerprint(r)},
     }
+    if j.as_recorded and kind == "fail":
+        out["suppressions"] = [{
+            "kind": "inSource", "status": "accepted",
+            "justification": f"the spec module's EXPECTED records {r.verdict} for "
+                             f"{r.task} / {r.property}: the verdict is the intended one"}]
     if _real_file(r.source):
         out["locations"] = [_location(r.source, root)]
     attachments: list[dict[str, Any]] = []
@@ -242,12 +264,13 @@ def _result(r: Result, index: int, root: Path) -> dict[str, Any]:
 
 
 def sarif_log(checks: Sequence[SpecCheck], tool_version: str,
-              root: Path | None = None) -> dict[str, Any]:
+              root: Path | None = None, expected: Expected | None = None) -> dict[str, Any]:
     """The SARIF log (a JSON-ready dict) of the specs' ``checks``: their results, then
     their warnings.
 
-    ``root`` is the folder file URIs are relative to (default: the working folder);
-    it is recorded as ``%SRCROOT%`` in ``originalUriBaseIds``.
+    ``root`` is the folder file URIs are relative to (default: the working folder), the
+    ``%SRCROOT%`` base, which the log describes but does not locate. ``expected``: the
+    recorded verdicts to judge by (default none: by the verdicts alone).
 
     >>> from checker.result import Result, SpecCheck
     >>> r = Result("m", "t", "no deadlock", "deadlock", "VIOLATED", "stuck", 0.1,
@@ -258,6 +281,7 @@ def sarif_log(checks: Sequence[SpecCheck], tool_version: str,
     ('error', 'm.py')
     """
     base = Path(os.path.normpath(root.absolute() if root is not None else Path.cwd()))
+    judge = (expected or Expected()).judge
     results = [r for c in checks for r in c.results]
     kinds = list(KINDS) + sorted({r.kind for r in results} - set(KINDS)) + [WARNING]
     index = {k: i for i, k in enumerate(kinds)}
@@ -270,19 +294,22 @@ def sarif_log(checks: Sequence[SpecCheck], tool_version: str,
                 "fullName": f"{TOOL_NAME} {tool_version}",
                 "rules": [_rule(k) for k in kinds],
             }},
-            "originalUriBaseIds": {SRCROOT: {"uri": base.as_uri().rstrip("/") + "/"}},
+            "originalUriBaseIds": {SRCROOT: {"description": {
+                "text": "The folder frob-check ran in: the root of the checkout."}}},
             "columnKind": "unicodeCodePoints",
-            "results": [_result(r, index[r.kind], base) for r in results]
+            "results": [_result(r, index[r.kind], base, judge(r)) for r in results]
             + [_warning(c, w, index[WARNING], base) for c in checks for w in c.warnings],
         }],
     }
 
 
-def write_sarif(path: Path, checks: Sequence[SpecCheck], tool_version: str,
-                root: Path | None = None) -> None:
-    """Write :func:`sarif_log` to ``path`` atomically (ASCII JSON, keys sorted)."""
-    text = json.dumps(sarif_log(checks, tool_version, root), indent=2, sort_keys=True)
-    write_atomically(path, text + "\n")
+def write_sarif(path: str | os.PathLike[str], checks: Sequence[SpecCheck], tool_version: str,
+                root: Path | None = None, expected: Expected | None = None) -> None:
+    """Write :func:`sarif_log` to ``path`` atomically, or to standard output for ``-``
+    (ASCII JSON, keys sorted)."""
+    text = json.dumps(sarif_log(checks, tool_version, root, expected), indent=2,
+                      sort_keys=True)
+    write_output(path, text + "\n")
 
 
 def load_schema() -> dict[str, Any]:

@@ -21,13 +21,24 @@ def write_atomically(path: str | os.PathLike[str], data: str | bytes) -> None:
     renamed into place."""
     final = Path(path)
     final.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=final.parent, prefix=f".{final.name}.", suffix=".part")
+    try:
+        fd, tmp = tempfile.mkstemp(dir=final.parent, prefix=f".{final.name}.", suffix=".part")
+    except OSError as e:
+        raise _named(e, final) from None
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data.encode("utf-8") if isinstance(data, str) else data)
         os.chmod(tmp, 0o644)
         os.replace(tmp, final)
-    except BaseException:
+    except BaseException as e:
         with contextlib.suppress(FileNotFoundError):
             os.unlink(tmp)
+        if isinstance(e, OSError):
+            raise _named(e, final) from None
         raise
+
+
+def _named(e: OSError, final: Path) -> OSError:
+    """``e`` about the file the caller asked for, not the temporary one next to it, which
+    the user never named."""
+    return type(e)(e.errno, e.strerror, str(final))

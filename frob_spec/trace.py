@@ -60,6 +60,7 @@ from typing import IO, Any, TypeAlias
 
 from frob_spec.errors import TraceError
 from frob_spec.source import SourceLoc
+from frob_spec.stdio import open_input, shown_name
 
 __all__ = [
     "END_STATUSES",
@@ -738,9 +739,10 @@ def iter_trace(
     """
     name = os.fspath(path)
     try:
-        handle = open(name, "rb")  # noqa: SIM115 (closed below, also on generator close)
+        handle = open_input(name)  # "-": standard input (closed below, also on generator close)
     except OSError as e:
         raise TraceError(f"cannot read trace file {name}: {e.strerror or e}") from e
+    name = shown_name(name)
     with handle:
         lineno = 0
         next_tick: int | None = None

@@ -13,11 +13,11 @@ import math
 import os
 from collections.abc import Mapping
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 from frob_spec.errors import FrobError, SpecError
-from frob_spec.loader import find_spec, load_path
+from frob_spec.import_policy import load_named_spec
+from frob_spec.loader import find_spec
 from frob_spec.properties import Spec
 from frob_spec.recording import spec_hash
 from frob_spec.ticks import last_tick_at_or_before
@@ -221,23 +221,30 @@ def load_counterexample(path: str | os.PathLike[str]) -> Counterexample:
                           events, readings)
 
 
-def load_spec(cex: Counterexample) -> tuple[Spec, bool]:
-    """The spec the counterexample refutes, loaded from its file, and whether the spec
-    has changed since (its hash differs from the header's ``spec_hash``).
+def load_spec(cex: Counterexample, spec_file: str | None = None) -> tuple[Spec, bool]:
+    """The spec the counterexample refutes, loaded from its file (or from ``spec_file``,
+    the one the user gave instead), and whether the spec has changed since (its hash
+    differs from the header's ``spec_hash``). The file the header names is imported only
+    inside the project root (:mod:`frob_spec.import_policy`).
 
     Raises
     ------
     ReplayError
         The spec file is missing or declares no spec of that name.
+    ImportRefused
+        The header names a spec file outside the project root.
     SpecError
         The spec file fails to load.
     """
     ref = cex.spec_ref
     file, task = str(ref["file"]), str(ref["task"])
-    if not os.path.isfile(file):
+    if spec_file is not None:
+        file = spec_file
+    elif not os.path.isfile(file):
         raise _fail(cex.path, f"its spec file {file} is missing",
-                    "replay it where the spec is, or check the spec again")
-    module = load_path(Path(file))
+                    "replay it where the spec is (or give it with --spec FILE), or check the "
+                    "spec again")
+    module = load_named_spec(file, cex.path, given=spec_file)
     try:
         s = find_spec(module, task)
     except SpecError as e:

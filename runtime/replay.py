@@ -38,6 +38,7 @@ from frob_spec.atomic import write_atomically
 from frob_spec.errors import FrobError, SpecError
 from frob_spec.properties import Spec
 from frob_spec.recording import trace_header
+from frob_spec.stdio import is_stdio
 from frob_spec.ticks import last_tick_at_or_before
 from frob_spec.trace import Trace, TraceWriter, read_trace
 from runtime.counterexample import (
@@ -439,7 +440,8 @@ def _marks(report: ReplayReport) -> list[tuple[float, str]]:
 def replay_counterexample(path: str | os.PathLike[str], *, world: World | None = None,
            out: str | os.PathLike[str] | None = None, seed: int = 0,
            slack: float | None = None, spec: Spec | None = None,
-           belongs: Callable[[Counterexample, Spec], str | None] | None = None) -> ReplayReport:
+           belongs: Callable[[Counterexample, Spec], str | None] | None = None,
+           spec_file: str | None = None) -> ReplayReport:
     """Replay the counterexample at ``path`` in physics and write what it shows.
 
     Parameters
@@ -456,6 +458,9 @@ def replay_counterexample(path: str | os.PathLike[str], *, world: World | None =
         Seconds the violation may be away from the counterexample's time.
     spec:
         The spec, if already loaded (else from the header's file).
+    spec_file:
+        The spec file to load the spec from instead of the one the header names (which is
+        imported only inside the project root, :mod:`frob_spec.import_policy`).
     belongs:
         Why the counterexample is not one of the spec's property (``None``: it is), asked
         before anything is staged; the checker passes its own judgement of the header
@@ -473,15 +478,16 @@ def replay_counterexample(path: str | os.PathLike[str], *, world: World | None =
     t_read = wallclock.perf_counter()
     changed = False
     if spec is None:
-        spec, changed = load_spec(cex)
+        spec, changed = load_spec(cex, spec_file)
     if belongs is not None:
         why = belongs(cex, spec)
         if why is not None:
             raise ReplayError(f"{cex.path}: this is no counterexample of {spec.name!r}: {why}",
                               None, "check the spec again (frob-check check) for a fresh "
                               "counterexample")
-    folder = Path(out) if out is not None else \
-        Path("out") / "replay" / Path(cex.path).name.removesuffix(".jsonl").removesuffix(".cex")
+    stem = "stdin" if is_stdio(cex.path) else \
+        Path(cex.path).name.removesuffix(".jsonl").removesuffix(".cex")
+    folder = Path(out) if out is not None else Path("out") / "replay" / stem
     staged = stage(cex, world, slack=slack, scenario_path=str(folder / "scenario.json"),
                    world_path=str(folder / "world.json"))
     t1 = wallclock.perf_counter()

@@ -169,7 +169,10 @@ def test_property_names_match_what_the_checker_reports(tmp_path: Path) -> None:
     ("UNKNOWN", None, False, False, "skipped"),
     ("UNKNOWN", None, False, True, "failed"),
     ("VIOLATED", "VIOLATED", True, False, "passed"),
-    ("UNKNOWN", "UNKNOWN", True, True, "passed"),
+    ("UNKNOWN", "UNKNOWN", True, False, "passed"),
+    ("UNKNOWN", "UNKNOWN", True, True, "failed"),  # strict fails an UNKNOWN, recorded or not
+    ("UNKNOWN", None, True, True, "failed"),
+    ("VIOLATED", "VIOLATED", True, True, "passed"),
     ("PROVEN", "VIOLATED", True, False, "failed"),
     ("PROVEN", None, True, False, "failed"),
 ])
@@ -192,3 +195,15 @@ def test_the_items_of_a_wrong_spec_fail_with_its_error_and_the_others_are_checke
     text = res.stdout.str()
     assert text.count("spec error: ") >= 3 and "needs effector capability Buzzer" in text
     assert "PASSED specs.py::calm::deadline 2s" in text
+
+
+def test_strict_fails_an_unknown_that_expected_records(pytester: pytest.Pytester) -> None:
+    recorded = ALL_RECORDED
+    for verdict in ("PROVEN", "VIOLATED"):
+        recorded = recorded.replace(f'"{verdict}"', '"UNKNOWN"')
+    pytester.makepyfile(specs=SPECS + recorded)
+    # no time for the solver: every verdict is UNKNOWN, as EXPECTED now records
+    run(pytester, "--frob", "--frob-timeout", "1e-9", "specs.py").assert_outcomes(passed=7)
+    res = run(pytester, "--frob", "--frob-timeout", "1e-9", "--frob-strict", "specs.py")
+    res.assert_outcomes(failed=7)
+    assert "--frob-strict fails an UNKNOWN, recorded or not" in res.stdout.str()

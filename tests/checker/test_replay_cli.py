@@ -40,9 +40,11 @@ def rewrite(src: Path, dst: Path, change: Callable[[list[Any]], None]) -> Path:
 
 
 def replay(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
+    """The exit code, stdout and stderr (without the note naming the spec file imported)."""
     code = main(["replay", *args])
     out, err = capsys.readouterr()
-    return code, out, err
+    return code, out, "".join(line for line in err.splitlines(keepends=True)
+                              if not line.startswith("note: importing "))
 
 
 def test_a_reproduced_counterexample_exits_0_and_names_its_files(
@@ -70,7 +72,9 @@ def test_a_violation_the_physics_does_not_show_exits_1(
 
 
 def test_a_changed_spec_is_a_warning_not_an_error(
-        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+        tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+        ) -> None:
+    monkeypatch.chdir(tmp_path)  # the project: a spec file outside it is not imported
     spec_file = tmp_path / "wrong_never.py"
     shutil.copy(ROOT / "examples" / "wrong_never.py", spec_file)
     path = never_cex(spec_file, tmp_path / "check")

@@ -94,7 +94,9 @@ def test_a_real_check_validates_and_points_at_the_spec_lines(checks: list[SpecCh
     (run,) = log["runs"]
     assert run["tool"]["driver"]["name"] == "frob-check"
     assert run["tool"]["driver"]["version"] == "9.9.9"
-    assert run["originalUriBaseIds"][SRCROOT]["uri"] == REPO.as_uri() + "/"
+    # the base is the checkout's root, described but not located: no absolute path in the log
+    assert "uri" not in run["originalUriBaseIds"][SRCROOT]
+    assert str(REPO) not in json.dumps(log)
     assert len(run["results"]) == len(checked)
     for r, s in zip(checked, run["results"], strict=True):
         assert s["message"]["text"] == r.reason
