@@ -20,6 +20,7 @@ from frob_spec.import_policy import load_named_spec
 from frob_spec.loader import find_spec
 from frob_spec.properties import Spec
 from frob_spec.recording import spec_hash
+from frob_spec.stdio import shown_name
 from frob_spec.ticks import last_tick_at_or_before
 from frob_spec.trace import Trace, read_trace
 
@@ -171,8 +172,8 @@ def load_counterexample(path: str | os.PathLike[str]) -> Counterexample:
         field does not fit the trace: an unknown kind, a tick the trace does not hold,
         readings at ticks it does not hold, huge or non-finite values, an absurd length.
     """
-    name = os.fspath(path)
-    trace = read_trace(name)
+    trace = read_trace(path)  # "-": standard input
+    name = shown_name(os.fspath(path))
     cex = trace.header.get("counterexample")
     if cex is None:
         raise _fail(name, "this trace is not a counterexample; use `frob-check crosscheck` "

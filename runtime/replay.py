@@ -38,7 +38,7 @@ from frob_spec.atomic import write_atomically
 from frob_spec.errors import FrobError, SpecError
 from frob_spec.properties import Spec
 from frob_spec.recording import trace_header
-from frob_spec.stdio import is_stdio
+from frob_spec.stdio import STDIN_NAME
 from frob_spec.ticks import last_tick_at_or_before
 from frob_spec.trace import Trace, TraceWriter, read_trace
 from runtime.counterexample import (
@@ -485,7 +485,7 @@ def replay_counterexample(path: str | os.PathLike[str], *, world: World | None =
             raise ReplayError(f"{cex.path}: this is no counterexample of {spec.name!r}: {why}",
                               None, "check the spec again (frob-check check) for a fresh "
                               "counterexample")
-    stem = "stdin" if is_stdio(cex.path) else \
+    stem = "stdin" if cex.path == STDIN_NAME else \
         Path(cex.path).name.removesuffix(".jsonl").removesuffix(".cex")
     folder = Path(out) if out is not None else Path("out") / "replay" / stem
     staged = stage(cex, world, slack=slack, scenario_path=str(folder / "scenario.json"),

@@ -258,6 +258,24 @@ def test_a_bad_trace_on_stdin_is_named_stdin(capsys: pytest.CaptureFixture[str],
     assert "error: <stdin>:1: missing header" in capsys.readouterr().err
 
 
+def test_replay_reads_a_counterexample_from_stdin(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str],
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "s.py").write_text(SPEC)
+    assert main(_check(tmp_path, "s.py")) == 1
+    cex = tmp_path / "o" / "s" / "clash" / "no_effector_conflict.cex.jsonl"
+    monkeypatch.setattr("sys.stdin", io.TextIOWrapper(io.BytesIO(cex.read_bytes())))
+    capsys.readouterr()
+    code = main(["replay", "-"])
+    out, err = capsys.readouterr()
+    assert code in (0, 1), err  # judged in physics, whichever way it went
+    assert "no effector conflict (conflict) of clash" in out
+    assert "the spec file <stdin> names" in err
+    assert (tmp_path / "out" / "replay" / "stdin" / "report.json").is_file()
+    assert not (tmp_path / "-").exists()
+
+
 @pytest.mark.slow
 def test_fuzz_writes_its_report_to_stdout_for_dash(
         tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
