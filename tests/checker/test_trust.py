@@ -31,11 +31,13 @@ CONFLICT = "no effector conflict"
 
 
 def run(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
+    """The exit code, stdout and stderr (without the note naming the spec file imported)."""
     capsys.readouterr()
     code = main(list(args))
     out, err = capsys.readouterr()
     assert "Traceback" not in out + err
-    return code, out, err
+    return code, out, "".join(line for line in err.splitlines(keepends=True)
+                              if not line.startswith("note: importing "))
 
 
 @pytest.fixture

@@ -152,7 +152,8 @@ def test_a_replay_is_deterministic(wrong_cex: dict[str, Path], tmp_path: Path) -
 
 
 def test_a_kinematic_only_violation_is_not_reproduced_and_says_where_the_runs_part(
-        tmp_path: Path) -> None:
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(tmp_path)  # a spec file outside the working folder is not imported
     spec_file = tmp_path / "talk_when_idle.py"
     spec_file.write_text(TALK_WHEN_IDLE)
     path = counterexample(spec_file, "talk_when_idle", "never talks idle", tmp_path / "check")
@@ -179,7 +180,9 @@ def test_a_kinematic_only_violation_is_not_reproduced_and_says_where_the_runs_pa
     assert saved["verdict"] == "NOT REPRODUCED" and saved["divergence"]["tick"] == first
 
 
-def test_a_timelock_is_reproduced_by_the_first_tick_raising(tmp_path: Path) -> None:
+def test_a_timelock_is_reproduced_by_the_first_tick_raising(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(tmp_path)  # a spec file outside the working folder is not imported
     spec_file = tmp_path / "loop.py"
     spec_file.write_text(TIMELOCK)
     path = counterexample(spec_file, "spinning", "no timelock", tmp_path / "check")
