@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from checker.exits import Exit
 from frob_spec.errors import SpecError
 from frob_spec.properties import Spec
 from frob_spec.source import SourceLoc
@@ -33,8 +34,8 @@ if TYPE_CHECKING:  # the lowering pulls in the control models; import it only wh
 __all__ = ["shown_file", "result_text", "PhaseInfo", "explain_data",
            "explain_text", "unsupported_data", "unsupported_text", "add_parser", "run"]
 
-EXIT_OK = 0
-EXIT_UNKNOWN = 2  # the CLI's code for "cannot decide", used when the spec cannot be lowered
+EXIT_OK = Exit.OK
+EXIT_UNKNOWN = Exit.UNDECIDED  # "cannot decide": the spec cannot be lowered
 
 
 def shown_file(file: str) -> str:

@@ -55,6 +55,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from checker.exits import Exit
 from checker.explain import result_text, shown_file, unsupported_text
 from frob_spec.errors import SpecError
 from frob_spec.properties import Spec
@@ -66,8 +67,8 @@ if TYPE_CHECKING:  # networkx is imported when a graph is built, not for every c
 
 __all__ = ["automaton", "to_dot", "write_graph", "add_parser", "run"]
 
-EXIT_OK = 0
-EXIT_UNKNOWN = 2
+EXIT_OK = Exit.OK
+EXIT_UNKNOWN = Exit.UNDECIDED  # the spec cannot be lowered
 DOT_TIMEOUT_S = 20.0
 
 
@@ -381,7 +382,10 @@ def run(args: argparse.Namespace) -> int:
     if not args.dt > 0:
         raise SpecError("--dt must be a positive number of seconds")
     from frob_spec.loader import load_target
+    from frob_spec.stdio import refuse_folder
     from frob_spec.validation import validate_spec
+
+    refuse_folder("--out", args.out)
 
     _, spec = load_target(args.target)
     validate_spec(spec)  # what check refuses, graph refuses

@@ -211,6 +211,7 @@ def test_two_outputs_to_stdout_and_a_folder_named_dash_are_refused(
     assert main(["check", "s.py", "--out", "-"]) == 3
     assert "--out names a folder" in capsys.readouterr().err
     assert main(["prove", "s.py", "--write", "-"]) == 3
+    assert main(["graph", "s.py:calm", "--out", "-"]) == 3
     assert not (tmp_path / "-").exists()
 
 
