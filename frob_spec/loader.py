@@ -23,6 +23,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from frob_spec import limits
+from frob_spec.binding import bound_specs
 from frob_spec.errors import FrobError, SpecError
 from frob_spec.limits import StageTimeout, time_limit
 from frob_spec.properties import Spec
@@ -138,8 +139,7 @@ def load_path(path: Path, *, timeout: float | None = None) -> SpecModule:
         if added:
             sys.path.remove(folder)
     shown = display_name(path)
-    specs = [dataclasses.replace(v, module=shown) for v in vars(module).values()
-             if isinstance(v, Spec)]
+    specs = [dataclasses.replace(v, module=shown) for v in bound_specs(vars(module), path)]
     specs.sort(key=lambda s: s.loc.line)
     seen: dict[str, Spec] = {}
     for s in specs:
