@@ -22,7 +22,7 @@ from checker.check import CheckOptions, check, checked_properties
 from checker.expected import Expected, Mismatch
 from checker.result import Result, SpecCheck, failed
 from frob_spec.errors import FrobError
-from frob_spec.limits import StageTimeout
+from frob_spec.limits import StageTimeout, time_limit
 from frob_spec.loader import LoadFailure, SpecModule, find_spec, load_path
 from frob_spec.properties import Spec
 from frob_spec.source import SourceLoc
@@ -69,15 +69,17 @@ def check_modules(modules: list[SpecModule], opts: CheckOptions, jobs: int = 1,
         from checker.fingerprint import fingerprint
 
         for i, (m, s) in enumerate(specs):
-            try:  # first: a stored verdict must never stand for a spec now refused
-                validate_spec(s)
+            try:
+                # first: a stored verdict must never stand for a spec now refused (validating
+                # explores the task: bounded, as the lowering is)
+                with time_limit(opts.timeout, stage="lowering"):
+                    validate_spec(s)
+                prints[i] = fingerprint(s, opts)
+            except StageTimeout:
+                continue  # it ran out of time: checked (UNKNOWN), never cached
             except FrobError as e:
                 done[i] = failed(m.name, s.name, s.loc, e)
                 continue
-            try:
-                prints[i] = fingerprint(s, opts)
-            except StageTimeout:
-                continue  # its lowering ran out of time: checked (UNKNOWN), never cached
             hit = cache.lookup(s, m.name, prints[i], opts)
             if hit is not None:
                 done[i] = hit

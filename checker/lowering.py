@@ -24,7 +24,7 @@ from checker.lower import LowerCtx, lower
 from frob_spec.properties import AtMost, Spec
 from frob_spec.task import Task
 
-__all__ = ["Lowered", "lowered", "automaton", "external_messages", "forget"]
+__all__ = ["Lowered", "lowered", "alternatives", "automaton", "external_messages", "forget"]
 
 KEEP = 16
 """Specs whose lowering is kept at a time (a campaign works on one spec at a time)."""
@@ -78,7 +78,15 @@ def _lower(spec: Spec, dt: float) -> Lowered:
     return Lowered(alts, ctx, encs)
 
 
-def _alternatives(spec: Spec, dt: float) -> tuple[list[Alt], LowerCtx]:
+def alternatives(spec: Spec, dt: float, max_paths: int | None = None
+                 ) -> tuple[list[Alt], LowerCtx]:
+    """The spec's alternatives, lowered as every command lowers them (not kept), with at most
+    ``max_paths`` ways (:class:`~checker.lower.Unsupported` past it) if given."""
+    return _alternatives(spec, dt, max_paths)
+
+
+def _alternatives(spec: Spec, dt: float, max_paths: int | None = None
+                  ) -> tuple[list[Alt], LowerCtx]:
     """The alternatives. A named task that some ``terminate`` of its name may end is lowered
     with that way too; the terminates are found by lowering, so it is lowered again until no
     new name turns up (each pass only adds ways, and names are finitely many)."""
@@ -89,6 +97,8 @@ def _alternatives(spec: Spec, dt: float) -> tuple[list[Alt], LowerCtx]:
     terminable: frozenset[str] = frozenset()
     while True:
         ctx = LowerCtx(dt, env_never=never, env_bounded=bounded, terminable=terminable)
+        if max_paths is not None:
+            ctx.max_paths = max_paths
         alts = lower(top, ctx)
         found = frozenset(x.name for a in alts for x in nodes(a.node) if isinstance(x, Terminate))
         if found <= terminable:

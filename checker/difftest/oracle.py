@@ -336,11 +336,11 @@ def judge(term: SpecTerm, folder: Path | None = None, *, env_chooser: Chooser | 
 def _too_big(spec: Spec, limit: int) -> bool:
     """Whether the spec's task lowers to more than ``limit`` ways (an estimate: lowered
     with no assumption, which can only add ways)."""
-    from checker.lower import LowerCtx, Unsupported, lower
-    from frob_spec.task import Task
+    from checker.lower import Unsupported
+    from checker.lowering import alternatives
 
     try:
-        lower(Task("scope", (spec.task,), None, spec.task.loc), LowerCtx(DT, max_paths=limit))
+        alternatives(spec, DT, max_paths=limit)
     except Unsupported as e:
         return "ways" in e.message and "more than" in e.message
     except Exception:

@@ -605,7 +605,7 @@ def build(term: SpecTerm, folder: Path, stem: str | None = None) -> tuple[Spec, 
     """Write ``term``'s module into ``folder`` and load it as ``frob-check`` does."""
     import sys
 
-    from frob_spec.loader import _module_name, load_path
+    from frob_spec.loader import _module_name, find_spec, load_path
 
     source = render(term)
     stem = stem or "spec_" + hashlib.sha256(source.encode()).hexdigest()[:12]
@@ -613,6 +613,4 @@ def build(term: SpecTerm, folder: Path, stem: str | None = None) -> tuple[Spec, 
     write_atomically(path, source)
     m = load_path(path)
     sys.modules.pop(_module_name(path), None)  # a soak loads thousands: keep none of them
-    found = [s for s in m.specs if s.name == SPEC_NAME]
-    assert found, f"{path} declares no spec {SPEC_NAME!r}"
-    return found[0], path
+    return find_spec(m, SPEC_NAME), path
