@@ -38,7 +38,8 @@ def record(spec_file: Path, trace: Path) -> Path:
 
 
 @pytest.fixture
-def clicks(tmp_path: Path) -> tuple[Path, Path]:
+def clicks(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> tuple[Path, Path]:
+    monkeypatch.chdir(tmp_path)  # a trace's spec file is imported only inside the working folder
     spec_file = tmp_path / "a" / "clicks.py"
     spec_file.parent.mkdir()
     spec_file.write_text(CLICKS)
@@ -50,6 +51,9 @@ def crosscheck_cli(capsys: pytest.CaptureFixture[str], tmp_path: Path,
     code = main(["crosscheck", *argv, "--out", str(tmp_path / "out"),
                  "--cache", str(tmp_path / "cache")])
     out, err = capsys.readouterr()
+    # the note naming the spec file imported is not the error
+    err = "".join(line for line in err.splitlines(keepends=True)
+                  if not line.startswith("note: importing"))
     return code, out, err
 
 
