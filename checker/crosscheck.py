@@ -52,7 +52,7 @@ from frob_spec.properties import (
     Deadline,
     Spec,
 )
-from frob_spec.ticks import last_tick_at_or_before
+from frob_spec.ticks import last_tick_at_or_before, tick_at
 from frob_spec.trace import Trace
 
 __all__ = ["Cause", "Alarm", "CrossCheck", "Stay", "ForeignTrace", "refuse_foreign", "crosscheck",
@@ -378,7 +378,7 @@ def refuse_foreign(spec: Spec, trace: Trace, name: str = "the trace") -> None:
                            "a cross-check follows a run from its start", hint=again)
     for rec in ticks:
         k, t = rec["tick"], rec["time"]
-        if abs(t - k * dt) > 1e-9 * max(1.0, abs(t)):
+        if tick_at(t, dt) != k:
             raise ForeignTrace(f"{name}: tick {k} is at {t:g} s, but the header's dt = {dt:g} "
                                f"s puts it at {k * dt:g} s: the header was changed or the "
                                "trace damaged", hint=again)

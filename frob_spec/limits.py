@@ -145,8 +145,8 @@ function that loops without yielding would otherwise never let it finish."""
 def dt_problem(dt: object) -> str | None:
     """What is wrong with ``dt`` as a tick, or ``None``: the one rule every entrance asks.
 
-    >>> dt_problem(0.01) is None, dt_problem(1e-9)
-    (True, 'dt = 1e-09 s is outside [0.001, 1] s')
+    >>> dt_problem(0.01) is None, dt_problem(0.0001)
+    (True, 'dt = 0.0001 s is outside [0.001, 1] s')
     """
     if isinstance(dt, bool) or not isinstance(dt, int | float) or not math.isfinite(dt):
         return f"dt must be a number of seconds, not {dt!r}"

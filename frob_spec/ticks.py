@@ -36,7 +36,7 @@ import math
 import sys
 
 __all__ = ["TOLERANCE", "ticks_for", "first_tick_at_or_after", "last_tick_at_or_before",
-           "nearest_tick"]
+           "nearest_tick", "tick_at"]
 
 TOLERANCE = 1e-9
 """Ticks: a quotient ``seconds / dt`` this close to a whole number is that number."""
@@ -71,3 +71,10 @@ def nearest_tick(seconds: float, dt: float) -> int:
     """The tick nearest to time ``seconds``; a time half-way between two ticks goes to
     the later one."""
     return math.floor(_snapped(seconds, dt / 2) / 2 + 0.5)
+
+
+def tick_at(seconds: float, dt: float) -> int | None:
+    """The tick whose time ``seconds`` is, within rounding error; ``None`` for a time
+    between ticks (a trace whose times do not match its ``dt``)."""
+    x = _snapped(seconds, dt)
+    return int(x) if x.is_integer() else None

@@ -39,6 +39,9 @@ def cli(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str, 
     t0 = time.perf_counter()
     code = main(list(argv))
     out, err = capsys.readouterr()
+    # the note naming the spec file imported is not the error
+    err = "".join(line for line in err.splitlines(keepends=True)
+                  if not line.startswith("note: importing"))
     return code, out, err, time.perf_counter() - t0
 
 
@@ -146,7 +149,8 @@ def test_an_absurd_duration_or_tick_is_refused_by_run(
 
 
 @pytest.fixture
-def clicks_trace(tmp_path: Path) -> Path:
+def clicks_trace(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    monkeypatch.chdir(tmp_path)  # a trace's spec file is imported only inside the working folder
     spec_file = tmp_path / "clicks.py"
     spec_file.write_text(CLICKS)
     from frob_spec.loader import load_path

@@ -9,7 +9,13 @@ from pathlib import Path
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from frob_spec.ticks import first_tick_at_or_after, last_tick_at_or_before, nearest_tick, ticks_for
+from frob_spec.ticks import (
+    first_tick_at_or_after,
+    last_tick_at_or_before,
+    nearest_tick,
+    tick_at,
+    ticks_for,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 DTS = ["0.001", "0.005", "0.01", "0.02", "0.05", "0.1", "0.25", "0.5", "1"]
@@ -41,6 +47,15 @@ def test_the_nearest_tick_rounds_halves_up(t: tuple[int, str]) -> None:
     k = nearest_tick(fs, fd)
     assert abs(k * d - s) <= d / 2
     assert abs(k * d - s) < d / 2 or k * d > s  # a tie goes to the later tick
+
+
+@settings(max_examples=400, derandomize=True, deadline=None)
+@given(times)
+def test_a_time_is_at_a_tick_exactly_when_it_is_a_whole_number_of_ticks(t: tuple[int, str]) -> None:
+    s, d, fs, fd = _exact(*t)
+    assert tick_at(fs, fd) == (s / d if (s / d).denominator == 1 else None)
+    k = int(s // d)
+    assert tick_at(k * fd, fd) == k  # the time a recorder writes, k * dt in floats
 
 
 def test_no_second_copy_of_the_seconds_to_ticks_rule() -> None:
