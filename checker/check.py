@@ -22,7 +22,7 @@ import z3
 
 from checker import obligation
 from checker.certificate import recheck
-from checker.encode import Encoding, overlap
+from checker.encode import Encoding, executed, overlap
 from checker.ir import Phase
 from checker.lower import Timelock, Unsupported
 from checker.lowering import automaton, external_messages
@@ -68,9 +68,27 @@ def _slug(s: str) -> str:
 class _Checker:
     def __init__(self, spec: Spec, module: str, opts: CheckOptions) -> None:
         self.spec, self.module, self.opts = spec, module, opts
+        self._ctx: z3.Context | None = None
         self.until = time.perf_counter() + opts.timeout  # each property gets --timeout seconds
         self._vacuity: str | None = None
         self.dir = opts.out / _slug(module) / _slug(spec.name)
+
+    @property
+    def until(self) -> float:
+        """The ``time.perf_counter()`` instant the current property's budget runs out."""
+        return self._until
+
+    @until.setter
+    def until(self, t: float) -> None:
+        # a new budget is a new property: its solves get a context of their own (see solve)
+        self._until = t
+        self._ctx = None
+
+    def context(self) -> z3.Context:
+        """The current property's z3 context, made on its first solve."""
+        if self._ctx is None:
+            self._ctx = z3.Context()
+        return self._ctx
 
     def result(self, prop: str, kind: str, verdict: str, reason: str, t0: float,
                source: Any, **kw: Any) -> Result:
@@ -99,9 +117,10 @@ class _Checker:
 
     # -- solving --------------------------------------------------------------------------------
     def solve(self, formula: z3.BoolRef) -> tuple[str, _Model | None, str]:
-        # a fresh context each time: the answer (and the model) must not depend on what
-        # else this process has built, so the same spec always gets the same verdict
-        ctx = z3.Context()
+        # a context of the property's own: its answers (and models) must not depend on what
+        # else this process has built, so a property always gets the same verdict; one per
+        # property, not per solve, because making a context costs more than most solves
+        ctx = self.context()
         s = z3.Solver(ctx=ctx)
         left = self.left()
         if left <= 0:
@@ -212,9 +231,12 @@ class _Checker:
                      violated, readings, until=self.until)
         if rep.reproduced:
             path = self.dir / f"{_slug(name)}.cex.jsonl"
+            fed = {k: dict(v) for k, v in (readings or {}).items()}
+            for k, v in rep.filled.items():
+                fed.setdefault(k, {}).update(v)
             refutes = {"property": name, "kind": kind, "tick": rep.tick, "what": what,
                        "events": events,
-                       "readings": {str(k): v for k, v in sorted((readings or {}).items())}}
+                       "readings": {str(k): v for k, v in sorted(fed.items())}}
             write_counterexample(path, self.spec, self.opts.dt, rep.steps, what, refutes)
             when = (rep.tick or 0) * self.opts.dt
             at = rep.steps[-1]
@@ -431,7 +453,7 @@ class _Checker:
                 return None
             if self.left() <= 0:
                 return None
-            ctx = z3.Context()
+            ctx = self.context()
             o = z3.Optimize(ctx=ctx)
             o.set("timeout", max(1, int(self.left() * 1000)))
             o.add(e.formula().translate(ctx))
@@ -523,7 +545,9 @@ def _events(model: _Model, enc: Encoding) -> dict[str, list[int]]:
         if isinstance(a.item, Phase) and a.item.env and a.end is not None \
                 and ":" not in a.item.env and "@" not in a.item.env:
             end = _eval(model, a.end)
-            if a.stop is None or end <= _eval(model, a.stop):  # it really ended (not cut off)
+            # it ran and really ended (not cut off, nor in a copy that does not run)
+            if z3.is_true(model.eval(executed(a))) and \
+                    (a.stop is None or end <= _eval(model, a.stop)):
                 out.setdefault(a.item.env, []).append(end)
     for event, o in enc.occurrences:  # what the assumptions say occurs
         out.setdefault(event, []).append(_eval(model, o))

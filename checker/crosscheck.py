@@ -244,7 +244,7 @@ def _window_alarm(s: Stay, cands: list[tuple[int, Active]], dt: float,
     for _, a in cands:
         p = a.item
         assert isinstance(p, Phase)
-        if p.hi is not None and s.ticks > p.hi + slack:
+        if p.hi is not None and not a.frozen and s.ticks > p.hi + slack:
             fails.append((p, "long", p.hi))
         elif not s.open and not _cuttable(a) and p.ends and s.ticks < p.lo - slack:
             fails.append((p, "short", p.lo))

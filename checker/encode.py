@@ -18,6 +18,8 @@ Two phases overlap iff both are active on some common tick.
 
 from __future__ import annotations
 
+import functools
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -60,6 +62,7 @@ class Active:
     end: z3.ArithRef | None  # natural end; None: never ends by itself
     stop: z3.ArithRef | None  # the tick it stops claiming its resources (None: never)
     branch: Branch  # (parallel node, child) from the root
+    frozen: bool = False  # inside a maintain's body: a freeze may hold it past its window
 
 
 @dataclass
@@ -94,7 +97,9 @@ Cut = tuple[z3.ArithRef, bool | str]
 
 @dataclass
 class _ScopeCtx:
-    spawns: list[tuple[Spawn, z3.ArithRef, z3.BoolRef]] = field(default_factory=list)
+    # (spawn, its tick, whether it happens, the copy it is in may not run: its guard)
+    spawns: list[tuple[Spawn, z3.ArithRef, z3.BoolRef, z3.BoolRef | None]] = field(
+        default_factory=list)
 
 
 class _Encoder:
@@ -110,8 +115,14 @@ class _Encoder:
         self.interrupted: set[str] = set()  # named tasks something may interrupt
         self.terminates: dict[str, list[tuple[z3.ArithRef, z3.BoolRef]]] = {}
         # named tasks a terminate may end: (node, start, end or None, the kill tick variable)
-        self.killable: list[tuple[Named, z3.ArithRef, z3.ArithRef | None, z3.ArithRef]] = []
+        # (and the guard of the optional copy it is in: its ties hold only if that runs)
+        self.killable: list[tuple[Named, z3.ArithRef, z3.ArithRef | None, z3.ArithRef,
+                                  z3.BoolRef | None]] = []
         self.frozen = 0  # inside a maintain's body: a freeze stops its clocks for any time
+        self.guards: list[z3.BoolRef] = []  # the optional copies being walked: they run
+        # inside a continuation (a body going on after a freeze): any part of it may have
+        # run before the freeze, so each step may be left out and each phase cut short
+        self.partial = 0
 
     def var(self, what: str) -> z3.ArithRef:
         self.n += 1
@@ -177,7 +188,10 @@ class _Encoder:
             # the evaluator looks at a race's branches left to right, so a command issued
             # left of the winner on the tick the race ends has already been issued
             bounds = [s + 1] + [self.cut_for_commands(c, left) for c, left in cuts]
-            self.enc.actives.append(Active(n, s, s, self.minimum(bounds, "stop"), branch))
+            stop = self.minimum(bounds, "stop")
+            done = self.done_before()
+            self.enc.actives.append(Active(n, s, s, stop if done is None else
+                                           z3.If(done, s, stop), branch))
             return s
         if isinstance(n, Scope):
             return self.scope(n, s, cuts, branch)
@@ -205,10 +219,12 @@ class _Encoder:
         if isinstance(n, Spawn):
             if not self.scopes:
                 raise TypeError("a spawn outside any scope")
-            self.scopes[-1].spawns.append((n, s, self.executed_at(s, cuts)))
+            self.scopes[-1].spawns.append((n, s, self.step_at(s, cuts), self.guard()))
             return s
         if isinstance(n, Terminate):
-            self.terminates.setdefault(n.name, []).append((s, self.executed_at(s, cuts)))
+            self.terminates.setdefault(n.name, []).append((s, self.step_at(s, cuts)))
+            # (executed_at is under the guards: a terminate in a copy that does not run
+            # never happens)
             return s
         if isinstance(n, Seq):
             t: z3.ArithRef | None = s
@@ -265,19 +281,46 @@ class _Encoder:
         """``n`` walked as a copy that may or may not run: one way of a handler or restoring
         task among several, only some of which can happen. Its constraints hold only if it
         runs; if it does not, none of its occurrences is active or executed."""
-        runs = z3.Bool(f"{self.var(what)}")
+        self.guarded(z3.Bool(f"{self.var(what)}"), lambda: self.walk(n, s, cuts, branch))
+
+    def guarded(self, runs: z3.BoolRef, walk: Callable[[], Any]) -> Any:
+        """``walk()`` with its constraints holding only if ``runs``; if not, none of its
+        occurrences is active or executed. A task it spawns is walked later, by its scope,
+        under the same guard (see :meth:`scope`)."""
         before_c, before_a = len(self.enc.constraints), len(self.enc.actives)
-        self.walk(n, s, cuts, branch)
+        self.guards.append(runs)
+        try:
+            end = walk()
+        finally:
+            self.guards.pop()
         added = self.enc.constraints[before_c:]
         del self.enc.constraints[before_c:]
         if added:
             self.add(z3.Implies(runs, z3.And(*added)))
         for a in self.enc.actives[before_a:]:
             a.stop = z3.If(runs, NEVER if a.stop is None else a.stop, a.start)
+        return end
+
+    def done_before(self) -> z3.BoolRef | None:
+        """In a continuation: a fresh choice of whether this step already ran before the
+        freeze (None elsewhere: it runs here)."""
+        return z3.Bool(str(self.var("done_before"))) if self.partial else None
+
+    def step_at(self, s: z3.ArithRef, cuts: list[Cut]) -> z3.BoolRef:
+        """Whether a spawn or terminate at ``s`` happens here: executed, and not done
+        before a freeze."""
+        done = self.done_before()
+        ok = self.executed_at(s, cuts)
+        return ok if done is None else z3.And(z3.Not(done), ok)
+
+    def guard(self) -> z3.BoolRef | None:
+        """That every optional copy being walked runs (None outside any)."""
+        return z3.And(*self.guards) if self.guards else None
 
     def executed_at(self, s: z3.ArithRef, cuts: list[Cut]) -> z3.BoolRef:
-        """Whether something that takes no time, at ``s``, happens at all under ``cuts``."""
-        conds = [s < self.cut_for_commands(c, left) for c, left in cuts]
+        """Whether something that takes no time, at ``s``, happens at all under ``cuts``
+        (and in the optional copies it is in, if they run)."""
+        conds = [*self.guards, *(s < self.cut_for_commands(c, left) for c, left in cuts)]
         return z3.And(*conds) if conds else z3.BoolVal(True)
 
     def scope(self, n: Scope, s: z3.ArithRef, cuts: list[Cut],
@@ -297,7 +340,7 @@ class _Encoder:
         # it is walked, so the scope stays open until every spawn in it is walked
         walked = 0
         while walked < len(ctx.spawns):
-            sp, at, happened = ctx.spawns[walked]
+            sp, at, happened, guard = ctx.spawns[walked]
             walked += 1
             inner = list(cuts)
             by_body: list[z3.ArithRef] = []
@@ -324,7 +367,9 @@ class _Encoder:
             not_spawned = self.var(f"nospawn_{sp.name}")  # a spawn cut off never starts it
             self.add(not_spawned == z3.If(happened, NEVER, at))
             inner.append((not_spawned, False))
-            e_sp = self.walk(sp.node, at, inner, (*branch, (pid, f"spawn:{sp.name}")))
+            sb: Branch = (*branch, (pid, f"spawn:{sp.name}"))
+            e_sp = self.walk(sp.node, at, inner, sb) if guard is None else \
+                self.guarded(guard, functools.partial(self.walk, sp.node, at, inner, sb))
             if sp.raises is None or e_sp is None:
                 continue
             if sp is n.raised_by:
@@ -334,7 +379,7 @@ class _Encoder:
                 self.add(z3.Or(z3.Not(happened), *[e_sp >= c for c in cut]))
         self.scopes.pop()
         if raised is not None:
-            if not any(sp is n.raised_by for sp, _, _ in ctx.spawns):
+            if not any(sp is n.raised_by for sp, *_ in ctx.spawns):
                 self.add(z3.BoolVal(False))
             return raised
         return end
@@ -354,7 +399,7 @@ class _Encoder:
             e = self.walk(n.body, s, cuts, branch)
             if kill is None:
                 return e
-            self.killable.append((n, s, e, kill))
+            self.killable.append((n, s, e, kill, self.guard()))
             return kill if n.killed else e
         first_cut = self.var(f"interrupt_{n.name}")
         self.add(first_cut >= s)
@@ -366,7 +411,13 @@ class _Encoder:
             self.add(k >= s)
             self.add(stop >= k)
             self.add(stop <= NEVER)
+            # without restart, a resume continues the body where the interrupt froze it
+            going_on = part is n.body and not n.restart
+            self.frozen += going_on
+            self.partial += going_on
             self.optional(part, k, [*cuts, (stop, False)], branch, f"again_{n.name}")
+            self.frozen -= going_on
+            self.partial -= going_on
         k = self.var(f"suspended_{n.name}")
         self.add(k >= s)
         # a resume may end the suspension at any later tick, or none may come (NEVER)
@@ -380,7 +431,7 @@ class _Encoder:
         end = self.var(f"end_{n.name}")
         self.add(end >= s)
         if kill is not None:
-            self.killable.append((n, s, end, kill))
+            self.killable.append((n, s, end, kill, self.guard()))
             if n.killed:
                 self.add(end == kill)
         return end
@@ -389,19 +440,22 @@ class _Encoder:
         """Ties each named task a terminate may end to the terminates of the run (they are
         all walked by now): ended by the first one executed after its start, or by none
         while it runs (one on its start tick may come just before it starts)."""
-        for n, s, e, kill in self.killable:
+        for n, s, e, kill, guard in self.killable:
             terms = self.terminates.get(n.name, [])
+            ties: list[z3.BoolRef] = []
             if n.killed:
-                self.add(z3.Or(*[z3.And(ok, kill == t, t >= s) for t, ok in terms])
-                         if terms else z3.BoolVal(False))
+                ties.append(z3.Or(*[z3.And(ok, kill == t, t >= s) for t, ok in terms])
+                            if terms else z3.BoolVal(False))
                 for t, ok in terms:
-                    self.add(z3.Implies(z3.And(ok, t > s), kill <= t))
+                    ties.append(z3.Implies(z3.And(ok, t > s), kill <= t))
                 if e is not None:
-                    self.add(kill <= e)
+                    ties.append(kill <= e)
             else:
                 for t, ok in terms:
                     inside = [t > s] + ([t < e] if e is not None else [])
-                    self.add(z3.Not(z3.And(ok, *inside)))
+                    ties.append(z3.Not(z3.And(ok, *inside)))
+            for tie in ties:
+                self.add(tie if guard is None else z3.Implies(guard, tie))
 
     def maintain(self, n: Maintain, s: z3.ArithRef, cuts: list[Cut],
                  branch: Branch) -> z3.ArithRef | None:
@@ -419,9 +473,12 @@ class _Encoder:
             self.add(k >= s)
             self.add(stop >= k)
             self.add(stop <= NEVER)
+            # the body going on after a freeze: what ran before it is not run again
             self.frozen += part is n.body
+            self.partial += part is n.body
             self.optional(part, k, [*cuts, (stop, False)], branch, "maintain_runs")
             self.frozen -= part is n.body
+            self.partial -= part is n.body
         if not _ends_ir(n.body):
             return None
         end = self.var("maintain_end")
@@ -436,20 +493,22 @@ class _Encoder:
         e: z3.ArithRef | None = None
         if p.ends:
             e = self.var(p.name)
-            self.add(e >= s + p.lo)
+            # a continued phase has run for a while before the freeze: only what is left
+            self.add(e >= s + (0 if self.partial else p.lo))
             if p.hi is not None and not self.frozen:
                 self.add(e <= s + p.hi)
             for a in self.assumptions.get(p.env or "", []):
                 if isinstance(a, NotBefore):
                     self.add(e >= first_tick_at_or_after(a.seconds, self.dt))
-            for ev in sorted(p.waits_on):
+            # a frozen wait misses what occurs while it is frozen: no occurrence ends it
+            for ev in sorted(p.waits_on) if not self.frozen else ():
                 for o in self.occurrence(ev):
                     # the assumed occurrence o ends the wait if it comes after its start
                     # (the first occurrence after the start ends it: none lies in between)
                     self.add(z3.Implies(s < o, e <= o))
         bounds = ([e] if e is not None else []) + cuts
         stop = self.minimum(bounds, "stop") if bounds else None
-        self.enc.actives.append(Active(p, s, e, stop, branch))
+        self.enc.actives.append(Active(p, s, e, stop, branch, self.frozen > 0))
         return e
 
 
@@ -507,6 +566,8 @@ def _messages(en: _Encoder) -> None:
                 rivals = [r for r in takers if p.topic == ANY_TOPIC or
                           r.item.topic in (p.topic, ANY_TOPIC)]
                 en.add(sent(senders(p.topic)) <= len(rivals))
+        elif a.frozen:
+            pass  # a frozen wait misses a message that arrives while it is frozen
         elif p.listens and p.ends and p.env is not None and p.env.startswith("message:"):
             assert a.end is not None
             en.add(z3.Implies(executed(a), _any([z3.And(executed(x), a.end == x.start + 1)

@@ -163,6 +163,8 @@ class Named:
     # with a ``terminate`` of this name in the run: None, the body runs until it ends and no
     # terminate cuts it; True, a terminate ends it first (its result is None)
     killed: bool | None = None
+    # False: a resume continues the body where it was frozen (True: starts it over)
+    restart: bool = True
 
 
 @dataclass(frozen=True, eq=False)

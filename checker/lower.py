@@ -892,7 +892,7 @@ def _scope(t: Task, ctx: LowerCtx) -> list[Alt]:
 
 
 def _named(t: Task, ctx: LowerCtx) -> list[Alt]:
-    name = str(t.data[0])
+    name, restart = str(t.data[0]), bool(t.data[1])
     handlers: list[Any] = []
     for h in t.args[1:]:
         if h is None:
@@ -904,12 +904,14 @@ def _named(t: Task, ctx: LowerCtx) -> list[Alt]:
     out = []
     for a in lower(t.args[0], ctx.within(None)):
         if name not in ctx.terminable:
-            out.append(Alt(Named(name, t.loc, a.node, tuple(handlers)), a.result, a.data))
+            out.append(Alt(Named(name, t.loc, a.node, tuple(handlers), None, restart), a.result,
+                           a.data))
             continue
         # a terminate of this name may end it first (with no result), or none does
         if ends(a.node):
-            out.append(Alt(Named(name, t.loc, a.node, tuple(handlers), False), a.result, a.data))
-        out.append(Alt(Named(name, t.loc, a.node, tuple(handlers), True), None, a.data))
+            out.append(Alt(Named(name, t.loc, a.node, tuple(handlers), False, restart), a.result,
+                           a.data))
+        out.append(Alt(Named(name, t.loc, a.node, tuple(handlers), True, restart), None, a.data))
     return out
 
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -31,6 +31,9 @@ class Replay:
     tick: int | None
     why: str
     steps: list[Step]
+    # tick -> the readings of sensors no robot has (bare ``sensor(name)``s) the run read:
+    # part of the counterexample's environment, so a replay feeds the same
+    filled: dict[int, dict[str, Any]] = field(default_factory=dict)
 
 
 # What the replay robot reads where the kinematic robot has no sensor of its own: open
@@ -38,6 +41,29 @@ class Replay:
 # confirmed (UNKNOWN), never assumed.
 QUIET_WORLD: dict[str, Any] = {"sonars": (10.0,) * 8, "targets": (), "ball": None, "door": None,
                                "battery": 1.0}
+
+UNSET_READING = 0
+"""What a bare ``sensor(name)`` the witness gives no reading for reads: nothing constrains
+such a sensor, so any value is an environment; the one used is recorded."""
+
+
+class _Filled(dict):  # type: ignore[type-arg]
+    """One tick's inputs. A sensor none of them has reads the witness's reading nearest
+    before this tick (else the first after it, else :data:`UNSET_READING`), and is
+    recorded; events are looked up with ``get`` and never filled."""
+
+    def __init__(self, base: dict[str, Any], given: dict[str, list[tuple[int, Any]]],
+                 tick: int, filled: dict[int, dict[str, Any]]) -> None:
+        super().__init__(base)
+        self.given, self.tick, self.filled = given, tick, filled
+
+    def __missing__(self, key: str) -> Any:
+        seen = self.given.get(key, [])
+        before = [v for k, v in seen if k <= self.tick]
+        value = before[-1] if before else seen[0][1] if seen else UNSET_READING
+        self.filled.setdefault(self.tick, {})[key] = value
+        self[key] = value  # the tick's record shows what was read
+        return value
 
 
 def replay(spec: Spec, events: dict[str, list[int]], ticks: int, dt: float,
@@ -51,28 +77,35 @@ def replay(spec: Spec, events: dict[str, list[int]], ticks: int, dt: float,
     robot = KinematicRobot(dt=dt)
     ev = Evaluator(spec.task, dt=dt, monitors=spec.monitors())
     at: dict[int, dict[str, Any]] = {k: dict(v) for k, v in (readings or {}).items()}
+    given: dict[str, list[tuple[int, Any]]] = {}
+    for k, values in sorted(at.items()):
+        for name, v in values.items():
+            given.setdefault(name, []).append((k, v))
     for name, ts in events.items():
         for t in ts:
             at.setdefault(t, {})[name] = True
     fed = robot.inputs()
     steps: list[Step] = []
+    filled: dict[int, dict[str, Any]] = {}
     try:
         for k in range(ticks + 1):
             if until is not None and k % 256 == 0 and time.perf_counter() > until:
-                return Replay(False, None, f"the replay ran out of time at tick {k}", steps)
-            s = ev.step({**QUIET_WORLD, **fed, **at.get(k, {})})
+                return Replay(False, None, f"the replay ran out of time at tick {k}", steps,
+                              filled)
+            s = ev.step(_Filled({**QUIET_WORLD, **fed, **at.get(k, {})}, given, k, filled))
             steps.append(s)
             if violated(s):
-                return Replay(True, k, "", steps)
+                return Replay(True, k, "", steps, filled)
             if ev.done:
                 break
             fed = robot(s)
     except FrobError as e:
-        return Replay(False, None, f"the replay stopped: {e.message}", steps)
+        return Replay(False, None, f"the replay stopped: {e.message}", steps, filled)
     except Exception as e:  # the plant or a spec function choked: no confirmation, no crash
-        return Replay(False, None, f"the replay stopped: {type(e).__name__}: {e}", steps)
+        return Replay(False, None, f"the replay stopped: {type(e).__name__}: {e}", steps,
+                      filled)
     return Replay(False, None, f"the reference semantics did not show it within {ticks} ticks",
-                  steps)
+                  steps, filled)
 
 
 def write_counterexample(path: Path, spec: Spec, dt: float, steps: list[Step],

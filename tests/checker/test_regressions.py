@@ -395,3 +395,113 @@ def test_a_drive_till_a_message_nobody_sends_runs_on(tmp_path: Path) -> None:
     r = verdicts(s, tmp_path)
     assert all("vacuous" not in x.reason for x in r.values())
     assert_replays(r["d"])
+
+
+# -- soak findings: a freeze, a handler's spawn, a continued body, a bare sensor --------------
+
+def _conforms(s: Spec, steps: list[Any], results: dict[str, Any]) -> list[str]:
+    """The alarms of the cross-check of the evaluator's ``steps`` against ``results``."""
+    from checker.crosscheck import crosscheck
+    from frob_spec.recording import trace_header
+    from frob_spec.trace import FORMAT_NAME, TRACE_VERSION, Trace, to_json_value
+
+    head = to_json_value({"type": "header", "format": FORMAT_NAME, "version": TRACE_VERSION,
+                          **trace_header(s, 0.01)})
+    trace = Trace(header=head, ticks=[to_json_value(st.to_record()) for st in steps],
+                  end={"type": "end"})  # type: ignore[arg-type]
+    return [a.message for a in crosscheck(s, trace, list(results.values())).alarms]
+
+
+def test_a_body_frozen_by_a_maintain_may_stay_past_its_window(tmp_path: Path) -> None:
+    """A condition that always fails freezes the body for ever: its 0.05 s wait is active
+    the whole run (soak seed 1420: the cross-check called that a lowering bug)."""
+    from frob_spec import false_b, maintain, pure
+
+    s = spec(maintain(false_b(), pure(0), wait(after(0.05))), name="frozen",
+             properties=[deadline(0.05, "d")])
+    steps = run(s, 100)
+    assert steps[-1].status == "running"
+    r = verdicts(s, tmp_path)
+    assert_replays(r["d"])
+    assert _conforms(s, steps, r) == []
+
+
+def test_a_sensor_no_robot_has_gets_a_reading_in_the_counterexample(tmp_path: Path) -> None:
+    """A monitor reads a bare sensor: the confirming replay gives it a reading and records
+    it (soak seed 1420: 'no value for sensor input' left a broken deadline UNKNOWN)."""
+    from frob_spec import never_
+
+    s = spec(lift_t(W).till(after(0.5)), name="bare",
+             properties=[deadline(0.1, "d"), never_(sensor("x") == 7, "p")])
+    r = verdicts(s, tmp_path)
+    assert_replays(r["d"])
+    head = read_trace(Path(r["d"].counterexample)).header["counterexample"]
+    assert head["readings"]["0"] == {"x": 0}
+    # fed back, the recorded inputs show the same run
+    ticks = read_trace(Path(r["d"].counterexample)).ticks
+    steps = run(s, len(ticks), lambda k: ticks[k]["inputs"])
+    assert steps[-1].status == "running" and steps[-1].tick >= 10
+
+
+def test_a_spawn_in_a_handler_way_that_never_runs_leaves_the_other_runs(tmp_path: Path) -> None:
+    """A resume handler spawns a task; the handler's ways are optional copies, and so is
+    what they spawn (soak seed 1119: every property was 'vacuous' and the worst case 0 s)."""
+    from frob_spec import camera, interrupt, lift, no_command, pure, resume, spawn, when
+
+    @task
+    def boss():  # type: ignore[no-untyped-def]
+        yield lift_t(no_command()).till(after(0.01))
+        yield interrupt("n1")
+        yield lift_t(no_command()).till(after(0.1))
+        yield resume("n1")
+        yield lift_t(no_command()).till(after(0.18))
+
+    watch = camera(True).till_b(lambda out: when(lift(lambda d: "wheels" in d, out)))
+    s = spec(both(named("n1", pure(0), on_resume=spawn("s1", watch)), boss()), name="handler",
+             properties=[deadline(0.2, "late")])
+    steps = run(s, 100)
+    assert steps[-1].status == "done" and steps[-1].tick == 29
+    r = verdicts(s, tmp_path)
+    assert all("vacuous" not in x.reason for x in r.values())
+    assert_replays(r["late"])
+    assert _conforms(s, steps, r) == []
+
+
+def test_a_resume_without_restart_goes_on_where_the_body_was(tmp_path: Path) -> None:
+    """``restart=False``: the body is frozen, not started over. Its message arrives while
+    it is suspended and is missed, so its wait lasts for ever; the send before the freeze is
+    not sent again (soak seed 837: the encoding had the body's send again after the resume,
+    ending the wait)."""
+    from frob_spec import interrupt, no_command, resume
+
+    @task
+    def boss():  # type: ignore[no-untyped-def]
+        yield interrupt("n1")
+        yield lift_t(no_command()).till(after(0.05))
+        yield resume("n1")
+
+    body = both(wait(message("t1")), send("t1", 1))
+    s = spec(both(named("n1", body, restart=False), boss()), name="going_on",
+             properties=[deadline(0.6, "d")])
+    steps = run(s, 160)
+    assert steps[-1].status == "running"
+    r = verdicts(s, tmp_path)
+    assert r["no deadlock"].verdict != "PROVEN"
+    assert_replays(r["d"])
+    assert _conforms(s, steps, r) == []
+
+
+def test_a_wait_in_a_copy_that_does_not_run_needs_no_event(tmp_path: Path) -> None:
+    """A witness's event ticks come only from phases that ran: a wait in a restoring copy
+    that does not run has an end the solver may put below zero (soak seed 727: the
+    counterexample header then failed its schema, and the checker crashed)."""
+    from frob_spec import always, maintain, pure, true_b
+
+    s = spec(maintain(true_b(), wait(sensor_event("e1")).till(sensor_event("e1")), pure(0)),
+             name="restore", properties=[deadline(1.06, "d"), always(sensor("x") != 1, "p")])
+    r = verdicts(s, tmp_path)
+    assert r["d"].verdict != "VIOLATED", r["d"].reason  # the body ends at once
+    assert_replays(r["p"])
+    for x in r.values():
+        for ticks in (x.details.get("events") or {}).values():
+            assert min(ticks) >= 0
