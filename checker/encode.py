@@ -334,7 +334,9 @@ class _Encoder:
         ctx = _ScopeCtx()
         raised = self.var("raise") if n.raised_by is not None else None
         self.scopes.append(ctx)
-        body_cuts = cuts if raised is None else [*cuts, (raised, False)]
+        # a task spawned in the body may raise on its spawn tick: the body's steps on the
+        # raise tick may or may not come first
+        body_cuts = cuts if raised is None else [*cuts, (raised, EITHER)]
         end = self.walk(n.body, s, body_cuts, (*branch, (pid, "body")))
         # a task spawned inside a spawned task belongs to this scope too: the list grows while
         # it is walked, so the scope stays open until every spawn in it is walked
@@ -351,7 +353,9 @@ class _Encoder:
                 if end is not None:
                     self.add(end > raised)
             elif end is not None:
-                inner.append((end, False))
+                # the spawn steps its task at once: one spawned on the tick the body ends
+                # still runs that tick (one spawned before is not stepped on it)
+                inner.append((z3.If(end > at, end, at + 1), False))
             if raised is not None and sp is not n.raised_by:
                 inner.append((raised, False))
             # the first terminate that happens once it runs, or never (one on its spawn tick

@@ -216,6 +216,11 @@ class _Guard:
         now = time.monotonic()
         for deadline, token in self.stack:  # the outermost expired limit wins
             if deadline <= now:
+                if _in_solver(frame):
+                    # raised inside the solver's bindings (an object's constructor, or
+                    # its __del__, where it is lost) it would leave a half-made object:
+                    # the timer fires again in 50 ms, by when it is back in other code
+                    return
                 raise _Expired(token)
         if self.previous_deadline is not None and self.previous_deadline <= now:
             handler, self.previous_deadline = self.previous, None
@@ -230,6 +235,17 @@ class _Guard:
 
 
 _GUARD = _Guard()
+
+_SOLVER_DIRS = tuple(f"{os.sep}{name}{os.sep}" for name in ("z3", "cvc5"))
+
+
+def _in_solver(frame: FrameType | None, depth: int = 32) -> bool:
+    """Whether ``frame`` or one of its ``depth`` callers is in a solver's Python bindings."""
+    while frame is not None and depth > 0:
+        if any(d in frame.f_code.co_filename for d in _SOLVER_DIRS):
+            return True
+        frame, depth = frame.f_back, depth - 1
+    return False
 
 
 def _usable() -> bool:

@@ -143,3 +143,22 @@ def test_an_alarm_inside_a_ctypes_call_is_the_stage_timeout() -> None:
             f(1)
     finally:
         f.argtypes = old
+
+
+def test_the_alarm_waits_until_the_solver_bindings_return() -> None:
+    """Raised inside a solver's Python bindings (a constructor, a ``__del__`` run by the
+    collector) the alarm would leave a half-made object or be lost: it is held off there,
+    and lands once the code is back outside them."""
+    scope: dict[str, Any] = {"time": time}
+    exec(compile("def in_bindings(seconds):\n"
+                 "    t0 = time.monotonic()\n"
+                 "    while time.monotonic() - t0 < seconds:\n"
+                 "        pass\n", "/site-packages/z3/z3.py", "exec"), scope)
+    left_at: list[float] = []
+    t0 = time.monotonic()
+    with pytest.raises(StageTimeout), time_limit(0.1, stage="lowering"):
+        scope["in_bindings"](0.4)  # past the deadline, and not interrupted
+        left_at.append(time.monotonic() - t0)
+        spin_forever()
+    assert left_at and left_at[0] >= 0.4
+    assert time.monotonic() - t0 < 2.0

@@ -505,3 +505,40 @@ def test_a_wait_in_a_copy_that_does_not_run_needs_no_event(tmp_path: Path) -> No
     for x in r.values():
         for ticks in (x.details.get("events") or {}).values():
             assert min(ticks) >= 0
+
+
+def test_a_task_spawned_on_the_tick_its_scope_ends_still_runs_that_tick(
+        tmp_path: Path) -> None:
+    """The spawn steps its task at once: its command on the tick the body ends is issued,
+    beside the body's own (soak seed 207: conflict freedom was PROVEN)."""
+    from frob_spec import camera, spawn
+
+    @task
+    def snap():  # type: ignore[no-untyped-def]
+        yield camera(True)
+
+    s = spec(spawn("s1", snap()).then(lambda _: camera(True)), name="same_tick")
+    assert run(s, 5)[0].conflicts
+    assert_replays(verdicts(s, tmp_path)["no effector conflict"])
+
+
+def test_a_spawned_task_that_raises_on_its_spawn_tick_ends_the_scope(tmp_path: Path) -> None:
+    """The raise and the spawn share a tick: the body's spawn is executed on the tick the
+    raise ends it (soak seed 208: every property was 'vacuous')."""
+    from frob_spec import TaskException, fail, spawn
+
+    class Oops(TaskException):
+        pass
+
+    @task
+    def body():  # type: ignore[no-untyped-def]
+        yield wait(after(0.05))
+        yield spawn("s1", fail(Oops("failed")))
+        yield lift_t(W).till(after(0.1))
+
+    s = spec(body(), name="raises_at_once", properties=[deadline(0.1, "d")])
+    steps = run(s, 30)
+    assert steps[-1].status == "failed" and steps[-1].tick == 5
+    r = verdicts(s, tmp_path)
+    assert all("vacuous" not in x.reason for x in r.values())
+    assert r["d"].verdict == "PROVEN", r["d"].reason
