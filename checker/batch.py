@@ -13,14 +13,13 @@ from __future__ import annotations
 
 import os
 import sys
-from concurrent.futures import ProcessPoolExecutor
-from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 
 from checker.cache import Cache
-from checker.check import CheckOptions, check, checked_properties
+from checker.check import CheckOptions, check, checked_properties, wall_budget
 from checker.expected import Expected, Mismatch
 from checker.result import Result, SpecCheck, failed
+from checker.worker_pool import Outcome, run_jobs
 from frob_spec.errors import FrobError
 from frob_spec.limits import StageTimeout, time_limit
 from frob_spec.loader import LoadFailure, SpecModule, find_spec, load_path
@@ -102,35 +101,33 @@ def _check(specs: list[tuple[SpecModule, Spec]], todo: list[int], opts: CheckOpt
                 print(f"[{n}/{len(todo)}] {m.name} {s.name}", flush=True, file=sys.stderr)
             done[i] = check(s, m.name, opts)
         return done
-    broken: list[int] = []
-    with ProcessPoolExecutor(max_workers=jobs) as pool:
-        futures = {i: pool.submit(_one, str(specs[i][0].path), specs[i][1].name, opts)
-                   for i in todo}
-        for n, (i, f) in enumerate(futures.items(), 1):
-            try:
-                done[i] = f.result()
-            except FrobError:
-                raise
-            except BrokenProcessPool:
-                broken.append(i)  # a worker died: which spec killed it is found below
-            except Exception as e:
-                done[i] = _crashed(*specs[i], e)
-            if progress:
-                print(f"[{n}/{len(todo)}] done", flush=True, file=sys.stderr)
-    for i in broken:  # alone in a process, a crash is this spec's own: contained, UNKNOWN
-        with ProcessPoolExecutor(max_workers=1) as pool:
-            try:
-                done[i] = pool.submit(_one, str(specs[i][0].path), specs[i][1].name,
-                                      opts).result()
-            except FrobError:
-                raise
-            except Exception as e:
-                done[i] = _crashed(*specs[i], e)
+    def budget(n: int) -> float:
+        return wall_budget(specs[todo[n]][1], opts)
+
+    ended = 0
+
+    def finished(n: int, o: Outcome) -> None:
+        nonlocal ended
+        ended += 1
+        if progress:
+            print(f"[{ended}/{len(todo)}] done", flush=True, file=sys.stderr)
+
+    outcomes = run_jobs(_one, [(str(specs[i][0].path), specs[i][1].name, opts) for i in todo],
+                        jobs, budget, finished)
+    for i, o in zip(todo, outcomes, strict=True):
+        if isinstance(o.error, FrobError):
+            raise o.error
+        if o.value is not None:
+            done[i] = o.value
+        elif o.error is not None:
+            done[i] = _crashed(*specs[i], f"{type(o.error).__name__}: {o.error}")
+        else:  # past its budget, or dead: contained, UNKNOWN
+            done[i] = _crashed(*specs[i], o.stopped or "no answer")
     return done
 
 
-def _crashed(m: SpecModule, s: Spec, e: BaseException) -> SpecCheck:
-    why = f"the checking process failed ({type(e).__name__}: {e}); nothing is claimed"
+def _crashed(m: SpecModule, s: Spec, what: str) -> SpecCheck:
+    why = f"the checking process failed ({what}); nothing is claimed"
     return SpecCheck(m.name, s.name, s.loc.to_json(), [
         Result(m.name, s.name, name, kind, "UNKNOWN", why, 0.0, s.loc.to_json(), engine="worker")
         for name, kind, _ in checked_properties(s)])

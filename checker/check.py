@@ -618,6 +618,14 @@ def check(spec: Spec, module: str, opts: CheckOptions) -> SpecCheck:
         return failed(module, spec.name, spec.loc, e)
 
 
+def wall_budget(spec: Spec, opts: CheckOptions) -> float:
+    """Seconds a whole check of ``spec`` may take, every stage included: a worker past it is
+    ended (its properties UNKNOWN). Each stage bounds itself by ``--timeout`` (a property's
+    solving and confirming, the lowering); this is the backstop for code that never comes
+    back to Python: twice what the stages may take together, and 10 s more."""
+    return 2 * opts.timeout * (len(checked_properties(spec)) + 2) + 10.0
+
+
 def check_spec(spec: Spec, module: str, opts: CheckOptions,
                only: Collection[str] | None = None) -> list[Result]:
     """The results of :func:`check` alone (with ``only``: just the properties of those

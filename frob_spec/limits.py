@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 import os
+import resource
 import signal
 import threading
 import time
@@ -36,6 +37,8 @@ from frob_spec.source import SourceLoc
 
 __all__ = [
     "MIN_DT",
+    "WORKER_MEMORY",
+    "limit_memory",
     "MAX_DT",
     "MAX_RUN_TICKS",
     "MAX_SCENARIO_SECONDS",
@@ -232,6 +235,22 @@ class _Guard:
                 os.kill(os.getpid(), signal.SIGALRM)
             return
         self.arm()  # early (a timer rounding): wait again
+
+
+WORKER_MEMORY = 4 * 2**30
+"""Bytes of address space a worker process (a check, a soak job) may take: a runaway spec
+or solver ends with a MemoryError in its worker, not by filling the machine."""
+
+
+def limit_memory(nbytes: int = WORKER_MEMORY) -> None:
+    """Bound this process's address space to ``nbytes`` (never above a bound already set);
+    for worker processes only (the bound is for the whole process, for good)."""
+    try:
+        _soft, hard = resource.getrlimit(resource.RLIMIT_AS)
+        want = nbytes if hard == resource.RLIM_INFINITY else min(nbytes, hard)
+        resource.setrlimit(resource.RLIMIT_AS, (want, hard))
+    except (ValueError, OSError):
+        pass  # a platform without the bound: the time limits still hold
 
 
 _GUARD = _Guard()

@@ -12,7 +12,6 @@ limit in code that does not return to Python (the soak then retries the job alon
 from __future__ import annotations
 
 import os
-import resource
 import signal
 import tempfile
 import threading
@@ -27,10 +26,11 @@ from checker.difftest.grammar import RandomChooser, SpecTerm, draw_spec
 from checker.difftest.oracle import Judgement, judge
 from checker.difftest.render import render
 from checker.difftest.shrink import shrink
+from frob_spec.limits import WORKER_MEMORY, limit_memory
 
 __all__ = ["SoakJob", "SoakOutcome", "soak_one", "spec_of", "MEMORY_LIMIT"]
 
-MEMORY_LIMIT = 3 * 2**30
+MEMORY_LIMIT = WORKER_MEMORY
 """Bytes of address space a soak worker process may use (a runaway solver is stopped)."""
 
 
@@ -80,15 +80,9 @@ _limited = False
 
 def _limit_memory() -> None:
     global _limited
-    if _limited:
-        return
-    _limited = True
-    try:
-        _soft, hard = resource.getrlimit(resource.RLIMIT_AS)
-        want = MEMORY_LIMIT if hard == resource.RLIM_INFINITY else min(MEMORY_LIMIT, hard)
-        resource.setrlimit(resource.RLIMIT_AS, (want, hard))
-    except (ValueError, OSError):
-        pass
+    if not _limited:
+        _limited = True
+        limit_memory(MEMORY_LIMIT)
 
 
 class _Limit:
