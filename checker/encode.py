@@ -90,9 +90,10 @@ NEVER = z3.IntVal(10**9)  # a tick no run of interest reaches: "not cut"
 
 # A cut: the tick something is cut off at, and how a command on that very tick fares: True,
 # it comes first (left of a race's winner: it has been issued); False, it does not happen;
-# EITHER, the order within the tick decides (a terminate from another branch).
+# EITHER, the order within the tick decides (a terminate from another branch); a tick, the
+# first one commands no longer happen on when it is not the cut's own.
 EITHER = "either"
-Cut = tuple[z3.ArithRef, bool | str]
+Cut = tuple[z3.ArithRef, bool | str | z3.ArithRef]
 
 
 @dataclass
@@ -120,6 +121,8 @@ class _Encoder:
                                   z3.BoolRef | None]] = []
         self.frozen = 0  # inside a maintain's body: a freeze stops its clocks for any time
         self.guards: list[z3.BoolRef] = []  # the optional copies being walked: they run
+        # spawned tasks a terminate may stop: (name, spawn tick, stop tick, guard)
+        self.stoppable: list[tuple[str, z3.ArithRef, z3.ArithRef, z3.BoolRef | None]] = []
         # inside a continuation (a body going on after a freeze): any part of it may have
         # run before the freeze, so each step may be left out and each phase cut short
         self.partial = 0
@@ -268,8 +271,10 @@ class _Encoder:
             return e2
         raise TypeError(f"not an IR node: {n!r}")
 
-    def cut_for_commands(self, c: z3.ArithRef, left: bool | str) -> z3.ArithRef:
+    def cut_for_commands(self, c: z3.ArithRef, left: bool | str | z3.ArithRef) -> z3.ArithRef:
         """The first tick a command under the cut ``(c, left)`` no longer happens on."""
+        if isinstance(left, z3.ArithRef):  # the cut's own tick for commands
+            return left
         if left == EITHER:
             t = self.var("tie")
             self.add(z3.Or(t == c, z3.And(c < NEVER, t == c + 1)))
@@ -353,20 +358,17 @@ class _Encoder:
                 if end is not None:
                     self.add(end > raised)
             elif end is not None:
-                # the spawn steps its task at once: one spawned on the tick the body ends
-                # still runs that tick (one spawned before is not stepped on it)
-                inner.append((z3.If(end > at, end, at + 1), False))
+                # the spawn starts its task at once: the commands of one spawned on the tick
+                # the body ends are still issued that tick (its phases do not run on it)
+                inner.append((end, z3.If(end > at, end, at + 1)))
             if raised is not None and sp is not n.raised_by:
                 inner.append((raised, False))
             # the first terminate that happens once it runs, or never (one on its spawn tick
             # may come before the spawn, and then does nothing)
+            # (tied to the terminates once the whole run is walked: one may come later in
+            # the walk, even inside this task itself; see stops)
             stopped = self.var(f"term_{sp.name}")
-            terms = self.terminates_of(sp.name)
-            for t, ok in terms:
-                self.add(z3.Implies(z3.And(ok, t > at), stopped <= t))
-            self.add(z3.Or(stopped == NEVER,
-                           *[z3.And(ok, stopped == t, t >= at) for t, ok in terms]))
-            self.add(stopped <= NEVER)
+            self.stoppable.append((sp.name, at, stopped, guard))
             inner.append((stopped, EITHER))
             not_spawned = self.var(f"nospawn_{sp.name}")  # a spawn cut off never starts it
             self.add(not_spawned == z3.If(happened, NEVER, at))
@@ -439,6 +441,18 @@ class _Encoder:
             if n.killed:
                 self.add(end == kill)
         return end
+
+    def stops(self) -> None:
+        """Ties each spawned task to the terminates of the run (all walked by now): it
+        stops at the first one executed after its spawn, or never."""
+        for name, at, stopped, guard in self.stoppable:
+            terms = self.terminates_of(name)
+            ties = [z3.Implies(z3.And(ok, t > at), stopped <= t) for t, ok in terms]
+            ties.append(z3.Or(stopped == NEVER,
+                              *[z3.And(ok, stopped == t, t >= at) for t, ok in terms]))
+            ties.append(stopped <= NEVER)
+            for tie in ties:
+                self.add(tie if guard is None else z3.Implies(guard, tie))
 
     def kills(self) -> None:
         """Ties each named task a terminate may end to the terminates of the run (they are
@@ -534,6 +548,7 @@ def encode(alt: Alt, index: int, assumptions: list[Assumption], dt: float,
     top = alt.node if isinstance(alt.node, Scope) else Scope(alt.node)
     en.enc.end = en.walk(top, start, [], ())
     en.kills()
+    en.stops()
     for event in sorted(by_event):  # every assumed occurrence is part of the witness
         en.occurrence(event)
         en.environment(event)
@@ -599,8 +614,14 @@ def _interrupted(n: Any) -> set[str]:
 
 
 def executed(a: Active) -> z3.BoolRef:
-    """The occurrence happens at all (it is not cut off before it starts)."""
-    return a.start < a.stop if a.stop is not None else z3.BoolVal(True)
+    """The occurrence happens at all (it is not cut off before it starts). A phase that may
+    end on its start tick (a receive of a waiting message) and does so has run: it took its
+    message (one cut off there can be told by an end after its start)."""
+    if a.stop is None:
+        return z3.BoolVal(True)
+    if isinstance(a.item, Phase) and a.item.lo == 0 and a.end is not None:
+        return z3.Or(a.start < a.stop, a.end == a.start)
+    return a.start < a.stop
 
 
 def parallel(a: Active, b: Active) -> bool:

@@ -907,10 +907,10 @@ def _named(t: Task, ctx: LowerCtx) -> list[Alt]:
             out.append(Alt(Named(name, t.loc, a.node, tuple(handlers), None, restart), a.result,
                            a.data))
             continue
-        # a terminate of this name may end it first (with no result), or none does
-        if ends(a.node):
-            out.append(Alt(Named(name, t.loc, a.node, tuple(handlers), False, restart), a.result,
-                           a.data))
+        # a terminate of this name may end it first (with no result), or none does (then it
+        # ends by itself, or runs for ever)
+        out.append(Alt(Named(name, t.loc, a.node, tuple(handlers), False, restart), a.result,
+                       a.data))
         out.append(Alt(Named(name, t.loc, a.node, tuple(handlers), True, restart), None, a.data))
     return out
 

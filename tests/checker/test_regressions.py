@@ -542,3 +542,44 @@ def test_a_spawned_task_that_raises_on_its_spawn_tick_ends_the_scope(tmp_path: P
     r = verdicts(s, tmp_path)
     assert all("vacuous" not in x.reason for x in r.values())
     assert r["d"].verdict == "PROVEN", r["d"].reason
+
+
+def test_a_spawned_task_that_terminates_itself_stops_there(tmp_path: Path) -> None:
+    """The terminate is inside the spawned task itself, walked after its spawn: a spawned
+    task is tied to every terminate of the run once all are walked (soak seed 501: the run
+    left the automaton at the terminate)."""
+    from frob_spec import HeadingControl, spawn
+
+    @task
+    def timer():  # type: ignore[no-untyped-def]
+        yield wait(after(0.05))
+        yield terminate("s1")
+
+    from frob_spec import no_command
+
+    turning = lift_t(HeadingControl.set_speed(0.3)).till(after(0.1))
+    s = spec(both(spawn("s1", both(timer(), turning)), lift_t(no_command()).till(after(0.15))),
+             name="self_stop")
+    steps = run(s, 30)
+    turns = [st.tick for st in steps if any("set_speed" in a.path for a in st.active)]
+    assert turns == list(range(5))  # the turn stops at the terminate, tick 5
+    r = verdicts(s, tmp_path)
+    assert _conforms(s, steps, r) == []
+
+
+def test_a_named_task_that_blocks_before_its_own_terminate_deadlocks(tmp_path: Path) -> None:
+    """A receive nobody sends to, then a terminate of the task itself: the run blocks for
+    ever (soak seed 537: deadlock freedom and a deadline were PROVEN, through a receive that
+    'ended' on its start tick with no message and a named task that had to be terminated)."""
+
+    @task
+    def body():  # type: ignore[no-untyped-def]
+        yield receive("t1")
+        yield terminate("n2")
+
+    s = spec(named("n2", body()), name="blocked", properties=[deadline(0.06, "d")])
+    assert run(s, 100)[-1].status == "running"
+    r = verdicts(s, tmp_path)
+    assert_replays(r["no deadlock"])
+    assert_replays(r["d"])
+
