@@ -176,13 +176,35 @@ def _validators() -> dict[str | None, Any]:
     return validators
 
 
+@functools.cache
+def _fast_validators() -> dict[str | None, Any]:
+    """The same validators compiled by ``jsonschema_rs``: a tick record is checked in about
+    a microsecond instead of some hundreds (a trace of an hour has 360,000 of them)."""
+    import jsonschema_rs
+
+    schema = load_schema()
+    fast: dict[str | None, Any] = {None: jsonschema_rs.validator_for(schema)}
+    for kind in ("header", "tick", "end"):
+        fast[kind] = jsonschema_rs.validator_for({
+            "$schema": schema["$schema"], "$id": schema["$id"], "$ref": f"#/$defs/{kind}",
+            "$defs": schema["$defs"]})
+    return fast
+
+
 def _schema_problem(record: dict[str, Any]) -> str | None:
-    """What is wrong with ``record`` according to the schema, or ``None``."""
+    """What is wrong with ``record`` according to the schema, or ``None``. The fast
+    validator passes the valid records; one it does not pass is judged (and its error
+    worded) by ``jsonschema``, the reference."""
     import jsonschema.exceptions
 
-    validators = _validators()
     kind = record.get("type")
-    validator = validators[kind] if kind in ("header", "tick", "end") else validators[None]
+    key = kind if kind in ("header", "tick", "end") else None
+    try:
+        if _fast_validators()[key].is_valid(record):
+            return None
+    except (ValueError, TypeError, OverflowError):  # a value it cannot take (a huge int)
+        pass
+    validator = _validators()[key]
     if validator.is_valid(record):
         return None
     error = jsonschema.exceptions.best_match(validator.iter_errors(record))

@@ -643,3 +643,50 @@ def test_the_writer_makes_the_folder_it_is_asked_to_write_into(tmp_path: Path) -
     with TraceWriter(path, make_header()) as writer:
         writer.close("done", None, "ok")
     assert read_trace(path).complete
+
+
+# ---------------------------------------------------------------------------
+# The fast validator and the reference agree
+
+_SCALARS = st.one_of(st.none(), st.booleans(), st.integers(-10, 10**20),
+                     st.floats(allow_nan=False, allow_infinity=False), st.text(max_size=4))
+
+
+@st.composite
+def _edited_records(draw: st.DrawFn) -> dict[str, Any]:
+    """A valid header or tick, then one field removed, retyped or added at any depth."""
+    record = draw(st.sampled_from([make_header(), make_tick(0), make_tick(3)]))
+    record = json.loads(json.dumps(
+        {"type": "header", "format": "frob-trace", "version": TRACE_VERSION, **record}
+        if "tick" not in record else {"type": "tick", **record}))
+    node: Any = record
+    while isinstance(node, dict) and node and draw(st.booleans()):
+        key = draw(st.sampled_from(sorted(node)))
+        if not isinstance(node[key], dict):
+            break
+        node = node[key]
+    if isinstance(node, dict) and node:
+        key = draw(st.sampled_from(sorted(node)))
+        how = draw(st.sampled_from(["drop", "retype", "add"]))
+        if how == "drop":
+            del node[key]
+        elif how == "retype":
+            node[key] = draw(_SCALARS | st.lists(_SCALARS, max_size=2))
+        else:
+            node[draw(st.text(min_size=1, max_size=5))] = draw(_SCALARS)
+    return record  # type: ignore[no-any-return]
+
+
+@settings(max_examples=300, deadline=None)
+@given(_edited_records())
+def test_the_fast_validator_judges_every_record_as_the_reference_does(
+        record: dict[str, Any]) -> None:
+    from frob_spec import trace
+
+    kind = record.get("type")
+    kind = kind if kind in ("header", "tick", "end") else None
+    try:
+        fast = trace._fast_validators()[kind].is_valid(record)
+    except (ValueError, TypeError, OverflowError):
+        return  # a value it cannot take: the reference decides alone
+    assert fast == trace._validators()[kind].is_valid(record)
