@@ -249,15 +249,17 @@ def run(args: argparse.Namespace) -> int:
     """The ``explain`` command; returns the exit code."""
     if not args.dt > 0:
         raise SpecError("--dt must be a positive number of seconds")
+    from frob_spec.limits import LOWERING_SECONDS, time_limit
     from frob_spec.loader import load_target
     from frob_spec.validation import validate_spec
 
     _, spec = load_target(args.target)
-    validate_spec(spec)  # what check refuses, explain refuses
     from checker.lower import Unsupported  # after loading: a bad target fails fast
 
     try:
-        d = explain_data(spec, args.dt)
+        with time_limit(LOWERING_SECONDS, stage="lowering", loc=spec.loc):
+            validate_spec(spec)  # what check refuses, explain refuses
+            d = explain_data(spec, args.dt)
         code = EXIT_OK
     except Unsupported as e:
         d, code = unsupported_data(spec, e), EXIT_UNKNOWN

@@ -386,12 +386,15 @@ def run(args: argparse.Namespace) -> int:
 
     refuse_folder("--out", args.out)
 
+    from frob_spec.limits import LOWERING_SECONDS, time_limit
+
     _, spec = load_target(args.target)
-    validate_spec(spec)  # what check refuses, graph refuses
     from checker.lower import Unsupported  # after loading: a bad target fails fast
 
     try:
-        g = automaton(spec, args.dt)
+        with time_limit(LOWERING_SECONDS, stage="lowering", loc=spec.loc):
+            validate_spec(spec)  # what check refuses, graph refuses
+            g = automaton(spec, args.dt)
     except Unsupported as e:
         print(unsupported_text(spec, e))
         return EXIT_UNKNOWN

@@ -56,6 +56,7 @@ __all__ = [
     "MAX_OBJECTS",
     "IMPORT_SECONDS",
     "EXPLORE_SECONDS",
+    "LOWERING_SECONDS",
     "dt_problem",
     "StageTimeout",
     "time_limit",
@@ -139,6 +140,10 @@ IMPORT_SECONDS = 10.0
 milliseconds; the libraries that take seconds to import (z3, numpy, python-control) are
 imported by the tool before it (a spec's own first import of one of them may take a
 second or two)."""
+
+LOWERING_SECONDS = 60.0
+"""Seconds ``explain`` and ``graph`` may lower a spec in (``check`` gives its lowering
+``--timeout``): a task generator that never yields ends as a timeout, not a hang."""
 
 EXPLORE_SECONDS = 10.0
 """Seconds :func:`frob_spec.explore.requirements` may explore a task for a listing: a task

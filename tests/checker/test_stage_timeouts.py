@@ -117,3 +117,18 @@ def test_list_explores_what_it_can_in_its_time(tmp_path: Path, monkeypatch: pyte
     assert time.perf_counter() - t0 < 10
     assert code == 0 and "spinning" in out and "spinning_too" in out
     assert out.count("explored partly (exploring the task ran out of time (0.3 s)") == 2
+
+
+@pytest.mark.parametrize("command", ["explain", "graph"])
+def test_explain_and_graph_stop_at_a_generator_that_never_yields(
+        command: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+        capsys: pytest.CaptureFixture[str]) -> None:
+    monkeypatch.setattr(limits, "LOWERING_SECONDS", 0.5)
+    monkeypatch.chdir(tmp_path)
+    f = spec_file(tmp_path, "in_task", IN_TASK)
+    extra = ["--out", str(tmp_path / "g")] if command == "graph" else []
+    t0 = time.perf_counter()
+    code = main([command, f"{f}:spinning", *extra])
+    _, err = capsys.readouterr()
+    assert time.perf_counter() - t0 < 10
+    assert code == 3 and "lowering ran out of time (0.5 s)" in err and "Traceback" not in err
