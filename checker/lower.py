@@ -263,13 +263,17 @@ def _prim(t: Task, ctx: LowerCtx) -> list[Alt]:
                              "assumptions allow no more once its last occurrence has come"),
                        None))
     if cap is None and all(s.listens for s in srcs):
-        # only messages end it: if none is sent after it starts, it waits for ever
+        # only messages end it: if none is sent after it starts, it waits for ever; a
+        # filtered one may wait for ever whatever is sent (each message may be let through
+        # or not), so then the sends do not rule it out
         topics = tuple(x for s in srcs for x in s.listens)
+        exact = all(s.exact for s in srcs)
         shown = ", ".join("any topic" if x is None else repr(x) for x in topics)
+        never = "that never comes" if exact else "that never comes or is filtered out"
         out.append(Alt(Phase(t.name, t.loc, res, effs, 1, None, False, None, "no message comes",
                              blocked=None if c is not None else
-                             f"waits for a message on {shown} that never comes",
-                             listens=topics), None))
+                             f"waits for a message on {shown} {never}",
+                             listens=topics if exact else ()), None))
     return out
 
 

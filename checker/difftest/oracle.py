@@ -190,6 +190,8 @@ def deadlock(ev: Evaluator, spec: Spec, env: Env) -> str | None:
     why: list[str] = []
     for _, inst in leaves:
         kind = type(inst).__name__
+        if _watched(inst, exhausted, external):
+            return None  # a bound or a termination above it is not a leaf: it may still end
         if kind == "PrimInst" and inst.node.args[0] is None:
             if _dead(inst.node.args[1], exhausted):
                 w = f"{inst.label} (line {inst.node.loc.line}) waits for an event that can " \
@@ -208,6 +210,23 @@ def deadlock(ev: Evaluator, spec: Spec, env: Env) -> str | None:
         else:
             return None
     return "nothing can move any more: " + "; ".join(why)
+
+
+def _watched(inst: Any, exhausted: set[str], external: bool) -> bool:
+    """Whether an instance above ``inst`` watches a termination of its own that may still
+    come (a time limit; a ``till`` on an event that can occur, or on a message someone may
+    still send: none, when every task waits)."""
+    p = getattr(inst, "parent", None)
+    while p is not None:
+        kind = type(p).__name__
+        if kind in ("TimeLimitInst", "TillBInst"):
+            return True
+        if kind == "TillInst":
+            e = p.node.args[1]
+            if not (_dead(e, exhausted) or (_quiet(e) and not external)):
+                return True
+        p = getattr(p, "parent", None)
+    return False
 
 
 def _cuttable(inst: Any) -> bool:

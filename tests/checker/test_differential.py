@@ -214,3 +214,23 @@ def test_a_wait_for_an_event_used_up_by_the_assumptions_is_a_deadlock() -> None:
                       assumptions=(("at_most", "e2", 1),)),
                 _env({"e2": ((29, 3),)}))
 
+
+
+def test_a_wait_a_time_limit_or_a_till_will_end_is_no_deadlock() -> None:
+    """A bound above a wait is not a leaf of the run, but it still moves: the oracle must
+    not call the run stuck (soak seed 11706: a receive under time_limit, judged while the
+    limit still ran)."""
+    from checker.difftest.oracle import deadlock
+    from frob_spec import Evaluator, after, message, receive, spec, time_limit
+
+    cases = {"bounded": (time_limit(0.5, receive("t2")), False),
+             "till a timer": (receive("t2").till(after(0.5)), False),
+             "till a message": (receive("t2").till(message("t3")), True),
+             "unbounded": (receive("t2"), True)}
+    for name, (task_, stuck) in cases.items():
+        s = spec(task_, name=name.replace(" ", "_"))
+        ev = Evaluator(s.task, dt=0.01)
+        for _ in range(10):
+            ev.step({})
+        said = deadlock(ev, s, _env())
+        assert (said is not None) == stuck, (name, said)

@@ -583,3 +583,13 @@ def test_a_named_task_that_blocks_before_its_own_terminate_deadlocks(tmp_path: P
     assert_replays(r["no deadlock"])
     assert_replays(r["d"])
 
+
+
+def test_a_filtered_message_wait_may_let_every_message_by(tmp_path: Path) -> None:
+    """The one message sent is odd and the wait takes only even ones: it waits for ever
+    though a message came (soak seed 13580: deadlock freedom was PROVEN, since a wait for a
+    message was taken to wait for ever only if none is sent)."""
+    s = spec(both(wait(message("t2").filter(lambda v: v % 2 == 0)), send("t2", 1)),
+             name="filtered")
+    assert run(s, 100)[-1].status == "running"
+    assert_replays(verdicts(s, tmp_path)["no deadlock"])
