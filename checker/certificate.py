@@ -31,7 +31,7 @@ def recheck(text: str, timeout_s: float) -> tuple[bool, str]:
 def solve_unsat(text: str, timeout_s: float) -> tuple[bool, str]:
     """Whether a fresh Z3 answers unsat for the SMT-LIB2 ``text``: (unsat, what it said)."""
     ctx = z3.Context()
-    s = z3.Solver(ctx=ctx)
+    s = z3.SimpleSolver(ctx=ctx)
     s.set("timeout", max(1, int(timeout_s * 1000)))
     try:
         s.from_string(text)

@@ -121,7 +121,10 @@ class _Checker:
         # else this process has built, so a property always gets the same verdict; one per
         # property, not per solve, because making a context costs more than most solves
         ctx = self.context()
-        s = z3.Solver(ctx=ctx)
+        # the plain solver, without the default one's preprocessing: that can run for
+        # seconds on a big disjunction where neither the timeout nor an interrupt reaches
+        # it (9 s for one of 0.5 s, soak seed 18938; the plain one answers in 0.25 s)
+        s = z3.SimpleSolver(ctx=ctx)
         left = self.left()
         if left <= 0:
             return "unknown", None, f"timeout: the property's {self.opts.timeout:g} s ran out"

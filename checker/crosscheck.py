@@ -300,7 +300,7 @@ def _member(encs: list[Encoding], by_line: dict[tuple[str, int], list[tuple[int,
         if left <= 0:
             return "unknown"
         ctx = ctx or z3.Context()
-        solver = z3.Solver(ctx=ctx)
+        solver = z3.SimpleSolver(ctx=ctx)
         solver.set("timeout", max(1, int(left * 1000)))
         f = z3.And(e.formula(), *[z3.Or(*[_covers(a, s, slack) for a in mine[s.where]])
                                   for s in pinned])

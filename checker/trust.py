@@ -89,7 +89,7 @@ class Rebuilt:
             return None  # nothing to prove: mismatch says why
         ob = next(iter(self.obligations.values()))
         ctx = z3.Context()
-        s = z3.Solver(ctx=ctx)
+        s = z3.SimpleSolver(ctx=ctx)
         s.set("timeout", max(1, int(timeout_s * 1000)))
         s.add(ob.any_run().translate(ctx))
         r = s.check()

@@ -117,8 +117,11 @@ def test_a_corrupt_entry_is_ignored_and_rebuilt(tmp_path: Path, damage: str, why
     if damage == "truncate":
         entry.write_text(entry.read_text()[:100])
     elif damage == "garble":
+        # one letter changed for another past the middle: still JSON, no longer the data
+        # its checksum was made of (a flipped byte could also break the syntax)
         raw = bytearray(entry.read_bytes())
-        raw[len(raw) // 2] ^= 0x5A
+        i = next(k for k in range(len(raw) // 2, len(raw)) if chr(raw[k]).isalpha())
+        raw[i] = ord("x") if raw[i] != ord("x") else ord("y")
         entry.write_bytes(bytes(raw))
     elif damage == "certificate":
         _flip_certificate(entry)

@@ -234,3 +234,12 @@ def test_a_wait_a_time_limit_or_a_till_will_end_is_no_deadlock() -> None:
             ev.step({})
         said = deadlock(ev, s, _env())
         assert (said is not None) == stuck, (name, said)
+
+
+def test_a_spec_whose_solving_the_default_solver_cannot_bound_is_judged_in_time() -> None:
+    """Soak seed 18938: the default z3 solver's preprocessing of one property's disjunction
+    ran 9 s past a 0.5 s budget, deaf to its timeout and to the interrupt, and the job hit
+    its 30 s wall; the plain solver the checker uses answers in a fraction of a second."""
+    o = soak_one(SoakJob(18938))
+    assert o.error is None, o.error
+    assert not o.signatures

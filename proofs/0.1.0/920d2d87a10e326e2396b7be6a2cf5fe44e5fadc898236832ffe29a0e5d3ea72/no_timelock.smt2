@@ -25,7 +25,9 @@
        (>= a0_4_both_end a0_3_goto_point__0_0__0_0__)
        (<= 0 a0_4_both_end)
        (or (= a0_4_both_end a0_3_goto_point__0_0__0_0__) (= 0 a0_4_both_end))
-       (=> (< a0_1_goto_point__1_0__0_0__ a0_2_receive_loaded_) a!1))))
+       (=> (or (< a0_1_goto_point__1_0__0_0__ a0_2_receive_loaded_)
+               (= a0_2_receive_loaded_ a0_1_goto_point__1_0__0_0__))
+           a!1))))
 
 ; alternative 1 of 2
 ;   #1 goto_point((1.0, 0.0)) (line 22, branch p1.body > p2.0): [0, a1_1_goto_point__1_0__0_0__), window 1.., claims base.steer+base.throttle
