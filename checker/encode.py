@@ -586,7 +586,7 @@ def _messages(en: _Encoder) -> None:
                           r.item.topic in (p.topic, ANY_TOPIC)]
                 en.add(sent(senders(p.topic)) <= len(rivals))
         elif a.frozen:
-            pass  # a frozen wait misses a message that arrives while it is frozen
+            continue  # a frozen wait misses a message that arrives while it is frozen: no tie
         elif p.listens and p.ends and p.env is not None and p.env.startswith("message:"):
             assert a.end is not None
             en.add(z3.Implies(executed(a), _any([z3.And(executed(x), a.end == x.start + 1)

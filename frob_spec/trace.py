@@ -191,6 +191,15 @@ def _fast_validators() -> dict[str | None, Any]:
     return fast
 
 
+def _fast_pass(key: str | None, record: dict[str, Any]) -> bool:
+    """Whether the fast validator passes ``record``; a value it cannot take (an int past
+    64 bits) is left to the reference."""
+    try:
+        return bool(_fast_validators()[key].is_valid(record))
+    except (ValueError, TypeError, OverflowError):
+        return False
+
+
 def _schema_problem(record: dict[str, Any]) -> str | None:
     """What is wrong with ``record`` according to the schema, or ``None``. The fast
     validator passes the valid records; one it does not pass is judged (and its error
@@ -199,11 +208,8 @@ def _schema_problem(record: dict[str, Any]) -> str | None:
 
     kind = record.get("type")
     key = kind if kind in ("header", "tick", "end") else None
-    try:
-        if _fast_validators()[key].is_valid(record):
-            return None
-    except (ValueError, TypeError, OverflowError):  # a value it cannot take (a huge int)
-        pass
+    if _fast_pass(key, record):
+        return None
     validator = _validators()[key]
     if validator.is_valid(record):
         return None

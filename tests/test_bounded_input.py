@@ -20,6 +20,7 @@ import pytest
 from checker.cli import main
 from frob_spec import limits
 from frob_spec.recording import record_run
+from tests.trace_edits import edit_trace, without_import_notes
 
 ROOT = Path(__file__).resolve().parents[1]
 PATROL = f"{ROOT / 'examples' / 'colbert_patrol.py'}:patrol"
@@ -39,9 +40,7 @@ def cli(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str, 
     t0 = time.perf_counter()
     code = main(list(argv))
     out, err = capsys.readouterr()
-    # the note naming the spec file imported is not the error
-    err = "".join(line for line in err.splitlines(keepends=True)
-                  if not line.startswith("note: importing"))
+    err = without_import_notes(err)
     return code, out, err, time.perf_counter() - t0
 
 
@@ -159,13 +158,6 @@ def clicks_trace(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
     trace = tmp_path / "clicks.jsonl"
     record_run(s, trace, ticks=300, lbp=[None] * 50 + [True])
     return trace
-
-
-def edit_trace(src: Path, dst: Path, change: Any) -> Path:
-    records = [json.loads(line) for line in src.read_text().splitlines()]
-    change(records)
-    dst.write_text("".join(json.dumps(r) + "\n" for r in records))
-    return dst
 
 
 def test_a_trace_with_a_tick_of_1e9_s_is_refused_by_crosscheck(

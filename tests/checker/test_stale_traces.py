@@ -5,9 +5,7 @@ alarm is computed, and never blames the lowering (issue 11)."""
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
-from typing import Any
 
 import pytest
 
@@ -17,6 +15,7 @@ from checker.crosscheck import ForeignTrace, crosscheck
 from frob_spec.loader import load_path
 from frob_spec.recording import record_run
 from frob_spec.trace import read_trace
+from tests.trace_edits import edit_trace, without_import_notes
 
 CLICKS = '''
 """A press within 2 s."""
@@ -51,9 +50,7 @@ def crosscheck_cli(capsys: pytest.CaptureFixture[str], tmp_path: Path,
     code = main(["crosscheck", *argv, "--out", str(tmp_path / "out"),
                  "--cache", str(tmp_path / "cache")])
     out, err = capsys.readouterr()
-    # the note naming the spec file imported is not the error
-    err = "".join(line for line in err.splitlines(keepends=True)
-                  if not line.startswith("note: importing"))
+    err = without_import_notes(err)
     return code, out, err
 
 
@@ -103,17 +100,10 @@ def test_a_trace_recorded_then_the_spec_edited_is_stale(
           "has changed since", "record the run again")
 
 
-def rewrite(src: Path, dst: Path, change: Any) -> Path:
-    records = [json.loads(line) for line in src.read_text().splitlines()]
-    change(records)
-    dst.write_text("".join(json.dumps(r) + "\n" for r in records))
-    return dst
-
-
 def test_a_trace_whose_header_dt_was_changed_is_refused(
         clicks: tuple[Path, Path], tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     _, trace = clicks
-    bad = rewrite(trace, tmp_path / "dt.jsonl", lambda r: r[0].update(dt=0.02))
+    bad = edit_trace(trace, tmp_path / "dt.jsonl", lambda r: r[0].update(dt=0.02))
     stale(crosscheck_cli(capsys, tmp_path, str(bad)), str(bad),
           "tick 1 is at 0.01 s, but the header's dt = 0.02 s puts it at 0.02 s")
 
@@ -121,7 +111,7 @@ def test_a_trace_whose_header_dt_was_changed_is_refused(
 def test_a_trace_of_another_tool_version_is_stale(
         clicks: tuple[Path, Path], tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     _, trace = clicks
-    bad = rewrite(trace, tmp_path / "old.jsonl", lambda r: r[0].update(tool_version="0.0.1"))
+    bad = edit_trace(trace, tmp_path / "old.jsonl", lambda r: r[0].update(tool_version="0.0.1"))
     stale(crosscheck_cli(capsys, tmp_path, str(bad)), str(bad), "recorded by version '0.0.1'")
 
 
