@@ -117,12 +117,13 @@ def test_a_corrupt_entry_is_ignored_and_rebuilt(tmp_path: Path, damage: str, why
     if damage == "truncate":
         entry.write_text(entry.read_text()[:100])
     elif damage == "garble":
-        # one letter changed for another past the middle: still JSON, no longer the data
-        # its checksum was made of (a flipped byte could also break the syntax)
-        raw = bytearray(entry.read_bytes())
-        i = next(k for k in range(len(raw) // 2, len(raw)) if chr(raw[k]).isalpha())
-        raw[i] = ord("x") if raw[i] != ord("x") else ord("y")
-        entry.write_bytes(bytes(raw))
+        # one reason's text changed: still JSON, no longer the data its checksum was made
+        # of (a flipped byte may break the syntax instead, which is another case)
+        d = json.loads(entry.read_text())
+        results = next(v for v in d.values() if isinstance(v, list) and v
+                       and isinstance(v[0], dict) and "reason" in v[0])
+        results[0]["reason"] += " (edited)"
+        entry.write_text(json.dumps(d))
     elif damage == "certificate":
         _flip_certificate(entry)
     elif damage == "other spec":  # a tighter spec's entry (its deadline VIOLATED) put in place
