@@ -1,0 +1,175 @@
+"""Encodings broken on purpose, to measure the harness: each mutant is a context manager
+that patches the lowering or the encoding while it is open, and :func:`kill` looks for the
+first soak seed on which the harness reports something the mutant gives and the real
+checker does not (a wrong verdict, or a run that is not in the automaton).
+
+Three mutants are the textbook slips (a window off by one tick, a race's cut dropped, a
+receive decoupled from its send); the five numbered ones put back the five classes of wrong
+PROVEN this harness was built against, so that it must find each again without being
+pointed at it. ``tests/checker/test_harness_mutants.py`` holds the ones killed within a
+test's budget; ``bench/bench_mutants.py`` gives every one a larger budget and reports the
+seed that kills it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from collections.abc import Callable, Iterable, Iterator
+from contextlib import AbstractContextManager, contextmanager
+from typing import Any
+from unittest import mock
+
+import checker.lower as lowering
+from checker.crosscheck import forget
+from checker.difftest.grammar import RandomChooser
+from checker.difftest.oracle import Judgement, judge
+from checker.difftest.soak import spec_of
+from checker.encode import _Encoder
+from checker.ir import Race
+
+__all__ = ["MUTANTS", "Kill", "kill", "judge_seed"]
+
+
+@contextmanager
+def _off_by_one() -> Iterator[None]:
+    """Every phase window a tick early: ``[lo - 1, hi - 1]``."""
+    real = _Encoder.phase
+
+    def phase(self: Any, p: Any, s: Any, cuts: Any, branch: Any) -> Any:
+        lo = max(1, p.lo - 1)
+        hi = None if p.hi is None else max(lo, p.hi - 1)
+        return real(self, dataclasses.replace(p, lo=lo, hi=hi), s, cuts, branch)
+
+    with mock.patch.object(_Encoder, "phase", phase):
+        yield
+
+
+@contextmanager
+def _no_race_cut() -> Iterator[None]:
+    """A race's losers are not cut at its end: they run on to their own end."""
+    real = _Encoder.walk
+
+    def walk(self: Any, n: Any, s: Any, cuts: Any, branch: Any) -> Any:
+        if not isinstance(n, Race) or n.winner < 0:
+            return real(self, n, s, cuts, branch)
+        self.par += 1
+        pid = self.par
+        end = self.var("race_end")
+        ends = [self.walk(c, s, cuts, (*branch, (pid, i))) for i, c in enumerate(n.children)]
+        self.add(end == ends[n.winner])
+        self.enc.winners.append(n.children[n.winner])
+        for i, e in enumerate(ends):
+            if i != n.winner and e is not None and n.ordered:
+                self.add(e > end if i < n.winner else e >= end)
+        return end
+
+    with mock.patch.object(_Encoder, "walk", walk):
+        yield
+
+
+def _op(name: str, change: Callable[[list[Any]], list[Any]]) -> Callable[[], Any]:
+    """A mutant that changes what the lowering's handler for ``name`` returns."""
+
+    @contextmanager
+    def mutant() -> Iterator[None]:
+        real = lowering._OPS[name]
+        with mock.patch.dict(lowering._OPS, {name: lambda t, ctx: change(real(t, ctx))}):
+            yield
+
+    return mutant
+
+
+def _each_source(change: Callable[[Any], Any]) -> Callable[[], Any]:
+    """A mutant that changes every way an event can end a wait."""
+
+    @contextmanager
+    def mutant() -> Iterator[None]:
+        real = lowering._sources
+        with mock.patch.object(lowering, "_sources",
+                               lambda e, ctx: [change(s) for s in real(e, ctx)]):
+            yield
+
+    return mutant
+
+
+def _node(**changes: Any) -> Callable[[Any], Any]:
+    return lambda a: dataclasses.replace(a, node=dataclasses.replace(a.node, **changes))
+
+
+@contextmanager
+def _forever_all_ways() -> Iterator[None]:
+    """(5) ``forever(t)`` is a timelock only when *every* way of ``t`` takes no time."""
+
+    def forever(t: Any, ctx: Any) -> Any:
+        body = lowering.lower(t.args[0], ctx.within(None))
+        if all(lowering.ends(a.node) and lowering.min_ticks(a.node, spin=True) == 0
+               for a in body):
+            raise lowering.Timelock("forever(...) of a task that takes no time", t.loc, "")
+        if ctx.horizon is None:
+            return lowering._summary(t, body)
+        return lowering._loop(t, ctx, None)
+
+    with mock.patch.dict(lowering._OPS, {"forever": forever}):
+        yield
+
+
+MUTANTS: dict[str, Callable[[], AbstractContextManager[None]]] = {
+    "a phase window off by one tick": _off_by_one,
+    "a race's cut dropped": _no_race_cut,
+    # a receive ends whenever, whoever sent what
+    "a receive decoupled from its send": _op(
+        "receive", lambda alts: [_node(topic=None)(a) for a in alts if a.node.ends]),
+    # (1) a terminate of a named task does not end it: its body runs on
+    "(1) a terminate does not end a named task": _op(
+        "named", lambda alts: [_node(killed=None)(a) for a in alts if not a.node.killed]),
+    # (2) a message already waiting is taken a tick after the receive starts
+    "(2) a waiting message taken a tick late": _op(
+        "receive", lambda alts: [dataclasses.replace(a, node=dataclasses.replace(
+            a.node, lo=max(1, a.node.lo))) for a in alts]),
+    # (3) wait(message(topic)) is a free event, tied to no send
+    "(3) a wait for a message tied to no send": _each_source(
+        lambda s: dataclasses.replace(s, listens=())),
+    # (4) an assumption on an event bounds a wait on a filtered (or once) form of it
+    "(4) an assumption kept through a filter": _each_source(
+        lambda s: dataclasses.replace(s, exact=True)),
+    "(5) forever refused only if every way takes no time": _forever_all_ways,
+}
+
+
+def judge_seed(seed: int) -> Judgement:
+    """Soak seed ``seed`` judged as the soak judges it, at a test's budget."""
+    return judge(spec_of(seed), env_chooser=RandomChooser(f"env:{seed}"), inside_runs=2,
+                 outside_runs=1, timeout=2.0)
+
+
+@dataclasses.dataclass(frozen=True)
+class Kill:
+    """Where a mutant died (``seed`` None: it survived ``tried`` seeds)."""
+
+    mutant: str
+    seed: int | None
+    tried: int
+    seconds: float
+    found: tuple[str, ...] = ()
+
+
+def kill(name: str, seeds: Iterable[int]) -> Kill:
+    """The first of ``seeds`` on which mutant ``name`` gives a finding the real checker does
+    not (lowerings are kept per spec, so each side is lowered afresh)."""
+    start = time.perf_counter()
+    tried = 0
+    for seed in seeds:
+        tried += 1
+        with MUTANTS[name]():
+            forget()
+            mutant = judge_seed(seed)
+        forget()
+        if not mutant.findings:
+            continue
+        real = judge_seed(seed)
+        fresh = {f.signature() for f in mutant.findings} - {f.signature() for f in
+                                                              real.findings}
+        if fresh:
+            return Kill(name, seed, tried, time.perf_counter() - start, tuple(sorted(fresh)))
+    return Kill(name, None, tried, time.perf_counter() - start)
