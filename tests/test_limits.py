@@ -149,16 +149,20 @@ def test_the_alarm_waits_until_the_solver_bindings_return() -> None:
     """Raised inside a solver's Python bindings (a constructor, a ``__del__`` run by the
     collector) the alarm would leave a half-made object or be lost: it is held off there,
     and lands once the code is back outside them."""
+    # the bindings record their own end: the alarm may land on the very next line out of
+    # them (it fires again every 50 ms, and 0.4 s lies on that grid), so a record made out
+    # there could be beaten by it
     scope: dict[str, Any] = {"time": time}
-    exec(compile("def in_bindings(seconds):\n"
+    exec(compile("def in_bindings(seconds, ended):\n"
                  "    t0 = time.monotonic()\n"
                  "    while time.monotonic() - t0 < seconds:\n"
-                 "        pass\n", "/site-packages/z3/z3.py", "exec"), scope)
-    left_at: list[float] = []
+                 "        pass\n"
+                 "    ended.append(time.monotonic())\n", "/site-packages/z3/z3.py", "exec"),
+         scope)
+    ended: list[float] = []
     t0 = time.monotonic()
     with pytest.raises(StageTimeout), time_limit(0.1, stage="lowering"):
-        scope["in_bindings"](0.4)  # past the deadline, and not interrupted
-        left_at.append(time.monotonic() - t0)
+        scope["in_bindings"](0.4, ended)  # past the deadline, and not interrupted
         spin_forever()
-    assert left_at and left_at[0] >= 0.4
+    assert ended and ended[0] - t0 >= 0.4
     assert time.monotonic() - t0 < 2.0
