@@ -79,6 +79,9 @@ class LowerCtx:
     env_bounded: frozenset[str] = frozenset()  # events assumed to occur at most k >= 1 times
     # names of named tasks a ``terminate`` in the run may end (found by an earlier pass)
     terminable: frozenset[str] = frozenset()
+    # names of the spawned and named tasks of the run (found by an earlier pass): a
+    # terminate, interrupt or resume whose name the checker does not track may be any one's
+    task_names: frozenset[str] = frozenset()
     xform: Any = None  # bmap's controller transformation, applied to every primitive
     notes: dict[str, Any] = field(default_factory=dict)  # shared: what lowering noticed
     chain: tuple[Task, ...] = ()  # the task-function calls whose result this one's result is
@@ -875,11 +878,28 @@ def _par_obs(t: Task, ctx: LowerCtx) -> list[Alt]:
     return _both(Task("both", tasks, None, t.loc), ctx)
 
 
+def _addressed(t: Task, ctx: LowerCtx, make: Any) -> list[Alt]:
+    """A terminate, interrupt or resume: of the task its name names. A name the checker does
+    not track (read from ``db``, a sensor, a message ...) may be any task's of the run, or
+    none's: one way each (taking the name as some text would decide it silently)."""
+    if not _has_unknown(t.data):
+        return [Alt(make(str(t.data)), None)]
+    return [Alt(make(n), None) for n in sorted(ctx.task_names)] + [Alt(Seq(()), None)]
+
+
+def _known_name(t: Task, name: Any, what: str) -> str:
+    if _has_unknown(name):
+        raise Unsupported(f"the name of a {what} depends on a value the checker does not "
+                          "track", t.loc, "give it a name known when the spec is built")
+    return str(name)
+
+
 def _spawn(t: Task, ctx: LowerCtx) -> list[Alt]:
+    name = _known_name(t, t.data, "spawned task")
     out = []
     for a in lower(t.args[0], ctx.within(None)):
         raises = a.result if isinstance(a.result, Raised) else None
-        out.append(Alt(Spawn(str(t.data), t.loc, a.node, raises), None, a.data))
+        out.append(Alt(Spawn(name, t.loc, a.node, raises), None, a.data))
     return out
 
 
@@ -896,7 +916,7 @@ def _scope(t: Task, ctx: LowerCtx) -> list[Alt]:
 
 
 def _named(t: Task, ctx: LowerCtx) -> list[Alt]:
-    name, restart = str(t.data[0]), bool(t.data[1])
+    name, restart = _known_name(t, t.data[0], "named task"), bool(t.data[1])
     handlers: list[Any] = []
     for h in t.args[1:]:
         if h is None:
@@ -1111,12 +1131,12 @@ _OPS: dict[str, Any] = {
     "forever": _forever,
     "scope": _scope,
     "spawn": _spawn,
-    "terminate": lambda t, ctx: [Alt(Terminate(str(t.data), t.loc), None)],
+    "terminate": lambda t, ctx: _addressed(t, ctx, lambda n: Terminate(n, t.loc)),
     "fail": _fail,
     "named": _named,
     "maintain": _maintain,
-    "interrupt": lambda t, ctx: [Alt(Signal("interrupt", str(t.data), t.loc), None)],
-    "resume": lambda t, ctx: [Alt(Signal("resume", str(t.data), t.loc), None)],
+    "interrupt": lambda t, ctx: _addressed(t, ctx, lambda n: Signal("interrupt", n, t.loc)),
+    "resume": lambda t, ctx: _addressed(t, ctx, lambda n: Signal("resume", n, t.loc)),
     "catch": _catch,
     "bmap": _bmap,
     "till_b": _till_b,

@@ -19,7 +19,7 @@ from collections import OrderedDict
 from dataclasses import dataclass
 
 from checker.encode import Encoding, encode
-from checker.ir import Alt, Terminate, nodes
+from checker.ir import Alt, Named, Spawn, Terminate, nodes
 from checker.lower import LowerCtx, lower
 from frob_spec.properties import AtMost, Spec
 from frob_spec.task import Task
@@ -88,22 +88,29 @@ def alternatives(spec: Spec, dt: float, max_paths: int | None = None
 def _alternatives(spec: Spec, dt: float, max_paths: int | None = None
                   ) -> tuple[list[Alt], LowerCtx]:
     """The alternatives. A named task that some ``terminate`` of its name may end is lowered
-    with that way too; the terminates are found by lowering, so it is lowered again until no
-    new name turns up (each pass only adds ways, and names are finitely many)."""
+    with that way too, and a terminate, interrupt or resume of a name the checker does not
+    track may address any spawned or named task; the terminates and the tasks are found by
+    lowering, so it is lowered again until no new name turns up (each pass only adds ways,
+    and names are finitely many)."""
     never = frozenset(a.event for a in spec.assumptions if isinstance(a, AtMost) and a.times == 0)
     bounded = frozenset(a.event for a in spec.assumptions
                         if isinstance(a, AtMost) and a.times > 0) - never
     top = Task("scope", (spec.task,), None, spec.task.loc)
     terminable: frozenset[str] = frozenset()
+    names: frozenset[str] = frozenset()
     while True:
-        ctx = LowerCtx(dt, env_never=never, env_bounded=bounded, terminable=terminable)
+        ctx = LowerCtx(dt, env_never=never, env_bounded=bounded, terminable=terminable,
+                       task_names=names)
         if max_paths is not None:
             ctx.max_paths = max_paths
         alts = lower(top, ctx)
         found = frozenset(x.name for a in alts for x in nodes(a.node) if isinstance(x, Terminate))
-        if found <= terminable:
+        tasks = frozenset(x.name for a in alts for x in nodes(a.node)
+                          if isinstance(x, (Spawn, Named)))
+        if found <= terminable and tasks <= names:
             return alts, ctx
         terminable |= found
+        names |= tasks
 
 
 def automaton(spec: Spec, dt: float) -> tuple[list[Encoding], LowerCtx]:

@@ -23,6 +23,8 @@ from frob_spec import (
     after,
     at_most,
     both,
+    db,
+    db_set,
     deadline,
     forever,
     get_state,
@@ -37,6 +39,7 @@ from frob_spec import (
     sensor,
     sensor_event,
     snapshot_now,
+    spawn,
     spec,
     task,
     terminate,
@@ -593,3 +596,37 @@ def test_a_filtered_message_wait_may_let_every_message_by(tmp_path: Path) -> Non
              name="filtered")
     assert run(s, 100)[-1].status == "running"
     assert_replays(verdicts(s, tmp_path)["no deadlock"])
+
+
+# -- a terminate of a name read from data -------------------------------------------------------
+
+@task
+def _terminates_by_data():  # type: ignore[no-untyped-def]
+    yield db_set("k", "courier")
+    yield spawn("courier", wait(after(0.05)).then(lambda _: send("t")))
+    name = yield snapshot_now(db("k"))  # the checker does not track db: a stand-in
+    yield terminate(name)  # ends the courier before it sends
+    yield receive("t")
+
+
+def test_a_terminate_of_a_name_read_from_data_may_end_any_task(tmp_path: Path) -> None:
+    """The name was taken as the stand-in's text, which names no task: the courier was never
+    stopped in the automaton, so it always sent and deadlock freedom was PROVEN (found by
+    the cross-check's end-of-run pin on RAP's drop-off, which terminates the monitor it
+    remembered in db)."""
+    s = spec(_terminates_by_data(), name="terminate_by_data")
+    steps = run(s, 200)
+    assert steps[-1].status == "running"
+    assert any("receive" in a.path for a in steps[-1].active)
+    assert_replays(verdicts(s, tmp_path)["no deadlock"])
+
+
+def test_a_spawn_under_a_name_read_from_data_is_refused(tmp_path: Path) -> None:
+    @task
+    def spawns_by_data():  # type: ignore[no-untyped-def]
+        name = yield snapshot_now(db("k"))
+        yield spawn(name, wait(after(0.05)))
+
+    r = verdicts(spec(spawns_by_data(), name="spawn_by_data"), tmp_path)["no deadlock"]
+    assert r.verdict == "UNKNOWN"
+    assert "name of a spawned task depends on a value" in r.reason

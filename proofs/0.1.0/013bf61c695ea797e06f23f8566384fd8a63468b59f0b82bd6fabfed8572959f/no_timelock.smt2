@@ -1,5 +1,5 @@
-; deliver: no alternative reaches a wait that can never end (0 candidate wait(s) of 16 over 16 alternative(s)); a receive blocks only if every message on its topic was taken by another
-; frob-obligation-1: property 'no deadlock' (deadlock) of deliver (rap_move_object.py:177)
+; deliver: every chain of instantaneous tasks is finite (the lowering terminated on every alternative) and no phase ends on the tick it starts
+; frob-obligation-1: property 'no timelock' (timelock) of deliver (rap_move_object.py:177)
 ; the constraints of every alternative of the lowered task (alt_N) and the
 ; negated property over their tick variables (violation): unsat means no
 ; alternative has a run that breaks the property
@@ -85,14 +85,13 @@
 (declare-fun a15_12_stop () Int)
 (declare-fun a15_13_tie () Int)
 (declare-fun a15_14_stop () Int)
-(declare-fun a15_15_tie () Int)
-(declare-fun a15_16_finish_drop_off () Int)
-(declare-fun a15_17_stop () Int)
-(declare-fun a15_18_term_monitor_hand () Int)
-(declare-fun a15_19_nospawn_monitor_hand () Int)
+(declare-fun a15_15_finish_drop_off () Int)
+(declare-fun a15_16_stop () Int)
+(declare-fun a15_17_term_monitor_hand () Int)
+(declare-fun a15_18_nospawn_monitor_hand () Int)
+(declare-fun a15_19_wait () Int)
 (declare-fun a15_1_raise () Int)
-(declare-fun a15_20_wait () Int)
-(declare-fun a15_21_stop () Int)
+(declare-fun a15_20_stop () Int)
 (declare-fun a15_2_start_pickup () Int)
 (declare-fun a15_3_stop () Int)
 (declare-fun a15_4_tie () Int)
@@ -101,6 +100,65 @@
 (declare-fun a15_7_finish_pickup () Int)
 (declare-fun a15_8_stop () Int)
 (declare-fun a15_9_goto_point__2_0__0_5__ () Int)
+(declare-fun a16_1_start_pickup () Int)
+(declare-fun a16_2_finish_pickup () Int)
+(declare-fun a16_3_goto_point__2_0__0_5__ () Int)
+(declare-fun a16_4_start_drop_off () Int)
+(declare-fun a16_5_finish_drop_off () Int)
+(declare-fun a16_6_term_monitor_hand () Int)
+(declare-fun a16_7_nospawn_monitor_hand () Int)
+(declare-fun a16_8_wait () Int)
+(declare-fun a16_9_stop () Int)
+(declare-fun a17_10_stop () Int)
+(declare-fun a17_11_start_drop_off () Int)
+(declare-fun a17_12_stop () Int)
+(declare-fun a17_13_tie () Int)
+(declare-fun a17_14_stop () Int)
+(declare-fun a17_15_finish_drop_off () Int)
+(declare-fun a17_16_stop () Int)
+(declare-fun a17_17_term_monitor_hand () Int)
+(declare-fun a17_18_nospawn_monitor_hand () Int)
+(declare-fun a17_19_wait () Int)
+(declare-fun a17_1_raise () Int)
+(declare-fun a17_20_stop () Int)
+(declare-fun a17_2_start_pickup () Int)
+(declare-fun a17_3_stop () Int)
+(declare-fun a17_4_tie () Int)
+(declare-fun a17_5_stop () Int)
+(declare-fun a17_6_tie () Int)
+(declare-fun a17_7_finish_pickup () Int)
+(declare-fun a17_8_stop () Int)
+(declare-fun a17_9_goto_point__2_0__0_5__ () Int)
+(declare-fun a18_1_start_pickup () Int)
+(declare-fun a18_2_finish_pickup () Int)
+(declare-fun a18_3_goto_point__2_0__0_5__ () Int)
+(declare-fun a18_4_start_drop_off () Int)
+(declare-fun a18_5_finish_drop_off () Int)
+(declare-fun a18_6_term_monitor_hand () Int)
+(declare-fun a18_7_nospawn_monitor_hand () Int)
+(declare-fun a18_8_wait () Int)
+(declare-fun a18_9_stop () Int)
+(declare-fun a19_10_stop () Int)
+(declare-fun a19_11_start_drop_off () Int)
+(declare-fun a19_12_stop () Int)
+(declare-fun a19_13_tie () Int)
+(declare-fun a19_14_stop () Int)
+(declare-fun a19_15_tie () Int)
+(declare-fun a19_16_finish_drop_off () Int)
+(declare-fun a19_17_stop () Int)
+(declare-fun a19_18_term_monitor_hand () Int)
+(declare-fun a19_19_nospawn_monitor_hand () Int)
+(declare-fun a19_1_raise () Int)
+(declare-fun a19_20_wait () Int)
+(declare-fun a19_21_stop () Int)
+(declare-fun a19_2_start_pickup () Int)
+(declare-fun a19_3_stop () Int)
+(declare-fun a19_4_tie () Int)
+(declare-fun a19_5_stop () Int)
+(declare-fun a19_6_tie () Int)
+(declare-fun a19_7_finish_pickup () Int)
+(declare-fun a19_8_stop () Int)
+(declare-fun a19_9_goto_point__2_0__0_5__ () Int)
 (declare-fun a1_10_stop () Int)
 (declare-fun a1_11_start_drop_off () Int)
 (declare-fun a1_12_stop () Int)
@@ -193,14 +251,13 @@
 (declare-fun a7_12_stop () Int)
 (declare-fun a7_13_tie () Int)
 (declare-fun a7_14_stop () Int)
-(declare-fun a7_15_tie () Int)
-(declare-fun a7_16_finish_drop_off () Int)
-(declare-fun a7_17_stop () Int)
-(declare-fun a7_18_term_monitor_hand () Int)
-(declare-fun a7_19_nospawn_monitor_hand () Int)
+(declare-fun a7_15_finish_drop_off () Int)
+(declare-fun a7_16_stop () Int)
+(declare-fun a7_17_term_monitor_hand () Int)
+(declare-fun a7_18_nospawn_monitor_hand () Int)
+(declare-fun a7_19_wait () Int)
 (declare-fun a7_1_raise () Int)
-(declare-fun a7_20_wait () Int)
-(declare-fun a7_21_stop () Int)
+(declare-fun a7_20_stop () Int)
 (declare-fun a7_2_start_pickup () Int)
 (declare-fun a7_3_stop () Int)
 (declare-fun a7_4_tie () Int)
@@ -211,7 +268,7 @@
 (declare-fun a7_9_goto_point () Int)
 (declare-fun a8_1_start_pickup () Int)
 (declare-fun a8_2_finish_pickup () Int)
-(declare-fun a8_3_goto_point__2_0__0_5__ () Int)
+(declare-fun a8_3_goto_point () Int)
 (declare-fun a8_4_start_drop_off () Int)
 (declare-fun a8_5_finish_drop_off () Int)
 (declare-fun a8_6_term_monitor_hand () Int)
@@ -223,13 +280,14 @@
 (declare-fun a9_12_stop () Int)
 (declare-fun a9_13_tie () Int)
 (declare-fun a9_14_stop () Int)
-(declare-fun a9_15_finish_drop_off () Int)
-(declare-fun a9_16_stop () Int)
-(declare-fun a9_17_term_monitor_hand () Int)
-(declare-fun a9_18_nospawn_monitor_hand () Int)
-(declare-fun a9_19_wait () Int)
+(declare-fun a9_15_tie () Int)
+(declare-fun a9_16_finish_drop_off () Int)
+(declare-fun a9_17_stop () Int)
+(declare-fun a9_18_term_monitor_hand () Int)
+(declare-fun a9_19_nospawn_monitor_hand () Int)
 (declare-fun a9_1_raise () Int)
-(declare-fun a9_20_stop () Int)
+(declare-fun a9_20_wait () Int)
+(declare-fun a9_21_stop () Int)
 (declare-fun a9_2_start_pickup () Int)
 (declare-fun a9_3_stop () Int)
 (declare-fun a9_4_tie () Int)
@@ -237,9 +295,9 @@
 (declare-fun a9_6_tie () Int)
 (declare-fun a9_7_finish_pickup () Int)
 (declare-fun a9_8_stop () Int)
-(declare-fun a9_9_goto_point__2_0__0_5__ () Int)
+(declare-fun a9_9_goto_point () Int)
 
-; alternative 0 of 16 (it depends on data the checker does not track)
+; alternative 0 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a0_1_start_pickup), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a0_1_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a0_1_start_pickup, a0_2_finish_pickup), window 50..50
@@ -276,7 +334,7 @@
      (or (= 1000000000 a0_6_term_monitor_hand))
      (>= 1000000000 a0_6_term_monitor_hand)))
 
-; alternative 1 of 16 (it depends on data the checker does not track)
+; alternative 1 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a1_2_start_pickup) (active until a1_3_stop), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a1_2_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a1_2_start_pickup, a1_7_finish_pickup) (active until a1_8_stop), window 50..50
@@ -346,7 +404,7 @@
        (or (= 1000000000 a1_17_term_monitor_hand))
        (>= 1000000000 a1_17_term_monitor_hand))))
 
-; alternative 2 of 16 (it depends on data the checker does not track)
+; alternative 2 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a2_1_start_pickup), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a2_1_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a2_1_start_pickup, a2_2_finish_pickup), window 50..50
@@ -383,7 +441,7 @@
      (or (= 1000000000 a2_6_term_monitor_hand))
      (>= 1000000000 a2_6_term_monitor_hand)))
 
-; alternative 3 of 16 (it depends on data the checker does not track)
+; alternative 3 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a3_2_start_pickup) (active until a3_3_stop), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a3_2_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a3_2_start_pickup, a3_7_finish_pickup) (active until a3_8_stop), window 50..50
@@ -453,7 +511,7 @@
        (or (= 1000000000 a3_17_term_monitor_hand))
        (>= 1000000000 a3_17_term_monitor_hand))))
 
-; alternative 4 of 16 (it depends on data the checker does not track)
+; alternative 4 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a4_1_start_pickup), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a4_1_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a4_1_start_pickup, a4_2_finish_pickup), window 50..50
@@ -490,7 +548,7 @@
      (or (= 1000000000 a4_6_term_monitor_hand))
      (>= 1000000000 a4_6_term_monitor_hand)))
 
-; alternative 5 of 16 (it depends on data the checker does not track)
+; alternative 5 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a5_2_start_pickup) (active until a5_3_stop), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a5_2_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a5_2_start_pickup, a5_7_finish_pickup) (active until a5_8_stop), window 50..50
@@ -560,7 +618,7 @@
        (or (= 1000000000 a5_17_term_monitor_hand))
        (>= 1000000000 a5_17_term_monitor_hand))))
 
-; alternative 6 of 16 (it depends on data the checker does not track)
+; alternative 6 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a6_1_start_pickup), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a6_1_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a6_1_start_pickup, a6_2_finish_pickup), window 50..50
@@ -597,15 +655,15 @@
      (or (= 1000000000 a6_6_term_monitor_hand))
      (>= 1000000000 a6_6_term_monitor_hand)))
 
-; alternative 7 of 16 (it depends on data the checker does not track)
+; alternative 7 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a7_2_start_pickup) (active until a7_3_stop), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a7_2_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a7_2_start_pickup, a7_7_finish_pickup) (active until a7_8_stop), window 50..50
 ;   #4 goto_point (line 145, branch p1.body > p2.body): [a7_7_finish_pickup, a7_9_goto_point) (active until a7_10_stop), window 1.., claims base.steer+base.throttle
 ;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a7_9_goto_point, a7_11_start_drop_off) (active until a7_12_stop), window 50..50
 ;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a7_11_start_drop_off, claims gripper
-;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a7_11_start_drop_off, a7_16_finish_drop_off) (active until a7_17_stop), window 50..50
-;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a7_2_start_pickup, a7_20_wait) (active until a7_21_stop), window 1..
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a7_11_start_drop_off, a7_15_finish_drop_off) (active until a7_16_stop), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a7_2_start_pickup, a7_19_wait) (active until a7_20_stop), window 1..
 ;   #9 speaker := 'I lost the object.' (line 156, branch p1.body): an instant at a7_1_raise, claims speaker
 ;   the task ends at tick a7_1_raise
 (define-fun alt_7 () Bool
@@ -615,9 +673,7 @@
                (and (> 1000000000 a7_1_raise) (= a7_6_tie (+ a7_1_raise 1)))))
       (a!3 (or (= a7_13_tie a7_1_raise)
                (and (> 1000000000 a7_1_raise) (= a7_13_tie (+ a7_1_raise 1)))))
-      (a!4 (or (= a7_15_tie a7_1_raise)
-               (and (> 1000000000 a7_1_raise) (= a7_15_tie (+ a7_1_raise 1)))))
-      (a!5 (= a7_19_nospawn_monitor_hand
+      (a!4 (= a7_18_nospawn_monitor_hand
               (ite (and (< a7_2_start_pickup a7_6_tie))
                    1000000000
                    a7_2_start_pickup))))
@@ -649,34 +705,33 @@
        (<= a7_14_stop (+ a7_11_start_drop_off 1))
        (<= a7_14_stop a7_13_tie)
        (or (= a7_14_stop (+ a7_11_start_drop_off 1)) (= a7_14_stop a7_13_tie))
+       (>= a7_15_finish_drop_off (+ a7_11_start_drop_off 50))
+       (<= a7_15_finish_drop_off (+ a7_11_start_drop_off 50))
+       (<= a7_16_stop a7_15_finish_drop_off)
+       (<= a7_16_stop a7_1_raise)
+       (or (= a7_16_stop a7_15_finish_drop_off) (= a7_16_stop a7_1_raise))
+       (> a7_15_finish_drop_off a7_1_raise)
        a!4
-       (>= a7_16_finish_drop_off (+ a7_11_start_drop_off 50))
-       (<= a7_16_finish_drop_off (+ a7_11_start_drop_off 50))
-       (<= a7_17_stop a7_16_finish_drop_off)
-       (<= a7_17_stop a7_1_raise)
-       (or (= a7_17_stop a7_16_finish_drop_off) (= a7_17_stop a7_1_raise))
-       (> a7_16_finish_drop_off a7_1_raise)
-       a!5
-       (>= a7_20_wait (+ a7_2_start_pickup 1))
-       (<= a7_21_stop a7_20_wait)
-       (<= a7_21_stop a7_18_term_monitor_hand)
-       (<= a7_21_stop a7_19_nospawn_monitor_hand)
-       (or (= a7_21_stop a7_20_wait)
-           (= a7_21_stop a7_18_term_monitor_hand)
-           (= a7_21_stop a7_19_nospawn_monitor_hand))
+       (>= a7_19_wait (+ a7_2_start_pickup 1))
+       (<= a7_20_stop a7_19_wait)
+       (<= a7_20_stop a7_17_term_monitor_hand)
+       (<= a7_20_stop a7_18_nospawn_monitor_hand)
+       (or (= a7_20_stop a7_19_wait)
+           (= a7_20_stop a7_17_term_monitor_hand)
+           (= a7_20_stop a7_18_nospawn_monitor_hand))
        (and (< a7_2_start_pickup a7_6_tie))
-       (= a7_20_wait a7_1_raise)
-       (< a7_20_wait a7_18_term_monitor_hand)
-       (or (= 1000000000 a7_18_term_monitor_hand))
-       (>= 1000000000 a7_18_term_monitor_hand))))
+       (= a7_19_wait a7_1_raise)
+       (< a7_19_wait a7_17_term_monitor_hand)
+       (or (= 1000000000 a7_17_term_monitor_hand))
+       (>= 1000000000 a7_17_term_monitor_hand))))
 
-; alternative 8 of 16 (it depends on data the checker does not track)
+; alternative 8 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a8_1_start_pickup), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a8_1_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a8_1_start_pickup, a8_2_finish_pickup), window 50..50
-;   #4 goto_point((2.0, 0.5)) (line 145, branch p1.body > p2.body): [a8_2_finish_pickup, a8_3_goto_point__2_0__0_5__), window 1.., claims base.steer+base.throttle
-;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a8_3_goto_point__2_0__0_5__, a8_4_start_drop_off), window 50..50
-;   #6 gripper := 'release' (line 116, branch p1.body > p2.body): an instant at a8_4_start_drop_off, claims gripper
+;   #4 goto_point (line 145, branch p1.body > p2.body): [a8_2_finish_pickup, a8_3_goto_point), window 1.., claims base.steer+base.throttle
+;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a8_3_goto_point, a8_4_start_drop_off), window 50..50
+;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a8_4_start_drop_off, claims gripper
 ;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a8_4_start_drop_off, a8_5_finish_drop_off), window 50..50
 ;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a8_1_start_pickup, a8_8_wait) (active until a8_9_stop), window 1..
 ;   the task ends at tick a8_5_finish_drop_off
@@ -685,9 +740,9 @@
      (<= a8_1_start_pickup (+ 0 50))
      (>= a8_2_finish_pickup (+ a8_1_start_pickup 50))
      (<= a8_2_finish_pickup (+ a8_1_start_pickup 50))
-     (>= a8_3_goto_point__2_0__0_5__ (+ a8_2_finish_pickup 1))
-     (>= a8_4_start_drop_off (+ a8_3_goto_point__2_0__0_5__ 50))
-     (<= a8_4_start_drop_off (+ a8_3_goto_point__2_0__0_5__ 50))
+     (>= a8_3_goto_point (+ a8_2_finish_pickup 1))
+     (>= a8_4_start_drop_off (+ a8_3_goto_point 50))
+     (<= a8_4_start_drop_off (+ a8_3_goto_point 50))
      (>= a8_5_finish_drop_off (+ a8_4_start_drop_off 50))
      (<= a8_5_finish_drop_off (+ a8_4_start_drop_off 50))
      (= a8_7_nospawn_monitor_hand (ite true 1000000000 a8_1_start_pickup))
@@ -704,18 +759,23 @@
          (>= a8_8_wait a8_5_finish_drop_off)
          (>= a8_8_wait a8_6_term_monitor_hand)
          (>= a8_8_wait a8_5_finish_drop_off))
-     (or (= 1000000000 a8_6_term_monitor_hand))
+     (=> (and true (> a8_4_start_drop_off a8_1_start_pickup))
+         (<= a8_6_term_monitor_hand a8_4_start_drop_off))
+     (or (= 1000000000 a8_6_term_monitor_hand)
+         (and true
+              (= a8_6_term_monitor_hand a8_4_start_drop_off)
+              (>= a8_4_start_drop_off a8_1_start_pickup)))
      (>= 1000000000 a8_6_term_monitor_hand)))
 
-; alternative 9 of 16 (it depends on data the checker does not track)
+; alternative 9 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a9_2_start_pickup) (active until a9_3_stop), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a9_2_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a9_2_start_pickup, a9_7_finish_pickup) (active until a9_8_stop), window 50..50
-;   #4 goto_point((2.0, 0.5)) (line 145, branch p1.body > p2.body): [a9_7_finish_pickup, a9_9_goto_point__2_0__0_5__) (active until a9_10_stop), window 1.., claims base.steer+base.throttle
-;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a9_9_goto_point__2_0__0_5__, a9_11_start_drop_off) (active until a9_12_stop), window 50..50
-;   #6 gripper := 'release' (line 116, branch p1.body > p2.body): an instant at a9_11_start_drop_off, claims gripper
-;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a9_11_start_drop_off, a9_15_finish_drop_off) (active until a9_16_stop), window 50..50
-;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a9_2_start_pickup, a9_19_wait) (active until a9_20_stop), window 1..
+;   #4 goto_point (line 145, branch p1.body > p2.body): [a9_7_finish_pickup, a9_9_goto_point) (active until a9_10_stop), window 1.., claims base.steer+base.throttle
+;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a9_9_goto_point, a9_11_start_drop_off) (active until a9_12_stop), window 50..50
+;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a9_11_start_drop_off, claims gripper
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a9_11_start_drop_off, a9_16_finish_drop_off) (active until a9_17_stop), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a9_2_start_pickup, a9_20_wait) (active until a9_21_stop), window 1..
 ;   #9 speaker := 'I lost the object.' (line 156, branch p1.body): an instant at a9_1_raise, claims speaker
 ;   the task ends at tick a9_1_raise
 (define-fun alt_9 () Bool
@@ -725,10 +785,19 @@
                (and (> 1000000000 a9_1_raise) (= a9_6_tie (+ a9_1_raise 1)))))
       (a!3 (or (= a9_13_tie a9_1_raise)
                (and (> 1000000000 a9_1_raise) (= a9_13_tie (+ a9_1_raise 1)))))
-      (a!4 (= a9_18_nospawn_monitor_hand
+      (a!4 (or (= a9_15_tie a9_1_raise)
+               (and (> 1000000000 a9_1_raise) (= a9_15_tie (+ a9_1_raise 1)))))
+      (a!5 (= a9_19_nospawn_monitor_hand
               (ite (and (< a9_2_start_pickup a9_6_tie))
                    1000000000
-                   a9_2_start_pickup))))
+                   a9_2_start_pickup)))
+      (a!6 (=> (and (and (< a9_11_start_drop_off a9_15_tie))
+                    (> a9_11_start_drop_off a9_2_start_pickup))
+               (<= a9_18_term_monitor_hand a9_11_start_drop_off)))
+      (a!7 (or (= 1000000000 a9_18_term_monitor_hand)
+               (and (and (< a9_11_start_drop_off a9_15_tie))
+                    (= a9_18_term_monitor_hand a9_11_start_drop_off)
+                    (>= a9_11_start_drop_off a9_2_start_pickup)))))
   (and (>= a9_2_start_pickup (+ 0 50))
        (<= a9_2_start_pickup (+ 0 50))
        (<= a9_3_stop a9_2_start_pickup)
@@ -744,12 +813,12 @@
        (<= a9_8_stop a9_7_finish_pickup)
        (<= a9_8_stop a9_1_raise)
        (or (= a9_8_stop a9_7_finish_pickup) (= a9_8_stop a9_1_raise))
-       (>= a9_9_goto_point__2_0__0_5__ (+ a9_7_finish_pickup 1))
-       (<= a9_10_stop a9_9_goto_point__2_0__0_5__)
+       (>= a9_9_goto_point (+ a9_7_finish_pickup 1))
+       (<= a9_10_stop a9_9_goto_point)
        (<= a9_10_stop a9_1_raise)
-       (or (= a9_10_stop a9_9_goto_point__2_0__0_5__) (= a9_10_stop a9_1_raise))
-       (>= a9_11_start_drop_off (+ a9_9_goto_point__2_0__0_5__ 50))
-       (<= a9_11_start_drop_off (+ a9_9_goto_point__2_0__0_5__ 50))
+       (or (= a9_10_stop a9_9_goto_point) (= a9_10_stop a9_1_raise))
+       (>= a9_11_start_drop_off (+ a9_9_goto_point 50))
+       (<= a9_11_start_drop_off (+ a9_9_goto_point 50))
        (<= a9_12_stop a9_11_start_drop_off)
        (<= a9_12_stop a9_1_raise)
        (or (= a9_12_stop a9_11_start_drop_off) (= a9_12_stop a9_1_raise))
@@ -757,27 +826,29 @@
        (<= a9_14_stop (+ a9_11_start_drop_off 1))
        (<= a9_14_stop a9_13_tie)
        (or (= a9_14_stop (+ a9_11_start_drop_off 1)) (= a9_14_stop a9_13_tie))
-       (>= a9_15_finish_drop_off (+ a9_11_start_drop_off 50))
-       (<= a9_15_finish_drop_off (+ a9_11_start_drop_off 50))
-       (<= a9_16_stop a9_15_finish_drop_off)
-       (<= a9_16_stop a9_1_raise)
-       (or (= a9_16_stop a9_15_finish_drop_off) (= a9_16_stop a9_1_raise))
-       (> a9_15_finish_drop_off a9_1_raise)
        a!4
-       (>= a9_19_wait (+ a9_2_start_pickup 1))
-       (<= a9_20_stop a9_19_wait)
-       (<= a9_20_stop a9_17_term_monitor_hand)
-       (<= a9_20_stop a9_18_nospawn_monitor_hand)
-       (or (= a9_20_stop a9_19_wait)
-           (= a9_20_stop a9_17_term_monitor_hand)
-           (= a9_20_stop a9_18_nospawn_monitor_hand))
+       (>= a9_16_finish_drop_off (+ a9_11_start_drop_off 50))
+       (<= a9_16_finish_drop_off (+ a9_11_start_drop_off 50))
+       (<= a9_17_stop a9_16_finish_drop_off)
+       (<= a9_17_stop a9_1_raise)
+       (or (= a9_17_stop a9_16_finish_drop_off) (= a9_17_stop a9_1_raise))
+       (> a9_16_finish_drop_off a9_1_raise)
+       a!5
+       (>= a9_20_wait (+ a9_2_start_pickup 1))
+       (<= a9_21_stop a9_20_wait)
+       (<= a9_21_stop a9_18_term_monitor_hand)
+       (<= a9_21_stop a9_19_nospawn_monitor_hand)
+       (or (= a9_21_stop a9_20_wait)
+           (= a9_21_stop a9_18_term_monitor_hand)
+           (= a9_21_stop a9_19_nospawn_monitor_hand))
        (and (< a9_2_start_pickup a9_6_tie))
-       (= a9_19_wait a9_1_raise)
-       (< a9_19_wait a9_17_term_monitor_hand)
-       (or (= 1000000000 a9_17_term_monitor_hand))
-       (>= 1000000000 a9_17_term_monitor_hand))))
+       (= a9_20_wait a9_1_raise)
+       (< a9_20_wait a9_18_term_monitor_hand)
+       a!6
+       a!7
+       (>= 1000000000 a9_18_term_monitor_hand))))
 
-; alternative 10 of 16 (it depends on data the checker does not track)
+; alternative 10 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a10_1_start_pickup), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a10_1_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a10_1_start_pickup, a10_2_finish_pickup), window 50..50
@@ -814,7 +885,7 @@
      (or (= 1000000000 a10_6_term_monitor_hand))
      (>= 1000000000 a10_6_term_monitor_hand)))
 
-; alternative 11 of 16 (it depends on data the checker does not track)
+; alternative 11 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a11_2_start_pickup) (active until a11_3_stop), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a11_2_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a11_2_start_pickup, a11_7_finish_pickup) (active until a11_8_stop), window 50..50
@@ -886,7 +957,7 @@
        (or (= 1000000000 a11_17_term_monitor_hand))
        (>= 1000000000 a11_17_term_monitor_hand))))
 
-; alternative 12 of 16 (it depends on data the checker does not track)
+; alternative 12 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a12_1_start_pickup), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a12_1_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a12_1_start_pickup, a12_2_finish_pickup), window 50..50
@@ -923,7 +994,7 @@
      (or (= 1000000000 a12_6_term_monitor_hand))
      (>= 1000000000 a12_6_term_monitor_hand)))
 
-; alternative 13 of 16 (it depends on data the checker does not track)
+; alternative 13 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a13_2_start_pickup) (active until a13_3_stop), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a13_2_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a13_2_start_pickup, a13_7_finish_pickup) (active until a13_8_stop), window 50..50
@@ -995,13 +1066,13 @@
        (or (= 1000000000 a13_17_term_monitor_hand))
        (>= 1000000000 a13_17_term_monitor_hand))))
 
-; alternative 14 of 16 (it depends on data the checker does not track)
+; alternative 14 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a14_1_start_pickup), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a14_1_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a14_1_start_pickup, a14_2_finish_pickup), window 50..50
 ;   #4 goto_point((2.0, 0.5)) (line 145, branch p1.body > p2.body): [a14_2_finish_pickup, a14_3_goto_point__2_0__0_5__), window 1.., claims base.steer+base.throttle
 ;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a14_3_goto_point__2_0__0_5__, a14_4_start_drop_off), window 50..50
-;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a14_4_start_drop_off, claims gripper
+;   #6 gripper := 'release' (line 116, branch p1.body > p2.body): an instant at a14_4_start_drop_off, claims gripper
 ;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a14_4_start_drop_off, a14_5_finish_drop_off), window 50..50
 ;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a14_1_start_pickup, a14_8_wait) (active until a14_9_stop), window 1..
 ;   the task ends at tick a14_5_finish_drop_off
@@ -1032,15 +1103,15 @@
      (or (= 1000000000 a14_6_term_monitor_hand))
      (>= 1000000000 a14_6_term_monitor_hand)))
 
-; alternative 15 of 16 (it depends on data the checker does not track)
+; alternative 15 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a15_2_start_pickup) (active until a15_3_stop), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a15_2_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a15_2_start_pickup, a15_7_finish_pickup) (active until a15_8_stop), window 50..50
 ;   #4 goto_point((2.0, 0.5)) (line 145, branch p1.body > p2.body): [a15_7_finish_pickup, a15_9_goto_point__2_0__0_5__) (active until a15_10_stop), window 1.., claims base.steer+base.throttle
 ;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a15_9_goto_point__2_0__0_5__, a15_11_start_drop_off) (active until a15_12_stop), window 50..50
-;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a15_11_start_drop_off, claims gripper
-;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a15_11_start_drop_off, a15_16_finish_drop_off) (active until a15_17_stop), window 50..50
-;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a15_2_start_pickup, a15_20_wait) (active until a15_21_stop), window 1..
+;   #6 gripper := 'release' (line 116, branch p1.body > p2.body): an instant at a15_11_start_drop_off, claims gripper
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a15_11_start_drop_off, a15_15_finish_drop_off) (active until a15_16_stop), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a15_2_start_pickup, a15_19_wait) (active until a15_20_stop), window 1..
 ;   #9 speaker := 'I lost the object.' (line 156, branch p1.body): an instant at a15_1_raise, claims speaker
 ;   the task ends at tick a15_1_raise
 (define-fun alt_15 () Bool
@@ -1050,9 +1121,7 @@
                (and (> 1000000000 a15_1_raise) (= a15_6_tie (+ a15_1_raise 1)))))
       (a!3 (or (= a15_13_tie a15_1_raise)
                (and (> 1000000000 a15_1_raise) (= a15_13_tie (+ a15_1_raise 1)))))
-      (a!4 (or (= a15_15_tie a15_1_raise)
-               (and (> 1000000000 a15_1_raise) (= a15_15_tie (+ a15_1_raise 1)))))
-      (a!5 (= a15_19_nospawn_monitor_hand
+      (a!4 (= a15_18_nospawn_monitor_hand
               (ite (and (< a15_2_start_pickup a15_6_tie))
                    1000000000
                    a15_2_start_pickup))))
@@ -1086,108 +1155,581 @@
        (<= a15_14_stop a15_13_tie)
        (or (= a15_14_stop (+ a15_11_start_drop_off 1))
            (= a15_14_stop a15_13_tie))
+       (>= a15_15_finish_drop_off (+ a15_11_start_drop_off 50))
+       (<= a15_15_finish_drop_off (+ a15_11_start_drop_off 50))
+       (<= a15_16_stop a15_15_finish_drop_off)
+       (<= a15_16_stop a15_1_raise)
+       (or (= a15_16_stop a15_15_finish_drop_off) (= a15_16_stop a15_1_raise))
+       (> a15_15_finish_drop_off a15_1_raise)
        a!4
-       (>= a15_16_finish_drop_off (+ a15_11_start_drop_off 50))
-       (<= a15_16_finish_drop_off (+ a15_11_start_drop_off 50))
-       (<= a15_17_stop a15_16_finish_drop_off)
-       (<= a15_17_stop a15_1_raise)
-       (or (= a15_17_stop a15_16_finish_drop_off) (= a15_17_stop a15_1_raise))
-       (> a15_16_finish_drop_off a15_1_raise)
-       a!5
-       (>= a15_20_wait (+ a15_2_start_pickup 1))
-       (<= a15_21_stop a15_20_wait)
-       (<= a15_21_stop a15_18_term_monitor_hand)
-       (<= a15_21_stop a15_19_nospawn_monitor_hand)
-       (or (= a15_21_stop a15_20_wait)
-           (= a15_21_stop a15_18_term_monitor_hand)
-           (= a15_21_stop a15_19_nospawn_monitor_hand))
+       (>= a15_19_wait (+ a15_2_start_pickup 1))
+       (<= a15_20_stop a15_19_wait)
+       (<= a15_20_stop a15_17_term_monitor_hand)
+       (<= a15_20_stop a15_18_nospawn_monitor_hand)
+       (or (= a15_20_stop a15_19_wait)
+           (= a15_20_stop a15_17_term_monitor_hand)
+           (= a15_20_stop a15_18_nospawn_monitor_hand))
        (and (< a15_2_start_pickup a15_6_tie))
-       (= a15_20_wait a15_1_raise)
-       (< a15_20_wait a15_18_term_monitor_hand)
-       (or (= 1000000000 a15_18_term_monitor_hand))
-       (>= 1000000000 a15_18_term_monitor_hand))))
+       (= a15_19_wait a15_1_raise)
+       (< a15_19_wait a15_17_term_monitor_hand)
+       (or (= 1000000000 a15_17_term_monitor_hand))
+       (>= 1000000000 a15_17_term_monitor_hand))))
 
-; the waits of alternative 0 that an event or a message may always end (they cannot block): #8
-(define-fun alt_0_waits_end () Bool
- false)
+; alternative 16 of 20 (it depends on data the checker does not track)
+;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a16_1_start_pickup), window 50..50
+;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a16_1_start_pickup, claims gripper
+;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a16_1_start_pickup, a16_2_finish_pickup), window 50..50
+;   #4 goto_point((2.0, 0.5)) (line 145, branch p1.body > p2.body): [a16_2_finish_pickup, a16_3_goto_point__2_0__0_5__), window 1.., claims base.steer+base.throttle
+;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a16_3_goto_point__2_0__0_5__, a16_4_start_drop_off), window 50..50
+;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a16_4_start_drop_off, claims gripper
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a16_4_start_drop_off, a16_5_finish_drop_off), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a16_1_start_pickup, a16_8_wait) (active until a16_9_stop), window 1..
+;   the task ends at tick a16_5_finish_drop_off
+(define-fun alt_16 () Bool
+ (and (>= a16_1_start_pickup (+ 0 50))
+     (<= a16_1_start_pickup (+ 0 50))
+     (>= a16_2_finish_pickup (+ a16_1_start_pickup 50))
+     (<= a16_2_finish_pickup (+ a16_1_start_pickup 50))
+     (>= a16_3_goto_point__2_0__0_5__ (+ a16_2_finish_pickup 1))
+     (>= a16_4_start_drop_off (+ a16_3_goto_point__2_0__0_5__ 50))
+     (<= a16_4_start_drop_off (+ a16_3_goto_point__2_0__0_5__ 50))
+     (>= a16_5_finish_drop_off (+ a16_4_start_drop_off 50))
+     (<= a16_5_finish_drop_off (+ a16_4_start_drop_off 50))
+     (= a16_7_nospawn_monitor_hand (ite true 1000000000 a16_1_start_pickup))
+     (>= a16_8_wait (+ a16_1_start_pickup 1))
+     (<= a16_9_stop a16_8_wait)
+     (<= a16_9_stop a16_5_finish_drop_off)
+     (<= a16_9_stop a16_6_term_monitor_hand)
+     (<= a16_9_stop a16_7_nospawn_monitor_hand)
+     (or (= a16_9_stop a16_8_wait)
+         (= a16_9_stop a16_5_finish_drop_off)
+         (= a16_9_stop a16_6_term_monitor_hand)
+         (= a16_9_stop a16_7_nospawn_monitor_hand))
+     (or (not true)
+         (>= a16_8_wait a16_5_finish_drop_off)
+         (>= a16_8_wait a16_6_term_monitor_hand)
+         (>= a16_8_wait a16_5_finish_drop_off))
+     (or (= 1000000000 a16_6_term_monitor_hand))
+     (>= 1000000000 a16_6_term_monitor_hand)))
 
-; the waits of alternative 1 that an event or a message may always end (they cannot block): #8
-(define-fun alt_1_waits_end () Bool
- false)
+; alternative 17 of 20 (it depends on data the checker does not track)
+;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a17_2_start_pickup) (active until a17_3_stop), window 50..50
+;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a17_2_start_pickup, claims gripper
+;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a17_2_start_pickup, a17_7_finish_pickup) (active until a17_8_stop), window 50..50
+;   #4 goto_point((2.0, 0.5)) (line 145, branch p1.body > p2.body): [a17_7_finish_pickup, a17_9_goto_point__2_0__0_5__) (active until a17_10_stop), window 1.., claims base.steer+base.throttle
+;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a17_9_goto_point__2_0__0_5__, a17_11_start_drop_off) (active until a17_12_stop), window 50..50
+;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a17_11_start_drop_off, claims gripper
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a17_11_start_drop_off, a17_15_finish_drop_off) (active until a17_16_stop), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a17_2_start_pickup, a17_19_wait) (active until a17_20_stop), window 1..
+;   #9 speaker := 'I lost the object.' (line 156, branch p1.body): an instant at a17_1_raise, claims speaker
+;   the task ends at tick a17_1_raise
+(define-fun alt_17 () Bool
+ (let ((a!1 (or (= a17_4_tie a17_1_raise)
+               (and (> 1000000000 a17_1_raise) (= a17_4_tie (+ a17_1_raise 1)))))
+      (a!2 (or (= a17_6_tie a17_1_raise)
+               (and (> 1000000000 a17_1_raise) (= a17_6_tie (+ a17_1_raise 1)))))
+      (a!3 (or (= a17_13_tie a17_1_raise)
+               (and (> 1000000000 a17_1_raise) (= a17_13_tie (+ a17_1_raise 1)))))
+      (a!4 (= a17_18_nospawn_monitor_hand
+              (ite (and (< a17_2_start_pickup a17_6_tie))
+                   1000000000
+                   a17_2_start_pickup))))
+  (and (>= a17_2_start_pickup (+ 0 50))
+       (<= a17_2_start_pickup (+ 0 50))
+       (<= a17_3_stop a17_2_start_pickup)
+       (<= a17_3_stop a17_1_raise)
+       (or (= a17_3_stop a17_2_start_pickup) (= a17_3_stop a17_1_raise))
+       a!1
+       (<= a17_5_stop (+ a17_2_start_pickup 1))
+       (<= a17_5_stop a17_4_tie)
+       (or (= a17_5_stop (+ a17_2_start_pickup 1)) (= a17_5_stop a17_4_tie))
+       a!2
+       (>= a17_7_finish_pickup (+ a17_2_start_pickup 50))
+       (<= a17_7_finish_pickup (+ a17_2_start_pickup 50))
+       (<= a17_8_stop a17_7_finish_pickup)
+       (<= a17_8_stop a17_1_raise)
+       (or (= a17_8_stop a17_7_finish_pickup) (= a17_8_stop a17_1_raise))
+       (>= a17_9_goto_point__2_0__0_5__ (+ a17_7_finish_pickup 1))
+       (<= a17_10_stop a17_9_goto_point__2_0__0_5__)
+       (<= a17_10_stop a17_1_raise)
+       (or (= a17_10_stop a17_9_goto_point__2_0__0_5__)
+           (= a17_10_stop a17_1_raise))
+       (>= a17_11_start_drop_off (+ a17_9_goto_point__2_0__0_5__ 50))
+       (<= a17_11_start_drop_off (+ a17_9_goto_point__2_0__0_5__ 50))
+       (<= a17_12_stop a17_11_start_drop_off)
+       (<= a17_12_stop a17_1_raise)
+       (or (= a17_12_stop a17_11_start_drop_off) (= a17_12_stop a17_1_raise))
+       a!3
+       (<= a17_14_stop (+ a17_11_start_drop_off 1))
+       (<= a17_14_stop a17_13_tie)
+       (or (= a17_14_stop (+ a17_11_start_drop_off 1))
+           (= a17_14_stop a17_13_tie))
+       (>= a17_15_finish_drop_off (+ a17_11_start_drop_off 50))
+       (<= a17_15_finish_drop_off (+ a17_11_start_drop_off 50))
+       (<= a17_16_stop a17_15_finish_drop_off)
+       (<= a17_16_stop a17_1_raise)
+       (or (= a17_16_stop a17_15_finish_drop_off) (= a17_16_stop a17_1_raise))
+       (> a17_15_finish_drop_off a17_1_raise)
+       a!4
+       (>= a17_19_wait (+ a17_2_start_pickup 1))
+       (<= a17_20_stop a17_19_wait)
+       (<= a17_20_stop a17_17_term_monitor_hand)
+       (<= a17_20_stop a17_18_nospawn_monitor_hand)
+       (or (= a17_20_stop a17_19_wait)
+           (= a17_20_stop a17_17_term_monitor_hand)
+           (= a17_20_stop a17_18_nospawn_monitor_hand))
+       (and (< a17_2_start_pickup a17_6_tie))
+       (= a17_19_wait a17_1_raise)
+       (< a17_19_wait a17_17_term_monitor_hand)
+       (or (= 1000000000 a17_17_term_monitor_hand))
+       (>= 1000000000 a17_17_term_monitor_hand))))
 
-; the waits of alternative 2 that an event or a message may always end (they cannot block): #8
-(define-fun alt_2_waits_end () Bool
- false)
+; alternative 18 of 20 (it depends on data the checker does not track)
+;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a18_1_start_pickup), window 50..50
+;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a18_1_start_pickup, claims gripper
+;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a18_1_start_pickup, a18_2_finish_pickup), window 50..50
+;   #4 goto_point((2.0, 0.5)) (line 145, branch p1.body > p2.body): [a18_2_finish_pickup, a18_3_goto_point__2_0__0_5__), window 1.., claims base.steer+base.throttle
+;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a18_3_goto_point__2_0__0_5__, a18_4_start_drop_off), window 50..50
+;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a18_4_start_drop_off, claims gripper
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a18_4_start_drop_off, a18_5_finish_drop_off), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a18_1_start_pickup, a18_8_wait) (active until a18_9_stop), window 1..
+;   the task ends at tick a18_5_finish_drop_off
+(define-fun alt_18 () Bool
+ (and (>= a18_1_start_pickup (+ 0 50))
+     (<= a18_1_start_pickup (+ 0 50))
+     (>= a18_2_finish_pickup (+ a18_1_start_pickup 50))
+     (<= a18_2_finish_pickup (+ a18_1_start_pickup 50))
+     (>= a18_3_goto_point__2_0__0_5__ (+ a18_2_finish_pickup 1))
+     (>= a18_4_start_drop_off (+ a18_3_goto_point__2_0__0_5__ 50))
+     (<= a18_4_start_drop_off (+ a18_3_goto_point__2_0__0_5__ 50))
+     (>= a18_5_finish_drop_off (+ a18_4_start_drop_off 50))
+     (<= a18_5_finish_drop_off (+ a18_4_start_drop_off 50))
+     (= a18_7_nospawn_monitor_hand (ite true 1000000000 a18_1_start_pickup))
+     (>= a18_8_wait (+ a18_1_start_pickup 1))
+     (<= a18_9_stop a18_8_wait)
+     (<= a18_9_stop a18_5_finish_drop_off)
+     (<= a18_9_stop a18_6_term_monitor_hand)
+     (<= a18_9_stop a18_7_nospawn_monitor_hand)
+     (or (= a18_9_stop a18_8_wait)
+         (= a18_9_stop a18_5_finish_drop_off)
+         (= a18_9_stop a18_6_term_monitor_hand)
+         (= a18_9_stop a18_7_nospawn_monitor_hand))
+     (or (not true)
+         (>= a18_8_wait a18_5_finish_drop_off)
+         (>= a18_8_wait a18_6_term_monitor_hand)
+         (>= a18_8_wait a18_5_finish_drop_off))
+     (=> (and true (> a18_4_start_drop_off a18_1_start_pickup))
+         (<= a18_6_term_monitor_hand a18_4_start_drop_off))
+     (or (= 1000000000 a18_6_term_monitor_hand)
+         (and true
+              (= a18_6_term_monitor_hand a18_4_start_drop_off)
+              (>= a18_4_start_drop_off a18_1_start_pickup)))
+     (>= 1000000000 a18_6_term_monitor_hand)))
 
-; the waits of alternative 3 that an event or a message may always end (they cannot block): #8
-(define-fun alt_3_waits_end () Bool
- false)
+; alternative 19 of 20 (it depends on data the checker does not track)
+;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a19_2_start_pickup) (active until a19_3_stop), window 50..50
+;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a19_2_start_pickup, claims gripper
+;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a19_2_start_pickup, a19_7_finish_pickup) (active until a19_8_stop), window 50..50
+;   #4 goto_point((2.0, 0.5)) (line 145, branch p1.body > p2.body): [a19_7_finish_pickup, a19_9_goto_point__2_0__0_5__) (active until a19_10_stop), window 1.., claims base.steer+base.throttle
+;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a19_9_goto_point__2_0__0_5__, a19_11_start_drop_off) (active until a19_12_stop), window 50..50
+;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a19_11_start_drop_off, claims gripper
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a19_11_start_drop_off, a19_16_finish_drop_off) (active until a19_17_stop), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a19_2_start_pickup, a19_20_wait) (active until a19_21_stop), window 1..
+;   #9 speaker := 'I lost the object.' (line 156, branch p1.body): an instant at a19_1_raise, claims speaker
+;   the task ends at tick a19_1_raise
+(define-fun alt_19 () Bool
+ (let ((a!1 (or (= a19_4_tie a19_1_raise)
+               (and (> 1000000000 a19_1_raise) (= a19_4_tie (+ a19_1_raise 1)))))
+      (a!2 (or (= a19_6_tie a19_1_raise)
+               (and (> 1000000000 a19_1_raise) (= a19_6_tie (+ a19_1_raise 1)))))
+      (a!3 (or (= a19_13_tie a19_1_raise)
+               (and (> 1000000000 a19_1_raise) (= a19_13_tie (+ a19_1_raise 1)))))
+      (a!4 (or (= a19_15_tie a19_1_raise)
+               (and (> 1000000000 a19_1_raise) (= a19_15_tie (+ a19_1_raise 1)))))
+      (a!5 (= a19_19_nospawn_monitor_hand
+              (ite (and (< a19_2_start_pickup a19_6_tie))
+                   1000000000
+                   a19_2_start_pickup)))
+      (a!6 (=> (and (and (< a19_11_start_drop_off a19_15_tie))
+                    (> a19_11_start_drop_off a19_2_start_pickup))
+               (<= a19_18_term_monitor_hand a19_11_start_drop_off)))
+      (a!7 (or (= 1000000000 a19_18_term_monitor_hand)
+               (and (and (< a19_11_start_drop_off a19_15_tie))
+                    (= a19_18_term_monitor_hand a19_11_start_drop_off)
+                    (>= a19_11_start_drop_off a19_2_start_pickup)))))
+  (and (>= a19_2_start_pickup (+ 0 50))
+       (<= a19_2_start_pickup (+ 0 50))
+       (<= a19_3_stop a19_2_start_pickup)
+       (<= a19_3_stop a19_1_raise)
+       (or (= a19_3_stop a19_2_start_pickup) (= a19_3_stop a19_1_raise))
+       a!1
+       (<= a19_5_stop (+ a19_2_start_pickup 1))
+       (<= a19_5_stop a19_4_tie)
+       (or (= a19_5_stop (+ a19_2_start_pickup 1)) (= a19_5_stop a19_4_tie))
+       a!2
+       (>= a19_7_finish_pickup (+ a19_2_start_pickup 50))
+       (<= a19_7_finish_pickup (+ a19_2_start_pickup 50))
+       (<= a19_8_stop a19_7_finish_pickup)
+       (<= a19_8_stop a19_1_raise)
+       (or (= a19_8_stop a19_7_finish_pickup) (= a19_8_stop a19_1_raise))
+       (>= a19_9_goto_point__2_0__0_5__ (+ a19_7_finish_pickup 1))
+       (<= a19_10_stop a19_9_goto_point__2_0__0_5__)
+       (<= a19_10_stop a19_1_raise)
+       (or (= a19_10_stop a19_9_goto_point__2_0__0_5__)
+           (= a19_10_stop a19_1_raise))
+       (>= a19_11_start_drop_off (+ a19_9_goto_point__2_0__0_5__ 50))
+       (<= a19_11_start_drop_off (+ a19_9_goto_point__2_0__0_5__ 50))
+       (<= a19_12_stop a19_11_start_drop_off)
+       (<= a19_12_stop a19_1_raise)
+       (or (= a19_12_stop a19_11_start_drop_off) (= a19_12_stop a19_1_raise))
+       a!3
+       (<= a19_14_stop (+ a19_11_start_drop_off 1))
+       (<= a19_14_stop a19_13_tie)
+       (or (= a19_14_stop (+ a19_11_start_drop_off 1))
+           (= a19_14_stop a19_13_tie))
+       a!4
+       (>= a19_16_finish_drop_off (+ a19_11_start_drop_off 50))
+       (<= a19_16_finish_drop_off (+ a19_11_start_drop_off 50))
+       (<= a19_17_stop a19_16_finish_drop_off)
+       (<= a19_17_stop a19_1_raise)
+       (or (= a19_17_stop a19_16_finish_drop_off) (= a19_17_stop a19_1_raise))
+       (> a19_16_finish_drop_off a19_1_raise)
+       a!5
+       (>= a19_20_wait (+ a19_2_start_pickup 1))
+       (<= a19_21_stop a19_20_wait)
+       (<= a19_21_stop a19_18_term_monitor_hand)
+       (<= a19_21_stop a19_19_nospawn_monitor_hand)
+       (or (= a19_21_stop a19_20_wait)
+           (= a19_21_stop a19_18_term_monitor_hand)
+           (= a19_21_stop a19_19_nospawn_monitor_hand))
+       (and (< a19_2_start_pickup a19_6_tie))
+       (= a19_20_wait a19_1_raise)
+       (< a19_20_wait a19_18_term_monitor_hand)
+       a!6
+       a!7
+       (>= 1000000000 a19_18_term_monitor_hand))))
 
-; the waits of alternative 4 that an event or a message may always end (they cannot block): #8
-(define-fun alt_4_waits_end () Bool
- false)
+; a phase of alternative 0 ends on the tick it starts, although its window (in alt_0) makes it
+;    take at least its lower bound: #1 50.., #3 50.., #4 1.., #5 50.., #7 50.., #8 1..
+(define-fun alt_0_instant () Bool
+ (or (and (>= a0_1_start_pickup (+ 0 50)) (>= 0 a0_1_start_pickup))
+    (and (>= a0_2_finish_pickup (+ a0_1_start_pickup 50))
+         (<= a0_2_finish_pickup a0_1_start_pickup))
+    (and (>= a0_3_goto_point (+ a0_2_finish_pickup 1))
+         (<= a0_3_goto_point a0_2_finish_pickup))
+    (and (>= a0_4_start_drop_off (+ a0_3_goto_point 50))
+         (<= a0_4_start_drop_off a0_3_goto_point))
+    (and (>= a0_5_finish_drop_off (+ a0_4_start_drop_off 50))
+         (<= a0_5_finish_drop_off a0_4_start_drop_off))
+    (and (>= a0_8_wait (+ a0_1_start_pickup 1))
+         (<= a0_8_wait a0_1_start_pickup))))
 
-; the waits of alternative 5 that an event or a message may always end (they cannot block): #8
-(define-fun alt_5_waits_end () Bool
- false)
+; a phase of alternative 1 ends on the tick it starts, although its window (in alt_1) makes it
+;    take at least its lower bound: #1 50.., #3 50.., #4 1.., #5 50.., #7 50.., #8 1..
+(define-fun alt_1_instant () Bool
+ (or (and (>= a1_2_start_pickup (+ 0 50)) (>= 0 a1_2_start_pickup))
+    (and (>= a1_7_finish_pickup (+ a1_2_start_pickup 50))
+         (<= a1_7_finish_pickup a1_2_start_pickup))
+    (and (>= a1_9_goto_point (+ a1_7_finish_pickup 1))
+         (<= a1_9_goto_point a1_7_finish_pickup))
+    (and (>= a1_11_start_drop_off (+ a1_9_goto_point 50))
+         (<= a1_11_start_drop_off a1_9_goto_point))
+    (and (>= a1_15_finish_drop_off (+ a1_11_start_drop_off 50))
+         (<= a1_15_finish_drop_off a1_11_start_drop_off))
+    (and (>= a1_19_wait (+ a1_2_start_pickup 1))
+         (<= a1_19_wait a1_2_start_pickup))))
 
-; the waits of alternative 6 that an event or a message may always end (they cannot block): #8
-(define-fun alt_6_waits_end () Bool
- false)
+; a phase of alternative 2 ends on the tick it starts, although its window (in alt_2) makes it
+;    take at least its lower bound: #1 50.., #3 50.., #4 1.., #5 50.., #7 50.., #8 1..
+(define-fun alt_2_instant () Bool
+ (or (and (>= a2_1_start_pickup (+ 0 50)) (>= 0 a2_1_start_pickup))
+    (and (>= a2_2_finish_pickup (+ a2_1_start_pickup 50))
+         (<= a2_2_finish_pickup a2_1_start_pickup))
+    (and (>= a2_3_goto_point (+ a2_2_finish_pickup 1))
+         (<= a2_3_goto_point a2_2_finish_pickup))
+    (and (>= a2_4_start_drop_off (+ a2_3_goto_point 50))
+         (<= a2_4_start_drop_off a2_3_goto_point))
+    (and (>= a2_5_finish_drop_off (+ a2_4_start_drop_off 50))
+         (<= a2_5_finish_drop_off a2_4_start_drop_off))
+    (and (>= a2_8_wait (+ a2_1_start_pickup 1))
+         (<= a2_8_wait a2_1_start_pickup))))
 
-; the waits of alternative 7 that an event or a message may always end (they cannot block): #8
-(define-fun alt_7_waits_end () Bool
- false)
+; a phase of alternative 3 ends on the tick it starts, although its window (in alt_3) makes it
+;    take at least its lower bound: #1 50.., #3 50.., #4 1.., #5 50.., #7 50.., #8 1..
+(define-fun alt_3_instant () Bool
+ (or (and (>= a3_2_start_pickup (+ 0 50)) (>= 0 a3_2_start_pickup))
+    (and (>= a3_7_finish_pickup (+ a3_2_start_pickup 50))
+         (<= a3_7_finish_pickup a3_2_start_pickup))
+    (and (>= a3_9_goto_point (+ a3_7_finish_pickup 1))
+         (<= a3_9_goto_point a3_7_finish_pickup))
+    (and (>= a3_11_start_drop_off (+ a3_9_goto_point 50))
+         (<= a3_11_start_drop_off a3_9_goto_point))
+    (and (>= a3_15_finish_drop_off (+ a3_11_start_drop_off 50))
+         (<= a3_15_finish_drop_off a3_11_start_drop_off))
+    (and (>= a3_19_wait (+ a3_2_start_pickup 1))
+         (<= a3_19_wait a3_2_start_pickup))))
 
-; the waits of alternative 8 that an event or a message may always end (they cannot block): #8
-(define-fun alt_8_waits_end () Bool
- false)
+; a phase of alternative 4 ends on the tick it starts, although its window (in alt_4) makes it
+;    take at least its lower bound: #1 50.., #3 50.., #4 1.., #5 50.., #7 50.., #8 1..
+(define-fun alt_4_instant () Bool
+ (or (and (>= a4_1_start_pickup (+ 0 50)) (>= 0 a4_1_start_pickup))
+    (and (>= a4_2_finish_pickup (+ a4_1_start_pickup 50))
+         (<= a4_2_finish_pickup a4_1_start_pickup))
+    (and (>= a4_3_goto_point (+ a4_2_finish_pickup 1))
+         (<= a4_3_goto_point a4_2_finish_pickup))
+    (and (>= a4_4_start_drop_off (+ a4_3_goto_point 50))
+         (<= a4_4_start_drop_off a4_3_goto_point))
+    (and (>= a4_5_finish_drop_off (+ a4_4_start_drop_off 50))
+         (<= a4_5_finish_drop_off a4_4_start_drop_off))
+    (and (>= a4_8_wait (+ a4_1_start_pickup 1))
+         (<= a4_8_wait a4_1_start_pickup))))
 
-; the waits of alternative 9 that an event or a message may always end (they cannot block): #8
-(define-fun alt_9_waits_end () Bool
- false)
+; a phase of alternative 5 ends on the tick it starts, although its window (in alt_5) makes it
+;    take at least its lower bound: #1 50.., #3 50.., #4 1.., #5 50.., #7 50.., #8 1..
+(define-fun alt_5_instant () Bool
+ (or (and (>= a5_2_start_pickup (+ 0 50)) (>= 0 a5_2_start_pickup))
+    (and (>= a5_7_finish_pickup (+ a5_2_start_pickup 50))
+         (<= a5_7_finish_pickup a5_2_start_pickup))
+    (and (>= a5_9_goto_point (+ a5_7_finish_pickup 1))
+         (<= a5_9_goto_point a5_7_finish_pickup))
+    (and (>= a5_11_start_drop_off (+ a5_9_goto_point 50))
+         (<= a5_11_start_drop_off a5_9_goto_point))
+    (and (>= a5_15_finish_drop_off (+ a5_11_start_drop_off 50))
+         (<= a5_15_finish_drop_off a5_11_start_drop_off))
+    (and (>= a5_19_wait (+ a5_2_start_pickup 1))
+         (<= a5_19_wait a5_2_start_pickup))))
 
-; the waits of alternative 10 that an event or a message may always end (they cannot block): #8
-(define-fun alt_10_waits_end () Bool
- false)
+; a phase of alternative 6 ends on the tick it starts, although its window (in alt_6) makes it
+;    take at least its lower bound: #1 50.., #3 50.., #4 1.., #5 50.., #7 50.., #8 1..
+(define-fun alt_6_instant () Bool
+ (or (and (>= a6_1_start_pickup (+ 0 50)) (>= 0 a6_1_start_pickup))
+    (and (>= a6_2_finish_pickup (+ a6_1_start_pickup 50))
+         (<= a6_2_finish_pickup a6_1_start_pickup))
+    (and (>= a6_3_goto_point (+ a6_2_finish_pickup 1))
+         (<= a6_3_goto_point a6_2_finish_pickup))
+    (and (>= a6_4_start_drop_off (+ a6_3_goto_point 50))
+         (<= a6_4_start_drop_off a6_3_goto_point))
+    (and (>= a6_5_finish_drop_off (+ a6_4_start_drop_off 50))
+         (<= a6_5_finish_drop_off a6_4_start_drop_off))
+    (and (>= a6_8_wait (+ a6_1_start_pickup 1))
+         (<= a6_8_wait a6_1_start_pickup))))
 
-; the waits of alternative 11 that an event or a message may always end (they cannot block): #8
-(define-fun alt_11_waits_end () Bool
- false)
+; a phase of alternative 7 ends on the tick it starts, although its window (in alt_7) makes it
+;    take at least its lower bound: #1 50.., #3 50.., #4 1.., #5 50.., #7 50.., #8 1..
+(define-fun alt_7_instant () Bool
+ (or (and (>= a7_2_start_pickup (+ 0 50)) (>= 0 a7_2_start_pickup))
+    (and (>= a7_7_finish_pickup (+ a7_2_start_pickup 50))
+         (<= a7_7_finish_pickup a7_2_start_pickup))
+    (and (>= a7_9_goto_point (+ a7_7_finish_pickup 1))
+         (<= a7_9_goto_point a7_7_finish_pickup))
+    (and (>= a7_11_start_drop_off (+ a7_9_goto_point 50))
+         (<= a7_11_start_drop_off a7_9_goto_point))
+    (and (>= a7_15_finish_drop_off (+ a7_11_start_drop_off 50))
+         (<= a7_15_finish_drop_off a7_11_start_drop_off))
+    (and (>= a7_19_wait (+ a7_2_start_pickup 1))
+         (<= a7_19_wait a7_2_start_pickup))))
 
-; the waits of alternative 12 that an event or a message may always end (they cannot block): #8
-(define-fun alt_12_waits_end () Bool
- false)
+; a phase of alternative 8 ends on the tick it starts, although its window (in alt_8) makes it
+;    take at least its lower bound: #1 50.., #3 50.., #4 1.., #5 50.., #7 50.., #8 1..
+(define-fun alt_8_instant () Bool
+ (or (and (>= a8_1_start_pickup (+ 0 50)) (>= 0 a8_1_start_pickup))
+    (and (>= a8_2_finish_pickup (+ a8_1_start_pickup 50))
+         (<= a8_2_finish_pickup a8_1_start_pickup))
+    (and (>= a8_3_goto_point (+ a8_2_finish_pickup 1))
+         (<= a8_3_goto_point a8_2_finish_pickup))
+    (and (>= a8_4_start_drop_off (+ a8_3_goto_point 50))
+         (<= a8_4_start_drop_off a8_3_goto_point))
+    (and (>= a8_5_finish_drop_off (+ a8_4_start_drop_off 50))
+         (<= a8_5_finish_drop_off a8_4_start_drop_off))
+    (and (>= a8_8_wait (+ a8_1_start_pickup 1))
+         (<= a8_8_wait a8_1_start_pickup))))
 
-; the waits of alternative 13 that an event or a message may always end (they cannot block): #8
-(define-fun alt_13_waits_end () Bool
- false)
+; a phase of alternative 9 ends on the tick it starts, although its window (in alt_9) makes it
+;    take at least its lower bound: #1 50.., #3 50.., #4 1.., #5 50.., #7 50.., #8 1..
+(define-fun alt_9_instant () Bool
+ (or (and (>= a9_2_start_pickup (+ 0 50)) (>= 0 a9_2_start_pickup))
+    (and (>= a9_7_finish_pickup (+ a9_2_start_pickup 50))
+         (<= a9_7_finish_pickup a9_2_start_pickup))
+    (and (>= a9_9_goto_point (+ a9_7_finish_pickup 1))
+         (<= a9_9_goto_point a9_7_finish_pickup))
+    (and (>= a9_11_start_drop_off (+ a9_9_goto_point 50))
+         (<= a9_11_start_drop_off a9_9_goto_point))
+    (and (>= a9_16_finish_drop_off (+ a9_11_start_drop_off 50))
+         (<= a9_16_finish_drop_off a9_11_start_drop_off))
+    (and (>= a9_20_wait (+ a9_2_start_pickup 1))
+         (<= a9_20_wait a9_2_start_pickup))))
 
-; the waits of alternative 14 that an event or a message may always end (they cannot block): #8
-(define-fun alt_14_waits_end () Bool
- false)
+; a phase of alternative 10 ends on the tick it starts, although its window (in alt_10) makes it
+;    take at least its lower bound: #1 50.., #3 50.., #4 1.., #5 50.., #7 50.., #8 1..
+(define-fun alt_10_instant () Bool
+ (or (and (>= a10_1_start_pickup (+ 0 50)) (>= 0 a10_1_start_pickup))
+    (and (>= a10_2_finish_pickup (+ a10_1_start_pickup 50))
+         (<= a10_2_finish_pickup a10_1_start_pickup))
+    (and (>= a10_3_goto_point__2_0__0_5__ (+ a10_2_finish_pickup 1))
+         (<= a10_3_goto_point__2_0__0_5__ a10_2_finish_pickup))
+    (and (>= a10_4_start_drop_off (+ a10_3_goto_point__2_0__0_5__ 50))
+         (<= a10_4_start_drop_off a10_3_goto_point__2_0__0_5__))
+    (and (>= a10_5_finish_drop_off (+ a10_4_start_drop_off 50))
+         (<= a10_5_finish_drop_off a10_4_start_drop_off))
+    (and (>= a10_8_wait (+ a10_1_start_pickup 1))
+         (<= a10_8_wait a10_1_start_pickup))))
 
-; the waits of alternative 15 that an event or a message may always end (they cannot block): #8
-(define-fun alt_15_waits_end () Bool
- false)
+; a phase of alternative 11 ends on the tick it starts, although its window (in alt_11) makes it
+;    take at least its lower bound: #1 50.., #3 50.., #4 1.., #5 50.., #7 50.., #8 1..
+(define-fun alt_11_instant () Bool
+ (or (and (>= a11_2_start_pickup (+ 0 50)) (>= 0 a11_2_start_pickup))
+    (and (>= a11_7_finish_pickup (+ a11_2_start_pickup 50))
+         (<= a11_7_finish_pickup a11_2_start_pickup))
+    (and (>= a11_9_goto_point__2_0__0_5__ (+ a11_7_finish_pickup 1))
+         (<= a11_9_goto_point__2_0__0_5__ a11_7_finish_pickup))
+    (and (>= a11_11_start_drop_off (+ a11_9_goto_point__2_0__0_5__ 50))
+         (<= a11_11_start_drop_off a11_9_goto_point__2_0__0_5__))
+    (and (>= a11_15_finish_drop_off (+ a11_11_start_drop_off 50))
+         (<= a11_15_finish_drop_off a11_11_start_drop_off))
+    (and (>= a11_19_wait (+ a11_2_start_pickup 1))
+         (<= a11_19_wait a11_2_start_pickup))))
+
+; a phase of alternative 12 ends on the tick it starts, although its window (in alt_12) makes it
+;    take at least its lower bound: #1 50.., #3 50.., #4 1.., #5 50.., #7 50.., #8 1..
+(define-fun alt_12_instant () Bool
+ (or (and (>= a12_1_start_pickup (+ 0 50)) (>= 0 a12_1_start_pickup))
+    (and (>= a12_2_finish_pickup (+ a12_1_start_pickup 50))
+         (<= a12_2_finish_pickup a12_1_start_pickup))
+    (and (>= a12_3_goto_point__2_0__0_5__ (+ a12_2_finish_pickup 1))
+         (<= a12_3_goto_point__2_0__0_5__ a12_2_finish_pickup))
+    (and (>= a12_4_start_drop_off (+ a12_3_goto_point__2_0__0_5__ 50))
+         (<= a12_4_start_drop_off a12_3_goto_point__2_0__0_5__))
+    (and (>= a12_5_finish_drop_off (+ a12_4_start_drop_off 50))
+         (<= a12_5_finish_drop_off a12_4_start_drop_off))
+    (and (>= a12_8_wait (+ a12_1_start_pickup 1))
+         (<= a12_8_wait a12_1_start_pickup))))
+
+; a phase of alternative 13 ends on the tick it starts, although its window (in alt_13) makes it
+;    take at least its lower bound: #1 50.., #3 50.., #4 1.., #5 50.., #7 50.., #8 1..
+(define-fun alt_13_instant () Bool
+ (or (and (>= a13_2_start_pickup (+ 0 50)) (>= 0 a13_2_start_pickup))
+    (and (>= a13_7_finish_pickup (+ a13_2_start_pickup 50))
+         (<= a13_7_finish_pickup a13_2_start_pickup))
+    (and (>= a13_9_goto_point__2_0__0_5__ (+ a13_7_finish_pickup 1))
+         (<= a13_9_goto_point__2_0__0_5__ a13_7_finish_pickup))
+    (and (>= a13_11_start_drop_off (+ a13_9_goto_point__2_0__0_5__ 50))
+         (<= a13_11_start_drop_off a13_9_goto_point__2_0__0_5__))
+    (and (>= a13_15_finish_drop_off (+ a13_11_start_drop_off 50))
+         (<= a13_15_finish_drop_off a13_11_start_drop_off))
+    (and (>= a13_19_wait (+ a13_2_start_pickup 1))
+         (<= a13_19_wait a13_2_start_pickup))))
+
+; a phase of alternative 14 ends on the tick it starts, although its window (in alt_14) makes it
+;    take at least its lower bound: #1 50.., #3 50.., #4 1.., #5 50.., #7 50.., #8 1..
+(define-fun alt_14_instant () Bool
+ (or (and (>= a14_1_start_pickup (+ 0 50)) (>= 0 a14_1_start_pickup))
+    (and (>= a14_2_finish_pickup (+ a14_1_start_pickup 50))
+         (<= a14_2_finish_pickup a14_1_start_pickup))
+    (and (>= a14_3_goto_point__2_0__0_5__ (+ a14_2_finish_pickup 1))
+         (<= a14_3_goto_point__2_0__0_5__ a14_2_finish_pickup))
+    (and (>= a14_4_start_drop_off (+ a14_3_goto_point__2_0__0_5__ 50))
+         (<= a14_4_start_drop_off a14_3_goto_point__2_0__0_5__))
+    (and (>= a14_5_finish_drop_off (+ a14_4_start_drop_off 50))
+         (<= a14_5_finish_drop_off a14_4_start_drop_off))
+    (and (>= a14_8_wait (+ a14_1_start_pickup 1))
+         (<= a14_8_wait a14_1_start_pickup))))
+
+; a phase of alternative 15 ends on the tick it starts, although its window (in alt_15) makes it
+;    take at least its lower bound: #1 50.., #3 50.., #4 1.., #5 50.., #7 50.., #8 1..
+(define-fun alt_15_instant () Bool
+ (or (and (>= a15_2_start_pickup (+ 0 50)) (>= 0 a15_2_start_pickup))
+    (and (>= a15_7_finish_pickup (+ a15_2_start_pickup 50))
+         (<= a15_7_finish_pickup a15_2_start_pickup))
+    (and (>= a15_9_goto_point__2_0__0_5__ (+ a15_7_finish_pickup 1))
+         (<= a15_9_goto_point__2_0__0_5__ a15_7_finish_pickup))
+    (and (>= a15_11_start_drop_off (+ a15_9_goto_point__2_0__0_5__ 50))
+         (<= a15_11_start_drop_off a15_9_goto_point__2_0__0_5__))
+    (and (>= a15_15_finish_drop_off (+ a15_11_start_drop_off 50))
+         (<= a15_15_finish_drop_off a15_11_start_drop_off))
+    (and (>= a15_19_wait (+ a15_2_start_pickup 1))
+         (<= a15_19_wait a15_2_start_pickup))))
+
+; a phase of alternative 16 ends on the tick it starts, although its window (in alt_16) makes it
+;    take at least its lower bound: #1 50.., #3 50.., #4 1.., #5 50.., #7 50.., #8 1..
+(define-fun alt_16_instant () Bool
+ (or (and (>= a16_1_start_pickup (+ 0 50)) (>= 0 a16_1_start_pickup))
+    (and (>= a16_2_finish_pickup (+ a16_1_start_pickup 50))
+         (<= a16_2_finish_pickup a16_1_start_pickup))
+    (and (>= a16_3_goto_point__2_0__0_5__ (+ a16_2_finish_pickup 1))
+         (<= a16_3_goto_point__2_0__0_5__ a16_2_finish_pickup))
+    (and (>= a16_4_start_drop_off (+ a16_3_goto_point__2_0__0_5__ 50))
+         (<= a16_4_start_drop_off a16_3_goto_point__2_0__0_5__))
+    (and (>= a16_5_finish_drop_off (+ a16_4_start_drop_off 50))
+         (<= a16_5_finish_drop_off a16_4_start_drop_off))
+    (and (>= a16_8_wait (+ a16_1_start_pickup 1))
+         (<= a16_8_wait a16_1_start_pickup))))
+
+; a phase of alternative 17 ends on the tick it starts, although its window (in alt_17) makes it
+;    take at least its lower bound: #1 50.., #3 50.., #4 1.., #5 50.., #7 50.., #8 1..
+(define-fun alt_17_instant () Bool
+ (or (and (>= a17_2_start_pickup (+ 0 50)) (>= 0 a17_2_start_pickup))
+    (and (>= a17_7_finish_pickup (+ a17_2_start_pickup 50))
+         (<= a17_7_finish_pickup a17_2_start_pickup))
+    (and (>= a17_9_goto_point__2_0__0_5__ (+ a17_7_finish_pickup 1))
+         (<= a17_9_goto_point__2_0__0_5__ a17_7_finish_pickup))
+    (and (>= a17_11_start_drop_off (+ a17_9_goto_point__2_0__0_5__ 50))
+         (<= a17_11_start_drop_off a17_9_goto_point__2_0__0_5__))
+    (and (>= a17_15_finish_drop_off (+ a17_11_start_drop_off 50))
+         (<= a17_15_finish_drop_off a17_11_start_drop_off))
+    (and (>= a17_19_wait (+ a17_2_start_pickup 1))
+         (<= a17_19_wait a17_2_start_pickup))))
+
+; a phase of alternative 18 ends on the tick it starts, although its window (in alt_18) makes it
+;    take at least its lower bound: #1 50.., #3 50.., #4 1.., #5 50.., #7 50.., #8 1..
+(define-fun alt_18_instant () Bool
+ (or (and (>= a18_1_start_pickup (+ 0 50)) (>= 0 a18_1_start_pickup))
+    (and (>= a18_2_finish_pickup (+ a18_1_start_pickup 50))
+         (<= a18_2_finish_pickup a18_1_start_pickup))
+    (and (>= a18_3_goto_point__2_0__0_5__ (+ a18_2_finish_pickup 1))
+         (<= a18_3_goto_point__2_0__0_5__ a18_2_finish_pickup))
+    (and (>= a18_4_start_drop_off (+ a18_3_goto_point__2_0__0_5__ 50))
+         (<= a18_4_start_drop_off a18_3_goto_point__2_0__0_5__))
+    (and (>= a18_5_finish_drop_off (+ a18_4_start_drop_off 50))
+         (<= a18_5_finish_drop_off a18_4_start_drop_off))
+    (and (>= a18_8_wait (+ a18_1_start_pickup 1))
+         (<= a18_8_wait a18_1_start_pickup))))
+
+; a phase of alternative 19 ends on the tick it starts, although its window (in alt_19) makes it
+;    take at least its lower bound: #1 50.., #3 50.., #4 1.., #5 50.., #7 50.., #8 1..
+(define-fun alt_19_instant () Bool
+ (or (and (>= a19_2_start_pickup (+ 0 50)) (>= 0 a19_2_start_pickup))
+    (and (>= a19_7_finish_pickup (+ a19_2_start_pickup 50))
+         (<= a19_7_finish_pickup a19_2_start_pickup))
+    (and (>= a19_9_goto_point__2_0__0_5__ (+ a19_7_finish_pickup 1))
+         (<= a19_9_goto_point__2_0__0_5__ a19_7_finish_pickup))
+    (and (>= a19_11_start_drop_off (+ a19_9_goto_point__2_0__0_5__ 50))
+         (<= a19_11_start_drop_off a19_9_goto_point__2_0__0_5__))
+    (and (>= a19_16_finish_drop_off (+ a19_11_start_drop_off 50))
+         (<= a19_16_finish_drop_off a19_11_start_drop_off))
+    (and (>= a19_20_wait (+ a19_2_start_pickup 1))
+         (<= a19_20_wait a19_2_start_pickup))))
 
 ; the negated property: an alternative together with one of its cases
 (define-fun violation () Bool
- (or (and alt_0 alt_0_waits_end)
-    (and alt_1 alt_1_waits_end)
-    (and alt_2 alt_2_waits_end)
-    (and alt_3 alt_3_waits_end)
-    (and alt_4 alt_4_waits_end)
-    (and alt_5 alt_5_waits_end)
-    (and alt_6 alt_6_waits_end)
-    (and alt_7 alt_7_waits_end)
-    (and alt_8 alt_8_waits_end)
-    (and alt_9 alt_9_waits_end)
-    (and alt_10 alt_10_waits_end)
-    (and alt_11 alt_11_waits_end)
-    (and alt_12 alt_12_waits_end)
-    (and alt_13 alt_13_waits_end)
-    (and alt_14 alt_14_waits_end)
-    (and alt_15 alt_15_waits_end)))
+ (or (and alt_0 alt_0_instant)
+    (and alt_1 alt_1_instant)
+    (and alt_2 alt_2_instant)
+    (and alt_3 alt_3_instant)
+    (and alt_4 alt_4_instant)
+    (and alt_5 alt_5_instant)
+    (and alt_6 alt_6_instant)
+    (and alt_7 alt_7_instant)
+    (and alt_8 alt_8_instant)
+    (and alt_9 alt_9_instant)
+    (and alt_10 alt_10_instant)
+    (and alt_11 alt_11_instant)
+    (and alt_12 alt_12_instant)
+    (and alt_13 alt_13_instant)
+    (and alt_14 alt_14_instant)
+    (and alt_15 alt_15_instant)
+    (and alt_16 alt_16_instant)
+    (and alt_17 alt_17_instant)
+    (and alt_18 alt_18_instant)
+    (and alt_19 alt_19_instant)))
 (assert violation)
 (check-sat)

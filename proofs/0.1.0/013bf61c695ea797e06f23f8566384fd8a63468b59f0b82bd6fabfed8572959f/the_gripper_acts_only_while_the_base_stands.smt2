@@ -85,14 +85,13 @@
 (declare-fun a15_12_stop () Int)
 (declare-fun a15_13_tie () Int)
 (declare-fun a15_14_stop () Int)
-(declare-fun a15_15_tie () Int)
-(declare-fun a15_16_finish_drop_off () Int)
-(declare-fun a15_17_stop () Int)
-(declare-fun a15_18_term_monitor_hand () Int)
-(declare-fun a15_19_nospawn_monitor_hand () Int)
+(declare-fun a15_15_finish_drop_off () Int)
+(declare-fun a15_16_stop () Int)
+(declare-fun a15_17_term_monitor_hand () Int)
+(declare-fun a15_18_nospawn_monitor_hand () Int)
+(declare-fun a15_19_wait () Int)
 (declare-fun a15_1_raise () Int)
-(declare-fun a15_20_wait () Int)
-(declare-fun a15_21_stop () Int)
+(declare-fun a15_20_stop () Int)
 (declare-fun a15_2_start_pickup () Int)
 (declare-fun a15_3_stop () Int)
 (declare-fun a15_4_tie () Int)
@@ -101,6 +100,65 @@
 (declare-fun a15_7_finish_pickup () Int)
 (declare-fun a15_8_stop () Int)
 (declare-fun a15_9_goto_point__2_0__0_5__ () Int)
+(declare-fun a16_1_start_pickup () Int)
+(declare-fun a16_2_finish_pickup () Int)
+(declare-fun a16_3_goto_point__2_0__0_5__ () Int)
+(declare-fun a16_4_start_drop_off () Int)
+(declare-fun a16_5_finish_drop_off () Int)
+(declare-fun a16_6_term_monitor_hand () Int)
+(declare-fun a16_7_nospawn_monitor_hand () Int)
+(declare-fun a16_8_wait () Int)
+(declare-fun a16_9_stop () Int)
+(declare-fun a17_10_stop () Int)
+(declare-fun a17_11_start_drop_off () Int)
+(declare-fun a17_12_stop () Int)
+(declare-fun a17_13_tie () Int)
+(declare-fun a17_14_stop () Int)
+(declare-fun a17_15_finish_drop_off () Int)
+(declare-fun a17_16_stop () Int)
+(declare-fun a17_17_term_monitor_hand () Int)
+(declare-fun a17_18_nospawn_monitor_hand () Int)
+(declare-fun a17_19_wait () Int)
+(declare-fun a17_1_raise () Int)
+(declare-fun a17_20_stop () Int)
+(declare-fun a17_2_start_pickup () Int)
+(declare-fun a17_3_stop () Int)
+(declare-fun a17_4_tie () Int)
+(declare-fun a17_5_stop () Int)
+(declare-fun a17_6_tie () Int)
+(declare-fun a17_7_finish_pickup () Int)
+(declare-fun a17_8_stop () Int)
+(declare-fun a17_9_goto_point__2_0__0_5__ () Int)
+(declare-fun a18_1_start_pickup () Int)
+(declare-fun a18_2_finish_pickup () Int)
+(declare-fun a18_3_goto_point__2_0__0_5__ () Int)
+(declare-fun a18_4_start_drop_off () Int)
+(declare-fun a18_5_finish_drop_off () Int)
+(declare-fun a18_6_term_monitor_hand () Int)
+(declare-fun a18_7_nospawn_monitor_hand () Int)
+(declare-fun a18_8_wait () Int)
+(declare-fun a18_9_stop () Int)
+(declare-fun a19_10_stop () Int)
+(declare-fun a19_11_start_drop_off () Int)
+(declare-fun a19_12_stop () Int)
+(declare-fun a19_13_tie () Int)
+(declare-fun a19_14_stop () Int)
+(declare-fun a19_15_tie () Int)
+(declare-fun a19_16_finish_drop_off () Int)
+(declare-fun a19_17_stop () Int)
+(declare-fun a19_18_term_monitor_hand () Int)
+(declare-fun a19_19_nospawn_monitor_hand () Int)
+(declare-fun a19_1_raise () Int)
+(declare-fun a19_20_wait () Int)
+(declare-fun a19_21_stop () Int)
+(declare-fun a19_2_start_pickup () Int)
+(declare-fun a19_3_stop () Int)
+(declare-fun a19_4_tie () Int)
+(declare-fun a19_5_stop () Int)
+(declare-fun a19_6_tie () Int)
+(declare-fun a19_7_finish_pickup () Int)
+(declare-fun a19_8_stop () Int)
+(declare-fun a19_9_goto_point__2_0__0_5__ () Int)
 (declare-fun a1_10_stop () Int)
 (declare-fun a1_11_start_drop_off () Int)
 (declare-fun a1_12_stop () Int)
@@ -193,14 +251,13 @@
 (declare-fun a7_12_stop () Int)
 (declare-fun a7_13_tie () Int)
 (declare-fun a7_14_stop () Int)
-(declare-fun a7_15_tie () Int)
-(declare-fun a7_16_finish_drop_off () Int)
-(declare-fun a7_17_stop () Int)
-(declare-fun a7_18_term_monitor_hand () Int)
-(declare-fun a7_19_nospawn_monitor_hand () Int)
+(declare-fun a7_15_finish_drop_off () Int)
+(declare-fun a7_16_stop () Int)
+(declare-fun a7_17_term_monitor_hand () Int)
+(declare-fun a7_18_nospawn_monitor_hand () Int)
+(declare-fun a7_19_wait () Int)
 (declare-fun a7_1_raise () Int)
-(declare-fun a7_20_wait () Int)
-(declare-fun a7_21_stop () Int)
+(declare-fun a7_20_stop () Int)
 (declare-fun a7_2_start_pickup () Int)
 (declare-fun a7_3_stop () Int)
 (declare-fun a7_4_tie () Int)
@@ -211,7 +268,7 @@
 (declare-fun a7_9_goto_point () Int)
 (declare-fun a8_1_start_pickup () Int)
 (declare-fun a8_2_finish_pickup () Int)
-(declare-fun a8_3_goto_point__2_0__0_5__ () Int)
+(declare-fun a8_3_goto_point () Int)
 (declare-fun a8_4_start_drop_off () Int)
 (declare-fun a8_5_finish_drop_off () Int)
 (declare-fun a8_6_term_monitor_hand () Int)
@@ -223,13 +280,14 @@
 (declare-fun a9_12_stop () Int)
 (declare-fun a9_13_tie () Int)
 (declare-fun a9_14_stop () Int)
-(declare-fun a9_15_finish_drop_off () Int)
-(declare-fun a9_16_stop () Int)
-(declare-fun a9_17_term_monitor_hand () Int)
-(declare-fun a9_18_nospawn_monitor_hand () Int)
-(declare-fun a9_19_wait () Int)
+(declare-fun a9_15_tie () Int)
+(declare-fun a9_16_finish_drop_off () Int)
+(declare-fun a9_17_stop () Int)
+(declare-fun a9_18_term_monitor_hand () Int)
+(declare-fun a9_19_nospawn_monitor_hand () Int)
 (declare-fun a9_1_raise () Int)
-(declare-fun a9_20_stop () Int)
+(declare-fun a9_20_wait () Int)
+(declare-fun a9_21_stop () Int)
 (declare-fun a9_2_start_pickup () Int)
 (declare-fun a9_3_stop () Int)
 (declare-fun a9_4_tie () Int)
@@ -237,7 +295,7 @@
 (declare-fun a9_6_tie () Int)
 (declare-fun a9_7_finish_pickup () Int)
 (declare-fun a9_8_stop () Int)
-(declare-fun a9_9_goto_point__2_0__0_5__ () Int)
+(declare-fun a9_9_goto_point () Int)
 (declare-fun at!0 () Int)
 (declare-fun at!1 () Int)
 (declare-fun at!10 () Int)
@@ -246,6 +304,10 @@
 (declare-fun at!13 () Int)
 (declare-fun at!14 () Int)
 (declare-fun at!15 () Int)
+(declare-fun at!16 () Int)
+(declare-fun at!17 () Int)
+(declare-fun at!18 () Int)
+(declare-fun at!19 () Int)
 (declare-fun at!2 () Int)
 (declare-fun at!3 () Int)
 (declare-fun at!4 () Int)
@@ -278,6 +340,18 @@
 (declare-fun p15!free1 () Bool)
 (declare-fun p15!free2 () Bool)
 (declare-fun p15!free3 () Bool)
+(declare-fun p16!free1 () Bool)
+(declare-fun p16!free2 () Bool)
+(declare-fun p16!free3 () Bool)
+(declare-fun p17!free1 () Bool)
+(declare-fun p17!free2 () Bool)
+(declare-fun p17!free3 () Bool)
+(declare-fun p18!free1 () Bool)
+(declare-fun p18!free2 () Bool)
+(declare-fun p18!free3 () Bool)
+(declare-fun p19!free1 () Bool)
+(declare-fun p19!free2 () Bool)
+(declare-fun p19!free3 () Bool)
 (declare-fun p2!free1 () Bool)
 (declare-fun p2!free2 () Bool)
 (declare-fun p2!free3 () Bool)
@@ -303,7 +377,7 @@
 (declare-fun p9!free2 () Bool)
 (declare-fun p9!free3 () Bool)
 
-; alternative 0 of 16 (it depends on data the checker does not track)
+; alternative 0 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a0_1_start_pickup), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a0_1_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a0_1_start_pickup, a0_2_finish_pickup), window 50..50
@@ -340,7 +414,7 @@
      (or (= 1000000000 a0_6_term_monitor_hand))
      (>= 1000000000 a0_6_term_monitor_hand)))
 
-; alternative 1 of 16 (it depends on data the checker does not track)
+; alternative 1 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a1_2_start_pickup) (active until a1_3_stop), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a1_2_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a1_2_start_pickup, a1_7_finish_pickup) (active until a1_8_stop), window 50..50
@@ -410,7 +484,7 @@
        (or (= 1000000000 a1_17_term_monitor_hand))
        (>= 1000000000 a1_17_term_monitor_hand))))
 
-; alternative 2 of 16 (it depends on data the checker does not track)
+; alternative 2 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a2_1_start_pickup), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a2_1_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a2_1_start_pickup, a2_2_finish_pickup), window 50..50
@@ -447,7 +521,7 @@
      (or (= 1000000000 a2_6_term_monitor_hand))
      (>= 1000000000 a2_6_term_monitor_hand)))
 
-; alternative 3 of 16 (it depends on data the checker does not track)
+; alternative 3 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a3_2_start_pickup) (active until a3_3_stop), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a3_2_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a3_2_start_pickup, a3_7_finish_pickup) (active until a3_8_stop), window 50..50
@@ -517,7 +591,7 @@
        (or (= 1000000000 a3_17_term_monitor_hand))
        (>= 1000000000 a3_17_term_monitor_hand))))
 
-; alternative 4 of 16 (it depends on data the checker does not track)
+; alternative 4 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a4_1_start_pickup), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a4_1_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a4_1_start_pickup, a4_2_finish_pickup), window 50..50
@@ -554,7 +628,7 @@
      (or (= 1000000000 a4_6_term_monitor_hand))
      (>= 1000000000 a4_6_term_monitor_hand)))
 
-; alternative 5 of 16 (it depends on data the checker does not track)
+; alternative 5 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a5_2_start_pickup) (active until a5_3_stop), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a5_2_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a5_2_start_pickup, a5_7_finish_pickup) (active until a5_8_stop), window 50..50
@@ -624,7 +698,7 @@
        (or (= 1000000000 a5_17_term_monitor_hand))
        (>= 1000000000 a5_17_term_monitor_hand))))
 
-; alternative 6 of 16 (it depends on data the checker does not track)
+; alternative 6 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a6_1_start_pickup), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a6_1_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a6_1_start_pickup, a6_2_finish_pickup), window 50..50
@@ -661,15 +735,15 @@
      (or (= 1000000000 a6_6_term_monitor_hand))
      (>= 1000000000 a6_6_term_monitor_hand)))
 
-; alternative 7 of 16 (it depends on data the checker does not track)
+; alternative 7 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a7_2_start_pickup) (active until a7_3_stop), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a7_2_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a7_2_start_pickup, a7_7_finish_pickup) (active until a7_8_stop), window 50..50
 ;   #4 goto_point (line 145, branch p1.body > p2.body): [a7_7_finish_pickup, a7_9_goto_point) (active until a7_10_stop), window 1.., claims base.steer+base.throttle
 ;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a7_9_goto_point, a7_11_start_drop_off) (active until a7_12_stop), window 50..50
 ;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a7_11_start_drop_off, claims gripper
-;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a7_11_start_drop_off, a7_16_finish_drop_off) (active until a7_17_stop), window 50..50
-;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a7_2_start_pickup, a7_20_wait) (active until a7_21_stop), window 1..
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a7_11_start_drop_off, a7_15_finish_drop_off) (active until a7_16_stop), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a7_2_start_pickup, a7_19_wait) (active until a7_20_stop), window 1..
 ;   #9 speaker := 'I lost the object.' (line 156, branch p1.body): an instant at a7_1_raise, claims speaker
 ;   the task ends at tick a7_1_raise
 (define-fun alt_7 () Bool
@@ -679,9 +753,7 @@
                (and (> 1000000000 a7_1_raise) (= a7_6_tie (+ a7_1_raise 1)))))
       (a!3 (or (= a7_13_tie a7_1_raise)
                (and (> 1000000000 a7_1_raise) (= a7_13_tie (+ a7_1_raise 1)))))
-      (a!4 (or (= a7_15_tie a7_1_raise)
-               (and (> 1000000000 a7_1_raise) (= a7_15_tie (+ a7_1_raise 1)))))
-      (a!5 (= a7_19_nospawn_monitor_hand
+      (a!4 (= a7_18_nospawn_monitor_hand
               (ite (and (< a7_2_start_pickup a7_6_tie))
                    1000000000
                    a7_2_start_pickup))))
@@ -713,34 +785,33 @@
        (<= a7_14_stop (+ a7_11_start_drop_off 1))
        (<= a7_14_stop a7_13_tie)
        (or (= a7_14_stop (+ a7_11_start_drop_off 1)) (= a7_14_stop a7_13_tie))
+       (>= a7_15_finish_drop_off (+ a7_11_start_drop_off 50))
+       (<= a7_15_finish_drop_off (+ a7_11_start_drop_off 50))
+       (<= a7_16_stop a7_15_finish_drop_off)
+       (<= a7_16_stop a7_1_raise)
+       (or (= a7_16_stop a7_15_finish_drop_off) (= a7_16_stop a7_1_raise))
+       (> a7_15_finish_drop_off a7_1_raise)
        a!4
-       (>= a7_16_finish_drop_off (+ a7_11_start_drop_off 50))
-       (<= a7_16_finish_drop_off (+ a7_11_start_drop_off 50))
-       (<= a7_17_stop a7_16_finish_drop_off)
-       (<= a7_17_stop a7_1_raise)
-       (or (= a7_17_stop a7_16_finish_drop_off) (= a7_17_stop a7_1_raise))
-       (> a7_16_finish_drop_off a7_1_raise)
-       a!5
-       (>= a7_20_wait (+ a7_2_start_pickup 1))
-       (<= a7_21_stop a7_20_wait)
-       (<= a7_21_stop a7_18_term_monitor_hand)
-       (<= a7_21_stop a7_19_nospawn_monitor_hand)
-       (or (= a7_21_stop a7_20_wait)
-           (= a7_21_stop a7_18_term_monitor_hand)
-           (= a7_21_stop a7_19_nospawn_monitor_hand))
+       (>= a7_19_wait (+ a7_2_start_pickup 1))
+       (<= a7_20_stop a7_19_wait)
+       (<= a7_20_stop a7_17_term_monitor_hand)
+       (<= a7_20_stop a7_18_nospawn_monitor_hand)
+       (or (= a7_20_stop a7_19_wait)
+           (= a7_20_stop a7_17_term_monitor_hand)
+           (= a7_20_stop a7_18_nospawn_monitor_hand))
        (and (< a7_2_start_pickup a7_6_tie))
-       (= a7_20_wait a7_1_raise)
-       (< a7_20_wait a7_18_term_monitor_hand)
-       (or (= 1000000000 a7_18_term_monitor_hand))
-       (>= 1000000000 a7_18_term_monitor_hand))))
+       (= a7_19_wait a7_1_raise)
+       (< a7_19_wait a7_17_term_monitor_hand)
+       (or (= 1000000000 a7_17_term_monitor_hand))
+       (>= 1000000000 a7_17_term_monitor_hand))))
 
-; alternative 8 of 16 (it depends on data the checker does not track)
+; alternative 8 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a8_1_start_pickup), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a8_1_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a8_1_start_pickup, a8_2_finish_pickup), window 50..50
-;   #4 goto_point((2.0, 0.5)) (line 145, branch p1.body > p2.body): [a8_2_finish_pickup, a8_3_goto_point__2_0__0_5__), window 1.., claims base.steer+base.throttle
-;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a8_3_goto_point__2_0__0_5__, a8_4_start_drop_off), window 50..50
-;   #6 gripper := 'release' (line 116, branch p1.body > p2.body): an instant at a8_4_start_drop_off, claims gripper
+;   #4 goto_point (line 145, branch p1.body > p2.body): [a8_2_finish_pickup, a8_3_goto_point), window 1.., claims base.steer+base.throttle
+;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a8_3_goto_point, a8_4_start_drop_off), window 50..50
+;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a8_4_start_drop_off, claims gripper
 ;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a8_4_start_drop_off, a8_5_finish_drop_off), window 50..50
 ;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a8_1_start_pickup, a8_8_wait) (active until a8_9_stop), window 1..
 ;   the task ends at tick a8_5_finish_drop_off
@@ -749,9 +820,9 @@
      (<= a8_1_start_pickup (+ 0 50))
      (>= a8_2_finish_pickup (+ a8_1_start_pickup 50))
      (<= a8_2_finish_pickup (+ a8_1_start_pickup 50))
-     (>= a8_3_goto_point__2_0__0_5__ (+ a8_2_finish_pickup 1))
-     (>= a8_4_start_drop_off (+ a8_3_goto_point__2_0__0_5__ 50))
-     (<= a8_4_start_drop_off (+ a8_3_goto_point__2_0__0_5__ 50))
+     (>= a8_3_goto_point (+ a8_2_finish_pickup 1))
+     (>= a8_4_start_drop_off (+ a8_3_goto_point 50))
+     (<= a8_4_start_drop_off (+ a8_3_goto_point 50))
      (>= a8_5_finish_drop_off (+ a8_4_start_drop_off 50))
      (<= a8_5_finish_drop_off (+ a8_4_start_drop_off 50))
      (= a8_7_nospawn_monitor_hand (ite true 1000000000 a8_1_start_pickup))
@@ -768,18 +839,23 @@
          (>= a8_8_wait a8_5_finish_drop_off)
          (>= a8_8_wait a8_6_term_monitor_hand)
          (>= a8_8_wait a8_5_finish_drop_off))
-     (or (= 1000000000 a8_6_term_monitor_hand))
+     (=> (and true (> a8_4_start_drop_off a8_1_start_pickup))
+         (<= a8_6_term_monitor_hand a8_4_start_drop_off))
+     (or (= 1000000000 a8_6_term_monitor_hand)
+         (and true
+              (= a8_6_term_monitor_hand a8_4_start_drop_off)
+              (>= a8_4_start_drop_off a8_1_start_pickup)))
      (>= 1000000000 a8_6_term_monitor_hand)))
 
-; alternative 9 of 16 (it depends on data the checker does not track)
+; alternative 9 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a9_2_start_pickup) (active until a9_3_stop), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a9_2_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a9_2_start_pickup, a9_7_finish_pickup) (active until a9_8_stop), window 50..50
-;   #4 goto_point((2.0, 0.5)) (line 145, branch p1.body > p2.body): [a9_7_finish_pickup, a9_9_goto_point__2_0__0_5__) (active until a9_10_stop), window 1.., claims base.steer+base.throttle
-;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a9_9_goto_point__2_0__0_5__, a9_11_start_drop_off) (active until a9_12_stop), window 50..50
-;   #6 gripper := 'release' (line 116, branch p1.body > p2.body): an instant at a9_11_start_drop_off, claims gripper
-;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a9_11_start_drop_off, a9_15_finish_drop_off) (active until a9_16_stop), window 50..50
-;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a9_2_start_pickup, a9_19_wait) (active until a9_20_stop), window 1..
+;   #4 goto_point (line 145, branch p1.body > p2.body): [a9_7_finish_pickup, a9_9_goto_point) (active until a9_10_stop), window 1.., claims base.steer+base.throttle
+;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a9_9_goto_point, a9_11_start_drop_off) (active until a9_12_stop), window 50..50
+;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a9_11_start_drop_off, claims gripper
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a9_11_start_drop_off, a9_16_finish_drop_off) (active until a9_17_stop), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a9_2_start_pickup, a9_20_wait) (active until a9_21_stop), window 1..
 ;   #9 speaker := 'I lost the object.' (line 156, branch p1.body): an instant at a9_1_raise, claims speaker
 ;   the task ends at tick a9_1_raise
 (define-fun alt_9 () Bool
@@ -789,10 +865,19 @@
                (and (> 1000000000 a9_1_raise) (= a9_6_tie (+ a9_1_raise 1)))))
       (a!3 (or (= a9_13_tie a9_1_raise)
                (and (> 1000000000 a9_1_raise) (= a9_13_tie (+ a9_1_raise 1)))))
-      (a!4 (= a9_18_nospawn_monitor_hand
+      (a!4 (or (= a9_15_tie a9_1_raise)
+               (and (> 1000000000 a9_1_raise) (= a9_15_tie (+ a9_1_raise 1)))))
+      (a!5 (= a9_19_nospawn_monitor_hand
               (ite (and (< a9_2_start_pickup a9_6_tie))
                    1000000000
-                   a9_2_start_pickup))))
+                   a9_2_start_pickup)))
+      (a!6 (=> (and (and (< a9_11_start_drop_off a9_15_tie))
+                    (> a9_11_start_drop_off a9_2_start_pickup))
+               (<= a9_18_term_monitor_hand a9_11_start_drop_off)))
+      (a!7 (or (= 1000000000 a9_18_term_monitor_hand)
+               (and (and (< a9_11_start_drop_off a9_15_tie))
+                    (= a9_18_term_monitor_hand a9_11_start_drop_off)
+                    (>= a9_11_start_drop_off a9_2_start_pickup)))))
   (and (>= a9_2_start_pickup (+ 0 50))
        (<= a9_2_start_pickup (+ 0 50))
        (<= a9_3_stop a9_2_start_pickup)
@@ -808,12 +893,12 @@
        (<= a9_8_stop a9_7_finish_pickup)
        (<= a9_8_stop a9_1_raise)
        (or (= a9_8_stop a9_7_finish_pickup) (= a9_8_stop a9_1_raise))
-       (>= a9_9_goto_point__2_0__0_5__ (+ a9_7_finish_pickup 1))
-       (<= a9_10_stop a9_9_goto_point__2_0__0_5__)
+       (>= a9_9_goto_point (+ a9_7_finish_pickup 1))
+       (<= a9_10_stop a9_9_goto_point)
        (<= a9_10_stop a9_1_raise)
-       (or (= a9_10_stop a9_9_goto_point__2_0__0_5__) (= a9_10_stop a9_1_raise))
-       (>= a9_11_start_drop_off (+ a9_9_goto_point__2_0__0_5__ 50))
-       (<= a9_11_start_drop_off (+ a9_9_goto_point__2_0__0_5__ 50))
+       (or (= a9_10_stop a9_9_goto_point) (= a9_10_stop a9_1_raise))
+       (>= a9_11_start_drop_off (+ a9_9_goto_point 50))
+       (<= a9_11_start_drop_off (+ a9_9_goto_point 50))
        (<= a9_12_stop a9_11_start_drop_off)
        (<= a9_12_stop a9_1_raise)
        (or (= a9_12_stop a9_11_start_drop_off) (= a9_12_stop a9_1_raise))
@@ -821,27 +906,29 @@
        (<= a9_14_stop (+ a9_11_start_drop_off 1))
        (<= a9_14_stop a9_13_tie)
        (or (= a9_14_stop (+ a9_11_start_drop_off 1)) (= a9_14_stop a9_13_tie))
-       (>= a9_15_finish_drop_off (+ a9_11_start_drop_off 50))
-       (<= a9_15_finish_drop_off (+ a9_11_start_drop_off 50))
-       (<= a9_16_stop a9_15_finish_drop_off)
-       (<= a9_16_stop a9_1_raise)
-       (or (= a9_16_stop a9_15_finish_drop_off) (= a9_16_stop a9_1_raise))
-       (> a9_15_finish_drop_off a9_1_raise)
        a!4
-       (>= a9_19_wait (+ a9_2_start_pickup 1))
-       (<= a9_20_stop a9_19_wait)
-       (<= a9_20_stop a9_17_term_monitor_hand)
-       (<= a9_20_stop a9_18_nospawn_monitor_hand)
-       (or (= a9_20_stop a9_19_wait)
-           (= a9_20_stop a9_17_term_monitor_hand)
-           (= a9_20_stop a9_18_nospawn_monitor_hand))
+       (>= a9_16_finish_drop_off (+ a9_11_start_drop_off 50))
+       (<= a9_16_finish_drop_off (+ a9_11_start_drop_off 50))
+       (<= a9_17_stop a9_16_finish_drop_off)
+       (<= a9_17_stop a9_1_raise)
+       (or (= a9_17_stop a9_16_finish_drop_off) (= a9_17_stop a9_1_raise))
+       (> a9_16_finish_drop_off a9_1_raise)
+       a!5
+       (>= a9_20_wait (+ a9_2_start_pickup 1))
+       (<= a9_21_stop a9_20_wait)
+       (<= a9_21_stop a9_18_term_monitor_hand)
+       (<= a9_21_stop a9_19_nospawn_monitor_hand)
+       (or (= a9_21_stop a9_20_wait)
+           (= a9_21_stop a9_18_term_monitor_hand)
+           (= a9_21_stop a9_19_nospawn_monitor_hand))
        (and (< a9_2_start_pickup a9_6_tie))
-       (= a9_19_wait a9_1_raise)
-       (< a9_19_wait a9_17_term_monitor_hand)
-       (or (= 1000000000 a9_17_term_monitor_hand))
-       (>= 1000000000 a9_17_term_monitor_hand))))
+       (= a9_20_wait a9_1_raise)
+       (< a9_20_wait a9_18_term_monitor_hand)
+       a!6
+       a!7
+       (>= 1000000000 a9_18_term_monitor_hand))))
 
-; alternative 10 of 16 (it depends on data the checker does not track)
+; alternative 10 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a10_1_start_pickup), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a10_1_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a10_1_start_pickup, a10_2_finish_pickup), window 50..50
@@ -878,7 +965,7 @@
      (or (= 1000000000 a10_6_term_monitor_hand))
      (>= 1000000000 a10_6_term_monitor_hand)))
 
-; alternative 11 of 16 (it depends on data the checker does not track)
+; alternative 11 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a11_2_start_pickup) (active until a11_3_stop), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a11_2_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a11_2_start_pickup, a11_7_finish_pickup) (active until a11_8_stop), window 50..50
@@ -950,7 +1037,7 @@
        (or (= 1000000000 a11_17_term_monitor_hand))
        (>= 1000000000 a11_17_term_monitor_hand))))
 
-; alternative 12 of 16 (it depends on data the checker does not track)
+; alternative 12 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a12_1_start_pickup), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a12_1_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a12_1_start_pickup, a12_2_finish_pickup), window 50..50
@@ -987,7 +1074,7 @@
      (or (= 1000000000 a12_6_term_monitor_hand))
      (>= 1000000000 a12_6_term_monitor_hand)))
 
-; alternative 13 of 16 (it depends on data the checker does not track)
+; alternative 13 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a13_2_start_pickup) (active until a13_3_stop), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a13_2_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a13_2_start_pickup, a13_7_finish_pickup) (active until a13_8_stop), window 50..50
@@ -1059,13 +1146,13 @@
        (or (= 1000000000 a13_17_term_monitor_hand))
        (>= 1000000000 a13_17_term_monitor_hand))))
 
-; alternative 14 of 16 (it depends on data the checker does not track)
+; alternative 14 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a14_1_start_pickup), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a14_1_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a14_1_start_pickup, a14_2_finish_pickup), window 50..50
 ;   #4 goto_point((2.0, 0.5)) (line 145, branch p1.body > p2.body): [a14_2_finish_pickup, a14_3_goto_point__2_0__0_5__), window 1.., claims base.steer+base.throttle
 ;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a14_3_goto_point__2_0__0_5__, a14_4_start_drop_off), window 50..50
-;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a14_4_start_drop_off, claims gripper
+;   #6 gripper := 'release' (line 116, branch p1.body > p2.body): an instant at a14_4_start_drop_off, claims gripper
 ;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a14_4_start_drop_off, a14_5_finish_drop_off), window 50..50
 ;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a14_1_start_pickup, a14_8_wait) (active until a14_9_stop), window 1..
 ;   the task ends at tick a14_5_finish_drop_off
@@ -1096,15 +1183,15 @@
      (or (= 1000000000 a14_6_term_monitor_hand))
      (>= 1000000000 a14_6_term_monitor_hand)))
 
-; alternative 15 of 16 (it depends on data the checker does not track)
+; alternative 15 of 20 (it depends on data the checker does not track)
 ;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a15_2_start_pickup) (active until a15_3_stop), window 50..50
 ;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a15_2_start_pickup, claims gripper
 ;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a15_2_start_pickup, a15_7_finish_pickup) (active until a15_8_stop), window 50..50
 ;   #4 goto_point((2.0, 0.5)) (line 145, branch p1.body > p2.body): [a15_7_finish_pickup, a15_9_goto_point__2_0__0_5__) (active until a15_10_stop), window 1.., claims base.steer+base.throttle
 ;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a15_9_goto_point__2_0__0_5__, a15_11_start_drop_off) (active until a15_12_stop), window 50..50
-;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a15_11_start_drop_off, claims gripper
-;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a15_11_start_drop_off, a15_16_finish_drop_off) (active until a15_17_stop), window 50..50
-;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a15_2_start_pickup, a15_20_wait) (active until a15_21_stop), window 1..
+;   #6 gripper := 'release' (line 116, branch p1.body > p2.body): an instant at a15_11_start_drop_off, claims gripper
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a15_11_start_drop_off, a15_15_finish_drop_off) (active until a15_16_stop), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a15_2_start_pickup, a15_19_wait) (active until a15_20_stop), window 1..
 ;   #9 speaker := 'I lost the object.' (line 156, branch p1.body): an instant at a15_1_raise, claims speaker
 ;   the task ends at tick a15_1_raise
 (define-fun alt_15 () Bool
@@ -1114,9 +1201,7 @@
                (and (> 1000000000 a15_1_raise) (= a15_6_tie (+ a15_1_raise 1)))))
       (a!3 (or (= a15_13_tie a15_1_raise)
                (and (> 1000000000 a15_1_raise) (= a15_13_tie (+ a15_1_raise 1)))))
-      (a!4 (or (= a15_15_tie a15_1_raise)
-               (and (> 1000000000 a15_1_raise) (= a15_15_tie (+ a15_1_raise 1)))))
-      (a!5 (= a15_19_nospawn_monitor_hand
+      (a!4 (= a15_18_nospawn_monitor_hand
               (ite (and (< a15_2_start_pickup a15_6_tie))
                    1000000000
                    a15_2_start_pickup))))
@@ -1150,26 +1235,259 @@
        (<= a15_14_stop a15_13_tie)
        (or (= a15_14_stop (+ a15_11_start_drop_off 1))
            (= a15_14_stop a15_13_tie))
+       (>= a15_15_finish_drop_off (+ a15_11_start_drop_off 50))
+       (<= a15_15_finish_drop_off (+ a15_11_start_drop_off 50))
+       (<= a15_16_stop a15_15_finish_drop_off)
+       (<= a15_16_stop a15_1_raise)
+       (or (= a15_16_stop a15_15_finish_drop_off) (= a15_16_stop a15_1_raise))
+       (> a15_15_finish_drop_off a15_1_raise)
        a!4
-       (>= a15_16_finish_drop_off (+ a15_11_start_drop_off 50))
-       (<= a15_16_finish_drop_off (+ a15_11_start_drop_off 50))
-       (<= a15_17_stop a15_16_finish_drop_off)
-       (<= a15_17_stop a15_1_raise)
-       (or (= a15_17_stop a15_16_finish_drop_off) (= a15_17_stop a15_1_raise))
-       (> a15_16_finish_drop_off a15_1_raise)
-       a!5
-       (>= a15_20_wait (+ a15_2_start_pickup 1))
-       (<= a15_21_stop a15_20_wait)
-       (<= a15_21_stop a15_18_term_monitor_hand)
-       (<= a15_21_stop a15_19_nospawn_monitor_hand)
-       (or (= a15_21_stop a15_20_wait)
-           (= a15_21_stop a15_18_term_monitor_hand)
-           (= a15_21_stop a15_19_nospawn_monitor_hand))
+       (>= a15_19_wait (+ a15_2_start_pickup 1))
+       (<= a15_20_stop a15_19_wait)
+       (<= a15_20_stop a15_17_term_monitor_hand)
+       (<= a15_20_stop a15_18_nospawn_monitor_hand)
+       (or (= a15_20_stop a15_19_wait)
+           (= a15_20_stop a15_17_term_monitor_hand)
+           (= a15_20_stop a15_18_nospawn_monitor_hand))
        (and (< a15_2_start_pickup a15_6_tie))
-       (= a15_20_wait a15_1_raise)
-       (< a15_20_wait a15_18_term_monitor_hand)
-       (or (= 1000000000 a15_18_term_monitor_hand))
-       (>= 1000000000 a15_18_term_monitor_hand))))
+       (= a15_19_wait a15_1_raise)
+       (< a15_19_wait a15_17_term_monitor_hand)
+       (or (= 1000000000 a15_17_term_monitor_hand))
+       (>= 1000000000 a15_17_term_monitor_hand))))
+
+; alternative 16 of 20 (it depends on data the checker does not track)
+;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a16_1_start_pickup), window 50..50
+;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a16_1_start_pickup, claims gripper
+;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a16_1_start_pickup, a16_2_finish_pickup), window 50..50
+;   #4 goto_point((2.0, 0.5)) (line 145, branch p1.body > p2.body): [a16_2_finish_pickup, a16_3_goto_point__2_0__0_5__), window 1.., claims base.steer+base.throttle
+;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a16_3_goto_point__2_0__0_5__, a16_4_start_drop_off), window 50..50
+;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a16_4_start_drop_off, claims gripper
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a16_4_start_drop_off, a16_5_finish_drop_off), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a16_1_start_pickup, a16_8_wait) (active until a16_9_stop), window 1..
+;   the task ends at tick a16_5_finish_drop_off
+(define-fun alt_16 () Bool
+ (and (>= a16_1_start_pickup (+ 0 50))
+     (<= a16_1_start_pickup (+ 0 50))
+     (>= a16_2_finish_pickup (+ a16_1_start_pickup 50))
+     (<= a16_2_finish_pickup (+ a16_1_start_pickup 50))
+     (>= a16_3_goto_point__2_0__0_5__ (+ a16_2_finish_pickup 1))
+     (>= a16_4_start_drop_off (+ a16_3_goto_point__2_0__0_5__ 50))
+     (<= a16_4_start_drop_off (+ a16_3_goto_point__2_0__0_5__ 50))
+     (>= a16_5_finish_drop_off (+ a16_4_start_drop_off 50))
+     (<= a16_5_finish_drop_off (+ a16_4_start_drop_off 50))
+     (= a16_7_nospawn_monitor_hand (ite true 1000000000 a16_1_start_pickup))
+     (>= a16_8_wait (+ a16_1_start_pickup 1))
+     (<= a16_9_stop a16_8_wait)
+     (<= a16_9_stop a16_5_finish_drop_off)
+     (<= a16_9_stop a16_6_term_monitor_hand)
+     (<= a16_9_stop a16_7_nospawn_monitor_hand)
+     (or (= a16_9_stop a16_8_wait)
+         (= a16_9_stop a16_5_finish_drop_off)
+         (= a16_9_stop a16_6_term_monitor_hand)
+         (= a16_9_stop a16_7_nospawn_monitor_hand))
+     (or (not true)
+         (>= a16_8_wait a16_5_finish_drop_off)
+         (>= a16_8_wait a16_6_term_monitor_hand)
+         (>= a16_8_wait a16_5_finish_drop_off))
+     (or (= 1000000000 a16_6_term_monitor_hand))
+     (>= 1000000000 a16_6_term_monitor_hand)))
+
+; alternative 17 of 20 (it depends on data the checker does not track)
+;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a17_2_start_pickup) (active until a17_3_stop), window 50..50
+;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a17_2_start_pickup, claims gripper
+;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a17_2_start_pickup, a17_7_finish_pickup) (active until a17_8_stop), window 50..50
+;   #4 goto_point((2.0, 0.5)) (line 145, branch p1.body > p2.body): [a17_7_finish_pickup, a17_9_goto_point__2_0__0_5__) (active until a17_10_stop), window 1.., claims base.steer+base.throttle
+;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a17_9_goto_point__2_0__0_5__, a17_11_start_drop_off) (active until a17_12_stop), window 50..50
+;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a17_11_start_drop_off, claims gripper
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a17_11_start_drop_off, a17_15_finish_drop_off) (active until a17_16_stop), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a17_2_start_pickup, a17_19_wait) (active until a17_20_stop), window 1..
+;   #9 speaker := 'I lost the object.' (line 156, branch p1.body): an instant at a17_1_raise, claims speaker
+;   the task ends at tick a17_1_raise
+(define-fun alt_17 () Bool
+ (let ((a!1 (or (= a17_4_tie a17_1_raise)
+               (and (> 1000000000 a17_1_raise) (= a17_4_tie (+ a17_1_raise 1)))))
+      (a!2 (or (= a17_6_tie a17_1_raise)
+               (and (> 1000000000 a17_1_raise) (= a17_6_tie (+ a17_1_raise 1)))))
+      (a!3 (or (= a17_13_tie a17_1_raise)
+               (and (> 1000000000 a17_1_raise) (= a17_13_tie (+ a17_1_raise 1)))))
+      (a!4 (= a17_18_nospawn_monitor_hand
+              (ite (and (< a17_2_start_pickup a17_6_tie))
+                   1000000000
+                   a17_2_start_pickup))))
+  (and (>= a17_2_start_pickup (+ 0 50))
+       (<= a17_2_start_pickup (+ 0 50))
+       (<= a17_3_stop a17_2_start_pickup)
+       (<= a17_3_stop a17_1_raise)
+       (or (= a17_3_stop a17_2_start_pickup) (= a17_3_stop a17_1_raise))
+       a!1
+       (<= a17_5_stop (+ a17_2_start_pickup 1))
+       (<= a17_5_stop a17_4_tie)
+       (or (= a17_5_stop (+ a17_2_start_pickup 1)) (= a17_5_stop a17_4_tie))
+       a!2
+       (>= a17_7_finish_pickup (+ a17_2_start_pickup 50))
+       (<= a17_7_finish_pickup (+ a17_2_start_pickup 50))
+       (<= a17_8_stop a17_7_finish_pickup)
+       (<= a17_8_stop a17_1_raise)
+       (or (= a17_8_stop a17_7_finish_pickup) (= a17_8_stop a17_1_raise))
+       (>= a17_9_goto_point__2_0__0_5__ (+ a17_7_finish_pickup 1))
+       (<= a17_10_stop a17_9_goto_point__2_0__0_5__)
+       (<= a17_10_stop a17_1_raise)
+       (or (= a17_10_stop a17_9_goto_point__2_0__0_5__)
+           (= a17_10_stop a17_1_raise))
+       (>= a17_11_start_drop_off (+ a17_9_goto_point__2_0__0_5__ 50))
+       (<= a17_11_start_drop_off (+ a17_9_goto_point__2_0__0_5__ 50))
+       (<= a17_12_stop a17_11_start_drop_off)
+       (<= a17_12_stop a17_1_raise)
+       (or (= a17_12_stop a17_11_start_drop_off) (= a17_12_stop a17_1_raise))
+       a!3
+       (<= a17_14_stop (+ a17_11_start_drop_off 1))
+       (<= a17_14_stop a17_13_tie)
+       (or (= a17_14_stop (+ a17_11_start_drop_off 1))
+           (= a17_14_stop a17_13_tie))
+       (>= a17_15_finish_drop_off (+ a17_11_start_drop_off 50))
+       (<= a17_15_finish_drop_off (+ a17_11_start_drop_off 50))
+       (<= a17_16_stop a17_15_finish_drop_off)
+       (<= a17_16_stop a17_1_raise)
+       (or (= a17_16_stop a17_15_finish_drop_off) (= a17_16_stop a17_1_raise))
+       (> a17_15_finish_drop_off a17_1_raise)
+       a!4
+       (>= a17_19_wait (+ a17_2_start_pickup 1))
+       (<= a17_20_stop a17_19_wait)
+       (<= a17_20_stop a17_17_term_monitor_hand)
+       (<= a17_20_stop a17_18_nospawn_monitor_hand)
+       (or (= a17_20_stop a17_19_wait)
+           (= a17_20_stop a17_17_term_monitor_hand)
+           (= a17_20_stop a17_18_nospawn_monitor_hand))
+       (and (< a17_2_start_pickup a17_6_tie))
+       (= a17_19_wait a17_1_raise)
+       (< a17_19_wait a17_17_term_monitor_hand)
+       (or (= 1000000000 a17_17_term_monitor_hand))
+       (>= 1000000000 a17_17_term_monitor_hand))))
+
+; alternative 18 of 20 (it depends on data the checker does not track)
+;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a18_1_start_pickup), window 50..50
+;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a18_1_start_pickup, claims gripper
+;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a18_1_start_pickup, a18_2_finish_pickup), window 50..50
+;   #4 goto_point((2.0, 0.5)) (line 145, branch p1.body > p2.body): [a18_2_finish_pickup, a18_3_goto_point__2_0__0_5__), window 1.., claims base.steer+base.throttle
+;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a18_3_goto_point__2_0__0_5__, a18_4_start_drop_off), window 50..50
+;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a18_4_start_drop_off, claims gripper
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a18_4_start_drop_off, a18_5_finish_drop_off), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a18_1_start_pickup, a18_8_wait) (active until a18_9_stop), window 1..
+;   the task ends at tick a18_5_finish_drop_off
+(define-fun alt_18 () Bool
+ (and (>= a18_1_start_pickup (+ 0 50))
+     (<= a18_1_start_pickup (+ 0 50))
+     (>= a18_2_finish_pickup (+ a18_1_start_pickup 50))
+     (<= a18_2_finish_pickup (+ a18_1_start_pickup 50))
+     (>= a18_3_goto_point__2_0__0_5__ (+ a18_2_finish_pickup 1))
+     (>= a18_4_start_drop_off (+ a18_3_goto_point__2_0__0_5__ 50))
+     (<= a18_4_start_drop_off (+ a18_3_goto_point__2_0__0_5__ 50))
+     (>= a18_5_finish_drop_off (+ a18_4_start_drop_off 50))
+     (<= a18_5_finish_drop_off (+ a18_4_start_drop_off 50))
+     (= a18_7_nospawn_monitor_hand (ite true 1000000000 a18_1_start_pickup))
+     (>= a18_8_wait (+ a18_1_start_pickup 1))
+     (<= a18_9_stop a18_8_wait)
+     (<= a18_9_stop a18_5_finish_drop_off)
+     (<= a18_9_stop a18_6_term_monitor_hand)
+     (<= a18_9_stop a18_7_nospawn_monitor_hand)
+     (or (= a18_9_stop a18_8_wait)
+         (= a18_9_stop a18_5_finish_drop_off)
+         (= a18_9_stop a18_6_term_monitor_hand)
+         (= a18_9_stop a18_7_nospawn_monitor_hand))
+     (or (not true)
+         (>= a18_8_wait a18_5_finish_drop_off)
+         (>= a18_8_wait a18_6_term_monitor_hand)
+         (>= a18_8_wait a18_5_finish_drop_off))
+     (=> (and true (> a18_4_start_drop_off a18_1_start_pickup))
+         (<= a18_6_term_monitor_hand a18_4_start_drop_off))
+     (or (= 1000000000 a18_6_term_monitor_hand)
+         (and true
+              (= a18_6_term_monitor_hand a18_4_start_drop_off)
+              (>= a18_4_start_drop_off a18_1_start_pickup)))
+     (>= 1000000000 a18_6_term_monitor_hand)))
+
+; alternative 19 of 20 (it depends on data the checker does not track)
+;   #1 start-pickup (line 81, branch p1.body > p2.body): [0, a19_2_start_pickup) (active until a19_3_stop), window 50..50
+;   #2 gripper := 'grasp' (line 95, branch p1.body > p2.body): an instant at a19_2_start_pickup, claims gripper
+;   #3 finish-pickup (line 81, branch p1.body > p2.body): [a19_2_start_pickup, a19_7_finish_pickup) (active until a19_8_stop), window 50..50
+;   #4 goto_point((2.0, 0.5)) (line 145, branch p1.body > p2.body): [a19_7_finish_pickup, a19_9_goto_point__2_0__0_5__) (active until a19_10_stop), window 1.., claims base.steer+base.throttle
+;   #5 start-drop-off (line 81, branch p1.body > p2.body): [a19_9_goto_point__2_0__0_5__, a19_11_start_drop_off) (active until a19_12_stop), window 50..50
+;   #6 gripper := 'release' (line 105, branch p1.body > p2.body): an instant at a19_11_start_drop_off, claims gripper
+;   #7 finish-drop-off (line 81, branch p1.body > p2.body): [a19_11_start_drop_off, a19_16_finish_drop_off) (active until a19_17_stop), window 50..50
+;   #8 wait (line 87, branch p1.body > p2.spawn:monitor-hand): [a19_2_start_pickup, a19_20_wait) (active until a19_21_stop), window 1..
+;   #9 speaker := 'I lost the object.' (line 156, branch p1.body): an instant at a19_1_raise, claims speaker
+;   the task ends at tick a19_1_raise
+(define-fun alt_19 () Bool
+ (let ((a!1 (or (= a19_4_tie a19_1_raise)
+               (and (> 1000000000 a19_1_raise) (= a19_4_tie (+ a19_1_raise 1)))))
+      (a!2 (or (= a19_6_tie a19_1_raise)
+               (and (> 1000000000 a19_1_raise) (= a19_6_tie (+ a19_1_raise 1)))))
+      (a!3 (or (= a19_13_tie a19_1_raise)
+               (and (> 1000000000 a19_1_raise) (= a19_13_tie (+ a19_1_raise 1)))))
+      (a!4 (or (= a19_15_tie a19_1_raise)
+               (and (> 1000000000 a19_1_raise) (= a19_15_tie (+ a19_1_raise 1)))))
+      (a!5 (= a19_19_nospawn_monitor_hand
+              (ite (and (< a19_2_start_pickup a19_6_tie))
+                   1000000000
+                   a19_2_start_pickup)))
+      (a!6 (=> (and (and (< a19_11_start_drop_off a19_15_tie))
+                    (> a19_11_start_drop_off a19_2_start_pickup))
+               (<= a19_18_term_monitor_hand a19_11_start_drop_off)))
+      (a!7 (or (= 1000000000 a19_18_term_monitor_hand)
+               (and (and (< a19_11_start_drop_off a19_15_tie))
+                    (= a19_18_term_monitor_hand a19_11_start_drop_off)
+                    (>= a19_11_start_drop_off a19_2_start_pickup)))))
+  (and (>= a19_2_start_pickup (+ 0 50))
+       (<= a19_2_start_pickup (+ 0 50))
+       (<= a19_3_stop a19_2_start_pickup)
+       (<= a19_3_stop a19_1_raise)
+       (or (= a19_3_stop a19_2_start_pickup) (= a19_3_stop a19_1_raise))
+       a!1
+       (<= a19_5_stop (+ a19_2_start_pickup 1))
+       (<= a19_5_stop a19_4_tie)
+       (or (= a19_5_stop (+ a19_2_start_pickup 1)) (= a19_5_stop a19_4_tie))
+       a!2
+       (>= a19_7_finish_pickup (+ a19_2_start_pickup 50))
+       (<= a19_7_finish_pickup (+ a19_2_start_pickup 50))
+       (<= a19_8_stop a19_7_finish_pickup)
+       (<= a19_8_stop a19_1_raise)
+       (or (= a19_8_stop a19_7_finish_pickup) (= a19_8_stop a19_1_raise))
+       (>= a19_9_goto_point__2_0__0_5__ (+ a19_7_finish_pickup 1))
+       (<= a19_10_stop a19_9_goto_point__2_0__0_5__)
+       (<= a19_10_stop a19_1_raise)
+       (or (= a19_10_stop a19_9_goto_point__2_0__0_5__)
+           (= a19_10_stop a19_1_raise))
+       (>= a19_11_start_drop_off (+ a19_9_goto_point__2_0__0_5__ 50))
+       (<= a19_11_start_drop_off (+ a19_9_goto_point__2_0__0_5__ 50))
+       (<= a19_12_stop a19_11_start_drop_off)
+       (<= a19_12_stop a19_1_raise)
+       (or (= a19_12_stop a19_11_start_drop_off) (= a19_12_stop a19_1_raise))
+       a!3
+       (<= a19_14_stop (+ a19_11_start_drop_off 1))
+       (<= a19_14_stop a19_13_tie)
+       (or (= a19_14_stop (+ a19_11_start_drop_off 1))
+           (= a19_14_stop a19_13_tie))
+       a!4
+       (>= a19_16_finish_drop_off (+ a19_11_start_drop_off 50))
+       (<= a19_16_finish_drop_off (+ a19_11_start_drop_off 50))
+       (<= a19_17_stop a19_16_finish_drop_off)
+       (<= a19_17_stop a19_1_raise)
+       (or (= a19_17_stop a19_16_finish_drop_off) (= a19_17_stop a19_1_raise))
+       (> a19_16_finish_drop_off a19_1_raise)
+       a!5
+       (>= a19_20_wait (+ a19_2_start_pickup 1))
+       (<= a19_21_stop a19_20_wait)
+       (<= a19_21_stop a19_18_term_monitor_hand)
+       (<= a19_21_stop a19_19_nospawn_monitor_hand)
+       (or (= a19_21_stop a19_20_wait)
+           (= a19_21_stop a19_18_term_monitor_hand)
+           (= a19_21_stop a19_19_nospawn_monitor_hand))
+       (and (< a19_2_start_pickup a19_6_tie))
+       (= a19_20_wait a19_1_raise)
+       (< a19_20_wait a19_18_term_monitor_hand)
+       a!6
+       a!7
+       (>= 1000000000 a19_18_term_monitor_hand))))
 
 ; a tick at!0 of alternative 0, from its start to its end a0_5_finish_drop_off
 (define-fun alt_0_tick () Bool
@@ -1305,11 +1623,9 @@
                     (< at!8 (+ a8_1_start_pickup 1)))
                (and (<= a8_4_start_drop_off at!8)
                     (< at!8 (+ a8_4_start_drop_off 1)))))
-      (a!2 (and (or (and (<= a8_2_finish_pickup at!8)
-                         (< at!8 a8_3_goto_point__2_0__0_5__)))
+      (a!2 (and (or (and (<= a8_2_finish_pickup at!8) (< at!8 a8_3_goto_point)))
                 p8!free2))
-      (a!3 (and (or (and (<= a8_2_finish_pickup at!8)
-                         (< at!8 a8_3_goto_point__2_0__0_5__)))
+      (a!3 (and (or (and (<= a8_2_finish_pickup at!8) (< at!8 a8_3_goto_point)))
                 p8!free3)))
   (and a!1 p8!free1 (or a!2 a!3))))
 
@@ -1427,6 +1743,72 @@
        p15!free1
        (or a!1 a!2))))
 
+; a tick at!16 of alternative 16, from its start to its end a16_5_finish_drop_off
+(define-fun alt_16_tick () Bool
+ (and (>= at!16 0) (<= at!16 a16_5_finish_drop_off)))
+
+;   on which the predicate is true (taking whether gripper is written, whether heading is written, whether speed is written as any value)
+(define-fun alt_16_broken () Bool
+ (let ((a!1 (or (and (<= a16_1_start_pickup at!16)
+                    (< at!16 (+ a16_1_start_pickup 1)))
+               (and (<= a16_4_start_drop_off at!16)
+                    (< at!16 (+ a16_4_start_drop_off 1)))))
+      (a!2 (and (or (and (<= a16_2_finish_pickup at!16)
+                         (< at!16 a16_3_goto_point__2_0__0_5__)))
+                p16!free2))
+      (a!3 (and (or (and (<= a16_2_finish_pickup at!16)
+                         (< at!16 a16_3_goto_point__2_0__0_5__)))
+                p16!free3)))
+  (and a!1 p16!free1 (or a!2 a!3))))
+
+; a tick at!17 of alternative 17, from its start to its end a17_1_raise
+(define-fun alt_17_tick () Bool
+ (and (>= at!17 0) (<= at!17 a17_1_raise)))
+
+;   on which the predicate is true (taking whether gripper is written, whether heading is written, whether speed is written as any value)
+(define-fun alt_17_broken () Bool
+ (let ((a!1 (and (or (and (<= a17_7_finish_pickup at!17) (< at!17 a17_10_stop)))
+                p17!free2))
+      (a!2 (and (or (and (<= a17_7_finish_pickup at!17) (< at!17 a17_10_stop)))
+                p17!free3)))
+  (and (or (and (<= a17_2_start_pickup at!17) (< at!17 a17_5_stop))
+           (and (<= a17_11_start_drop_off at!17) (< at!17 a17_14_stop)))
+       p17!free1
+       (or a!1 a!2))))
+
+; a tick at!18 of alternative 18, from its start to its end a18_5_finish_drop_off
+(define-fun alt_18_tick () Bool
+ (and (>= at!18 0) (<= at!18 a18_5_finish_drop_off)))
+
+;   on which the predicate is true (taking whether gripper is written, whether heading is written, whether speed is written as any value)
+(define-fun alt_18_broken () Bool
+ (let ((a!1 (or (and (<= a18_1_start_pickup at!18)
+                    (< at!18 (+ a18_1_start_pickup 1)))
+               (and (<= a18_4_start_drop_off at!18)
+                    (< at!18 (+ a18_4_start_drop_off 1)))))
+      (a!2 (and (or (and (<= a18_2_finish_pickup at!18)
+                         (< at!18 a18_3_goto_point__2_0__0_5__)))
+                p18!free2))
+      (a!3 (and (or (and (<= a18_2_finish_pickup at!18)
+                         (< at!18 a18_3_goto_point__2_0__0_5__)))
+                p18!free3)))
+  (and a!1 p18!free1 (or a!2 a!3))))
+
+; a tick at!19 of alternative 19, from its start to its end a19_1_raise
+(define-fun alt_19_tick () Bool
+ (and (>= at!19 0) (<= at!19 a19_1_raise)))
+
+;   on which the predicate is true (taking whether gripper is written, whether heading is written, whether speed is written as any value)
+(define-fun alt_19_broken () Bool
+ (let ((a!1 (and (or (and (<= a19_7_finish_pickup at!19) (< at!19 a19_10_stop)))
+                p19!free2))
+      (a!2 (and (or (and (<= a19_7_finish_pickup at!19) (< at!19 a19_10_stop)))
+                p19!free3)))
+  (and (or (and (<= a19_2_start_pickup at!19) (< at!19 a19_5_stop))
+           (and (<= a19_11_start_drop_off at!19) (< at!19 a19_14_stop)))
+       p19!free1
+       (or a!1 a!2))))
+
 ; the negated property: an alternative together with one of its cases
 (define-fun violation () Bool
  (or (and alt_0 alt_0_tick alt_0_broken)
@@ -1444,6 +1826,10 @@
     (and alt_12 alt_12_tick alt_12_broken)
     (and alt_13 alt_13_tick alt_13_broken)
     (and alt_14 alt_14_tick alt_14_broken)
-    (and alt_15 alt_15_tick alt_15_broken)))
+    (and alt_15 alt_15_tick alt_15_broken)
+    (and alt_16 alt_16_tick alt_16_broken)
+    (and alt_17 alt_17_tick alt_17_broken)
+    (and alt_18 alt_18_tick alt_18_broken)
+    (and alt_19 alt_19_tick alt_19_broken)))
 (assert violation)
 (check-sat)
