@@ -161,6 +161,8 @@ def _sources(e: Event, ctx: LowerCtx) -> list[EndSource]:
         return [EndSource(1, None, (), f"condition@{e.loc.line}", where)]
     if op == "message":
         # tied to the sends of the run by the encoding (or to outside messages)
+        if e.data is not None:
+            _known_name(e.loc, e.data, "the topic of a message event")
         return [EndSource(1, None, Unknown(_NO_DECIDER), f"message:{e.data}", "a message",
                           listens=(e.data,))]
     if op == "map":
@@ -887,15 +889,17 @@ def _addressed(t: Task, ctx: LowerCtx, make: Any) -> list[Alt]:
     return [Alt(make(n), None) for n in sorted(ctx.task_names)] + [Alt(Seq(()), None)]
 
 
-def _known_name(t: Task, name: Any, what: str) -> str:
+def _known_name(loc: SourceLoc, name: Any, what: str) -> str:
+    """A task's name or a message topic, which the encoding matches as text: one the
+    checker does not track is refused (any text would decide the match silently)."""
     if _has_unknown(name):
-        raise Unsupported(f"the name of a {what} depends on a value the checker does not "
-                          "track", t.loc, "give it a name known when the spec is built")
+        raise Unsupported(f"{what} depends on a value the checker does not track", loc,
+                          "use a name or topic known when the spec is built")
     return str(name)
 
 
 def _spawn(t: Task, ctx: LowerCtx) -> list[Alt]:
-    name = _known_name(t, t.data, "spawned task")
+    name = _known_name(t.loc, t.data, "the name of a spawned task")
     out = []
     for a in lower(t.args[0], ctx.within(None)):
         raises = a.result if isinstance(a.result, Raised) else None
@@ -916,7 +920,7 @@ def _scope(t: Task, ctx: LowerCtx) -> list[Alt]:
 
 
 def _named(t: Task, ctx: LowerCtx) -> list[Alt]:
-    name, restart = _known_name(t, t.data[0], "named task"), bool(t.data[1])
+    name, restart = _known_name(t.loc, t.data[0], "the name of a named task"), bool(t.data[1])
     handlers: list[Any] = []
     for h in t.args[1:]:
         if h is None:
@@ -1006,12 +1010,14 @@ def _command(t: Task, ctx: LowerCtx) -> list[Alt]:
 
 
 def _send(t: Task, ctx: LowerCtx) -> list[Alt]:
-    topic = str(t.data[0])
+    topic = _known_name(t.loc, t.data[0], "the topic of a send")
     return [Alt(Instant(f"send({topic})", t.loc, frozenset(), (), topic), None)]
 
 
 def _receive(t: Task, ctx: LowerCtx) -> list[Alt]:
     """It takes a message (sent earlier) or waits for ever: both ways are alternatives."""
+    if t.data is not None:
+        _known_name(t.loc, t.data, "the topic of a receive")
     topic = ANY_TOPIC if t.data is None else t.data
     name = f"receive({'' if t.data is None else t.data})"
     # a message already waiting is taken on the start tick: it may end at once

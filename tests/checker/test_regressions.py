@@ -630,3 +630,29 @@ def test_a_spawn_under_a_name_read_from_data_is_refused(tmp_path: Path) -> None:
     r = verdicts(spec(spawns_by_data(), name="spawn_by_data"), tmp_path)["no deadlock"]
     assert r.verdict == "UNKNOWN"
     assert "name of a spawned task depends on a value" in r.reason
+
+
+@task
+def _sends_by_data():  # type: ignore[no-untyped-def]
+    yield db_set("k", "go")
+    topic = yield snapshot_now(db("k"))
+    yield send(topic)
+
+
+@task
+def _drives_when_told():  # type: ignore[no-untyped-def]
+    yield receive("go")
+    yield lift_t(W).till(after(0.1))
+
+
+def test_a_send_on_a_topic_read_from_data_is_refused(tmp_path: Path) -> None:
+    """The topic was the stand-in's text, which no receive waits for: the receiver stayed
+    stuck in the automaton and never drove, so conflict freedom was PROVEN while it drives
+    beside another writer. Whatever topic the data names, the match is not decided
+    silently: the properties are UNKNOWN, with the line."""
+    s = spec(both(both(_sends_by_data(), _drives_when_told()), lift_t(W2).till(after(0.1))),
+             name="send_by_data")
+    assert any(st.conflicts for st in run(s, 30))
+    r = verdicts(s, tmp_path)["no effector conflict"]
+    assert r.verdict == "UNKNOWN"
+    assert "the topic of a send depends on a value" in r.reason
