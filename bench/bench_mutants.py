@@ -1,7 +1,7 @@
 """Benchmark of the differential harness's power (never part of the tests).
 
-Every mutant of :mod:`checker.difftest.mutants` (an encoding broken on purpose; five of
-them put back the five classes of wrong PROVEN the harness was built against) is judged on
+Every mutant of :mod:`checker.difftest.mutants` (an encoding broken on purpose; the numbered
+ones put back the classes of wrong PROVEN the harness was built against) is judged on
 soak seeds 0, 1, 2 … until the harness reports something the mutant gives and the real
 checker does not, or ``--seeds`` are used up. Printed as a table: the seed that kills each,
 the seeds tried, the wall seconds and what was found.

@@ -11,8 +11,9 @@ the automaton by the tasks active on it (a task's source line names its phase):
    phase's location, and must lie within the phase's window ``[lo, hi]`` (one tick
    of sampling slack each way; a phase that something may cut off may end early);
 3. **the whole run** — the observed start and end ticks, laid on the encoding's
-   start and end variables, must satisfy some alternative's constraints (z3): the
-   order, the races, the parallel starts, the assumptions together;
+   start and end variables, and the tick the task ended on (a tick record ``done``), on
+   the alternative's end, must satisfy some alternative's constraints (z3): the order,
+   the races, the parallel starts, the assumptions together;
 
 and then every PROVEN property is evaluated on every tick (a conflict, still running
 past a deadline, a broken ``always`` / ``never``), and its certificate is re-checked.
@@ -286,9 +287,11 @@ def _covers(a: Active, s: Stay, slack: int = SLACK) -> z3.BoolRef:
 
 
 def _member(encs: list[Encoding], by_line: dict[tuple[str, int], list[tuple[int, Active]]],
-            pinned: list[Stay], until: float, slack: int = SLACK) -> str:
-    """``sat`` if some alternative has a run through every pinned stay, ``unsat`` if none,
-    ``unknown`` if the solver could not tell by ``until`` (a ``perf_counter`` time)."""
+            pinned: list[Stay], until: float, slack: int = SLACK,
+            done: int | None = None) -> str:
+    """``sat`` if some alternative has a run through every pinned stay (and, ``done`` given,
+    ends on that tick), ``unsat`` if none, ``unknown`` if the solver could not tell by
+    ``until`` (a ``perf_counter`` time)."""
     lines = {s.where for s in pinned}
     answer = "unsat"
     ctx: z3.Context | None = None  # one per question (making a context costs more than a query)
@@ -296,6 +299,8 @@ def _member(encs: list[Encoding], by_line: dict[tuple[str, int], list[tuple[int,
         mine = {key: [a for j, a in by_line.get(key, []) if j == i] for key in lines}
         if any(not v for v in mine.values()):
             continue  # a task ran that this alternative does not have
+        if done is not None and e.end is None:
+            continue  # the run ended, and this alternative never does
         left = until - time.perf_counter()
         if left <= 0:
             return "unknown"
@@ -304,6 +309,8 @@ def _member(encs: list[Encoding], by_line: dict[tuple[str, int], list[tuple[int,
         solver.set("timeout", max(1, int(left * 1000)))
         f = z3.And(e.formula(), *[z3.Or(*[_covers(a, s, slack) for a in mine[s.where]])
                                   for s in pinned])
+        if done is not None and e.end is not None:
+            f = z3.And(f, e.end >= done - slack, e.end <= done + slack)
         solver.add(f.translate(ctx))
         r = solver.check()
         if r == z3.sat:
@@ -421,7 +428,11 @@ def crosscheck(spec: Spec, trace: Trace, results: Sequence[Result], *,
         if broken is not None:
             out.notes.append(f"the run is compared with the automaton up to tick {broken}, "
                              "where the world broke an assumption")
-        _conformance(out, encs, seen, dt, timeout, slack)
+        # the tick the task ended on, if it ended while the run was still covered
+        done = next((t["tick"] for t in ticks if t["status"] == "done"), None)
+        if broken is not None and done is not None and done >= broken:
+            done = None
+        _conformance(out, encs, seen, dt, timeout, slack, done)
     for r, tick, what in _property_alarms(spec, ticks, dt, proven, slack):
         out.alarms.append(Alarm("soundness", tick, r.property,
                                 f"BUG: {r.property!r} was PROVEN but this run breaks it at "
@@ -467,7 +478,9 @@ def _recheck(text: str, timeout: float) -> tuple[bool, str]:
 
 
 def _conformance(out: CrossCheck, encs: list[Encoding], seen: list[Stay], dt: float,
-                 timeout: float, slack: int = SLACK) -> None:
+                 timeout: float, slack: int = SLACK, done: int | None = None) -> None:
+    """The stays against their phases' windows, then the run as a whole: the stays of tasks
+    seen once, and the tick the task ended on (``done``), on some alternative."""
     by_line = _phases_by_line(encs)
     # a trace that says when each task started splits back-to-back runs itself; an older
     # one cannot, so a task that may follow itself at once is not pinned or bounded there
@@ -502,12 +515,29 @@ def _conformance(out: CrossCheck, encs: list[Encoding], seen: list[Stay], dt: fl
     # body) is some iteration each time, which the windows above have checked one by one
     pinned = [s for s in seen if count[s.where] == 1 and s.where in by_line
               and s.where not in again]
-    if not pinned:
+    if not pinned and done is None:
         return
     until = time.perf_counter() + timeout  # one budget for the whole search, not per query
-    if _member(encs, by_line, pinned, until, slack) == "sat":
-        out.checked.append(f"the run ({len(pinned)} pinned stay(s)) is a run of the automaton")
+    whole = _member(encs, by_line, pinned, until, slack, done)
+    if whole == "sat":
+        out.checked.append(f"the run ({len(pinned)} pinned stay(s)"
+                           f"{'' if done is None else f', its end at tick {done}'}) is a run "
+                           "of the automaton")
         return
+    if done is not None:
+        fits = _member(encs, by_line, pinned, until, slack) if pinned else "sat"
+        if "unknown" in (whole, fits):
+            out.notes.append("the solver could not decide whether the run is a run of the "
+                             "automaton (timeout)")
+            return
+        if fits == "sat":  # every stay fits somewhere; the end does not
+            out.alarms.append(Alarm(
+                "soundness", done, None,
+                f"BUG: at {done * dt:g} s (tick {done}) the run ends, which no alternative "
+                "of the lowered automaton allows after what came before, within the "
+                "contracts and assumptions; the lowering is wrong — please report this "
+                "trace", {"end": done}))
+            return
     # the first stay from which no alternative has the run: a shortest failing prefix
     firsts = sorted({s.first for s in pinned})
     lo, hi = 0, len(firsts) - 1

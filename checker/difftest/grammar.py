@@ -144,6 +144,9 @@ class _Draw:
     defs: list[Term] = field(default_factory=list)
     names_used: set[str] = field(default_factory=set)
     gen_depth: int = 0
+    # environment events seen only through a filter or once: an assumption on the event
+    # need not hold of the waits on them, so the assumptions lean to these
+    filtered: set[str] = field(default_factory=set)
 
     # -- numbers -----------------------------------------------------------------------------
     def ticks(self, lo: int = 1, hi: int = 30) -> int:
@@ -270,6 +273,8 @@ class _Draw:
             return (("msg", _pick(ch, TOPICS)), "num") if ok("num") else None
         if kind == "filter":
             inner, ty = self.event_t(want, depth + 1)
+            if inner[0] == "ev":
+                self.filtered.add(inner[1])
             return ("filter", inner, self._pred(ty)), ty
         if kind == "emap":
             inner, ty = self.event_t("any", depth + 1)
@@ -282,6 +287,8 @@ class _Draw:
             return ("tag", inner, str(ch.int(0, 3))), "num"
         if kind == "once":
             inner, ty = self.event_t(want, depth + 1)
+            if inner[0] == "ev":
+                self.filtered.add(inner[1])
             return ("once", inner), ty
         if kind == "bar":
             a, ta = self.event_t(want, depth + 1)
@@ -379,7 +386,7 @@ class _Draw:
             (5, "race"), (4, "both"), (3, "then"), (3, "limit"), (3, "till"), (1, "tillb"),
             (1, "parobs"), (2, "repeat"), (2, "forever"), (1, "scope"), (2, "spawn"),
             (2, "named"), (1, "catch"), (1, "maintain"), (1, "tmap"), (1, "bmap"),
-            (1, "tsnap"), (6, "gen"), (4, "pairup")]
+            (1, "tsnap"), (6, "gen"), (6, "pairup")]
         if self.leaves <= 1 or depth >= 4:
             kind = _weighted(ch, leaf_kinds)
         else:
@@ -411,6 +418,8 @@ class _Draw:
             return ("cmd", _pick(ch, ("wheels", "speed", "camera", "grasp", "ungrasp", "say",
                                       "beep"))), "none"
         if kind == "send":
+            if _flag(ch, 10):  # on a topic read from data
+                return ("send_db", _pick(ch, TOPICS), ch.int(0, 3)), "none"
             return ("send", _pick(ch, TOPICS), ch.int(0, 3)), "none"
         if kind == "recv":
             return ("recv", _weighted(ch, [(6, TOPICS[0]), (3, TOPICS[1]), (1, None)])), "num"
@@ -425,7 +434,8 @@ class _Draw:
         if kind == "signal":
             what = _pick(ch, ("interrupt", "resume", "terminate"))
             pool = SPAWNED + NAMED if what == "terminate" else NAMED
-            return ("signal", what, _pick(ch, pool)), "none"
+            # the name read from data half the time
+            return (_pick(ch, ("signal", "signal_db")), what, _pick(ch, pool)), "none"
         if kind == "fail":
             return ("fail", _pick(ch, EXCEPTIONS)), "any"
         raise AssertionError(kind)
@@ -509,33 +519,43 @@ class _Draw:
         signals: list[Term]
         if what == "named":
             name = _pick(ch, NAMED)
-            body, _ = sub()
+            body = self._observable(depth)  # a signal that lands while it runs shows
             on_int = sub()[0] if _flag(ch, 40) else None
             on_res = sub()[0] if _flag(ch, 25) else None
             target: Term = ("named", name, body, on_int, on_res, _pick(ch, (1, 0)))
+            if _flag(ch, 50):  # what follows it shows when a terminate ended it
+                target = ("gen_seq", (target, self._observable(depth)))
             # a supervisor: interrupt, resume and terminate in any order, some repeated
             signals = [("signal", _pick(ch, ("interrupt", "resume", "terminate")), name)
                        for _ in range(ch.int(1, 3))]
             if _flag(ch, 50):
                 signals = [("signal", "interrupt", name), ("signal", "resume", name)]
+            elif _flag(ch, 40):
+                signals = [(_pick(ch, ("signal", "signal_db")), "terminate", name)]
         elif what == "spawn":
             name = _pick(ch, SPAWNED)
             body, _ = sub()
             target = ("gen_seq", (("spawn", name, body), sub()[0]))
-            signals = [("signal", "terminate", name)]
+            signals = [(_pick(ch, ("signal", "signal_db")), "terminate", name)]
         else:
             topic = _pick(ch, TOPICS)
             waiter = _pick(ch, (("recv", topic), ("wait", ("msg", topic))))
-            target = ("gen_seq", (waiter, sub()[0])) if _flag(ch, 50) else waiter
+            # what follows it shows the tick it took the message (one already waiting: its
+            # start tick)
+            target = ("gen_seq", (waiter, self._observable(depth))) if _flag(ch, 50) \
+                else waiter
             signals = [("send", topic, ch.int(0, 3))]
             if _flag(ch, 30):
                 signals.append(("send", topic, ch.int(0, 3)))
         # the target may start late, so the other side's signal or message can come first
         # (a terminate before the spawn, a message already waiting for the receive)
+        # often the first signal or message surely comes first: the target starts late and
+        # nothing delays the other side's first step
+        first = _flag(ch, 40)
         left = ("gen_seq", (("drive", ("none",), self.ticks(), "lift_t"), target)) \
-            if _flag(ch, 35) else target
-        for s in signals:
-            if _flag(ch, 70):
+            if first or _flag(ch, 35) else target
+        for i, s in enumerate(signals):
+            if not (first and i == 0) and _flag(ch, 70):
                 steps.append(("drive", ("none",), self.ticks(), "lift_t"))
             steps.append(s)
         if _flag(ch, 30):
@@ -543,6 +563,12 @@ class _Draw:
         right: Term = ("gen_seq", tuple(steps))
         pair = (right, left) if _flag(ch, 30) else (left, right)
         return ("both", "both", *pair), "pair"
+
+    def _observable(self, depth: int) -> Term:
+        """A task whose start the run shows (a drive, half the time) or any task."""
+        if _flag(self.ch, 50):
+            return ("drive", self.controller(), self.ticks(), "lift_t")
+        return self.task(depth + 1)[0]
 
     # -- task generator functions -----------------------------------------------------------------
     def gen_call(self, depth: int) -> tuple[Term, str]:
@@ -727,6 +753,9 @@ class _Draw:
         ch = self.ch
         out: list[Term] = []
         for e in events:
+            if e in self.filtered and _flag(ch, 50):
+                lo = ch.int(0, 60)
+                out.append(("occurs_within", e, lo, lo + ch.int(0, 40)))
             for _ in range(_weighted(ch, [(4, 0), (4, 1), (2, 2)])):
                 kind = _pick(ch, ("at_most", "not_before", "min_separation", "occurs_within"))
                 if kind == "at_most":

@@ -4,11 +4,11 @@ first soak seed on which the harness reports something the mutant gives and the 
 checker does not (a wrong verdict, or a run that is not in the automaton).
 
 Three mutants are the textbook slips (a window off by one tick, a race's cut dropped, a
-receive decoupled from its send); the five numbered ones put back the five classes of wrong
-PROVEN this harness was built against, so that it must find each again without being
-pointed at it. ``tests/checker/test_harness_mutants.py`` holds the ones killed within a
-test's budget; ``bench/bench_mutants.py`` gives every one a larger budget and reports the
-seed that kills it.
+receive decoupled from its send); the numbered ones put back the classes of wrong PROVEN
+this harness was built against (the five of its issue, and a sixth found since), so that it
+must find each again without being pointed at it. ``tests/checker/test_harness_mutants.py``
+holds the ones killed within a test's budget; ``bench/bench_mutants.py`` gives every one a
+larger budget and reports the seed that kills it.
 """
 
 from __future__ import annotations
@@ -114,6 +114,21 @@ def _forever_all_ways() -> Iterator[None]:
         yield
 
 
+@contextmanager
+def _name_as_text() -> Iterator[None]:
+    """(6) A task name or topic read from data is taken as the stand-in's text."""
+    from checker.ir import Signal, Terminate
+
+    def signal(kind: str) -> Callable[[Any, Any], Any]:
+        return lambda t, ctx: [lowering.Alt(Signal(kind, str(t.data), t.loc), None)]
+
+    ops = {"terminate": lambda t, ctx: [lowering.Alt(Terminate(str(t.data), t.loc), None)],
+           "interrupt": signal("interrupt"), "resume": signal("resume")}
+    with mock.patch.dict(lowering._OPS, ops), \
+            mock.patch.object(lowering, "_known_name", lambda loc, name, what: str(name)):
+        yield
+
+
 MUTANTS: dict[str, Callable[[], AbstractContextManager[None]]] = {
     "a phase window off by one tick": _off_by_one,
     "a race's cut dropped": _no_race_cut,
@@ -134,6 +149,7 @@ MUTANTS: dict[str, Callable[[], AbstractContextManager[None]]] = {
     "(4) an assumption kept through a filter": _each_source(
         lambda s: dataclasses.replace(s, exact=True)),
     "(5) forever refused only if every way takes no time": _forever_all_ways,
+    "(6) a name or topic read from data taken as its text": _name_as_text,
 }
 
 

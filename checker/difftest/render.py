@@ -377,6 +377,17 @@ class _Module:
             return self.call("db_update", f'"{t[1]}"', f"lambda v: v + {t[2]}", "0")
         if op == "signal":
             return self.call(t[1], f'"{t[2]}"')
+        if op in ("signal_db", "send_db"):
+            # the name or topic goes through db, which the checker does not track
+            key = "nm" if op == "signal_db" else "tp"
+            self.use("db", "db_set", "snapshot_now", t[1])
+            use = f"{t[1]}(v)" if op == "signal_db" else f"send(v, {t[2]})"
+            value = t[2] if op == "signal_db" else t[1]
+            if op == "send_db":
+                self.use("send")
+                self.names.discard(t[1])
+            return [f'db_set("{key}", "{value}").then(lambda _: snapshot_now(db("{key}"))'
+                    f'.then(lambda v: {use}))']
         if op == "fail":
             self.use("fail")
             return [f'fail({t[1]}("failed"))']

@@ -20,9 +20,9 @@ from checker.difftest.grammar import SpecTerm, Term
 __all__ = ["shrink", "SORTS"]
 
 _TASKS = ("drive", "run", "mk", "wait", "pure", "snapnow", "cmd", "send", "recv", "getstate",
-          "setstate", "dbset", "dbupd", "signal", "fail", "race", "both", "then", "limit",
-          "till", "tillb", "parobs", "repeat", "forever", "scope", "spawn", "named", "catch",
-          "maintain", "tmap", "bmap", "tsnap", "call", "gen_seq")
+          "setstate", "dbset", "dbupd", "signal", "signal_db", "send_db", "fail", "race", "both",
+          "then", "limit", "till", "tillb", "parobs", "repeat", "forever", "scope", "spawn",
+          "named", "catch", "maintain", "tmap", "bmap", "tsnap", "call", "gen_seq")
 _EVENTS = ("ev", "never", "after", "every", "when", "holds", "msg", "filter", "emap", "tag",
            "once", "bar", "merge", "mergew", "snap", "snap_", "clk", "lifte", "eplus")
 _NUMS = ("sens", "const", "lift0", "asb", "time", "ltime", "dbb", "statenum", "cmded", "bin",

@@ -391,3 +391,28 @@ def test_a_resume_that_ends_a_suspension_is_a_run_of_the_automaton(tmp_path: Pat
     assert suspended and suspended[0].last + 1 == 5968  # the resume's tick ends it
     x = crosscheck(s, trace, checked(s, m.name, tmp_path))
     assert x.ok, [a.message for a in x.alarms]
+
+
+# -- the end of the run -------------------------------------------------------------------------
+
+def test_a_run_that_ends_where_no_alternative_can_is_a_soundness_alarm() -> None:
+    """A receive that takes a waiting message on its start tick ends the run then; with
+    the encoding put a tick late (a mutant), no stay shows it (the receive has none), but
+    the tick the task ended on does."""
+    from checker.difftest.environment import Env
+    from checker.difftest.mutants import MUTANTS
+    from checker.difftest.oracle import _trace, run_env
+    from frob_spec import after, both, receive, send, spec, wait
+
+    s = spec(both(send("t"), wait(after(0.03)).then(lambda _: receive("t"))), name="ends")
+    steps = run_env(s, Env({}, {})).steps
+    assert [st.status for st in steps][-1] == "done" and steps[-1].tick == 3
+    forget()
+    assert crosscheck(s, _trace(s, steps), [], timeout=10, slack=0).ok
+    with MUTANTS["(2) a waiting message taken a tick late"]():
+        forget()
+        x = crosscheck(s, _trace(s, steps), [], timeout=10, slack=0)
+    forget()
+    [alarm] = x.alarms
+    assert alarm.cause == "soundness" and alarm.tick == 3
+    assert "the run ends" in alarm.message

@@ -10,19 +10,12 @@ import z3
 
 from checker.difftest.mutants import MUTANTS, kill
 
-BUDGET = range(60)  # soak seeds tried, in order, until the mutant is killed
-
-# Mutants the harness does not kill within BUDGET: classes (1), (2) and (4) of the five
-# wrong PROVENs it was built against need a rarer spec; bench/bench_mutants.py measures how
-# many seeds each takes.
-NOT_WITHIN_BUDGET = {
-    "(1) a terminate does not end a named task",
-    "(2) a waiting message taken a tick late",
-    "(4) an assumption kept through a filter",
-}
+BUDGET = range(250)  # soak seeds tried, in order, until the mutant is killed (the last of
+# them dies on seed 147; bench/bench_mutants.py prints where each one does)
 
 
-@pytest.mark.parametrize("name", sorted(set(MUTANTS) - NOT_WITHIN_BUDGET))
+@pytest.mark.slow
+@pytest.mark.parametrize("name", list(MUTANTS))
 def test_the_harness_kills_the_mutant(name: str) -> None:
     k = kill(name, BUDGET)
     assert k.seed is not None, f"the mutant '{name}' survived {k.tried} seeds"
@@ -36,6 +29,8 @@ def test_the_mutants_change_the_encoding() -> None:
     from frob_spec import (
         after,
         both,
+        db,
+        db_set,
         forever,
         lift_t,
         message,
@@ -46,6 +41,8 @@ def test_the_mutants_change_the_encoding() -> None:
         receive,
         send,
         sensor_event,
+        snapshot_now,
+        spawn,
         spec,
         terminate,
         wait,
@@ -64,6 +61,8 @@ def test_the_mutants_change_the_encoding() -> None:
         spec(wait(key.filter(lambda k: k == "q")), name="filtered",
              assumptions=[occurs_within(key, 0, 0.05)]),
         spec(forever(pure(0).time_limit(0.01)), name="instant"),
+        spec(both(spawn("w", wait(after(0.05))), db_set("nm", "w").then(
+            lambda _: snapshot_now(db("nm")).then(lambda v: terminate(v)))), name="by_data"),
     ]
 
     def formulas() -> list[str]:
