@@ -4,6 +4,7 @@ and the one rule for a tick's length (issue 11)."""
 from __future__ import annotations
 
 import contextlib
+import gc
 import signal
 import threading
 import time
@@ -12,6 +13,19 @@ from typing import Any
 import pytest
 
 from frob_spec.limits import MAX_DT, MIN_DT, StageTimeout, dt_problem, time_limit
+
+
+@pytest.fixture(autouse=True)
+def _no_collector() -> Any:
+    """No garbage collection while these timers run: a collection calls the callbacks
+    others registered (hypothesis times every one), and an alarm landing inside such a
+    callback is lost to ``sys.unraisablehook`` and re-fired 50 ms later, which these exact
+    tests would see (one fresh-clone CI run of ten failed so)."""
+    was = gc.isenabled()
+    gc.disable()
+    yield
+    if was:
+        gc.enable()
 
 
 def spin_forever() -> None:
