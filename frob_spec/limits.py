@@ -21,6 +21,7 @@ waiting ran out of time (0.05 s)
 
 from __future__ import annotations
 
+import gc
 import math
 import os
 import resource
@@ -224,10 +225,11 @@ class _Guard:
         now = time.monotonic()
         for deadline, token in self.stack:  # the outermost expired limit wins
             if deadline <= now:
-                if _in_solver(frame):
-                    # raised inside the solver's bindings (an object's constructor, or
-                    # its __del__, where it is lost) it would leave a half-made object:
-                    # the timer fires again in 50 ms, by when it is back in other code
+                if _unsafe_to_raise(frame):
+                    # raised inside the solver's bindings it would leave a half-made
+                    # object; inside a finaliser or a collector's callback it would be
+                    # lost to sys.unraisablehook: the timer fires again in 50 ms, by
+                    # when it is back in other code
                     return
                 raise _Expired(token)
         if self.previous_deadline is not None and self.previous_deadline <= now:
@@ -263,10 +265,15 @@ _GUARD = _Guard()
 _SOLVER_DIRS = tuple(f"{os.sep}{name}{os.sep}" for name in ("z3", "cvc5"))
 
 
-def _in_solver(frame: FrameType | None, depth: int = 32) -> bool:
-    """Whether ``frame`` or one of its ``depth`` callers is in a solver's Python bindings."""
+def _unsafe_to_raise(frame: FrameType | None, depth: int = 32) -> bool:
+    """Whether ``frame`` or one of its ``depth`` callers is in a solver's Python bindings,
+    a ``__del__``, or a callback of the garbage collector (``gc.callbacks``: a test
+    runner may time every collection), where an exception would be lost or harmful."""
+    callbacks = {getattr(getattr(cb, "__func__", cb), "__code__", None) for cb in gc.callbacks}
     while frame is not None and depth > 0:
-        if any(d in frame.f_code.co_filename for d in _SOLVER_DIRS):
+        code = frame.f_code
+        if (code.co_name == "__del__" or code in callbacks
+                or any(d in code.co_filename for d in _SOLVER_DIRS)):
             return True
         frame, depth = frame.f_back, depth - 1
     return False

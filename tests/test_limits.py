@@ -6,6 +6,7 @@ from __future__ import annotations
 import contextlib
 import gc
 import signal
+import sys
 import threading
 import time
 from typing import Any
@@ -17,10 +18,9 @@ from frob_spec.limits import MAX_DT, MIN_DT, StageTimeout, dt_problem, time_limi
 
 @pytest.fixture(autouse=True)
 def _no_collector() -> Any:
-    """No garbage collection while these timers run: a collection calls the callbacks
-    others registered (hypothesis times every one), and an alarm landing inside such a
-    callback is lost to ``sys.unraisablehook`` and re-fired 50 ms later, which these exact
-    tests would see (one fresh-clone CI run of ten failed so)."""
+    """No garbage collection while these timers run: an alarm that lands inside a
+    collector's callback (hypothesis times every collection) is held off until 50 ms
+    later, which would move the exact instants these tests measure."""
     was = gc.isenabled()
     gc.disable()
     yield
@@ -180,3 +180,41 @@ def test_the_alarm_waits_until_the_solver_bindings_return() -> None:
         spin_forever()
     assert ended and ended[0] - t0 >= 0.4
     assert time.monotonic() - t0 < 2.0
+
+
+@pytest.mark.parametrize("where", ["collector callback", "finaliser"])
+def test_the_alarm_is_held_off_where_an_exception_would_be_lost(where: str) -> None:
+    """A collector's callback (a test runner may time every collection) and a ``__del__``
+    are where an exception goes to ``sys.unraisablehook`` and nowhere else: the alarm waits
+    until the code is out of them, and is then the stage's timeout, with nothing lost."""
+    lost: list[object] = []
+
+    def busy(seconds: float) -> None:
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < seconds:
+            pass
+
+    def callback(phase: str, info: dict[str, int]) -> None:
+        if phase == "start":
+            busy(0.3)
+
+    class Doomed:
+        def __del__(self) -> None:
+            busy(0.3)
+
+    old_hook = sys.unraisablehook
+    sys.unraisablehook = lost.append
+    try:
+        with pytest.raises(StageTimeout), time_limit(0.1, stage="lowering"):
+            if where == "finaliser":
+                Doomed()  # dropped at once: its __del__ runs past the deadline
+            else:
+                gc.callbacks.append(callback)
+                try:
+                    gc.collect()
+                finally:
+                    gc.callbacks.remove(callback)
+            spin_forever()
+    finally:
+        sys.unraisablehook = old_hook
+    assert lost == []
