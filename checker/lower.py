@@ -48,7 +48,7 @@ from checker.ir import (
 from frob_spec import primitives
 from frob_spec.behavior import Behavior
 from frob_spec.controller import Controller
-from frob_spec.errors import FrobError
+from frob_spec.errors import FrobError, UntrackedValueError
 from frob_spec.event import Event, _const
 from frob_spec.explore import Unknown, requirements
 from frob_spec.node import Node
@@ -555,6 +555,8 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
                            t.loc, "make the loop wait for something (an event, a timer)")
         raise Unsupported(f"{t.name} runs more than {ctx.max_yields} steps with no bound on "
                           "its time", t.loc, "bound the loop with time_limit(...) or till(...)")
+    except UntrackedValueError as e:  # a well-formed spec the checker cannot lower
+        raise Unsupported(f"{t.name}: {e.message}", e.loc or t.loc, e.hint) from None
     except (Unsupported, FrobError):
         raise
     except _Abandon:

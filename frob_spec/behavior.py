@@ -23,7 +23,7 @@ import operator
 from collections.abc import Callable
 from typing import Any
 
-from frob_spec.errors import SpecError, SpecTypeError, SymbolicBranchError
+from frob_spec.errors import SpecError, SpecTypeError, SymbolicBranchError, refuse_untracked
 from frob_spec.node import Node
 from frob_spec.source import SourceLoc, caller_loc
 
@@ -403,6 +403,7 @@ def delay(b: BehaviorLike, seconds: float, initial: Any = None) -> Behavior:
     [0, 0, 1, 2]
     """
     loc = caller_loc()
+    refuse_untracked(seconds, "delay's seconds", loc)
     if not isinstance(seconds, (int, float)) or isinstance(seconds, bool) or seconds < 0 \
             or seconds != seconds or seconds == float("inf"):
         raise SpecError(f"delay needs a non-negative number of seconds, got {seconds!r}", loc)

@@ -7,6 +7,8 @@ file and line it was raised for, so the CLI can print it without a traceback.
 
 from __future__ import annotations
 
+from typing import Any
+
 from frob_spec.source import SourceLoc
 
 __all__ = [
@@ -19,6 +21,9 @@ __all__ = [
     "SymbolicBranchError",
     "InstantaneousLoopError",
     "TraceError",
+    "Untracked",
+    "UntrackedValueError",
+    "refuse_untracked",
 ]
 
 
@@ -84,3 +89,26 @@ class InstantaneousLoopError(SpecError):
 
 class TraceError(FrobError, ValueError):
     """A trace file is malformed: wrong version, bad record, truncated."""
+
+
+class Untracked:
+    """Base of the checker's stand-ins for values it does not track (a task's result, a
+    snapshot, a message, while the lowering replays a task generator). Only the checker
+    makes them; a run never meets one."""
+
+    __slots__ = ()
+
+
+class UntrackedValueError(FrobError, ValueError):
+    """A parameter that must be a concrete number (a timer's seconds, a count) is a value
+    the checker does not track: the spec is well formed, the checker cannot lower it."""
+
+
+def refuse_untracked(x: Any, what: str, loc: SourceLoc | None) -> None:
+    """Raise :class:`UntrackedValueError` when ``x`` is a checker's stand-in: a parameter
+    read from data is not a malformed spec, and no stand-in may pick a value."""
+    if isinstance(x, Untracked):
+        raise UntrackedValueError(
+            f"{what} depends on a value the checker does not track", loc,
+            "the run uses the value; for a verdict, give a constant here (or bound the task "
+            "with time_limit(...) or till(...))")

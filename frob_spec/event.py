@@ -31,7 +31,13 @@ from typing import Any
 
 from frob_spec.behavior import BehaviorLike, as_behavior
 from frob_spec.clock import Clock
-from frob_spec.errors import ClockError, SpecError, SpecTypeError, SymbolicBranchError
+from frob_spec.errors import (
+    ClockError,
+    SpecError,
+    SpecTypeError,
+    SymbolicBranchError,
+    refuse_untracked,
+)
 from frob_spec.node import Node
 from frob_spec.source import SourceLoc, caller_loc
 
@@ -236,6 +242,7 @@ def holds(b: BehaviorLike) -> Event:
 
 
 def _ticks(seconds: Any, what: str, loc: SourceLoc) -> float:
+    refuse_untracked(seconds, f"the seconds of {what}", loc)
     if not isinstance(seconds, (int, float)) or isinstance(seconds, bool) or not seconds > 0:
         raise SpecError(f"{what} needs a positive number of seconds, got {seconds!r}", loc)
     if seconds == float("inf"):

@@ -16,7 +16,7 @@ from typing import Any, Protocol
 from frob_spec.behavior import Behavior
 from frob_spec.capabilities import Effector, capability_of_sensor
 from frob_spec.controller import Controller
-from frob_spec.errors import FrobError
+from frob_spec.errors import FrobError, Untracked
 from frob_spec.event import Event
 from frob_spec.limits import StageTimeout, time_limit
 from frob_spec.node import Node
@@ -37,7 +37,7 @@ class Decides(Protocol):
     def decide(self) -> bool: ...
 
 
-class Unknown:
+class Unknown(Untracked):
     """A stand-in for a task result during exploration."""
 
     def __init__(self, oracle: Decides) -> None:
@@ -184,9 +184,9 @@ class _Explorer:
         self.effectors(c.writes, at)
         self.signals(*c.writes.values(), at=at)
 
-    def call(self, f: Callable[..., Any], *args: Any) -> Any:
+    def call(self, f: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
         try:
-            return f(*args)
+            return f(*args, **kwargs)
         except (_Abandon, FrobError, Exception):
             self.req.incomplete("a function building a subtask could not be explored")
             return None

@@ -30,7 +30,7 @@ from typing import Any
 from frob_spec.behavior import Behavior, BehaviorLike, as_behavior
 from frob_spec.capabilities import BUZZER, CAMERA, GRIPPER, SPEAKER, Effector
 from frob_spec.controller import Controller
-from frob_spec.errors import SpecError, SpecTypeError, SymbolicBranchError
+from frob_spec.errors import SpecError, SpecTypeError, SymbolicBranchError, refuse_untracked
 from frob_spec.event import Event, never
 from frob_spec.node import Node
 from frob_spec.source import SourceLoc, caller_loc
@@ -259,6 +259,7 @@ def snapshot_now(b: BehaviorLike) -> Task:
 
 
 def _time_limit(seconds: Any, t: Any, unit: bool, loc: SourceLoc) -> Task:
+    refuse_untracked(seconds, "a time limit's seconds", loc)
     if not isinstance(seconds, (int, float)) or isinstance(seconds, bool) or not seconds > 0 \
             or seconds == float("inf"):
         raise SpecError(f"a time limit is a positive finite number of seconds, got {seconds!r}",
@@ -315,6 +316,7 @@ def par_obs(f: Callable[[Behavior], Task], g: Callable[[Behavior], Task]) -> Tas
 def repeat(n: int, t: Task) -> Task:
     """FROB's ``repeatT``: run ``t`` ``n`` times; the result is the list of results."""
     loc = caller_loc()
+    refuse_untracked(n, "repeat's count", loc)
     if not isinstance(n, int) or isinstance(n, bool) or n < 0:
         raise SpecError(f"repeat needs a whole number >= 0, got {n!r}", loc)
     return Task("repeat", (as_task(t, loc),), n, loc)

@@ -460,7 +460,7 @@ class _Module:
         if op == "tsnap":
             return self.method(self.t(t[1]), "snapshot", self.b(t[2]))
         if op == "call":
-            return [f"{t[1]}({t[2]})"]
+            return [f"{t[1]}({_arg(t[1], t[2])})"]
         if op == "gen_seq":
             name = f"seq{self.seqs}"
             self.seqs += 1
@@ -515,7 +515,7 @@ class _Module:
         if op == "return":
             return [f"return {s[1]}"]
         if op == "tail":
-            return [f"return {s[1]}({s[2]})"]
+            return [f"return {s[1]}({_arg(s[1], s[2])})"]
         raise AssertionError(s)
 
     def _py_names(self, text: str) -> None:
@@ -625,3 +625,9 @@ def build(term: SpecTerm, folder: Path, stem: str | None = None) -> tuple[Spec, 
     m = load_path(path)
     sys.modules.pop(_module_name(path), None)  # a soak loads thousands: keep none of them
     return find_spec(m, SPEC_NAME), path
+
+
+def _arg(fname: str, arg: object) -> str:
+    """The argument of a call of a drawn task function: by keyword for every other
+    function (``g1(n=2)``), as users write it, so both ways of calling are lowered."""
+    return f"n={arg}" if fname[1:].isdigit() and int(fname[1:]) % 2 == 1 else str(arg)

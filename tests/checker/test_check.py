@@ -228,3 +228,30 @@ def test_limits_that_never_fire_and_handlers_that_never_run_are_warned_about(
     assert not any("warnings" in r.details for r in got.results)  # the spec's, not a result's
     t2 = time_limit(1, wait(after(5)))
     assert check_one(spec(t2, name="f"), "f", CheckOptions(out=tmp_path)).warnings == []
+
+
+def test_a_task_function_called_with_keywords_is_lowered_as_one_called_by_position(
+        tmp_path: Path) -> None:
+    """``goto_point(p, speed=v)`` from a task generator was UNKNOWN ("could not be
+    replayed") only for the keyword; each call gets the same verdicts either way."""
+    from frob_spec import HeadingControl, Odometry, Robot, task
+    from frob_spec.primitives import goto_point
+
+    robot = Robot("r", [Odometry, HeadingControl])
+
+    @task
+    def by_keyword():  # type: ignore[no-untyped-def]
+        yield goto_point((1.0, 0.0), speed=0.02)
+
+    @task
+    def by_position():  # type: ignore[no-untyped-def]
+        yield goto_point((1.0, 0.0), 0.02)
+
+    got = {}
+    for name, fn in (("kw", by_keyword), ("pos", by_position)):
+        s = spec(fn(), name=name, robot=robot, properties=[deadline(8, "soon")])
+        got[name] = {r.property: r.verdict for r in
+                     check_spec(s, name, CheckOptions(out=tmp_path / name))}
+    assert got["kw"] == got["pos"]
+    assert got["kw"]["soon"] == "VIOLATED"  # 1 m at 2 cm/s: not within 8 s
+    assert "UNKNOWN" not in got["kw"].values()

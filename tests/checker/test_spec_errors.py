@@ -233,3 +233,43 @@ def test_each_rule_has_one_home_in_the_sources() -> None:
                  for folder in ("frob_spec", "checker", "runtime", "bench")
                  for f in (ROOT / folder).rglob("*.py") if re.search(pattern, f.read_text())}
         assert found <= homes, (pattern, found - homes)
+
+
+# a parameter read from data: (the line that reads it, the words of the refusal)
+FROM_DATA = {
+    "after": ("yield wait(after(x * 0.01))", "the seconds of after"),
+    "every": ("yield wait(every(x * 0.01))", "the seconds of every"),
+    "repeat": ("yield repeat(x, wait(after(0.01)))", "repeat's count"),
+    "time_limit": ("yield time_limit(x * 0.01, wait(after(1)))", "a time limit's seconds"),
+    "delay": ("yield snapshot_now(delay(sensor('a'), x * 0.01, initial=0))", "delay's seconds"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(FROM_DATA))
+def test_a_parameter_read_from_data_is_unknown_at_its_line_never_a_spec_error(
+        case: str, tmp_path: Path) -> None:
+    """The spec is well formed (the evaluator runs it); the checker, which stands in for
+    the value read back, can give no verdict: UNKNOWN naming the line, not exit 3."""
+    from checker.check import CheckOptions, check_spec
+    from frob_spec import Evaluator
+    from frob_spec.loader import load_path
+
+    line, words = FROM_DATA[case]
+    src = HEAD + ("@task\n"
+                  "def t():\n"
+                  "    yield db_set('n', 3)\n"
+                  "    x = yield snapshot_now(db('n'))\n"
+                  f"    {line}\n"
+                  "s = spec(t(), name='s', properties=[deadline(5, 'soon')])\n")
+    f = tmp_path / f"data_{case}.py"
+    f.write_text(src)
+    (s,) = load_path(f).specs
+    ev = Evaluator(s.task, dt=0.01)
+    for _ in range(200):  # it runs, and ends
+        if ev.step({"a": 1.0}).status != "running":
+            break
+    results = check_spec(s, "s", CheckOptions(out=tmp_path / "out"))
+    assert results and all(r.verdict == "UNKNOWN" for r in results)
+    at = f"{f}:{src.count(chr(10), 0, src.index(line)) + 1}"
+    assert all(words in r.reason and at in r.reason for r in results), results[0].reason
+    assert main(["check", str(f), "--out", str(tmp_path / "cli")]) == 2  # UNKNOWN, not 3
