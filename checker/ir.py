@@ -40,6 +40,9 @@ class EndSource:
     why: str = ""
     listens: tuple[str | None, ...] = ()  # a message event: its topics (None: any topic)
     exact: bool = True  # False: only some occurrences of ``env`` end it (a filter, once)
+    # False: a condition no environment can be relied on to make hold (it reads the run's
+    # own state, a task's status, db, or no reading at all): it may never hold
+    driven: bool = True
 
 
 @dataclass(frozen=True, eq=False)

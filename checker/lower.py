@@ -158,7 +158,8 @@ def _sources(e: Event, ctx: LowerCtx) -> list[EndSource]:
         return [EndSource(1, None, Unknown(_NO_DECIDER), e.data, f"event {e.data}")]
     if op in ("when", "holds"):
         where = f"{op} at {e.loc.file.rsplit('/', 1)[-1]}:{e.loc.line}"
-        return [EndSource(1, None, (), f"condition@{e.loc.line}", where)]
+        return [EndSource(1, None, (), f"condition@{e.loc.line}", where,
+                          driven=_driven(e.args[0]))]
     if op == "message":
         # tied to the sends of the run by the encoding (or to outside messages)
         if e.data is not None:
@@ -193,6 +194,20 @@ def _sources(e: Event, ctx: LowerCtx) -> list[EndSource]:
     if op in ("clock_sample", "lift_e"):
         return [EndSource(1, None, Unknown(_NO_DECIDER), f"clock@{e.loc.line}", "a clocked event")]
     raise Unsupported(f"the checker cannot lower the event construct {op!r}", e.loc)
+
+
+# what a condition may read that no environment sets: the run's own state
+_INTERNAL = frozenset({"status", "db", "state", "commanded", "commanding", "observe", "message"})
+
+
+def _driven(b: Any) -> bool:
+    """Whether the environment can be relied on to make condition ``b`` hold: it reads a
+    sensor and nothing of the run's own state (a condition over readings is taken to hold
+    for some readings; one over a task's status, db, or no reading at all may never)."""
+    from frob_spec.walk import iter_nodes
+
+    ops = {n.op for n in iter_nodes(b)}
+    return "sensor" in ops and not ops & _INTERNAL
 
 
 def _sensor_names(e: Event) -> set[str]:
@@ -267,6 +282,16 @@ def _prim(t: Task, ctx: LowerCtx) -> list[Alt]:
                              "no occurrence left", blocked=f"waits for {shown}, of which the "
                              "assumptions allow no more once its last occurrence has come"),
                        None))
+    if cap is None and c is None and t.data != "till" and any(not s.driven for s in srcs) and \
+            all(s.listens or not s.driven for s in srcs):
+        # every way it ends is a condition no environment can be relied on to make hold (or
+        # a message): it may wait for ever, which the checker, not tracking what the
+        # condition reads, can neither rule out nor show
+        out.append(Alt(Phase(t.name, t.loc, res, effs, 1, None, False, None,
+                             "the condition may never hold",
+                             blocked="waits for a condition on values the checker does not "
+                             "track (a task's status, db, state), which may never hold",
+                             confirmable=False), None))
     if cap is None and all(s.listens for s in srcs):
         # only messages end it: if none is sent after it starts, it waits for ever; a
         # filtered one may wait for ever whatever is sent (each message may be let through

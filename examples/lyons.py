@@ -339,7 +339,9 @@ EXPECTED = {
     ('disabling', 'no deadlock'): 'PROVEN',
     ('disabling', 'no timelock'): 'PROVEN',
     ('mixed_batch', 'no effector conflict'): 'PROVEN',
-    ('mixed_batch', 'no deadlock'): 'PROVEN',
+    # the supervisor waits on conditions over what it observes of the machine, which the
+    # checker does not track: such a wait may never end, so deadlock freedom is not proven
+    ('mixed_batch', 'no deadlock'): 'UNKNOWN',
     ('mixed_batch', 'no timelock'): 'PROVEN',
     ('traffic', 'no effector conflict'): 'PROVEN',
     ('traffic', 'no deadlock'): 'PROVEN',

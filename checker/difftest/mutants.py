@@ -5,7 +5,7 @@ checker does not (a wrong verdict, or a run that is not in the automaton).
 
 Three mutants are the textbook slips (a window off by one tick, a race's cut dropped, a
 receive decoupled from its send); the numbered ones put back the classes of wrong PROVEN
-this harness was built against (the five of its issue, and a sixth found since), so that it
+this harness was built against (the five of its issue, and two found since), so that it
 must find each again without being pointed at it. ``tests/checker/test_harness_mutants.py``
 holds the ones killed within a test's budget; ``bench/bench_mutants.py`` gives every one a
 larger budget and reports the seed that kills it.
@@ -150,6 +150,9 @@ MUTANTS: dict[str, Callable[[], AbstractContextManager[None]]] = {
         lambda s: dataclasses.replace(s, exact=True)),
     "(5) forever refused only if every way takes no time": _forever_all_ways,
     "(6) a name or topic read from data taken as its text": _name_as_text,
+    # (7) a condition on the run's own state (a status, db) left to the environment
+    "(7) a condition no environment drives taken to hold some time": _each_source(
+        lambda s: dataclasses.replace(s, driven=True)),
 }
 
 

@@ -201,6 +201,11 @@ def deadlock(ev: Evaluator, spec: Spec, env: Env) -> str | None:
                 why.append(w)
             elif _quiet(inst.node.args[1]) and not external:
                 why.append(f"{inst.label} (line {inst.node.loc.line}) waits for a message")
+            elif _frozen(inst.node.args[1]) and inst.started < last:
+                # checked since it started and not met: what it reads changes only when
+                # some task moves, and none can
+                why.append(f"{inst.label} (line {inst.node.loc.line}) waits for a condition "
+                           "nothing can change any more")
             else:
                 return None
         elif kind == "ReceiveInst" and not external:
@@ -250,6 +255,18 @@ def _dead(e: Any, exhausted: set[str]) -> bool:
     if op in ("merge", "merge_with"):
         return all(_dead(a, exhausted) for a in e.args)
     return False
+
+
+# what a condition may read and still not change while every task waits
+_FROZEN = frozenset({"const", "lift", "if", "status", "db", "state", "commanded", "commanding"})
+
+
+def _frozen(e: Any) -> bool:
+    """Whether ``e`` is a condition (``when`` / ``holds``) over nothing but the run's own
+    state and constants: no reading, no clock."""
+    from frob_spec.walk import iter_nodes
+
+    return e.op in ("when", "holds") and {n.op for n in iter_nodes(e.args[0])} <= _FROZEN
 
 
 def _quiet(e: Any) -> bool:

@@ -10,8 +10,8 @@ import z3
 
 from checker.difftest.mutants import MUTANTS, kill
 
-BUDGET = range(250)  # soak seeds tried, in order, until the mutant is killed (the last of
-# them dies on seed 147; bench/bench_mutants.py prints where each one does)
+BUDGET = range(300)  # soak seeds tried, in order, until the mutant is killed (the last of
+# them, (7), dies on seed 278; bench/bench_mutants.py prints where each one does)
 
 
 @pytest.mark.slow
@@ -32,6 +32,8 @@ def test_the_mutants_change_the_encoding() -> None:
         db,
         db_set,
         forever,
+        holds,
+        is_running,
         lift_t,
         message,
         named,
@@ -63,6 +65,7 @@ def test_the_mutants_change_the_encoding() -> None:
         spec(forever(pure(0).time_limit(0.01)), name="instant"),
         spec(both(spawn("w", wait(after(0.05))), db_set("nm", "w").then(
             lambda _: snapshot_now(db("nm")).then(lambda v: terminate(v)))), name="by_data"),
+        spec(wait(holds(is_running("ghost"))), name="frozen"),
     ]
 
     def formulas() -> list[str]:

@@ -28,6 +28,9 @@ from frob_spec import (
     deadline,
     forever,
     get_state,
+    holds,
+    is_running,
+    lift,
     lift_t,
     message,
     min_separation,
@@ -41,9 +44,11 @@ from frob_spec import (
     snapshot_now,
     spawn,
     spec,
+    status,
     task,
     terminate,
     wait,
+    when,
 )
 from frob_spec.properties import Spec
 from frob_spec.trace import read_trace
@@ -656,3 +661,35 @@ def test_a_send_on_a_topic_read_from_data_is_refused(tmp_path: Path) -> None:
     r = verdicts(s, tmp_path)["no effector conflict"]
     assert r.verdict == "UNKNOWN"
     assert "the topic of a send depends on a value" in r.reason
+
+
+# -- a wait on a condition the environment does not drive ----------------------------------------
+
+@pytest.mark.parametrize("condition", ["status", "db", "constant"])
+def test_a_wait_on_a_condition_no_environment_drives_is_not_proven_deadlock_free(
+        condition: str, tmp_path: Path) -> None:
+    """A condition was taken as an environment event that may hold on any tick, so a wait
+    on the status of a task that never runs, on a db value nothing writes, or on no reading
+    at all was PROVEN deadlock-free while the evaluator waits there for ever. Only a
+    condition over readings is left to the environment."""
+    b = {"status": is_running("ghost"), "db": db("k", 0) > 1,
+         "constant": lift(lambda: False)}[condition]
+    s = spec(wait(holds(b)), name=f"waits_on_{condition}")
+    steps = run(s, 300)
+    assert steps[-1].status == "running"
+    r = verdicts(s, tmp_path)["no deadlock"]
+    assert r.verdict != "PROVEN", r.reason
+    assert "may never hold" in r.reason
+
+
+def test_a_wait_on_a_condition_over_readings_is_still_left_to_the_environment(
+        tmp_path: Path) -> None:
+    s = spec(wait(holds(sensor("front") < 0.5)), name="waits_on_a_reading")
+    assert verdicts(s, tmp_path)["no deadlock"].verdict == "PROVEN"
+
+
+def test_the_harness_finding_a_wait_for_a_status_that_never_comes(tmp_path: Path) -> None:
+    """Soak seed 278, shrunk: a wait for a task that never runs to be terminated."""
+    s = spec(wait(when(status("n2") == "terminated")), name="gen")
+    assert run(s, 300)[-1].status == "running"
+    assert verdicts(s, tmp_path)["no deadlock"].verdict != "PROVEN"
