@@ -22,13 +22,14 @@ from unittest import mock
 
 import checker.lower as lowering
 from checker.crosscheck import forget
-from checker.difftest.grammar import RandomChooser
+from checker.difftest.grammar import RandomChooser, SpecTerm
 from checker.difftest.oracle import Judgement, judge
+from checker.difftest.shrink import shrink
 from checker.difftest.soak import spec_of
 from checker.encode import _Encoder
 from checker.ir import Race
 
-__all__ = ["MUTANTS", "Kill", "kill", "judge_seed"]
+__all__ = ["MUTANTS", "Kill", "kill", "judge_seed", "smallest"]
 
 
 @contextmanager
@@ -192,3 +193,27 @@ def kill(name: str, seeds: Iterable[int]) -> Kill:
         if fresh:
             return Kill(name, seed, tried, time.perf_counter() - start, tuple(sorted(fresh)))
     return Kill(name, None, tried, time.perf_counter() - start)
+
+
+def smallest(k: Kill, budget: float = 60.0) -> SpecTerm:
+    """The spec of ``k``'s seed shrunk (within ``budget`` seconds) to a small one on which
+    the mutant still gives one of the findings that killed it and the real checker does not:
+    the minimal spec the harness finds for that class."""
+    assert k.seed is not None
+    env = RandomChooser(f"env:{k.seed}")
+    envs = judge(spec_of(k.seed), env_chooser=env, inside_runs=2, outside_runs=1,
+                 timeout=2.0).envs
+
+    def findings(t: SpecTerm) -> set[str]:
+        forget()
+        return {f.signature() for f in judge(t, envs=envs, timeout=2.0).findings}
+
+    def fails(t: SpecTerm) -> bool:
+        with MUTANTS[k.mutant]():
+            got = findings(t) & set(k.found)
+        return bool(got) and not got <= findings(t)
+
+    try:
+        return shrink(spec_of(k.seed), fails, budget=budget)
+    finally:
+        forget()

@@ -9,6 +9,7 @@ import pytest
 import z3
 
 from checker.difftest.mutants import MUTANTS, kill
+from checker.difftest.soak import spec_of
 
 BUDGET = range(300)  # soak seeds tried, in order, until the mutant is killed (the last of
 # them, (7), dies on seed 278; bench/bench_mutants.py prints where each one does)
@@ -84,3 +85,18 @@ def test_the_mutants_change_the_encoding() -> None:
     for name, mutant in MUTANTS.items():
         with mutant():
             assert formulas() != base, name
+
+
+@pytest.mark.slow
+def test_a_killing_spec_shrinks_to_the_minimal_one_that_tells_the_mutant_apart() -> None:
+    """The wait for a message tied to no send dies on seed 12; shrunk, what is left is a
+    wait for a message nobody sends, which the mutant calls free of deadlock."""
+    from checker.difftest.mutants import smallest
+    from checker.difftest.render import render
+
+    name = next(n for n in MUTANTS if n.startswith("(3)"))
+    k = kill(name, [12])
+    assert k.seed == 12
+    small = render(smallest(k, budget=60.0))
+    assert 'message("t1")' in small and "send(" not in small
+    assert len(small) < len(render(spec_of(12)))
