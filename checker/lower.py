@@ -51,8 +51,9 @@ from frob_spec.controller import Controller
 from frob_spec.errors import FrobError, UntrackedValueError
 from frob_spec.event import Event, _const
 from frob_spec.explore import Unknown, requirements
+from frob_spec.explore import _Abandon as _Refused
 from frob_spec.node import Node
-from frob_spec.source import SourceLoc, attribute_to, is_internal
+from frob_spec.source import SourceLoc, attribute_to, is_internal, is_tool
 from frob_spec.task import TIMED_OUT, Task, TaskException
 from frob_spec.ticks import first_tick_at_or_after, last_tick_at_or_before, ticks_for
 
@@ -584,23 +585,79 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
         raise Unsupported(f"{t.name}: {e.message}", e.loc or t.loc, e.hint) from None
     except (Unsupported, FrobError):
         raise
-    except _Abandon:
-        raise Unsupported(f"{t.name} computes with a task result the checker does not track",
-                          t.loc) from None
+    except (_Abandon, _Refused) as e:
+        at = _user_line(e)
+        raise Unsupported(f"{t.name} computes with a task result the checker does not track"
+                          + (f" (line {at})" if at else ""), t.loc,
+                          "the checker replays the task with stand-ins for such results, "
+                          "and a stand-in is never read as one value (int(), float(), "
+                          "isinstance, str, type, is)") from None
     except Exception as e:
         raise Unsupported(f"{t.name} could not be replayed for checking ({type(e).__name__}: "
                           f"{e})", t.loc) from e
 
 
+def _user_line(e: BaseException) -> int | None:
+    """The line of the user's code an exception was raised from (its innermost frame that
+    is not the tool's), if any."""
+    tb, line = e.__traceback__, None
+    while tb is not None:
+        if not is_tool(tb.tb_frame.f_code.co_filename):
+            line = tb.tb_lineno
+        tb = tb.tb_next
+    return line
+
+
 def _identity_safe(value: Any, fn: Any, dec: _Decider, t: Task) -> Any:
     """A generator that tests ``is None`` (which no stand-in can answer) gets, for each
     stand-in it is sent or derives by indexing, attribute or call, a fork: any value, or
-    None. (Arithmetic on a stand-in gives a number, never None.)"""
+    None. (Arithmetic on a stand-in gives a number, never None.) One that asks a value's
+    ``type()`` or ``id()``, or its identity with a constant other than None, is refused:
+    no stand-in can answer those, and none may pick an answer."""
+    if _has_unknown(value) and _asks_identity(fn):
+        raise _Abandon
     if _has_unknown(value) and _tests_none(getattr(fn, "__code__", None)):
         dec.none_fork = True
         if _is_unknown(value) and dec.choose(2) == 1:
             return None
     return value
+
+
+def _asks_identity(fn: Any, depth: int = 3) -> bool:
+    """Whether task function ``fn``, or a function of the user's it calls by a global name
+    (``depth`` deep), calls ``type()`` or ``id()`` or tests ``is`` with a constant other
+    than None."""
+    code = getattr(fn, "__code__", None)
+    if code is None or is_tool(code.co_filename):
+        return False
+    if _identity_in(code):
+        return True
+    if depth <= 0:
+        return False
+    scope = getattr(fn, "__globals__", {})
+    return any(_asks_identity(scope[n], depth - 1) for n in _global_names(code)
+               if n in scope and inspect.isfunction(scope[n]) and scope[n] is not fn)
+
+
+def _global_names(code: Any) -> set[str]:
+    names = {x.argval for x in dis.get_instructions(code)
+             if x.opname in ("LOAD_GLOBAL", "LOAD_NAME")}
+    for c in code.co_consts:
+        if inspect.iscode(c):
+            names |= _global_names(c)
+    return names
+
+
+@functools.cache
+def _identity_in(code: Any) -> bool:
+    ins = list(dis.get_instructions(code))
+    for i, x in enumerate(ins):
+        if x.opname in ("LOAD_GLOBAL", "LOAD_NAME") and x.argval in ("type", "id"):
+            return True
+        if x.opname == "IS_OP" and i and ins[i - 1].opname == "LOAD_CONST" \
+                and ins[i - 1].argval is not None:
+            return True
+    return any(_identity_in(c) for c in code.co_consts if inspect.iscode(c))
 
 
 @functools.cache

@@ -338,11 +338,12 @@ EXPECTED = {
     ('disabling', 'no effector conflict'): 'PROVEN',
     ('disabling', 'no deadlock'): 'PROVEN',
     ('disabling', 'no timelock'): 'PROVEN',
-    ('mixed_batch', 'no effector conflict'): 'PROVEN',
-    # the supervisor waits on conditions over what it observes of the machine, which the
-    # checker does not track: such a wait may never end, so deadlock freedom is not proven
+    # the supervisor says ``f"knitting {k}"`` of a kind it saw, a text the checker cannot
+    # make of a stand-in (a stand-in is never read as one value); and it waits on conditions
+    # over what it observes of the machine, which may never hold
+    ('mixed_batch', 'no effector conflict'): 'UNKNOWN',
     ('mixed_batch', 'no deadlock'): 'UNKNOWN',
-    ('mixed_batch', 'no timelock'): 'PROVEN',
+    ('mixed_batch', 'no timelock'): 'UNKNOWN',
     ('traffic', 'no effector conflict'): 'PROVEN',
     ('traffic', 'no deadlock'): 'PROVEN',
     ('traffic', 'no timelock'): 'PROVEN',

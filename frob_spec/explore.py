@@ -9,8 +9,12 @@ cut at a bound; the result says whether the exploration was complete.
 
 from __future__ import annotations
 
+import os
+import sys
+import sysconfig
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from types import FrameType
 from typing import Any, Protocol
 
 from frob_spec.behavior import Behavior
@@ -20,7 +24,7 @@ from frob_spec.errors import FrobError, Untracked
 from frob_spec.event import Event
 from frob_spec.limits import StageTimeout, time_limit
 from frob_spec.node import Node
-from frob_spec.source import SourceLoc
+from frob_spec.source import SourceLoc, is_tool
 from frob_spec.task import Task
 from frob_spec.walk import iter_nodes
 
@@ -89,14 +93,40 @@ class Unknown(Untracked):
     def __len__(self) -> int:
         raise _Abandon
 
+    # what the user's code would read off a stand-in as if it were the value — its class
+    # (isinstance, match), its text (str, repr, an f-string) — refuses; the tool's own code
+    # (a message, a label) still sees a placeholder
+    @property  # type: ignore[misc]
+    def __class__(self) -> type:
+        if _asked_by_user(sys._getframe(1)):
+            raise _Abandon
+        return Unknown
+
     def __repr__(self) -> str:
+        if _asked_by_user(sys._getframe(1)):
+            raise _Abandon
         return "<result>"
 
+    __str__ = __repr__
+
     def __format__(self, spec: str) -> str:
+        if _asked_by_user(sys._getframe(1)):
+            raise _Abandon
         return "?"
 
     def __round__(self, ndigits: int | None = None) -> Unknown:
         return Unknown(self._oracle)
+
+
+_SYSTEM_DIRS = tuple(sorted({os.path.abspath(p) + os.sep for k, p in sysconfig.get_paths().items()
+                             if k in ("stdlib", "platstdlib", "purelib", "platlib")}))
+
+
+def _asked_by_user(frame: FrameType) -> bool:
+    """Whether ``frame`` runs the user's code (a spec, a task function, a helper of theirs),
+    not this tool's, the standard library's or an installed package's."""
+    f = frame.f_code.co_filename
+    return not (is_tool(f) or f.startswith(_SYSTEM_DIRS))
 
 
 class _Oracle:

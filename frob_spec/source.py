@@ -6,7 +6,7 @@ import os
 import sys
 from dataclasses import dataclass
 
-__all__ = ["SourceLoc", "caller_loc", "UNKNOWN_LOC", "is_internal", "attribute_to"]
+__all__ = ["SourceLoc", "caller_loc", "UNKNOWN_LOC", "is_internal", "is_tool", "attribute_to"]
 
 _PKG_DIR = os.path.dirname(os.path.abspath(__file__))
 
@@ -35,6 +35,16 @@ def _is_internal(filename: str) -> bool:
 def is_internal(filename: str) -> bool:
     """Whether ``filename`` is part of ``frob_spec`` itself (not a spec)."""
     return _is_internal(filename)
+
+
+_TOOL_DIRS = tuple(os.path.join(os.path.dirname(_PKG_DIR), pkg) + os.sep
+                   for pkg in ("frob_spec", "checker", "runtime"))
+
+
+def is_tool(filename: str) -> bool:
+    """Whether ``filename`` is part of this tool (``frob_spec``, ``checker``, ``runtime``):
+    code of the user's, a spec or a helper, is not."""
+    return filename.startswith(_TOOL_DIRS) or filename.startswith("<frozen")
 
 
 # While a task generator of frob_spec's own (``move``, ``turn``) runs, the spec

@@ -70,7 +70,7 @@ def physics(s: Spec, world: Path, scenario: dict[str, Any] | None = None,
 @pytest.mark.parametrize(("file", "name", "world"), [
     ("goto_point.py", "goto_pioneer", "goto_point.toml"),
     ("colbert_patrol.py", "patrol", "colbert_patrol.toml"),
-    ("lyons.py", "mixed_batch", "lyons.toml"),
+    ("lyons.py", "concurrent", "lyons.toml"),
     ("rap_approach_track.py", "approach_track", "rap_approach_track.toml"),
     ("wrong_never.py", "announce_after", "open_floor.toml"),
     ("wrong_conflict.py", "arbitrated", "open_floor.toml"),

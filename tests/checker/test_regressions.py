@@ -297,7 +297,7 @@ def test_int_of_an_untracked_reading_is_refused_not_read_as_one(tmp_path: Path) 
     s = spec(_rounds_by_reading(), name="int_reading", properties=[deadline(1.5, "d")])
     assert run(s, 400, lambda k: {"sonar0": 3.0})[-1].tick >= 299  # three rounds
     r = verdicts(s, tmp_path)["d"]
-    assert r.verdict == "UNKNOWN" and "replayed" in r.reason
+    assert r.verdict == "UNKNOWN" and "does not track" in r.reason
 
 
 @task
@@ -693,3 +693,50 @@ def test_the_harness_finding_a_wait_for_a_status_that_never_comes(tmp_path: Path
     s = spec(wait(when(status("n2") == "terminated")), name="gen")
     assert run(s, 300)[-1].status == "running"
     assert verdicts(s, tmp_path)["no deadlock"].verdict != "PROVEN"
+
+
+# -- a stand-in read as one value by its class, text or identity ---------------------------------
+
+READS = {
+    "isinstance": "isinstance(v, int)",
+    "type": "type(v) is int",
+    "str": 'str(v) == "3"',
+    "f-string": 'f"{v}" == "3"',
+    "repr": 'repr(v) == "3"',
+    "is a constant": "v is not True",
+}
+
+
+@pytest.mark.parametrize("how", sorted(READS))
+def test_a_result_read_by_its_class_text_or_identity_is_refused(how: str,
+                                                                 tmp_path: Path) -> None:
+    """The stand-in for the value read back answered ``isinstance``, ``type``, ``str`` and
+    the like as no real value would (False, ``"<result>"``), so the branch that drives beside
+    another writer was never lowered and conflict freedom was PROVEN; the evaluator, reading
+    3, conflicts on tick 0. Such a read is refused now (UNKNOWN, with the line)."""
+    scope: dict[str, Any] = {"task": task, "db_set": db_set, "snapshot_now": snapshot_now,
+                             "db": db, "lift_t": lift_t, "W": W, "after": after}
+    exec(compile("@task\n"
+                 "def picky():\n"
+                 "    yield db_set('k', 3)\n"
+                 "    v = yield snapshot_now(db('k'))\n"
+                 f"    if {READS[how]}:\n"
+                 "        yield lift_t(W).till(after(0.1))\n", str(tmp_path / "picky.py"), "exec"),
+         scope)
+    s = spec(both(scope["picky"](), lift_t(W2).till(after(0.1))), name=f"reads_{how}")
+    assert run(s, 20)[0].conflicts
+    r = verdicts(s, tmp_path)["no effector conflict"]
+    assert r.verdict != "PROVEN", r.reason
+    assert "does not track" in r.reason
+
+
+def test_a_result_compared_by_value_still_forks(tmp_path: Path) -> None:
+    @task
+    def by_value():  # type: ignore[no-untyped-def]
+        yield db_set("k", 3)
+        v = yield snapshot_now(db("k"))
+        if v in (3, 4):
+            yield lift_t(W).till(after(0.1))
+
+    s = spec(both(by_value(), lift_t(W2).till(after(0.1))), name="by_value")
+    assert_replays(verdicts(s, tmp_path)["no effector conflict"])
