@@ -26,6 +26,7 @@ import math
 import os
 import resource
 import signal
+import sys
 import threading
 import time
 from collections.abc import Iterator
@@ -207,6 +208,15 @@ class _Guard:
         self.stack: list[tuple[float, object]] = []  # (deadline on time.monotonic, token)
         self.previous: Any = None
         self.previous_deadline: float | None = None
+        self.hook: Any = None  # sys.unraisablehook before the first limit
+
+    def unraisable(self, args: Any) -> None:
+        """An alarm that landed where Python can only report it (a callback run from C
+        the checks below did not recognise) is not an error: it fires again in 50 ms.
+        Anything else goes to the hook that was there."""
+        if isinstance(args.exc_value, _Expired):
+            return
+        (self.hook or sys.__unraisablehook__)(args)
 
     def arm(self) -> None:
         """Set the timer to the nearest deadline (or the previous owner's)."""
@@ -266,17 +276,35 @@ _SOLVER_DIRS = tuple(f"{os.sep}{name}{os.sep}" for name in ("z3", "cvc5"))
 
 
 def _unsafe_to_raise(frame: FrameType | None, depth: int = 32) -> bool:
-    """Whether ``frame`` or one of its ``depth`` callers is in a solver's Python bindings,
-    a ``__del__``, or a callback of the garbage collector (``gc.callbacks``: a test
-    runner may time every collection), where an exception would be lost or harmful."""
+    """Whether the code that ``frame`` runs is where an exception would be lost or harmful:
+    a garbage collection under way (its callbacks, the finalisers and weakref callbacks it
+    runs), a ``__del__`` or weakref callback at any time, or a solver's Python bindings."""
+    if _COLLECTING:
+        return True
     callbacks = {getattr(getattr(cb, "__func__", cb), "__code__", None) for cb in gc.callbacks}
     while frame is not None and depth > 0:
         code = frame.f_code
         if (code.co_name == "__del__" or code in callbacks
+                or code.co_filename.endswith(_WEAKREF)
                 or any(d in code.co_filename for d in _SOLVER_DIRS)):
             return True
         frame, depth = frame.f_back, depth - 1
     return False
+
+
+_WEAKREF = f"{os.sep}weakref.py"  # the standard library's weakref callbacks live there
+_COLLECTING: list[str] = []  # non-empty while a garbage collection runs
+
+
+def _collection(phase: str, info: dict[str, int]) -> None:
+    """Mark a collection's span; the first callback, so every other one lies inside it."""
+    if phase == "start":
+        _COLLECTING.append(phase)
+    elif _COLLECTING:
+        _COLLECTING.pop()
+
+
+gc.callbacks.insert(0, _collection)
 
 
 def _usable() -> bool:
@@ -325,6 +353,8 @@ def time_limit(seconds: float | None, *, stage: str, loc: SourceLoc | None = Non
         # None: a handler installed from C, which cannot be put back: the default then
         _GUARD.previous = signal.SIG_DFL if previous is None else previous
         _GUARD.previous_deadline = time.monotonic() + old_left if old_left > 0 else None
+        _GUARD.hook = sys.unraisablehook
+        sys.unraisablehook = _GUARD.unraisable
     deadline = time.monotonic() + seconds
     _GUARD.stack.append((deadline, token))
     try:
@@ -355,6 +385,9 @@ def time_limit(seconds: float | None, *, stage: str, loc: SourceLoc | None = Non
         finally:
             if outermost:
                 signal.signal(signal.SIGALRM, _GUARD.previous)
+                if sys.unraisablehook == _GUARD.unraisable and _GUARD.hook is not None:
+                    sys.unraisablehook = _GUARD.hook
+                _GUARD.hook = None
                 if _GUARD.previous_deadline is not None:  # the other owner's timer goes on
                     left = max(1e-4, _GUARD.previous_deadline - time.monotonic())
                     signal.setitimer(signal.ITIMER_REAL, left)

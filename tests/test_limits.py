@@ -9,6 +9,7 @@ import signal
 import sys
 import threading
 import time
+import weakref
 from typing import Any
 
 import pytest
@@ -182,11 +183,12 @@ def test_the_alarm_waits_until_the_solver_bindings_return() -> None:
     assert time.monotonic() - t0 < 2.0
 
 
-@pytest.mark.parametrize("where", ["collector callback", "finaliser"])
+@pytest.mark.parametrize("where", ["collector callback", "finaliser", "weakref callback"])
 def test_the_alarm_is_held_off_where_an_exception_would_be_lost(where: str) -> None:
-    """A collector's callback (a test runner may time every collection) and a ``__del__``
-    are where an exception goes to ``sys.unraisablehook`` and nowhere else: the alarm waits
-    until the code is out of them, and is then the stage's timeout, with nothing lost."""
+    """A collector's callback (a test runner may time every collection), a ``__del__`` and
+    a weakref callback are where an exception goes to ``sys.unraisablehook`` and nowhere
+    else: the alarm waits until the code is out of them (or, landed there, is kept from the
+    hook and fires again), and is then the stage's timeout, with nothing reported."""
     lost: list[object] = []
 
     def busy(seconds: float) -> None:
@@ -208,6 +210,12 @@ def test_the_alarm_is_held_off_where_an_exception_would_be_lost(where: str) -> N
         with pytest.raises(StageTimeout), time_limit(0.1, stage="lowering"):
             if where == "finaliser":
                 Doomed()  # dropped at once: its __del__ runs past the deadline
+            elif where == "weakref callback":
+                target = Doomed.__new__(Doomed)
+                Doomed.__del__ = lambda self: None  # type: ignore[method-assign]
+                ref = weakref.ref(target, lambda _: busy(0.3))
+                del target  # the callback runs past the deadline
+                assert ref() is None
             else:
                 gc.callbacks.append(callback)
                 try:
