@@ -53,7 +53,7 @@ from frob_spec.event import Event, _const
 from frob_spec.explore import Unknown, requirements
 from frob_spec.explore import _Abandon as _Refused
 from frob_spec.node import Node
-from frob_spec.source import SourceLoc, attribute_to, is_internal, is_tool
+from frob_spec.source import SourceLoc, attribute_to, is_internal, is_stdlib, is_tool
 from frob_spec.task import TIMED_OUT, Task, TaskException
 from frob_spec.ticks import first_tick_at_or_after, last_tick_at_or_before, ticks_for
 
@@ -599,10 +599,11 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
 
 def _user_line(e: BaseException) -> int | None:
     """The line of the user's code an exception was raised from (its innermost frame that
-    is not the tool's), if any."""
+    is neither the tool's nor the standard library's), if any."""
     tb, line = e.__traceback__, None
     while tb is not None:
-        if not is_tool(tb.tb_frame.f_code.co_filename):
+        f = tb.tb_frame.f_code.co_filename
+        if not (is_tool(f) or is_stdlib(f)):
             line = tb.tb_lineno
         tb = tb.tb_next
     return line
@@ -639,13 +640,14 @@ def _asks_identity(fn: Any, depth: int = 3) -> bool:
                if n in scope and inspect.isfunction(scope[n]) and scope[n] is not fn)
 
 
-def _global_names(code: Any) -> set[str]:
+@functools.cache
+def _global_names(code: Any) -> frozenset[str]:
     names = {x.argval for x in dis.get_instructions(code)
              if x.opname in ("LOAD_GLOBAL", "LOAD_NAME")}
     for c in code.co_consts:
         if inspect.iscode(c):
             names |= _global_names(c)
-    return names
+    return frozenset(names)
 
 
 @functools.cache

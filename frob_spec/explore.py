@@ -9,9 +9,7 @@ cut at a bound; the result says whether the exploration was complete.
 
 from __future__ import annotations
 
-import os
 import sys
-import sysconfig
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from types import FrameType
@@ -24,7 +22,7 @@ from frob_spec.errors import FrobError, Untracked
 from frob_spec.event import Event
 from frob_spec.limits import StageTimeout, time_limit
 from frob_spec.node import Node
-from frob_spec.source import SourceLoc, is_tool
+from frob_spec.source import SourceLoc, is_stdlib, is_tool
 from frob_spec.task import Task
 from frob_spec.walk import iter_nodes
 
@@ -118,15 +116,15 @@ class Unknown(Untracked):
         return Unknown(self._oracle)
 
 
-_SYSTEM_DIRS = tuple(sorted({os.path.abspath(p) + os.sep for k, p in sysconfig.get_paths().items()
-                             if k in ("stdlib", "platstdlib", "purelib", "platlib")}))
-
-
-def _asked_by_user(frame: FrameType) -> bool:
-    """Whether ``frame`` runs the user's code (a spec, a task function, a helper of theirs),
-    not this tool's, the standard library's or an installed package's."""
-    f = frame.f_code.co_filename
-    return not (is_tool(f) or f.startswith(_SYSTEM_DIRS))
+def _asked_by_user(frame: FrameType | None, depth: int = 32) -> bool:
+    """Whether the code asking, through any standard-library frames, is the user's (a spec,
+    a task function, a helper or package of theirs), not this tool's."""
+    while frame is not None and depth > 0:
+        f = frame.f_code.co_filename
+        if not is_stdlib(f):
+            return not is_tool(f)
+        frame, depth = frame.f_back, depth - 1
+    return True  # no answer picked when the asker cannot be told
 
 
 class _Oracle:

@@ -4,9 +4,11 @@ from __future__ import annotations
 
 import os
 import sys
+import sysconfig
 from dataclasses import dataclass
 
-__all__ = ["SourceLoc", "caller_loc", "UNKNOWN_LOC", "is_internal", "is_tool", "attribute_to"]
+__all__ = ["SourceLoc", "caller_loc", "UNKNOWN_LOC", "is_internal", "is_tool", "is_stdlib",
+           "attribute_to"]
 
 _PKG_DIR = os.path.dirname(os.path.abspath(__file__))
 
@@ -39,6 +41,16 @@ def is_internal(filename: str) -> bool:
 
 _TOOL_DIRS = tuple(os.path.join(os.path.dirname(_PKG_DIR), pkg) + os.sep
                    for pkg in ("frob_spec", "checker", "runtime"))
+
+
+_STDLIB_DIRS = tuple(sorted({os.path.abspath(p) + os.sep for k, p in sysconfig.get_paths().items()
+                             if k in ("stdlib", "platstdlib")}))
+
+
+def is_stdlib(filename: str) -> bool:
+    """Whether ``filename`` is the standard library's (installed packages are not: a spec
+    may be one)."""
+    return filename.startswith(_STDLIB_DIRS) and f"{os.sep}site-packages{os.sep}" not in filename
 
 
 def is_tool(filename: str) -> bool:

@@ -7,6 +7,7 @@ VIOLATED with a counterexample (or at least never PROVEN).
 
 from __future__ import annotations
 
+import fractions
 from pathlib import Path
 from typing import Any
 
@@ -704,6 +705,7 @@ READS = {
     "f-string": 'f"{v}" == "3"',
     "repr": 'repr(v) == "3"',
     "is a constant": "v is not True",
+    "through the standard library": "str(fractions.Fraction(v)) == '3'",
 }
 
 
@@ -715,7 +717,8 @@ def test_a_result_read_by_its_class_text_or_identity_is_refused(how: str,
     another writer was never lowered and conflict freedom was PROVEN; the evaluator, reading
     3, conflicts on tick 0. Such a read is refused now (UNKNOWN, with the line)."""
     scope: dict[str, Any] = {"task": task, "db_set": db_set, "snapshot_now": snapshot_now,
-                             "db": db, "lift_t": lift_t, "W": W, "after": after}
+                             "db": db, "lift_t": lift_t, "W": W, "after": after,
+                             "fractions": fractions}
     exec(compile("@task\n"
                  "def picky():\n"
                  "    yield db_set('k', 3)\n"
