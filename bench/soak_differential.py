@@ -144,7 +144,7 @@ class Soak:
         todo = [s for s in range(a.start, a.start + a.specs) if s not in self.done]
         t0 = time.perf_counter()
         first = len(self.done)
-        batch = a.batch or 16 * max(1, a.jobs)
+        batch = a.batch or 64 * max(1, a.jobs)  # few ends of batch, where a worker idles
         stop_at = None if a.minutes is None else t0 + 60 * a.minutes
         print(f"soak: {len(todo)} spec(s) to judge ({first} done before), {a.jobs} worker(s)"
               f"{' on Ray ' + a.ray if a.ray else ''}; state in {self.state_file}",
@@ -262,7 +262,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--shrink", type=float, default=60.0,
                    help=f"seconds to shrink each of the first {SHRINK_PER_KIND} findings of "
                         "a kind (0: none)")
-    p.add_argument("--batch", type=int, default=0, help="jobs per batch (default 16 x jobs)")
+    p.add_argument("--batch", type=int, default=0, help="jobs per batch (default 64 x jobs)")
     p.add_argument("--minutes", type=float, default=None, help="stop after this long")
     p.add_argument("--fresh", action="store_true", help="forget the state and start again")
     args = p.parse_args(argv)

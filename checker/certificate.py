@@ -6,31 +6,66 @@ solution". The certificate is exactly that script, as
 :mod:`checker.obligation` writes it: every alternative's constraints and the
 negated property over them, named and commented; plain ``z3 FILE`` answers
 ``unsat`` for it. :func:`recheck` refuses a script that states no obligation
-(a bare ``(assert false)`` proves nothing) and runs the rest in a new Z3
-context, so nothing of the solver that produced the proof is trusted.
+(a bare ``(assert false)`` proves nothing) and parses the rest into a fresh
+solver, in a context no solver of the proof has run in (a new one, or the one the
+text was just printed in), so nothing of the solver that produced the proof is
+trusted: only the text.
+
+A process re-checks one text once: the check re-checks each certificate it writes, and a
+cross-check or ``verify-proofs`` in the same process reads the same text back. The answer
+is kept by the text's content (sha256), and only when it is definite (unsat, sat, a text
+that cannot be parsed or states nothing): those do not depend on the time given. An
+inconclusive one is asked again, since more time may settle it.
 """
 
 from __future__ import annotations
+
+import hashlib
+from collections import OrderedDict
 
 import z3
 
 from checker.obligation import stated
 from checker.solver_limit import interrupt_after
 
-__all__ = ["recheck", "solve_unsat"]
+__all__ = ["recheck", "solve_unsat", "forget", "KEPT"]
+
+KEPT = 4096
+"""Re-checked texts whose answers a process keeps (the oldest is dropped first)."""
+
+_ANSWERS: OrderedDict[str, tuple[bool, str]] = OrderedDict()
 
 
-def recheck(text: str, timeout_s: float) -> tuple[bool, str]:
-    """Re-check a certificate with a fresh solver: (holds, what the solver said)."""
+def forget() -> None:
+    """Drop the kept answers."""
+    _ANSWERS.clear()
+
+
+def recheck(text: str, timeout_s: float, ctx: z3.Context | None = None) -> tuple[bool, str]:
+    """Re-check a certificate with a fresh solver: (holds, what the solver said).
+
+    The solver is made in ``ctx`` if given: the context the text was just printed in
+    (no solver has run in it, and making a context costs more than most re-checks),
+    otherwise in a new one."""
+    key = hashlib.sha256(text.encode()).hexdigest()
+    if key in _ANSWERS:
+        _ANSWERS.move_to_end(key)
+        return _ANSWERS[key]
     why = stated(text)
-    if why is not None:
-        return False, f"the certificate states no obligation: {why}"
-    return solve_unsat(text, timeout_s)
+    said = (False, f"the certificate states no obligation: {why}") if why is not None \
+        else solve_unsat(text, timeout_s, ctx)
+    if said[0] or not said[1].startswith(_INCONCLUSIVE):
+        _ANSWERS[key] = said
+        while len(_ANSWERS) > KEPT:
+            _ANSWERS.popitem(last=False)
+    return said
 
 
-def solve_unsat(text: str, timeout_s: float) -> tuple[bool, str]:
-    """Whether a fresh Z3 answers unsat for the SMT-LIB2 ``text``: (unsat, what it said)."""
-    ctx = z3.Context()
+def solve_unsat(text: str, timeout_s: float, ctx: z3.Context | None = None
+                ) -> tuple[bool, str]:
+    """Whether a fresh Z3 solver answers unsat for the SMT-LIB2 ``text``: (unsat, what it
+    said). The solver is made in ``ctx``, or in a new context."""
+    ctx = ctx or z3.Context()
     s = z3.SimpleSolver(ctx=ctx)
     s.set("timeout", max(1, int(timeout_s * 1000)))
     try:
@@ -55,4 +90,7 @@ def solve_unsat(text: str, timeout_s: float) -> tuple[bool, str]:
         return True, "unsat"
     if r == z3.sat:
         return False, "the certificate is satisfiable: it does not prove the property"
-    return False, f"the re-check was inconclusive ({s.reason_unknown()})"
+    return False, f"{_INCONCLUSIVE} ({s.reason_unknown()})"
+
+
+_INCONCLUSIVE = "the re-check was inconclusive"

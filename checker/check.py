@@ -11,6 +11,7 @@ checked yet"), never dropped.
 
 from __future__ import annotations
 
+import itertools
 import re
 import time
 from collections.abc import Collection
@@ -45,7 +46,8 @@ from frob_spec.source import SourceLoc
 from frob_spec.ticks import last_tick_at_or_before
 from frob_spec.validation import validate_spec
 
-__all__ = ["CheckOptions", "check", "check_spec", "checked_properties", "obligations"]
+__all__ = ["CheckOptions", "check", "check_spec", "checked_properties", "obligations",
+           "order_of"]
 
 
 @dataclass
@@ -164,10 +166,11 @@ class _Checker:
             assert model is not None
             return model
         vac = self.vacuity(encs)
-        text = ob.text()
+        printed = z3.Context()  # no solver of the proof's runs in it
+        text = ob.text(printed)
         path = self.dir / f"{_slug(name)}.smt2"
         write_atomically(path, text)
-        ok, said = recheck(text, max(1.0, self.left()))
+        ok, said = recheck(text, max(1.0, self.left()), printed)
         if not ok:
             return self.result(name, kind, "UNKNOWN", f"certificate re-check failed: {said}", t0,
                                source, engine="z3-structural", certificate=str(path))
@@ -522,11 +525,16 @@ def _blocking(model: _Model, enc: Encoding, extra: list[z3.ArithRef]) -> z3.Bool
     terms += [o for _, o in enc.occurrences]
     same = [t == model.eval(t).translate(t.ctx) for t in terms]
     points = [x for a in enc.actives[:40] for x in (a.start, a.end) if x is not None]
-    for i, x in enumerate(points):  # the order of the phases, as the model placed them
-        for y in points[i + 1:]:
-            vx, vy = _eval(model, x), _eval(model, y)
-            same.append(x < y if vx < vy else (x > y if vx > vy else x == y))
+    same += order_of(points, [_eval(model, x) for x in points])
     return z3.And(*same) if same else None
+
+
+def order_of(points: list[z3.ArithRef], at: list[int]) -> list[z3.BoolRef]:
+    """The order of ``points`` whose values are ``at``: each against the next in that order
+    (by transitivity the same as every pair against every other, in n terms for n^2 / 2)."""
+    order = sorted(range(len(points)), key=lambda i: at[i])
+    return [points[i] == points[j] if at[i] == at[j] else points[i] < points[j]
+            for i, j in itertools.pairwise(order)]
 
 
 def _eval(model: _Model, x: z3.ArithRef) -> int:

@@ -29,7 +29,6 @@ proven property — the lowering or the proof is wrong, a bug to report.
 from __future__ import annotations
 
 import dataclasses
-import hashlib
 import os
 import time
 from collections.abc import Sequence
@@ -39,6 +38,7 @@ from typing import Any, Literal
 
 import z3
 
+from checker.certificate import forget as forget_answers
 from checker.certificate import recheck
 from checker.encode import Active, Encoding
 from checker.ir import Iter, Loop, Phase, Seq, min_ticks, nodes
@@ -445,7 +445,7 @@ def crosscheck(spec: Spec, trace: Trace, results: Sequence[Result], *,
         if r.certificate is None or not Path(r.certificate).is_file():
             out.notes.append(f"{r.property!r}: no certificate file to re-check")
             continue
-        ok, said = _recheck(Path(r.certificate).read_text(), timeout)
+        ok, said = recheck(Path(r.certificate).read_text(), timeout)
         if not ok and "inconclusive" in said:  # a slow solver proves nothing either way
             out.notes.append(f"{r.property!r}: the certificate's re-check was {said}")
         elif not ok:
@@ -456,25 +456,10 @@ def crosscheck(spec: Spec, trace: Trace, results: Sequence[Result], *,
     return out
 
 
-# A campaign cross-checks many runs of one spec: the verdicts of its certificates (by
-# content) are kept for the process's life, as its automaton is (checker.lowering).
-_RECHECKED: dict[tuple[str, float], tuple[bool, str]] = {}
-
-
 def forget() -> None:
-    """Drop the kept automata and certificate verdicts (after the lowering changed)."""
+    """Drop the kept automata and certificate answers (after the lowering changed)."""
     forget_lowerings()
-    _RECHECKED.clear()
-
-
-def _recheck(text: str, timeout: float) -> tuple[bool, str]:
-    key = (hashlib.sha256(text.encode()).hexdigest(), timeout)
-    if key not in _RECHECKED:
-        ok, said = recheck(text, timeout)
-        if not ok and "inconclusive" in said:
-            return ok, said  # a timeout may pass another time: not remembered
-        _RECHECKED[key] = (ok, said)
-    return _RECHECKED[key]
+    forget_answers()
 
 
 def _conformance(out: CrossCheck, encs: list[Encoding], seen: list[Stay], dt: float,

@@ -44,6 +44,7 @@ from checker.ir import (
     nodes,
 )
 from checker.ir import ends as _ends_ir
+from checker.terms import conjunction
 from frob_spec.properties import Assumption, AtMost, MinSeparation, NotBefore, OccursWithin
 from frob_spec.ticks import first_tick_at_or_after, last_tick_at_or_before
 
@@ -83,7 +84,7 @@ class Encoding:
                 if isinstance(a.item, Phase) and a.item.topic == topic and a.item.ends]
 
     def formula(self) -> z3.BoolRef:
-        return z3.And(*self.constraints) if self.constraints else z3.BoolVal(True)
+        return conjunction(self.constraints) if self.constraints else z3.BoolVal(True)
 
 
 NEVER = z3.IntVal(10**9)  # a tick no run of interest reaches: "not cut"

@@ -36,6 +36,7 @@ import z3
 from checker.encode import NEVER, Active, Encoding, overlap, parallel
 from checker.ir import Phase
 from checker.predicate import Translation, translate
+from checker.terms import disjunction
 from frob_spec.properties import Always, Deadline, Never, Spec
 from frob_spec.ticks import last_tick_at_or_before
 
@@ -103,26 +104,29 @@ class Obligation:
 
     def formula(self) -> z3.BoolRef:
         """The negated property over the encoding's variables (what the checker solves)."""
-        defs = [(z3.Bool(d.name), d.body) for d in (*self.alternatives, *self.definitions)]
-        return z3.substitute(self.violation(), *defs) if defs else self.violation()
+        return self._inline()(self.violation())
 
     def per_alternative(self) -> list[z3.BoolRef]:
         """:meth:`formula` split by alternative (its disjuncts): z3 decides hundreds of small
         ones far faster than their disjunction."""
-        defs = [(z3.Bool(d.name), d.body) for d in (*self.alternatives, *self.definitions)]
-        out = []
-        for d, cs in zip(self.alternatives, self.violations, strict=True):
-            term = z3.And(z3.Bool(d.name), _or(cs))
-            out.append(z3.substitute(term, *defs) if defs else term)
-        return out
+        inline = self._inline()
+        return [inline(z3.And(z3.Bool(d.name), _or(cs)))
+                for d, cs in zip(self.alternatives, self.violations, strict=True)]
+
+    def _inline(self) -> _Substitution:
+        return _Substitution([(z3.Bool(d.name), d.body)
+                              for d in (*self.alternatives, *self.definitions)])
 
     def any_run(self) -> z3.BoolRef:
         """Some alternative has a run at all (the obligation is not vacuous)."""
         return _or([_constraints(e) for e in self.encodings])
 
-    def text(self) -> str:
-        """The SMT-LIB2 certificate (deterministic: the same spec gives the same text)."""
-        ctx = z3.Context()  # names (let-bindings) depend only on what is printed in it
+    def text(self, ctx: z3.Context | None = None) -> str:
+        """The SMT-LIB2 certificate (deterministic: the same spec gives the same text).
+
+        It is printed in ``ctx``, which must be a new context (a fresh one if not given):
+        the printer's names (let-bindings) depend only on what is printed in it."""
+        ctx = ctx or z3.Context()
         own = {d.name for d in (*self.alternatives, *self.definitions)} | {"violation"}
         bodies = [(d, d.body.translate(ctx)) for d in self.alternatives]
         bodies += [(d, d.body.translate(ctx)) for d in self.definitions]
@@ -150,6 +154,32 @@ class Obligation:
                 f"(define-fun violation () Bool\n {violation.sexpr()})",
                 "(assert violation)", "(check-sat)", ""]
         return "\n".join(_one_line(x) if x.startswith(";") else x for x in out)
+
+
+class _Substitution:
+    """``z3.substitute(term, *pairs)`` for many terms with one list of pairs.
+
+    z3's Python wrapper checks every pair's sorts on every call, which for an obligation
+    of n alternatives (n terms, each with all n definitions) is quadratic in Python: 10 s
+    of a 100-spec soak against 0.14 s in Z3 itself. The pairs are checked once here and
+    passed to Z3 as one array.
+    """
+
+    def __init__(self, pairs: list[tuple[z3.ExprRef, z3.ExprRef]]) -> None:
+        for a, b in pairs:
+            if not a.sort().eq(b.sort()):
+                raise ValueError(f"substitution of {a} by a term of another sort")
+        self.n = len(pairs)
+        self.keep = pairs  # the arrays hold their ASTs' pointers, not references
+        self.src = (z3.Ast * self.n)(*[a.as_ast() for a, _ in pairs])
+        self.dst = (z3.Ast * self.n)(*[b.as_ast() for _, b in pairs])
+
+    def __call__(self, term: z3.BoolRef) -> z3.BoolRef:
+        if self.n == 0:
+            return term
+        ctx = term.ctx
+        return z3.BoolRef(z3.Z3_substitute(ctx.ref(), term.as_ast(), self.n, self.src, self.dst),
+                          ctx)
 
 
 # -- the properties -------------------------------------------------------------------------------
@@ -414,19 +444,9 @@ def _wrap(text: str, width: int = 96) -> tuple[str, ...]:
     return tuple(out)
 
 
-_FORMULAS: dict[int, tuple[Encoding, int, z3.BoolRef]] = {}
-
-
 def _constraints(e: Encoding) -> z3.BoolRef:
-    """``e.formula()``, built once per encoding: every property's obligation states it,
-    and an ``And`` over hundreds of terms is slow to build in Python. (The entry keeps
-    the encoding, so its id is not reused while the entry lives.)"""
-    got = _FORMULAS.get(id(e))
-    if got is None or got[0] is not e or got[1] != len(e.constraints):
-        if len(_FORMULAS) >= 4096:
-            _FORMULAS.clear()
-        got = _FORMULAS[id(e)] = (e, len(e.constraints), e.formula())
-    return got[2]
+    """Every constraint of ``e``, the alternative's definition."""
+    return e.formula()
 
 
 def _term(x: z3.ExprRef) -> str:
@@ -437,7 +457,7 @@ def _term(x: z3.ExprRef) -> str:
 def _or(xs: list[z3.BoolRef]) -> z3.BoolRef:
     if not xs:
         return z3.BoolVal(False)
-    return xs[0] if len(xs) == 1 else z3.Or(*xs)
+    return xs[0] if len(xs) == 1 else disjunction(xs)
 
 
 def _declarations(terms: list[z3.BoolRef], own: set[str], ctx: z3.Context) -> list[str]:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import os
 import sys
 import sysconfig
@@ -31,6 +32,18 @@ UNKNOWN_LOC = SourceLoc("<unknown>", 0)
 
 
 def _is_internal(filename: str) -> bool:
+    # asked for every frame above every constructor: an absolute name is decided once
+    if os.path.isabs(filename):
+        return _is_internal_absolute(filename)
+    return _in_package(filename)  # relative: depends on the working folder
+
+
+@functools.lru_cache(maxsize=4096)
+def _is_internal_absolute(filename: str) -> bool:
+    return _in_package(filename)
+
+
+def _in_package(filename: str) -> bool:
     return os.path.dirname(os.path.abspath(filename)) == _PKG_DIR or filename.startswith("<frozen")
 
 

@@ -13,9 +13,11 @@ ordered simplest first, so a shrinking chooser (smaller numbers) gives simpler s
 The sorts: tasks ``T``, events ``E``, behaviors ``B`` (numeric ``n`` or boolean ``b``),
 controllers ``C``, generator statements ``S`` and the plain Python expressions ``X`` a user
 writes around task results inside generators (arithmetic, ``int()`` / ``float()`` /
-``range()``, comparisons, ``is None``, containers). A task's result has a type (``num``,
-``str``, ``opt`` (num or None), ``to:<t>`` (``TIMED_OUT`` or t), ``pair``, ``list``, ``any``)
-so that the Python drawn around it runs in the evaluator without a type error.
+``range()``, comparisons, ``is None``, containers, and reads of the value itself:
+``isinstance`` / ``type() is`` / ``str()`` / ``repr()`` / f-strings / ``is`` a constant).
+A task's result has a type (``num``, ``str``, ``opt`` (num or None), ``to:<t>``
+(``TIMED_OUT`` or t), ``pair``, ``list``, ``any``) so that the Python drawn around it runs
+in the evaluator without a type error.
 """
 
 from __future__ import annotations
@@ -727,6 +729,14 @@ class _Draw:
         then_env, else_env = dict(env), dict(env)
         if t == "num":
             k = ch.int(0, 3)
+            if _flag(ch, 30):
+                # what a user asks of the value itself: its class, its text, its identity
+                # (of a result the checker stands in for, a read it must refuse)
+                # (true of a real number of either type, so the branch is one a run takes)
+                return _pick(ch, (f"isinstance({v}, (int, float))", f"type({v}) in (int, float)",
+                                  f'str({v}) in ("{k}", "{k}.0")', f'f"{{{v}:.0f}}" == "{k}"',
+                                  f"{v} is not True", f'repr({v}) != "{k}"')), \
+                    then_env, else_env
             return _pick(ch, (f"{v} > {k}", f"{v} == {k}", f"int({v}) != {k}",
                               f"float({v}) >= {k}", f"{v} in (1, 2)", f"bool({v})")), \
                 then_env, else_env

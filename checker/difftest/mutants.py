@@ -5,7 +5,7 @@ checker does not (a wrong verdict, or a run that is not in the automaton).
 
 Three mutants are the textbook slips (a window off by one tick, a race's cut dropped, a
 receive decoupled from its send); the numbered ones put back the classes of wrong PROVEN
-this harness was built against (the five of its issue, and two found since), so that it
+this harness was built against (the five of its issue, and three found since), so that it
 must find each again without being pointed at it. ``tests/checker/test_harness_mutants.py``
 holds the ones killed within a test's budget; ``bench/bench_mutants.py`` gives every one a
 larger budget and reports the seed that kills it.
@@ -130,6 +130,17 @@ def _name_as_text() -> Iterator[None]:
         yield
 
 
+@contextmanager
+def _stand_in_read_as_value() -> Iterator[None]:
+    """(8) The user's code reads a stand-in's class or text (``isinstance``, ``str``, an
+    f-string, ``type() is``) and gets the placeholder's, as no real value would give."""
+    import frob_spec.explore as explore
+
+    with mock.patch.object(explore, "_asked_by_user", lambda frame, depth=32: False), \
+            mock.patch.object(lowering, "_asks_identity", lambda fn, depth=3: False):
+        yield
+
+
 MUTANTS: dict[str, Callable[[], AbstractContextManager[None]]] = {
     "a phase window off by one tick": _off_by_one,
     "a race's cut dropped": _no_race_cut,
@@ -154,6 +165,7 @@ MUTANTS: dict[str, Callable[[], AbstractContextManager[None]]] = {
     # (7) a condition on the run's own state (a status, db) left to the environment
     "(7) a condition no environment drives taken to hold some time": _each_source(
         lambda s: dataclasses.replace(s, driven=True)),
+    "(8) a stand-in's class or text read as a value": _stand_in_read_as_value,
 }
 
 

@@ -36,3 +36,32 @@ def test_a_quick_check_is_not_interrupted_later() -> None:
     time.sleep(0.7)  # past the limit: the cancelled timer must not interrupt what follows
     s.add(x < 5)
     assert s.check() == z3.sat
+
+
+def test_limits_of_several_contexts_end_each_its_own() -> None:
+    short, long_ = z3.Context(), z3.Context()
+    s1, s2 = z3.Solver(ctx=short), z3.Solver(ctx=long_)
+    s1.add(_hard(short))
+    x = z3.Int("x", long_)
+    s2.add(x > 1)
+    with interrupt_after(long_, 30), interrupt_after(short, 0.1):
+        assert s1.check() == z3.unknown  # its own limit passed
+        assert s2.check() == z3.sat  # the other's has not: not interrupted
+
+
+def test_a_forked_process_has_limits_of_its_own() -> None:
+    import multiprocessing
+
+    with interrupt_after(z3.Context(), 5):  # the parent's watchdog runs
+        pass
+    ctx = multiprocessing.get_context("fork")
+    with ctx.Pool(1) as pool:
+        assert pool.apply(_interrupted_in_child) == "unknown"
+
+
+def _interrupted_in_child() -> str:
+    ctx = z3.Context()
+    s = z3.Solver(ctx=ctx)
+    s.add(_hard(ctx))
+    with interrupt_after(ctx, 0.1):
+        return str(s.check())

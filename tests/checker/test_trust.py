@@ -198,6 +198,26 @@ def test_the_code_hash_covers_the_lowering_and_the_dsl() -> None:
         assert (ROOT / name).is_file(), name
 
 
+# modules the check imports that decide no verdict, each with why
+_NOT_DECIDING = {
+    "checker/__init__.py": "sets the allocator's thresholds",
+    "checker/allocator.py": "how freed memory is kept, not what is computed",
+    "checker/result.py": "the record a verdict is written in",
+}
+
+
+def test_every_module_the_check_runs_is_in_the_code_hash() -> None:
+    code = (
+        "import sys, checker.check, checker.lowering, checker.certificate\n"
+        "print('\\n'.join(sorted(m.__file__ for n, m in sys.modules.items()\n"
+        "      if n.split('.')[0] == 'checker' and getattr(m, '__file__', None))))\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True, cwd=ROOT).stdout.split()
+    used = {Path(f).resolve().relative_to(ROOT).as_posix() for f in out}
+    missing = used - set(fingerprint_module.CODE) - set(_NOT_DECIDING)
+    assert not missing, f"add to checker.fingerprint.CODE (or say why not): {sorted(missing)}"
+
+
 # -- the verdict cache: forged entries ---------------------------------------------------------
 
 def _entry(cache: Path) -> tuple[Path, dict[str, Any]]:
@@ -432,3 +452,27 @@ def test_the_writer_is_deterministic_in_every_process() -> None:
             for f in files for s in load_path(ROOT / f).specs
             for ob in obligations(s, 0.01).values()]
     assert str(here) + "\n" in seen
+
+
+def test_a_text_is_rechecked_once_unless_the_answer_was_inconclusive(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    import checker.certificate as certificate
+
+    good = obligations(_example_specs()[0], 0.01)["no deadlock", "deadlock"].text()
+    answers = iter([(False, "the re-check was inconclusive (timeout)"), (True, "unsat")])
+    asked: list[str] = []
+
+    def solve(text: str, timeout_s: float, ctx: z3.Context | None = None) -> tuple[bool, str]:
+        asked.append(text)
+        return next(answers)
+
+    certificate.forget()
+    monkeypatch.setattr(certificate, "solve_unsat", solve)
+    assert not recheck(good, 1)[0]  # inconclusive: not kept
+    assert recheck(good, 1) == (True, "unsat")
+    assert recheck(good, 1) == (True, "unsat")  # kept: not asked again
+    assert len(asked) == 2
+    # another text (one byte more) is another certificate
+    with pytest.raises(StopIteration):
+        recheck(good + "\n", 1)
+    certificate.forget()
