@@ -14,6 +14,7 @@ Every phase keeps the spec line it came from.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import Any
@@ -23,7 +24,7 @@ from frob_spec.source import SourceLoc
 __all__ = ["Phase", "Instant", "Seq", "Race", "Both", "Spawn", "Terminate", "Scope", "Loop",
            "Iter", "Named", "Maintain", "Signal", "Node",
            "Alt", "EndSource", "ANY_TOPIC",
-           "min_ticks", "ends", "parts", "nodes", "spawns_in"]
+           "min_ticks", "ends", "parts", "nodes", "spawns_in", "distinct_spawns"]
 
 
 ANY_TOPIC = "\x00any topic"  # the topic of a ``receive()`` that takes a message of any topic
@@ -230,6 +231,45 @@ def nodes(n: Any, into: Any = lambda x: True) -> Iterator[Any]:
         yield x
         if into(x):
             stack.extend(reversed(parts(x)))
+
+
+def _with_parts(n: Any, ps: tuple[Any, ...]) -> Any:
+    """``n`` with its parts (:func:`parts`) replaced by ``ps``."""
+    if isinstance(n, Seq):
+        return dataclasses.replace(n, items=ps)
+    if isinstance(n, (Race, Both)):
+        return dataclasses.replace(n, children=ps)
+    if isinstance(n, (Scope, Loop, Iter)):
+        return dataclasses.replace(n, body=ps[0])
+    if isinstance(n, Spawn):
+        return dataclasses.replace(n, node=ps[0])
+    if isinstance(n, Named):
+        return dataclasses.replace(n, body=ps[0], handlers=ps[1:])
+    if isinstance(n, Maintain):
+        return dataclasses.replace(n, body=ps[0], restores=ps[1:])
+    raise TypeError(f"no parts to replace in {type(n).__name__}")
+
+
+def distinct_spawns(n: Any) -> Any:
+    """``n`` with each of its scope's spawns (:func:`spawns_in`) a distinct object.
+
+    A scope names the spawn that raises by identity (:attr:`Scope.raised_by`), and a task
+    lowered once and used twice (a task function called twice) holds one Spawn object twice:
+    the scope would take both for the one that raises (soak seed 8072: no run at all)."""
+    seen: set[int] = set()
+
+    def go(x: Any) -> Any:
+        if isinstance(x, Scope):
+            return x  # an inner scope's spawns are its own
+        if isinstance(x, Spawn):
+            again = id(x) in seen
+            seen.add(id(x))
+            return dataclasses.replace(x) if again else x
+        ps = parts(x)
+        new = tuple(go(p) for p in ps)
+        return x if all(a is b for a, b in zip(ps, new, strict=True)) else _with_parts(x, new)
+
+    return go(n)
 
 
 def spawns_in(n: Any) -> list[Spawn]:

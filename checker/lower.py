@@ -41,6 +41,7 @@ from checker.ir import (
     Signal,
     Spawn,
     Terminate,
+    distinct_spawns,
     ends,
     min_ticks,
     spawns_in,
@@ -998,10 +999,11 @@ def _scope(t: Task, ctx: LowerCtx) -> list[Alt]:
     before the body ends (the scope then raises it)."""
     out = []
     for a in lower(t.args[0], ctx.within(None)):
-        out.append(Alt(Scope(a.node), a.result, a.data))
-        for sp in spawns_in(a.node):
+        body = distinct_spawns(a.node)  # each spawn that may raise is one way of its own
+        out.append(Alt(Scope(body), a.result, a.data))
+        for sp in spawns_in(body):
             if sp.raises is not None:
-                out.append(Alt(Scope(a.node, sp), sp.raises, a.data))
+                out.append(Alt(Scope(body, sp), sp.raises, a.data))
     return out
 
 

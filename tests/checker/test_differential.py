@@ -51,21 +51,25 @@ def test_a_drawn_spec_agrees_with_the_reference_semantics(seed: int) -> None:
     assert not o.signatures, (render(spec_of(seed)), o.judgement and o.judgement["findings"])
 
 
-# found by the soak and not fixed yet: a run the lowered automaton does not hold (no verdict
-# a run breaks, but the proofs beside it do not cover that run); strict, so the fix flips it
+# soak seeds that found something: fixed ones stay as regressions, and one not fixed yet
+# is an xfail (strict, so its fix flips it) with what it found
+FIXED = {
+    8072: "a task function called twice that spawns a task which fails: one Spawn object "
+          "twice in the body, so the scope took both for the one that raises and found no "
+          "run at all (every property UNKNOWN, vacuous; the evaluator ends on the first)",
+}
 OPEN = {
     7920: "a spawn under time_limit(0.01) whose tasks wait for a message one of them sends "
           "after 0.05 s: the run leaves the automaton at tick 5 (deadlock VIOLATED, conflict "
           "and timelock PROVEN)",
-    8072: "repeat(2, a generator that waits, spawns a task that fails, then drives): the "
-          "lowering finds no run at all (every property UNKNOWN, vacuous), the evaluator runs "
-          "it in 10 ticks",
 }
 
 
-@pytest.mark.parametrize("seed", [pytest.param(s, marks=pytest.mark.xfail(strict=True, reason=r))
-                                  for s, r in sorted(OPEN.items())])
-def test_a_soak_finding_not_fixed_yet(seed: int) -> None:
+@pytest.mark.parametrize("seed", [
+    *sorted(FIXED),
+    *[pytest.param(s, marks=pytest.mark.xfail(strict=True, reason=r))
+      for s, r in sorted(OPEN.items())]])
+def test_a_soak_finding(seed: int) -> None:
     o = soak_one(SoakJob(seed, timeout=TIMEOUT, wall=120.0))
     assert o.error is None, o.error
     assert not o.signatures, (render(spec_of(seed)), o.judgement and o.judgement["findings"])

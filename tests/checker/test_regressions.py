@@ -553,6 +553,34 @@ def test_a_spawned_task_that_raises_on_its_spawn_tick_ends_the_scope(tmp_path: P
     assert r["d"].verdict == "PROVEN", r["d"].reason
 
 
+def test_a_task_function_called_twice_that_spawns_a_raising_task_has_runs(
+        tmp_path: Path) -> None:
+    """One lowered task used twice holds one Spawn object twice; the scope names the spawn
+    that raises by identity, so it took both for it and no run was left (soak seed 8072:
+    every property 'vacuous'). The evaluator ends on the first raise."""
+    from frob_spec import TaskException, fail, spawn
+
+    class Oops(TaskException):
+        pass
+
+    @task
+    def inner():  # type: ignore[no-untyped-def]
+        yield spawn("s1", fail(Oops("failed")))
+        yield lift_t(W).till(after(0.2))
+
+    @task
+    def outer():  # type: ignore[no-untyped-def]
+        yield wait(after(0.05))
+        yield inner()
+
+    s = spec(outer().then(lambda _: outer()), name="twice", properties=[deadline(0.1, "d")])
+    steps = run(s, 60)
+    assert steps[-1].status == "failed" and steps[-1].tick == 5
+    r = verdicts(s, tmp_path)
+    assert all("vacuous" not in x.reason for x in r.values()), r
+    assert r["d"].verdict == "PROVEN", r["d"].reason
+
+
 def test_a_spawned_task_that_terminates_itself_stops_there(tmp_path: Path) -> None:
     """The terminate is inside the spawned task itself, walked after its spawn: a spawned
     task is tied to every terminate of the run once all are walked (soak seed 501: the run
