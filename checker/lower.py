@@ -988,7 +988,10 @@ def _known_name(loc: SourceLoc, name: Any, what: str) -> str:
 def _spawn(t: Task, ctx: LowerCtx) -> list[Alt]:
     name = _known_name(t.loc, t.data, "the name of a spawned task")
     out = []
-    for a in lower(t.args[0], ctx.within(None)):
+    # a spawned task belongs to its scope, not to what surrounds the spawn: a time limit
+    # around the spawn bounds neither it nor its lowering (soak seeds 7920 and 10622: its
+    # send was cut off with the time limit, and a run that receives it was in no way)
+    for a in lower(t.args[0], replace(ctx, horizon=None)):
         raises = a.result if isinstance(a.result, Raised) else None
         out.append(Alt(Spawn(name, t.loc, a.node, raises), None, a.data))
     return out

@@ -57,12 +57,12 @@ FIXED = {
     8072: "a task function called twice that spawns a task which fails: one Spawn object "
           "twice in the body, so the scope took both for the one that raises and found no "
           "run at all (every property UNKNOWN, vacuous; the evaluator ends on the first)",
-}
-OPEN = {
     7920: "a spawn under time_limit(0.01) whose tasks wait for a message one of them sends "
-          "after 0.05 s: the run leaves the automaton at tick 5 (deadlock VIOLATED, conflict "
-          "and timelock PROVEN)",
+          "after 0.05 s: the spawned task was lowered within the time limit, its send cut "
+          "off, and the run that receives it was in no way (conflict, timelock PROVEN)",
+    10622: "the same, smaller: spawn(s1, wait then send).time_limit(0.01) & receive()",
 }
+OPEN: dict[int, str] = {}
 
 
 @pytest.mark.parametrize("seed", [

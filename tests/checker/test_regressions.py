@@ -581,6 +581,24 @@ def test_a_task_function_called_twice_that_spawns_a_raising_task_has_runs(
     assert r["d"].verdict == "PROVEN", r["d"].reason
 
 
+def test_a_time_limit_around_a_spawn_does_not_bound_the_spawned_task(tmp_path: Path) -> None:
+    """The spawned task belongs to its scope: it runs on past the time limit around the
+    spawn and sends on tick 5. It was lowered within the limit, its send cut off, so the run
+    that receives it was in no way of the automaton (soak seeds 7920 and 10622)."""
+    from frob_spec import receive, send, spawn
+
+    @task
+    def sender():  # type: ignore[no-untyped-def]
+        yield wait(after(0.05))
+        yield send("t1", 2)
+
+    s = spec(both(spawn("s1", sender()).time_limit(0.01), receive()), name="limited_spawn")
+    steps = run(s, 30)
+    assert steps[-1].status == "done" and steps[-1].result == (None, 2), steps[-1]
+    r = verdicts(s, tmp_path)
+    assert r["no deadlock"].verdict == "PROVEN", r["no deadlock"].reason
+
+
 def test_a_spawned_task_that_terminates_itself_stops_there(tmp_path: Path) -> None:
     """The terminate is inside the spawned task itself, walked after its spawn: a spawned
     task is tied to every terminate of the run once all are walked (soak seed 501: the run
