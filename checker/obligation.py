@@ -119,7 +119,7 @@ class Obligation:
 
     def any_run(self) -> z3.BoolRef:
         """Some alternative has a run at all (the obligation is not vacuous)."""
-        return _or([_constraints(e) for e in self.encodings])
+        return _or([e.formula() for e in self.encodings])
 
     def text(self, ctx: z3.Context | None = None) -> str:
         """The SMT-LIB2 certificate (deterministic: the same spec gives the same text).
@@ -169,6 +169,9 @@ class _Substitution:
         for a, b in pairs:
             if not a.sort().eq(b.sort()):
                 raise ValueError(f"substitution of {a} by a term of another sort")
+        self.ctx: z3.Context | None = pairs[0][0].ctx if pairs else None
+        if any(x.ctx is not self.ctx for pair in pairs for x in pair):
+            raise ValueError("a substitution over terms of two z3 contexts")
         self.n = len(pairs)
         self.keep = pairs  # the arrays hold their ASTs' pointers, not references
         self.src = (z3.Ast * self.n)(*[a.as_ast() for a, _ in pairs])
@@ -177,7 +180,9 @@ class _Substitution:
     def __call__(self, term: z3.BoolRef) -> z3.BoolRef:
         if self.n == 0:
             return term
-        ctx = term.ctx
+        ctx = self.ctx
+        if ctx is None or term.ctx is not ctx:  # Z3 would read the other context's pointers
+            raise ValueError("a term of another z3 context than the substitution's")
         return z3.BoolRef(z3.Z3_substitute(ctx.ref(), term.as_ast(), self.n, self.src, self.dst),
                           ctx)
 
@@ -193,7 +198,7 @@ def conflicts(spec: Spec, encs: list[Encoding]) -> Obligation:
     ob = _start(spec, "no effector conflict", "conflict", spec.loc, encs)
     shared = live = 0
     for i, e in enumerate(encs):
-        acts, ef = e.actives, _constraints(e)
+        acts, ef = e.actives, e.formula()
         same: list[str] = []
         k = 0
         for x, a in enumerate(acts):
@@ -241,7 +246,7 @@ def deadlock(spec: Spec, encs: list[Encoding], external: bool) -> Obligation:
     ob = _start(spec, "no deadlock", "deadlock", spec.loc, encs)
     waits = live = 0
     for i, e in enumerate(encs):
-        ef = _constraints(e)
+        ef = e.formula()
         ends: list[str] = []
         for x, a in enumerate(e.actives):
             p = a.item
@@ -286,7 +291,7 @@ def timelock(spec: Spec, encs: list[Encoding]) -> Obligation:
     its window's lower bound, which the lowering makes one tick or more)."""
     ob = _start(spec, "no timelock", "timelock", spec.loc, encs)
     for i, e in enumerate(encs):
-        ef = _constraints(e)
+        ef = e.formula()
         # (a receive may end on its start tick, taking a message sent on an earlier one:
         # there are finitely many, and a loop over receives is refused unless time bounds it)
         phases = [(x, a, a.item, a.end) for x, a in enumerate(e.actives)
@@ -323,7 +328,7 @@ def deadline(spec: Spec, p: Deadline, encs: list[Encoding], dt: float) -> Obliga
             why = f"alternative {i} ends at tick {_term(e.end)}: late if after tick {n}"
         ob.definitions.append(Definition(name, (why,), late))
         ob.violations[i].append(z3.Bool(name))
-        ef = _constraints(e)
+        ef = e.formula()
         ob.cases.append(Case(e, z3.And(ef, late) if e.end is not None else ef, True))
     ob.claim = f"every way the task can go ends by tick {n} ({p.seconds:g} s)"
     return ob
@@ -348,7 +353,7 @@ def state_property(spec: Spec, p: Always | Never, encs: list[Encoding]) -> Oblig
             f"  on which the predicate is {broken}"
             + (f" (taking {', '.join(tr.free)} as any value)" if tr.free else ""),), bad))
         ob.violations[i].append(z3.And(z3.Bool(f"alt_{i}_tick"), z3.Bool(f"alt_{i}_broken")))
-        ob.cases.append(Case(e, z3.And(_constraints(e), *within, bad), True, at=at,
+        ob.cases.append(Case(e, z3.And(e.formula(), *within, bad), True, at=at,
                              translation=tr))
     hedge = f" (taking {', '.join(sorted(free))} as any value)" if free else ""
     ob.claim = f"on no tick of any run is {p.describe()!r} broken{hedge}"
@@ -382,7 +387,7 @@ def _start(spec: Spec, name: str, kind: str, loc: Any, encs: list[Encoding]) -> 
     ob = Obligation(spec.name, name, kind, "", f"{os.path.basename(loc.file)}:{loc.line}", encs)
     for i, e in enumerate(encs):
         # the comment lists the phases: written out only when the text is
-        ob.alternatives.append(Definition(f"alt_{i}", (), _constraints(e)))
+        ob.alternatives.append(Definition(f"alt_{i}", (), e.formula()))
         ob.violations.append([])
         ob.notes.append([])
     return ob
@@ -442,11 +447,6 @@ def _wrap(text: str, width: int = 96) -> tuple[str, ...]:
             line = f"{line} {word}" if line else word
     out.append(line)
     return tuple(out)
-
-
-def _constraints(e: Encoding) -> z3.BoolRef:
-    """Every constraint of ``e``, the alternative's definition."""
-    return e.formula()
 
 
 def _term(x: z3.ExprRef) -> str:

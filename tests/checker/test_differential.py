@@ -51,8 +51,8 @@ def test_a_drawn_spec_agrees_with_the_reference_semantics(seed: int) -> None:
     assert not o.signatures, (render(spec_of(seed)), o.judgement and o.judgement["findings"])
 
 
-# soak seeds that found something: fixed ones stay as regressions, and one not fixed yet
-# is an xfail (strict, so its fix flips it) with what it found
+# soak seeds that found something, fixed: each stays as a regression (one not fixed yet
+# goes in KNOWN's way: an xfail, strict, with what it found)
 FIXED = {
     8072: "a task function called twice that spawns a task which fails: one Spawn object "
           "twice in the body, so the scope took both for the one that raises and found no "
@@ -62,13 +62,9 @@ FIXED = {
           "off, and the run that receives it was in no way (conflict, timelock PROVEN)",
     10622: "the same, smaller: spawn(s1, wait then send).time_limit(0.01) & receive()",
 }
-OPEN: dict[int, str] = {}
 
 
-@pytest.mark.parametrize("seed", [
-    *sorted(FIXED),
-    *[pytest.param(s, marks=pytest.mark.xfail(strict=True, reason=r))
-      for s, r in sorted(OPEN.items())]])
+@pytest.mark.parametrize("seed", sorted(FIXED))
 def test_a_soak_finding(seed: int) -> None:
     o = soak_one(SoakJob(seed, timeout=TIMEOUT, wall=120.0))
     assert o.error is None, o.error

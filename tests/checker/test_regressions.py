@@ -561,7 +561,7 @@ def test_a_task_function_called_twice_that_spawns_a_raising_task_has_runs(
     from frob_spec import TaskException, fail, spawn
 
     class Oops(TaskException):
-        pass
+        """What the spawned task raises."""
 
     @task
     def inner():  # type: ignore[no-untyped-def]

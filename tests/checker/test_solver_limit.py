@@ -52,8 +52,9 @@ def test_limits_of_several_contexts_end_each_its_own() -> None:
 def test_a_forked_process_has_limits_of_its_own() -> None:
     import multiprocessing
 
-    with interrupt_after(z3.Context(), 5):  # the parent's watchdog runs
-        pass
+    parent = z3.Context()
+    with interrupt_after(parent, 5):  # the parent's watchdog thread is started here
+        assert z3.Solver(ctx=parent).check() == z3.sat
     ctx = multiprocessing.get_context("fork")
     with ctx.Pool(1) as pool:
         assert pool.apply(_interrupted_in_child) == "unknown"
