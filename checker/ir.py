@@ -264,7 +264,8 @@ def distinct_spawns(n: Any) -> Any:
         if isinstance(x, Spawn):
             again = id(x) in seen
             seen.add(id(x))
-            return dataclasses.replace(x) if again else x
+            node = go(x.node)  # a task spawned by a spawned task belongs to this scope too
+            return dataclasses.replace(x, node=node) if again or node is not x.node else x
         ps = parts(x)
         new = tuple(go(p) for p in ps)
         return x if all(a is b for a, b in zip(ps, new, strict=True)) else _with_parts(x, new)
@@ -273,9 +274,9 @@ def distinct_spawns(n: Any) -> Any:
 
 
 def spawns_in(n: Any) -> list[Spawn]:
-    """The spawns that belong to a scope whose body is ``n`` (not those of inner scopes)."""
-    return [x for x in nodes(n, lambda x: not isinstance(x, (Scope, Spawn)))
-            if isinstance(x, Spawn)]
+    """The spawns that belong to a scope whose body is ``n``: those of spawned tasks too (a
+    task spawned by a spawned task runs in the same scope), not those of inner scopes."""
+    return [x for x in nodes(n, lambda x: not isinstance(x, Scope)) if isinstance(x, Spawn)]
 
 
 def ends(n: Any) -> bool:

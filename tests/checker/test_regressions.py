@@ -789,3 +789,36 @@ def test_a_result_compared_by_value_still_forks(tmp_path: Path) -> None:
 
     s = spec(both(by_value(), lift_t(W2).till(after(0.1))), name="by_value")
     assert_replays(verdicts(s, tmp_path)["no effector conflict"])
+
+
+def test_a_task_spawned_by_a_spawned_task_that_raises_ends_the_scope(tmp_path: Path) -> None:
+    """A task spawned by a spawned task runs in the same scope, and its raise ends that scope
+    (the evaluator fails on tick 5). The scope counted only its own body's spawns as ways
+    to raise, so the inner raise had no way: no run at all (every property 'vacuous')."""
+    from frob_spec import TaskException, fail, spawn
+
+    class Oops(TaskException):
+        """What the inner spawned task raises."""
+
+    @task
+    def inner():  # type: ignore[no-untyped-def]
+        yield wait(after(0.05))
+        yield fail(Oops("failed"))
+
+    @task
+    def spawner():  # type: ignore[no-untyped-def]
+        yield spawn("b", inner())
+        yield wait(after(0.5))
+
+    @task
+    def top():  # type: ignore[no-untyped-def]
+        yield spawn("a", spawner())
+        yield lift_t(W).till(after(1.0))
+
+    s = spec(top(), name="nested_spawn", properties=[deadline(0.3, "d"), deadline(0.04, "d2")])
+    steps = run(s, 200)
+    assert steps[-1].status == "failed" and steps[-1].tick == 5
+    r = verdicts(s, tmp_path)
+    assert all("vacuous" not in x.reason for x in r.values()), r
+    assert r["d"].verdict == "PROVEN", r["d"].reason
+    assert r["d2"].verdict == "VIOLATED", r["d2"].reason
