@@ -204,6 +204,10 @@ class _Checker:
             if verdict != "sat":
                 break
             assert model is not None
+            clash = self.clash(model, encs)
+            if clash is not None:
+                return self.result(name, kind, "UNKNOWN", clash, t0, source,
+                                   engine="z3-structural")
             tried += 1
             r, enc, extra = attempt(model)
             if r.verdict == "VIOLATED":
@@ -221,6 +225,17 @@ class _Checker:
         if tried > 1:
             first.reason += f" ({tried} candidate counterexamples tried, none confirmed)"
         return first
+
+    @staticmethod
+    def clash(model: _Model, encs: list[Encoding]) -> str | None:
+        """Why ``model`` proves nothing (None: it may be a counterexample): in it a task
+        starts under a name another one holds, and the evaluator stops that run there."""
+        for e in encs:
+            for c in e.clashes:
+                if z3.is_true(model.eval(z3.And(e.formula(), c.formula))):
+                    return (f"{c.describe()}; give tasks that may run at once distinct "
+                            "names, or end the first before the second starts")
+        return None
 
     def confirm(self, name: str, kind: str, model: _Model, enc: Encoding, horizon: int,
                 violated: Any, t0: float, source: Any, what: str,
@@ -334,8 +349,8 @@ class _Checker:
         # that alone (each phase's own window) rules out a phase ending where it starts
         r = self.prove("no timelock", "timelock", ob, t0, self.spec.loc, encs)
         return r if isinstance(r, Result) else self.result(
-            "no timelock", "timelock", "UNKNOWN", "a phase can end on its start tick", t0,
-            self.spec.loc)
+            "no timelock", "timelock", "UNKNOWN",
+            self.clash(r, encs) or "a phase can end on its start tick", t0, self.spec.loc)
 
     def timelocked(self, err: Unsupported) -> Result:
         """The lowering found a loop that may take no time: confirm it in the evaluator, run
@@ -382,7 +397,7 @@ class _Checker:
         t0 = time.perf_counter()
         self.until = t0 + self.opts.timeout
         n = obligation.deadline_tick(p.seconds, self.opts.dt)
-        cases = [c.formula for c in ob.cases]
+        cases = [c.formula for c in ob.cases if c.clash is None]
         wcet = self.wcet(encs)
         model = self.prove(p.name, "deadline", ob, t0, p.loc, encs)
         if isinstance(model, Result):
@@ -399,7 +414,8 @@ class _Checker:
             return self.result(p.name, "deadline", "UNKNOWN",
                                "the solver's model matched no case", t0, p.loc), None, []
 
-        r = self.search(p.name, "deadline", z3.Or(*cases), encs, attempt, t0, p.loc)
+        r = self.search(p.name, "deadline", z3.Or(*cases, *_clashes(ob)), encs, attempt, t0,
+                        p.loc)
         r.details["worst_case_seconds"] = wcet
         return r
 
@@ -435,8 +451,8 @@ class _Checker:
             return self.result(p.name, p.kind, "UNKNOWN", "the solver's model matched no case",
                                t0, p.loc), None, []
 
-        return self.search(p.name, p.kind, z3.Or(*[c for *_, c in cases]), encs, attempt, t0,
-                           p.loc)
+        return self.search(p.name, p.kind, z3.Or(*[c for *_, c in cases], *_clashes(ob)), encs,
+                           attempt, t0, p.loc)
 
     def idle_limits(self, encs: list[Encoding], limits: dict[Any, list[Phase]]) -> list[Note]:
         """Time limits that can never fire: in no possible run does the limit end its race."""
@@ -495,6 +511,11 @@ class _AnyInputs(dict):  # type: ignore[type-arg]
 
     def get(self, key: str, default: Any = None) -> Any:
         return default
+
+
+def _clashes(ob: Obligation) -> list[z3.BoolRef]:
+    """The cases of ``ob`` where two tasks of one name run at once (with their alternative)."""
+    return [c.formula for c in ob.cases if c.clash is not None]
 
 
 class _Model:

@@ -48,7 +48,8 @@ from checker.terms import conjunction
 from frob_spec.properties import Assumption, AtMost, MinSeparation, NotBefore, OccursWithin
 from frob_spec.ticks import first_tick_at_or_after, last_tick_at_or_before
 
-__all__ = ["Active", "Encoding", "encode", "executed", "overlap", "parallel", "NEVER"]
+__all__ = ["Active", "Clash", "Encoding", "NameUse", "encode", "executed", "overlap", "parallel",
+           "NEVER"]
 
 
 Branch = tuple[tuple[int, int | str], ...]  # (parallel node, child) from the root
@@ -75,6 +76,8 @@ class Encoding:
     end: z3.ArithRef | None = None
     occurrences: list[tuple[str, z3.ArithRef]] = field(default_factory=list)
     winners: list[Any] = field(default_factory=list)  # what ends each race walked
+    names: list[NameUse] = field(default_factory=list)  # in the order they are walked
+    clashes: list[Clash] = field(default_factory=list)
 
     def sends(self, topic: str) -> list[Active]:
         return [a for a in self.actives if isinstance(a.item, Instant) and a.item.topic == topic]
@@ -88,6 +91,37 @@ class Encoding:
 
 
 NEVER = z3.IntVal(10**9)  # a tick no run of interest reaches: "not cut"
+
+
+@dataclass(frozen=True, eq=False)
+class NameUse:
+    """A task that holds a name while it runs: a named task, or a spawned one (the
+    evaluator keeps one table of each). A second task of that name started while the first
+    holds it stops the run with an error."""
+
+    kind: str  # "named" or "spawned"
+    name: str
+    loc: Any
+    start: z3.ArithRef
+    until: z3.ArithRef  # the tick it gives the name up by (NEVER: never)
+    held: z3.BoolRef  # that it starts at all (not cut off first, in a copy that runs)
+    branch: Branch
+
+
+@dataclass(frozen=True)
+class Clash:
+    """``second`` may start while ``first`` holds their name: the run stops with an error
+    there, so no property of the spec is proven while ``formula`` can hold."""
+
+    first: NameUse
+    second: NameUse
+    formula: z3.BoolRef
+
+    def describe(self) -> str:
+        what = "named task" if self.first.kind == "named" else "spawned task"
+        return (f"a second {what} {self.first.name!r} (line {self.second.loc.line}) may start "
+                f"while the one of line {self.first.loc.line} runs: the evaluator stops such "
+                "a run with an error")
 
 # A cut: the tick something is cut off at, and how a command on that very tick fares: True,
 # it comes first (left of a race's winner: it has been issued); False, it does not happen;
@@ -127,6 +161,8 @@ class _Encoder:
         # inside a continuation (a body going on after a freeze): any part of it may have
         # run before the freeze, so each step may be left out and each phase cut short
         self.partial = 0
+        self.open_named: list[NameUse] = []  # the named tasks being walked, outermost first
+        self.nested: list[tuple[NameUse, NameUse]] = []  # one inside another of its name
 
     def var(self, what: str) -> z3.ArithRef:
         self.n += 1
@@ -377,6 +413,11 @@ class _Encoder:
             sb: Branch = (*branch, (pid, f"spawn:{sp.name}"))
             e_sp = self.walk(sp.node, at, inner, sb) if guard is None else \
                 self.guarded(guard, functools.partial(self.walk, sp.node, at, inner, sb))
+            # it holds its name from its spawn until it ends or is cut (not_spawned: then
+            # it never held it, which happened says)
+            until = _least([NEVER if e_sp is None else e_sp,
+                            *[c for c, _ in inner if c is not not_spawned]])
+            self.enc.names.append(NameUse("spawned", sp.name, sp.loc, at, until, happened, sb))
             if sp.raises is None or e_sp is None:
                 continue
             if sp is n.raised_by:
@@ -393,6 +434,26 @@ class _Encoder:
 
     def named(self, n: Named, s: z3.ArithRef, cuts: list[Cut],
               branch: Branch) -> z3.ArithRef | None:
+        """:meth:`named_body`, noting the name it holds from its start to its end (or a cut:
+        one on its start tick may come first, and it is taken to start)."""
+        held = z3.And(*self.guards, *[s <= c for c, _ in cuts]) if self.guards or cuts \
+            else z3.BoolVal(True)
+        at = len(self.enc.names)
+        outer = [u for u in self.open_named if u.name == n.name]
+        use = NameUse("named", n.name, n.loc, s, NEVER, held, branch)  # until: below
+        self.open_named.append(use)
+        try:
+            e = self.named_body(n, s, cuts, branch)
+        finally:
+            self.open_named.pop()
+        use = NameUse("named", n.name, n.loc, s,
+                      _least([NEVER if e is None else e, *[c for c, _ in cuts]]), held, branch)
+        self.enc.names.insert(at, use)  # before those inside it: in the order they start
+        self.nested += [(o, use) for o in outer]  # it starts while that one runs
+        return e
+
+    def named_body(self, n: Named, s: z3.ArithRef, cuts: list[Cut],
+                   branch: Branch) -> z3.ArithRef | None:
         """Exact when nothing interrupts it. When something may (an ``interrupt`` of this
         name anywhere in the run), over-approximated: the body runs from the start until an
         interrupt (or to its end); its handlers, and the body again, may run at any later
@@ -531,6 +592,53 @@ class _Encoder:
         return e
 
 
+def _least(xs: list[z3.ArithRef]) -> z3.ArithRef:
+    """The least of ``xs`` as a term (no variable: the encoding's constraints stay as
+    they are)."""
+    m = xs[0]
+    for x in xs[1:]:
+        m = z3.If(x < m, x, m)
+    return m
+
+
+def _diverge(x: Branch, y: Branch) -> bool:
+    """Whether two branches lie in different children of one parallel node (neither runs
+    only before or after the other)."""
+    for (pa, ca), (pb, cb) in zip(x, y, strict=False):
+        if pa != pb:
+            return False
+        if ca != cb:
+            return True
+    return False
+
+
+def _clashes(uses: list[NameUse], nested: list[tuple[NameUse, NameUse]]) -> list[Clash]:
+    """Each pair of tasks of one name where the later may start while the earlier holds it
+    (``nested``: a named task inside one of its name, which starts while that one runs).
+
+    Over-approximated where the order within a tick is not known: a task in another branch
+    (or spawned: spawned tasks run beside everything) started on the tick the first gives
+    the name up may come first. In one branch the walk order is the order they start in,
+    and one that starts on the tick the earlier ends comes after it."""
+    out = [Clash(o, u, z3.And(o.held, u.held)) for o, u in nested]
+    for i, a in enumerate(uses):
+        for j, b in enumerate(uses):
+            if i == j or a.kind != b.kind or a.name != b.name:
+                continue
+            if a.kind == "spawned":
+                # a spawned task that ends on its spawn tick never holds the name
+                f = z3.And(a.held, b.held, a.start < a.until, a.start <= b.start,
+                           b.start <= a.until)
+            elif _diverge(a.branch, b.branch):
+                f = z3.And(a.held, b.held, a.start <= b.start, b.start <= a.until)
+            elif i < j:  # one after (or inside) the other, in one branch
+                f = z3.And(a.held, b.held, a.start <= b.start, b.start < a.until)
+            else:
+                continue
+            out.append(Clash(a, b, f))
+    return out
+
+
 def encode(alt: Alt, index: int, assumptions: list[Assumption], dt: float,
            external_messages: bool = False) -> Encoding:
     """The constraints of one alternative, started at tick 0.
@@ -550,6 +658,7 @@ def encode(alt: Alt, index: int, assumptions: list[Assumption], dt: float,
     en.enc.end = en.walk(top, start, [], ())
     en.kills()
     en.stops()
+    en.enc.clashes = _clashes(en.enc.names, en.nested)
     for event in sorted(by_event):  # every assumed occurrence is part of the witness
         en.occurrence(event)
         en.environment(event)

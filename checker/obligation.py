@@ -33,7 +33,7 @@ from typing import Any
 
 import z3
 
-from checker.encode import NEVER, Active, Encoding, overlap, parallel
+from checker.encode import NEVER, Active, Clash, Encoding, overlap, parallel
 from checker.ir import Phase
 from checker.predicate import Translation, translate
 from checker.terms import disjunction
@@ -76,6 +76,7 @@ class Case:
     b: Active | None = None
     at: z3.ArithRef | None = None
     translation: Translation | None = None
+    clash: Clash | None = None  # a case of every property: two tasks of one name at once
 
 
 @dataclass
@@ -390,6 +391,15 @@ def _start(spec: Spec, name: str, kind: str, loc: Any, encs: list[Encoding]) -> 
         ob.alternatives.append(Definition(f"alt_{i}", (), e.formula()))
         ob.violations.append([])
         ob.notes.append([])
+        # a run that starts a task of a name another one holds stops with an error: the
+        # property is proven only where no run can (a case of every property)
+        for k, c in enumerate(e.clashes, 1):
+            name = f"alt_{i}_clash_{k}"
+            ob.definitions.append(Definition(name, _wrap(
+                f"clash {k} of alternative {i}: {c.describe()} (it starts on tick "
+                f"{_term(c.second.start)}, the other from {_term(c.first.start)})"), c.formula))
+            ob.violations[i].append(z3.Bool(name))
+            ob.cases.append(Case(e, z3.And(e.formula(), c.formula), True, clash=c))
     return ob
 
 

@@ -5,7 +5,7 @@ checker does not (a wrong verdict, or a run that is not in the automaton).
 
 Three mutants are the textbook slips (a window off by one tick, a race's cut dropped, a
 receive decoupled from its send); the numbered ones put back the classes of wrong PROVEN
-this harness was built against (the five of its issue, and three found since), so that it
+this harness was built against (the five of its issue, and four found since), so that it
 must find each again without being pointed at it. ``tests/checker/test_harness_mutants.py``
 holds the ones killed within a test's budget; ``bench/bench_mutants.py`` gives every one a
 larger budget and reports the seed that kills it.
@@ -141,6 +141,16 @@ def _stand_in_read_as_value() -> Iterator[None]:
         yield
 
 
+@contextmanager
+def _names_unchecked() -> Iterator[None]:
+    """(9) Two tasks of one name at once are not a case of any property (the evaluator
+    stops such a run with an error)."""
+    import checker.encode as encoding
+
+    with mock.patch.object(encoding, "_clashes", lambda uses, nested: []):
+        yield
+
+
 MUTANTS: dict[str, Callable[[], AbstractContextManager[None]]] = {
     "a phase window off by one tick": _off_by_one,
     "a race's cut dropped": _no_race_cut,
@@ -166,6 +176,7 @@ MUTANTS: dict[str, Callable[[], AbstractContextManager[None]]] = {
     "(7) a condition no environment drives taken to hold some time": _each_source(
         lambda s: dataclasses.replace(s, driven=True)),
     "(8) a stand-in's class or text read as a value": _stand_in_read_as_value,
+    "(9) two tasks of one name at once not stated": _names_unchecked,
 }
 
 

@@ -13,6 +13,8 @@ and reports a :class:`Finding` for every disagreement:
 * ``non-member``: the cross-check (:func:`checker.crosscheck.crosscheck`, its membership
   test and phase windows) raises a soundness alarm on a run;
 * ``worst-case``: a run lasts longer than the worst case a deadline result states;
+* ``proven-refused``: the evaluator stops a run within the assumptions with an error of the
+  spec (a task started under a name another one holds) while a property is PROVEN;
 * ``counterexample``: a VIOLATED verdict's counterexample, its inputs fed back to the
   evaluator, does not show the violation;
 * ``assumption-alarm``: a run within the assumptions gets an assumption alarm, or one that
@@ -46,7 +48,7 @@ from frob_spec.properties import AtMost, Deadline, Spec
 
 __all__ = ["Finding", "Run", "Judgement", "judge", "run_env", "deadlock", "SOUNDNESS"]
 
-SOUNDNESS = ("proven-broken", "non-member", "worst-case")
+SOUNDNESS = ("proven-broken", "non-member", "worst-case", "proven-refused")
 """The kinds of finding that are wrong verdicts (a proof a run refutes)."""
 
 
@@ -414,7 +416,15 @@ def _judge_run(spec: Spec, by: dict[str, Result], run: Run, i: int,
     if run.crashed is not None:
         return [Finding("crash", None, f"the evaluator run raised {run.crashed}", i)]
     if run.refused is not None:
-        return []  # the evaluator refused the spec (a name spawned twice ...): no run
+        # the evaluator stopped the run with an error of the spec (a name spawned twice
+        # ...): there is no run to compare, but a proof of a spec whose run stops with an
+        # error within the assumptions is wrong (check and run must agree on what it is)
+        proven = sorted(p for p, r in by.items() if r.verdict == "PROVEN")
+        if env.broken is None and proven:
+            return [Finding("proven-refused", None, f"the evaluator stopped the run with an "
+                            f"error ({run.refused.splitlines()[0]}) while the checker proved "
+                            f"{', '.join(proven)}", i)]
+        return []
     within = env.broken is None
     if within:
         out += _properties(spec, by, run, i)

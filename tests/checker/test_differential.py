@@ -54,6 +54,9 @@ def test_a_drawn_spec_agrees_with_the_reference_semantics(seed: int) -> None:
 # soak seeds that found something, fixed: each stays as a regression (one not fixed yet
 # goes in KNOWN's way: an xfail, strict, with what it found)
 FIXED = {
+    98: "a named task inside a named task of the same name, beside a terminate of it: every "
+        "run stops with an error on the inner start, while every property was PROVEN (the "
+        "oracle took a run the evaluator refused for no run at all)",
     8072: "a task function called twice that spawns a task which fails: one Spawn object "
           "twice in the body, so the scope took both for the one that raises and found no "
           "run at all (every property UNKNOWN, vacuous; the evaluator ends on the first)",
@@ -158,6 +161,34 @@ def test_the_oracle_reports_a_proof_a_run_refutes() -> None:
     finally:
         oracle.check_spec = real
     assert any(f.kind == "proven-broken" and f.prop == "d0" for f in j.findings), j.findings
+
+
+def test_the_oracle_reports_a_proof_of_a_spec_whose_run_stops_with_an_error() -> None:
+    # two named tasks of one name side by side: the evaluator stops the run on tick 0
+    from checker.difftest import oracle
+
+    term = _term(("both", "both", ("named", "n1", ("drive", ("none",), 5, "lift_t"), None,
+                                   None, 1),
+                  ("named", "n1", ("drive", ("none",), 5, "lift_t"), None, None, 1)),
+                 properties=(("deadline", 30),))
+    real = oracle.check_spec
+    honest = judge(term, envs=[_env()], timeout=TIMEOUT)
+    assert honest.verdicts["d0"] == "UNKNOWN" and "distinct names" in honest.reasons["d0"]
+    _no_findings(honest.findings)
+
+    def lying(*a: Any, **k: Any) -> list[Any]:
+        out = real(*a, **k)
+        for r in out:
+            r.verdict = "PROVEN"
+        return out
+
+    oracle.check_spec = lying  # type: ignore[assignment]
+    try:
+        j = judge(term, envs=[_env()], timeout=TIMEOUT)
+    finally:
+        oracle.check_spec = real
+    assert [f.kind for f in j.findings] == ["proven-refused"], j.findings
+    assert "already running" in j.findings[0].message
 
 
 # -- named regressions: what the harness found ----------------------------------------------

@@ -83,6 +83,8 @@ def test_the_mutants_change_the_encoding() -> None:
         spec(db_set("k", 3).then(lambda _: snapshot_now(db("k"))).then(
             lambda v: lift_t(wheels).till(after(0.05)) if isinstance(v, int) else pure(0)),
             name="read"),
+        spec(both(named("n1", wait(after(0.05))), named("n1", wait(after(0.05)))),
+             name="twice"),
     ]
 
     def formulas() -> list[str]:
@@ -95,6 +97,7 @@ def test_the_mutants_change_the_encoding() -> None:
                 out.append(f"refused: {e}")
                 continue
             out.append("\n".join(str(z3.simplify(e.formula())) for e in encs))
+            out += [str(c.formula) for e in encs for c in e.clashes]
         return out
 
     base = formulas()

@@ -822,3 +822,60 @@ def test_a_task_spawned_by_a_spawned_task_that_raises_ends_the_scope(tmp_path: P
     assert all("vacuous" not in x.reason for x in r.values()), r
     assert r["d"].verdict == "PROVEN", r["d"].reason
     assert r["d2"].verdict == "VIOLATED", r["d2"].reason
+
+
+def _named_w(name: str, seconds: float) -> Any:
+    return named(name, lift_t(W).till(after(seconds)))
+
+
+def test_two_tasks_of_one_name_at_once_are_no_proof(tmp_path: Path) -> None:
+    """The evaluator stops a run that starts a named (or spawned) task under a name another
+    one holds: every property was PROVEN of a spec whose every run stops with that error
+    (soak seed 98). Each such case is now a case of every property: UNKNOWN, saying why."""
+    from frob_spec import spawn
+
+    side_by_side = spec(both(_named_w("n1", 0.05), named("n1", wait(after(0.05)))),
+                        name="side_by_side", properties=[deadline(0.3, "d")])
+    with pytest.raises(Exception, match="already running"):
+        run(side_by_side, 10)
+    r = verdicts(side_by_side, tmp_path / "a")
+    assert {x.verdict for x in r.values()} == {"UNKNOWN"}, r
+    assert all("distinct names" in x.reason for x in r.values()), r
+
+    # one inside another of its name, taking no time: it starts while the outer one runs
+    from frob_spec import pure
+    nested = spec(named("n1", named("n1", pure(1))), name="nested_named")
+    with pytest.raises(Exception, match="already running"):
+        run(nested, 10)
+    assert {x.verdict for x in verdicts(nested, tmp_path / "b").values()} == {"UNKNOWN"}
+
+    @task
+    def respawn():  # type: ignore[no-untyped-def]
+        yield spawn("s1", wait(sensor_event("e1")))
+        yield wait(after(0.03))
+        yield spawn("s1", lift_t(W).till(after(0.01)))
+
+    maybe = spec(respawn(), name="respawn", properties=[deadline(0.3, "d")])
+    with pytest.raises(Exception, match="already running"):
+        run(maybe, 10)  # no e1: the first s1 still waits on tick 3
+    assert verdicts(maybe, tmp_path / "c")["d"].verdict == "UNKNOWN"
+
+
+def test_tasks_of_one_name_one_after_the_other_are_still_proven(tmp_path: Path) -> None:
+    """No clash where the first has given the name up: one named task after another of its
+    name (on the very tick it ends), and a spawn again once the first spawned task ended."""
+    from frob_spec import spawn
+
+    @task
+    def again():  # type: ignore[no-untyped-def]
+        yield _named_w("n1", 0.05)
+        yield _named_w("n1", 0.05)
+        yield spawn("s1", wait(after(0.01)))
+        yield wait(after(0.03))
+        yield spawn("s1", wait(after(0.01)))
+
+    s = spec(again(), name="again", properties=[deadline(0.2, "d")])
+    steps = run(s, 60)
+    assert steps[-1].status == "done"
+    r = verdicts(s, tmp_path)
+    assert {x.verdict for x in r.values()} == {"PROVEN"}, r
