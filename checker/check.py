@@ -12,6 +12,7 @@ checked yet"), never dropped.
 from __future__ import annotations
 
 import itertools
+import os
 import re
 import time
 from collections.abc import Collection
@@ -321,11 +322,16 @@ class _Checker:
                                        t0, a.item.loc, engine="z3-structural"), e, []
                 label = a.item.name
                 since: list[int] = []
+                where = (os.path.basename(a.item.loc.file), a.item.loc.line)
 
-                def stuck(s: Step, label: str = label, since: list[int] = since) -> bool:
+                def stuck(s: Step, label: str = label, since: list[int] = since,
+                          where: tuple[str, int] = where) -> bool:
                     # reached, and still waiting 50 ticks later (why it waits for ever is the
-                    # structural argument above: nothing is left that could end it)
-                    if not any(x.task == label for x in s.active):
+                    # structural argument above: nothing is left that could end it); that
+                    # wait itself, by its line: another of its name may wait for an event
+                    # that can still come (soak seed 7920 before its fix)
+                    if not any(x.task == label and (os.path.basename(x.file), x.line) == where
+                               for x in s.active):
                         since.clear()
                         return False
                     since.append(s.tick)

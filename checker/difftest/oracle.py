@@ -545,9 +545,12 @@ def _counterexample(spec: Spec, r: Result) -> list[Finding]:
     elif r.kind in ("always", "never"):
         shown = any(r.property in s.violations for s in steps)
     elif r.kind == "deadlock":
-        # a finite trace shows a wait still going on; that it never ends is the checker's
-        # structural argument
-        shown = bool(steps) and steps[-1].status == "running"
+        # a finite trace shows the wait it names still going on at its end; that it never
+        # ends is the checker's structural argument
+        line = r.source.get("line")
+        shown = bool(steps) and steps[-1].status == "running" and any(
+            a.line == line and Path(a.file).name == Path(str(r.source.get("file"))).name
+            for a in steps[-1].active)
     elif r.kind == "timelock":
         shown = False
     if shown:

@@ -879,3 +879,31 @@ def test_tasks_of_one_name_one_after_the_other_are_still_proven(tmp_path: Path) 
     assert steps[-1].status == "done"
     r = verdicts(s, tmp_path)
     assert {x.verdict for x in r.values()} == {"PROVEN"}, r
+
+
+def test_a_deadlock_is_confirmed_only_by_the_wait_it_names(tmp_path: Path) -> None:
+    """A candidate deadlock names a wait; its replay confirmed it when any wait of that name
+    was still waiting 50 ticks on, here the one for an event that may still come (line of
+    ``e2``), while the named one had ended: VIOLATED with a trace that shows no deadlock
+    (soak seed 7920 before its fix). The replay must show that very wait stuck."""
+    from frob_spec import db, db_set, message, not_before, send, snapshot_now
+
+    @task
+    def sender():  # type: ignore[no-untyped-def]
+        yield db_set("k", 1)
+        v = yield snapshot_now(db("k"))  # db is not tracked: both ways are lowered
+        if v == 1:
+            yield send("t1", 0)
+
+    @task
+    def receiver():  # type: ignore[no-untyped-def]
+        yield wait(message("t1"))
+        yield lift_t(W).till(after(0.05))
+
+    e2 = sensor_event("e2")  # it may come, but not before 100 s: its wait goes on
+    s = spec(both(both(receiver(), sender()), wait(e2)), name="two_waits",
+             assumptions=[not_before(e2, 100)])
+    steps = run(s, 80)
+    assert [a.path for a in steps[-1].active] == ["both/wait"]  # the e2 wait, nothing else
+    r = verdicts(s, tmp_path)["no deadlock"]
+    assert r.verdict != "VIOLATED", r.reason
