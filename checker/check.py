@@ -232,8 +232,10 @@ class _Checker:
         """Why ``model`` proves nothing (None: it may be a counterexample): in it a task
         starts under a name another one holds, and the evaluator stops that run there."""
         for e in encs:
+            if not e.clashes or not z3.is_true(model.eval(e.formula())):
+                continue  # (a model of another alternative leaves this one's ticks free)
             for c in e.clashes:
-                if z3.is_true(model.eval(z3.And(e.formula(), c.formula))):
+                if z3.is_true(model.eval(c.formula)):
                     return (f"{c.describe()}; give tasks that may run at once distinct "
                             "names, or end the first before the second starts")
         return None

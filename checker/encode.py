@@ -106,19 +106,30 @@ class NameUse:
     until: z3.ArithRef  # the tick it gives the name up by (NEVER: never)
     held: z3.BoolRef  # that it starts at all (not cut off first, in a copy that runs)
     branch: Branch
+    # that it does not end by itself on its start tick (a spawned task that does is never
+    # entered in the table; one cut on that tick still is: soak seed 655)
+    lasting: z3.BoolRef | None = None
+    copy: bool = False  # in an optional copy (a handler, the body again): its time is loose
 
 
 @dataclass(frozen=True)
 class Clash:
     """``second`` may start while ``first`` holds their name: the run stops with an error
-    there, so no property of the spec is proven while ``formula`` can hold."""
+    there, so no property of the spec is proven while ``formula`` can hold. ``lines``: the
+    lines of all the tasks of that name, when too many pairs of them were taken as one
+    case (any two of them at once)."""
 
     first: NameUse
     second: NameUse
     formula: z3.BoolRef
+    lines: tuple[int, ...] = ()
 
     def describe(self) -> str:
         what = "named task" if self.first.kind == "named" else "spawned task"
+        if self.lines:
+            return (f"two {what}s {self.first.name!r} (of lines "
+                    f"{', '.join(map(str, self.lines))}) may run at once: the evaluator stops "
+                    "such a run with an error")
         return (f"a second {what} {self.first.name!r} (line {self.second.loc.line}) may start "
                 f"while the one of line {self.first.loc.line} runs: the evaluator stops such "
                 "a run with an error")
@@ -163,6 +174,9 @@ class _Encoder:
         self.partial = 0
         self.open_named: list[NameUse] = []  # the named tasks being walked, outermost first
         self.nested: list[tuple[NameUse, NameUse]] = []  # one inside another of its name
+        # inside the body of a named task that an interrupt freezes (it goes on after a
+        # resume): a task in it keeps its name while frozen, past the interrupt's cut
+        self.holding = 0
 
     def var(self, what: str) -> z3.ArithRef:
         self.n += 1
@@ -417,7 +431,9 @@ class _Encoder:
             # it never held it, which happened says)
             until = _least([NEVER if e_sp is None else e_sp,
                             *[c for c, _ in inner if c is not not_spawned]])
-            self.enc.names.append(NameUse("spawned", sp.name, sp.loc, at, until, happened, sb))
+            self.enc.names.append(NameUse("spawned", sp.name, sp.loc, at, until, happened, sb,
+                                          None if e_sp is None else e_sp > at,
+                                          copy=guard is not None))
             if sp.raises is None or e_sp is None:
                 continue
             if sp is n.raised_by:
@@ -446,8 +462,10 @@ class _Encoder:
             e = self.named_body(n, s, cuts, branch)
         finally:
             self.open_named.pop()
-        use = NameUse("named", n.name, n.loc, s,
-                      _least([NEVER if e is None else e, *[c for c, _ in cuts]]), held, branch)
+        # (a frozen one keeps its name for any time: see holding and frozen)
+        until = NEVER if e is None or self.holding or self.frozen else \
+            _least([e, *[c for c, _ in cuts]])
+        use = NameUse("named", n.name, n.loc, s, until, held, branch, copy=bool(self.guards))
         self.enc.names.insert(at, use)  # before those inside it: in the order they start
         self.nested += [(o, use) for o in outer]  # it starts while that one runs
         return e
@@ -472,7 +490,9 @@ class _Encoder:
         first_cut = self.var(f"interrupt_{n.name}")
         self.add(first_cut >= s)
         self.add(first_cut <= NEVER)
+        self.holding += not n.restart
         self.walk(n.body, s, [*cuts, (first_cut, False)], branch)
+        self.holding -= not n.restart
         for part in (*n.handlers, n.body):  # any of them again, at any time
             k = self.var(f"again_{n.name}")
             stop = self.var(f"stop_{n.name}")
@@ -612,30 +632,50 @@ def _diverge(x: Branch, y: Branch) -> bool:
     return False
 
 
+CLASH_PAIRS = 64  # pairs of tasks of one name stated one by one; more are taken as one case
+
+
 def _clashes(uses: list[NameUse], nested: list[tuple[NameUse, NameUse]]) -> list[Clash]:
-    """Each pair of tasks of one name where the later may start while the earlier holds it
+    """Each pair of tasks of one name where the second may start while the first holds it
     (``nested``: a named task inside one of its name, which starts while that one runs).
 
-    Over-approximated where the order within a tick is not known: a task in another branch
-    (or spawned: spawned tasks run beside everything) started on the tick the first gives
-    the name up may come first. In one branch the walk order is the order they start in,
-    and one that starts on the tick the earlier ends comes after it."""
+    Two named tasks in one branch, neither in an optional copy, run one after the other
+    (or one inside the other: ``nested``), so they never clash. Over-approximated where the
+    order within a tick is not known (a task in another branch, or spawned: spawned tasks
+    run beside everything, started on the tick the first gives the name up may come first)
+    and where the encoding's times are loose (a task in an optional copy clashes with any
+    other of its name that runs at all). More than :data:`CLASH_PAIRS` pairs of one name
+    are one case: any two of them run at all."""
     out = [Clash(o, u, z3.And(o.held, u.held)) for o, u in nested]
-    for i, a in enumerate(uses):
-        for j, b in enumerate(uses):
-            if i == j or a.kind != b.kind or a.name != b.name:
-                continue
-            if a.kind == "spawned":
-                # a spawned task that ends on its spawn tick never holds the name
-                f = z3.And(a.held, b.held, a.start < a.until, a.start <= b.start,
-                           b.start <= a.until)
-            elif _diverge(a.branch, b.branch):
-                f = z3.And(a.held, b.held, a.start <= b.start, b.start <= a.until)
-            elif i < j:  # one after (or inside) the other, in one branch
-                f = z3.And(a.held, b.held, a.start <= b.start, b.start < a.until)
-            else:
-                continue
-            out.append(Clash(a, b, f))
+    groups: dict[tuple[str, str], list[NameUse]] = {}
+    for u in uses:
+        groups.setdefault((u.kind, u.name), []).append(u)
+    for group in groups.values():
+        pairs = []
+        for i, a in enumerate(group):
+            for j, b in enumerate(group):
+                if i == j:
+                    continue
+                if a.kind == "spawned":
+                    # one that ends by itself on its spawn tick never holds the name; one
+                    # that lasts holds it until the tick it ends or is cut on (there, either
+                    # may come first: the scope's end on the tick of a second spawn comes
+                    # after it)
+                    f = z3.And(a.held, b.held, *([] if a.lasting is None else [a.lasting]),
+                               a.start <= b.start, b.start <= a.until)
+                elif a.copy or b.copy:
+                    if i > j:
+                        continue
+                    f = z3.And(a.held, b.held)
+                elif _diverge(a.branch, b.branch):
+                    f = z3.And(a.held, b.held, a.start <= b.start, b.start <= a.until)
+                else:
+                    continue
+                pairs.append(Clash(a, b, f))
+        if len(pairs) > CLASH_PAIRS:
+            lines = tuple(sorted({u.loc.line for u in group}))
+            pairs = [Clash(group[0], group[1], z3.AtLeast(*[u.held for u in group], 2), lines)]
+        out += pairs
     return out
 
 

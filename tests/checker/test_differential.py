@@ -54,6 +54,10 @@ def test_a_drawn_spec_agrees_with_the_reference_semantics(seed: int) -> None:
 # soak seeds that found something, fixed: each stays as a regression (one not fixed yet
 # goes in KNOWN's way: an xfail, strict, with what it found)
 FIXED = {
+    655: "repeat(2, spawn(s1, ...)): the first s1, cut on its spawn tick by the body's end, "
+         "was taken to hold no name, so the second spawn's clash was missed (PROVEN)",
+    3342: "217 named tasks of two names in the copies an interrupt makes: 17,334 pairs, each "
+          "a case of every property (the judge ran past its 30 s); now one case per name",
     98: "a named task inside a named task of the same name, beside a terminate of it: every "
         "run stops with an error on the inner start, while every property was PROVEN (the "
         "oracle took a run the evaluator refused for no run at all)",

@@ -907,3 +907,37 @@ def test_a_deadlock_is_confirmed_only_by_the_wait_it_names(tmp_path: Path) -> No
     assert [a.path for a in steps[-1].active] == ["both/wait"]  # the e2 wait, nothing else
     r = verdicts(s, tmp_path)["no deadlock"]
     assert r.verdict != "VIOLATED", r.reason
+
+
+def test_a_spawned_task_cut_on_its_spawn_tick_still_holds_its_name(tmp_path: Path) -> None:
+    """``repeat(2, spawn("s1", ...))``: the body ends on tick 0, so the first s1 is cut on
+    the tick it starts, yet it is entered in the table and the second spawn stops the run
+    (soak seed 655: every property PROVEN, the first s1 taken to hold no name)."""
+    from frob_spec import repeat, spawn
+
+    s = spec(repeat(2, spawn("s1", lift_t(W).till(after(0.05)))), name="respawned",
+             properties=[deadline(0.5, "d")])
+    with pytest.raises(Exception, match="already running"):
+        run(s, 10)
+    assert {x.verdict for x in verdicts(s, tmp_path).values()} == {"UNKNOWN"}
+
+
+def test_a_task_frozen_by_an_interrupt_keeps_its_name(tmp_path: Path) -> None:
+    """An interrupt freezes n2's body (it goes on after a resume), and the n1 inside keeps
+    its name while frozen: another n1 started after the interrupt stops the run. The
+    encoding cuts the body at the interrupt, so n1 must not be taken to give its name up
+    there (the copies of the body an interrupt makes catch it too)."""
+    from frob_spec import interrupt
+
+    @task
+    def other():  # type: ignore[no-untyped-def]
+        yield wait(after(0.02))
+        yield interrupt("n2")
+        yield wait(after(0.02))
+        yield named("n1", wait(after(0.01)))
+
+    s = spec(both(named("n2", named("n1", wait(after(0.2))), restart=False), other()),
+             name="frozen_name", properties=[deadline(1.0, "d")])
+    with pytest.raises(Exception, match="already running"):
+        run(s, 20)
+    assert {x.verdict for x in verdicts(s, tmp_path).values()} == {"UNKNOWN"}
