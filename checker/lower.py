@@ -87,6 +87,10 @@ class LowerCtx:
     xform: Any = None  # bmap's controller transformation, applied to every primitive
     notes: dict[str, Any] = field(default_factory=dict)  # shared: what lowering noticed
     chain: tuple[Task, ...] = ()  # the task-function calls whose result this one's result is
+    # the task state (get_state): whether anything in the run writes it (an earlier pass
+    # finds out), and whether a set_state surely ran before this point (in sequence)
+    state_written: bool = True
+    state_set: bool = False
 
     def within(self, horizon: int | None) -> LowerCtx:
         h = self.horizon if horizon is None else (
@@ -454,7 +458,8 @@ def _lower_yielded(y: Task, ctx: LowerCtx) -> list[Alt]:
         # a stand-in of this replay inside: lowering it may ask this replay's decider, so
         # the answer belongs to this replay only
         return lower(y, ctx)
-    key = (frozen, ctx.horizon, ctx.depth, ctx.env_never, id(ctx.xform))
+    key = (frozen, ctx.horizon, ctx.depth, ctx.env_never, id(ctx.xform), ctx.state_written,
+           ctx.state_set)
     if key not in memo:
         memo[key] = lower(y, ctx)
     return memo[key]
@@ -550,8 +555,9 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
                 with attribute_to(attrib):
                     y = gen.throw(thrown) if thrown is not None else gen.send(value)
             except StopIteration as stop:
+                end_ctx = replace(ctx.after(spent), state_set=sub.state_set)
                 return [_visited(a, visits) for a in
-                        _finish(items, stop.value, data or dec.data, ctx.after(spent), t)]
+                        _finish(items, stop.value, data or dec.data, end_ctx, t)]
             except TaskException as e:  # raised here, or not caught: the task raises it
                 return [Alt(Seq(tuple(items)), Raised(e), data or dec.data, visits=visits)]
             if not isinstance(y, Task):
@@ -565,6 +571,8 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
                 if key is not None:
                     visits[key] = len(items)
             choices = _lower_yielded(y, sub.after(spent))
+            if y.op == "set_state":  # what follows it in this generator reads a state
+                sub = replace(sub, state_set=True)
             a = choices[dec.choose(len(choices))]
             items.append(a.node)
             data = data or a.data
@@ -854,7 +862,10 @@ def _then(t: Task, ctx: LowerCtx) -> list[Alt]:
         except Exception as e:
             raise Unsupported(f"then()'s function could not be applied for checking: {e}",
                               t.loc) from e
-        for b in lower(nxt, ctx.within(None).after(min_ticks(a.node))):
+        after = ctx.within(None).after(min_ticks(a.node))
+        if t.args[0].op == "set_state":
+            after = replace(after, state_set=True)
+        for b in lower(nxt, after):
             out.append(Alt(Seq((a.node, b.node)), b.result, a.data or b.data))
     return out
 
@@ -1095,6 +1106,23 @@ def _instant(value: Any) -> Any:
     return h
 
 
+def _get_state(t: Task, ctx: LowerCtx) -> list[Alt]:
+    """The task state: None while nothing has written it (the evaluator's start), any value
+    once a set_state surely has; otherwise either (one in a parallel branch may come first).
+    Code that computes with it as if it were set raises on None, as the run does (soak seed
+    7982: ``max(get_state(), 2)`` PROVEN while every run stops with a TypeError)."""
+    if not ctx.state_written:
+        return [Alt(Seq(()), None)]
+    if ctx.state_set:
+        return [Alt(Seq(()), Unknown(_NO_DECIDER))]
+    return [Alt(Seq(()), None), Alt(Seq(()), Unknown(_NO_DECIDER))]
+
+
+def _set_state(t: Task, ctx: LowerCtx) -> list[Alt]:
+    ctx.notes["state_written"] = True  # shared: the passes of _alternatives read it
+    return [Alt(Seq(()), None)]
+
+
 def _command(t: Task, ctx: LowerCtx) -> list[Alt]:
     eff = t.data[0]
     return [Alt(Instant(f"{eff.name} := {t.data[1]!r}", t.loc, eff.resources, (eff.name,)), None)]
@@ -1212,8 +1240,8 @@ _OPS: dict[str, Any] = {
     "then": _then,
     "return": _instant(lambda t: t.data),
     "snapshot_now": _instant(lambda t: Unknown(_NO_DECIDER)),
-    "get_state": _instant(lambda t: Unknown(_NO_DECIDER)),
-    "set_state": _instant(None),
+    "get_state": _get_state,
+    "set_state": _set_state,
     "db_set": _instant(None),
     "send": _send,
     "receive": _receive,

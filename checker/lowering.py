@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 from checker.encode import Encoding, encode
 from checker.ir import Alt, Named, Spawn, Terminate, nodes
-from checker.lower import LowerCtx, lower
+from checker.lower import LowerCtx, Unsupported, lower
 from frob_spec.properties import AtMost, Spec
 from frob_spec.task import Task
 
@@ -91,26 +91,35 @@ def _alternatives(spec: Spec, dt: float, max_paths: int | None = None
     with that way too, and a terminate, interrupt or resume of a name the checker does not
     track may address any spawned or named task; the terminates and the tasks are found by
     lowering, so it is lowered again until no new name turns up (each pass only adds ways,
-    and names are finitely many)."""
+    and names are finitely many). The task state is None until a set_state is found."""
     never = frozenset(a.event for a in spec.assumptions if isinstance(a, AtMost) and a.times == 0)
     bounded = frozenset(a.event for a in spec.assumptions
                         if isinstance(a, AtMost) and a.times > 0) - never
     top = Task("scope", (spec.task,), None, spec.task.loc)
     terminable: frozenset[str] = frozenset()
     names: frozenset[str] = frozenset()
+    written = False  # a set_state anywhere in the run (until one is found: get_state is None)
     while True:
         ctx = LowerCtx(dt, env_never=never, env_bounded=bounded, terminable=terminable,
-                       task_names=names)
+                       task_names=names, state_written=written)
         if max_paths is not None:
             ctx.max_paths = max_paths
-        alts = lower(top, ctx)
+        try:
+            alts = lower(top, ctx)
+        except Unsupported:
+            if written or not ctx.notes.get("state_written"):
+                raise
+            written = True  # it may have read None where a set_state came first: again
+            continue
         found = frozenset(x.name for a in alts for x in nodes(a.node) if isinstance(x, Terminate))
         tasks = frozenset(x.name for a in alts for x in nodes(a.node)
                           if isinstance(x, (Spawn, Named)))
-        if found <= terminable and tasks <= names:
+        wrote = bool(ctx.notes.get("state_written"))
+        if found <= terminable and tasks <= names and wrote <= written:
             return alts, ctx
         terminable |= found
         names |= tasks
+        written = written or wrote
 
 
 def automaton(spec: Spec, dt: float) -> tuple[list[Encoding], LowerCtx]:

@@ -54,6 +54,8 @@ def test_a_drawn_spec_agrees_with_the_reference_semantics(seed: int) -> None:
 # soak seeds that found something, fixed: each stays as a regression (one not fixed yet
 # goes in KNOWN's way: an xfail, strict, with what it found)
 FIXED = {
+    7982: "max(get_state(), 2) with nothing writing the state: every run stops with a "
+          "TypeError on None, while the stand-in was a number and everything was PROVEN",
     655: "repeat(2, spawn(s1, ...)): the first s1, cut on its spawn tick by the body's end, "
          "was taken to hold no name, so the second spawn's clash was missed (PROVEN)",
     3342: "217 named tasks of two names in the copies an interrupt makes: 17,334 pairs, each "

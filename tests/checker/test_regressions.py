@@ -941,3 +941,41 @@ def test_a_task_frozen_by_an_interrupt_keeps_its_name(tmp_path: Path) -> None:
     with pytest.raises(Exception, match="already running"):
         run(s, 20)
     assert {x.verdict for x in verdicts(s, tmp_path).values()} == {"UNKNOWN"}
+
+
+def test_the_task_state_is_none_until_a_set_state(tmp_path: Path) -> None:
+    """``get_state()`` gives None until something writes the state; the checker's stand-in
+    was a number, so ``max(state, 2)`` was PROVEN of a spec every run of which stops with a
+    TypeError (soak seed 7982). Code that handles None, or runs after a set_state, keeps
+    its proofs."""
+    from frob_spec import get_state, set_state
+
+    @task
+    def unset():  # type: ignore[no-untyped-def]
+        v = yield get_state()
+        if max(v, 2) > 2:
+            yield lift_t(W).till(after(0.05))
+
+    s = spec(unset(), name="unset", properties=[deadline(0.5, "d")])
+    with pytest.raises(Exception, match="TypeError"):
+        run(s, 10)
+    assert {x.verdict for x in verdicts(s, tmp_path / "a").values()} == {"UNKNOWN"}
+
+    @task
+    def handled():  # type: ignore[no-untyped-def]
+        v = yield get_state()
+        yield lift_t(W).till(after(0.05 if v is None else 0.1))
+
+    @task
+    def written():  # type: ignore[no-untyped-def]
+        yield set_state(lambda _: 3)
+        v = yield get_state()
+        if v > 2:
+            yield lift_t(W).till(after(0.05))
+
+    for t, name in ((handled(), "handled"), (written(), "written"),
+                    (set_state(lambda _: 1).then(lambda _: written()), "then")):
+        s = spec(t, name=name, properties=[deadline(0.5, "d")])
+        assert run(s, 60)[-1].status == "done"
+        r = verdicts(s, tmp_path / name)
+        assert {x.verdict for x in r.values()} == {"PROVEN"}, (name, r)
