@@ -298,7 +298,11 @@ class _Encoder:
             end = self.var("race_end")
             ends: list[z3.ArithRef | None] = []
             for i, c in enumerate(n.children):
-                inner = cuts if i == n.winner else [*cuts, (end, i < n.winner)]
+                # a race of both() ended by a raise (not ordered): a loser's step on that tick
+                # may come before the raise, whatever its side (it may even cause it: a
+                # terminate that ends the task which then raises, soak seed 19523)
+                inner = cuts if i == n.winner else \
+                    [*cuts, (end, i < n.winner if n.ordered else EITHER)]
                 ends.append(self.walk(c, s, inner, (*branch, (pid, i))))
             we = ends[n.winner]
             assert we is not None, "a race's winner must be able to end"

@@ -943,7 +943,7 @@ class ParObsInst(BothInst):
 class NamedInst(Inst):
     """A task that can be interrupted and resumed by name."""
 
-    __slots__ = ("name", "body", "handler", "frozen", "mode")
+    __slots__ = ("name", "body", "handler", "frozen", "mode", "starting", "abandon")
 
     def start(self) -> None:
         self.name, restart = self.node.data
@@ -957,7 +957,18 @@ class NamedInst(Inst):
         self.frozen = False
         self.set_status("running")
         self.body: Inst | None = None
-        self.body = self.spawn_child(self.node.args[0])
+        # the body may interrupt its own task while it starts, before spawn_child gives it
+        # back: that interrupt stops it as any other does (it was left running beside the
+        # handler, never checked: soak seed 15419)
+        self.starting, self.abandon = True, False
+        body = self.spawn_child(self.node.args[0])
+        self.starting = False
+        if self.abandon:
+            self.abandon = False
+            if not body.done:
+                body.abort()
+        elif self.body is None and not self.done:
+            self.body = body
 
     def set_status(self, s: str) -> None:
         self.ev.ctx.statuses[self.name] = s
@@ -965,10 +976,12 @@ class NamedInst(Inst):
     def interrupt(self) -> None:
         if self.done or self.ev.ctx.statuses.get(self.name) != "running":
             return
-        if self.body is not None:
+        if self.body is not None or self.starting:
             if self.mode == "restart":
-                self.body.abort()
+                if self.body is not None:
+                    self.body.abort()
                 self.body = None
+                self.abandon = self.starting  # the body starting now: abandoned once it has
             else:
                 self.frozen = True
         self.ev.changed()
@@ -992,9 +1005,9 @@ class NamedInst(Inst):
         self.ev.changed()
         self.set_status(after)
         if after == "running":
-            if self.body is None:
+            if self.body is None and not (self.starting and self.mode == "continue"):
                 self.body = self.spawn_child(self.node.args[0])
-            else:
+            else:  # (one still starting, frozen while it does, goes on)
                 self.frozen = False
 
     def check(self) -> None:

@@ -54,6 +54,10 @@ def test_a_drawn_spec_agrees_with_the_reference_semantics(seed: int) -> None:
 # soak seeds that found something, fixed: each stays as a regression (one not fixed yet
 # goes in KNOWN's way: an xfail, strict, with what it found)
 FIXED = {
+    15419: "a named task whose body interrupts it on its first tick: the evaluator left the "
+           "body running beside the handler (a run no lowering holds); now it is abandoned",
+    19523: "both(): a terminate on one side ends the named task the other side waits on, "
+           "which then raises on that tick; the raise's race cut the terminate (vacuous)",
     7982: "max(get_state(), 2) with nothing writing the state: every run stops with a "
           "TypeError on None, while the stand-in was a number and everything was PROVEN",
     655: "repeat(2, spawn(s1, ...)): the first s1, cut on its spawn tick by the body's end, "

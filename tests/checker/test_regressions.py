@@ -979,3 +979,50 @@ def test_the_task_state_is_none_until_a_set_state(tmp_path: Path) -> None:
         assert run(s, 60)[-1].status == "done"
         r = verdicts(s, tmp_path / name)
         assert {x.verdict for x in r.values()} == {"PROVEN"}, (name, r)
+
+
+def test_a_terminate_that_makes_a_both_raise_comes_before_the_raise(tmp_path: Path) -> None:
+    """One side of both() terminates the named task the other waits on, which then raises:
+    all on tick 10. The raise ended the race of both() on that tick with the terminate's
+    side cut before its step there, so the terminate that causes the raise could not
+    happen: no run at all (soak seed 19523, every property vacuous)."""
+    from frob_spec import TaskException, fail, no_command, terminate
+
+    class Lost(TaskException):
+        """What the named task's sequence raises once it is ended."""
+
+    @task
+    def waiter():  # type: ignore[no-untyped-def]
+        yield named("n1", lift_t(W).till(after(0.2)), restart=False)
+        yield fail(Lost("failed"))
+
+    @task
+    def killer():  # type: ignore[no-untyped-def]
+        yield lift_t(no_command()).till(after(0.1))
+        yield terminate("n1")
+
+    s = spec(both(waiter(), killer()), name="killed_then_raised",
+             properties=[deadline(0.18, "d"), deadline(0.05, "d2")])
+    steps = run(s, 40)
+    assert steps[-1].status == "failed" and steps[-1].tick == 10
+    r = verdicts(s, tmp_path)
+    assert all("vacuous" not in x.reason for x in r.values()), r
+    assert r["d"].verdict == "PROVEN" and r["d2"].verdict == "VIOLATED", r
+
+
+def test_a_named_task_that_interrupts_itself_as_it_starts_stops_its_body() -> None:
+    """The body of n2 interrupts n2 on its first tick, before the task has its body back:
+    the evaluator left the body running beside the on_interrupt handler, never checked
+    (its phase active for ever past its till), a run no lowering holds (soak seed 15419).
+    Now that interrupt abandons the body (restart) as any other does."""
+    from frob_spec import interrupt, no_command, receive, resume
+
+    @task
+    def self_interrupt():  # type: ignore[no-untyped-def]
+        yield interrupt("n2")
+        yield resume("n2")
+
+    s = spec(named("n2", both(lift_t(no_command()).till(after(0.05)), self_interrupt()),
+                   on_interrupt=receive()), name="self_interrupt")
+    steps = run(s, 20)
+    assert [a.task for a in steps[-1].active] == ["receive(None)"], steps[-1].active
