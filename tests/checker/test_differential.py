@@ -150,53 +150,44 @@ def test_a_run_outside_the_assumptions_gets_an_assumption_alarm_not_a_soundness_
     _no_findings(j.findings)
 
 
-def test_the_oracle_reports_a_proof_a_run_refutes() -> None:
-    # a deadline the run exceeds, given as PROVEN by a checker that is wrong on purpose
+def _judged_as_proven(term: SpecTerm, props: set[str] | None = None) -> Any:
+    """``judge(term)`` by a checker that is wrong on purpose: the properties ``props`` (all
+    if None) are given as PROVEN whatever the real checker says."""
     from checker.difftest import oracle
-    from checker.result import Result
 
-    term = _term(("drive", ("none",), 20, "lift_t"), properties=(("deadline", 10),))
     real = oracle.check_spec
 
-    def lying(spec: Any, module: str, opts: Any) -> list[Result]:
-        out = real(spec, module, opts)
+    def lying(*a: Any, **k: Any) -> list[Any]:
+        out = real(*a, **k)
         for r in out:
-            if r.property == "d0":
+            if props is None or r.property in props:
                 r.verdict = "PROVEN"
         return out
 
     oracle.check_spec = lying  # type: ignore[assignment]
     try:
-        j = judge(term, envs=[_env()], timeout=TIMEOUT)
+        return judge(term, envs=[_env()], timeout=TIMEOUT)
     finally:
         oracle.check_spec = real
+
+
+def test_the_oracle_reports_a_proof_a_run_refutes() -> None:
+    # a deadline the run exceeds, given as PROVEN by a checker that is wrong on purpose
+    term = _term(("drive", ("none",), 20, "lift_t"), properties=(("deadline", 10),))
+    j = _judged_as_proven(term, {"d0"})
     assert any(f.kind == "proven-broken" and f.prop == "d0" for f in j.findings), j.findings
 
 
 def test_the_oracle_reports_a_proof_of_a_spec_whose_run_stops_with_an_error() -> None:
     # two named tasks of one name side by side: the evaluator stops the run on tick 0
-    from checker.difftest import oracle
-
     term = _term(("both", "both", ("named", "n1", ("drive", ("none",), 5, "lift_t"), None,
                                    None, 1),
                   ("named", "n1", ("drive", ("none",), 5, "lift_t"), None, None, 1)),
                  properties=(("deadline", 30),))
-    real = oracle.check_spec
     honest = judge(term, envs=[_env()], timeout=TIMEOUT)
     assert honest.verdicts["d0"] == "UNKNOWN" and "distinct names" in honest.reasons["d0"]
     _no_findings(honest.findings)
-
-    def lying(*a: Any, **k: Any) -> list[Any]:
-        out = real(*a, **k)
-        for r in out:
-            r.verdict = "PROVEN"
-        return out
-
-    oracle.check_spec = lying  # type: ignore[assignment]
-    try:
-        j = judge(term, envs=[_env()], timeout=TIMEOUT)
-    finally:
-        oracle.check_spec = real
+    j = _judged_as_proven(term)
     assert [f.kind for f in j.findings] == ["proven-refused"], j.findings
     assert "already running" in j.findings[0].message
 
