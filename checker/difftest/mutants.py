@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import time
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from contextlib import AbstractContextManager, contextmanager
 from typing import Any
 from unittest import mock
@@ -180,10 +180,11 @@ MUTANTS: dict[str, Callable[[], AbstractContextManager[None]]] = {
 }
 
 
-def judge_seed(seed: int) -> Judgement:
-    """Soak seed ``seed`` judged as the soak judges it, at a test's budget."""
-    return judge(spec_of(seed), env_chooser=RandomChooser(f"env:{seed}"), inside_runs=2,
-                 outside_runs=1, timeout=2.0)
+def judge_seed(seed: int, term: SpecTerm | None = None) -> Judgement:
+    """Soak seed ``seed`` (or ``term`` with the seed's environments) judged as the soak
+    judges it, at a test's budget."""
+    return judge(spec_of(seed) if term is None else term, env_chooser=RandomChooser(f"env:{seed}"),
+                 inside_runs=2, outside_runs=1, timeout=2.0)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -197,20 +198,21 @@ class Kill:
     found: tuple[str, ...] = ()
 
 
-def kill(name: str, seeds: Iterable[int]) -> Kill:
+def kill(name: str, seeds: Iterable[int], frozen: Mapping[int, SpecTerm] | None = None) -> Kill:
     """The first of ``seeds`` on which mutant ``name`` gives a finding the real checker does
-    not (lowerings are kept per spec, so each side is lowered afresh)."""
+    not (lowerings are kept per spec, so each side is lowered afresh); a seed in ``frozen``
+    is judged on the spec given there, not on its draw."""
     start = time.perf_counter()
     tried = 0
     for seed in seeds:
         tried += 1
         with MUTANTS[name]():
             forget()
-            mutant = judge_seed(seed)
+            mutant = judge_seed(seed, (frozen or {}).get(seed))
         forget()
         if not mutant.findings:
             continue
-        real = judge_seed(seed)
+        real = judge_seed(seed, (frozen or {}).get(seed))
         fresh = {f.signature() for f in mutant.findings} - {f.signature() for f in
                                                               real.findings}
         if fresh:
@@ -218,13 +220,15 @@ def kill(name: str, seeds: Iterable[int]) -> Kill:
     return Kill(name, None, tried, time.perf_counter() - start)
 
 
-def smallest(k: Kill, budget: float = 60.0) -> SpecTerm:
-    """The spec of ``k``'s seed shrunk (within ``budget`` seconds) to a small one on which
-    the mutant still gives one of the findings that killed it and the real checker does not:
-    the minimal spec the harness finds for that class."""
+def smallest(k: Kill, budget: float = 60.0, term: SpecTerm | None = None) -> SpecTerm:
+    """The spec of ``k``'s seed (or ``term``, the spec it was killed on) shrunk (within
+    ``budget`` seconds) to a small one on which the mutant still gives one of the findings
+    that killed it and the real checker does not: the minimal spec the harness finds for
+    that class."""
     assert k.seed is not None
+    start = spec_of(k.seed) if term is None else term
     env = RandomChooser(f"env:{k.seed}")
-    envs = judge(spec_of(k.seed), env_chooser=env, inside_runs=2, outside_runs=1,
+    envs = judge(start, env_chooser=env, inside_runs=2, outside_runs=1,
                  timeout=2.0).envs
 
     def findings(t: SpecTerm) -> set[str]:
@@ -237,6 +241,6 @@ def smallest(k: Kill, budget: float = 60.0) -> SpecTerm:
         return bool(got) and not got <= findings(t)
 
     try:
-        return shrink(spec_of(k.seed), fails, budget=budget)
+        return shrink(start, fails, budget=budget)
     finally:
         forget()

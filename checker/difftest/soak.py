@@ -43,6 +43,7 @@ class SoakJob:
     inside: int = 2
     outside: int = 1
     shrink: float = 0.0  # seconds to shrink a finding in (0: do not)
+    term: SpecTerm | None = None  # judge this spec, not the seed's draw (a frozen finding)
 
 
 @dataclass(frozen=True)
@@ -124,7 +125,7 @@ def soak_one(job: SoakJob) -> SoakOutcome:
     term: SpecTerm | None = None
     try:
         with tempfile.TemporaryDirectory(prefix="difftest-") as d, _Limit(job.wall):
-            term = spec_of(job.seed, job.size)
+            term = job.term if job.term is not None else spec_of(job.seed, job.size)
             j = judge(term, Path(d), env_chooser=RandomChooser(f"env:{job.seed}"),
                       inside_runs=job.inside, outside_runs=job.outside, timeout=job.timeout)
     except _Hung:

@@ -25,6 +25,7 @@ from checker.difftest.oracle import Finding, judge, run_env
 from checker.difftest.render import build, render
 from checker.difftest.soak import SoakJob, soak_one, spec_of
 from checker.difftest.strategies import specs
+from tests.checker.soak_findings import FROZEN
 
 TIMEOUT = 5.0  # per property: generous, so a loaded machine gives the same verdicts
 
@@ -79,9 +80,15 @@ FIXED = {
 
 @pytest.mark.parametrize("seed", sorted(FIXED))
 def test_a_soak_finding(seed: int) -> None:
-    o = soak_one(SoakJob(seed, timeout=TIMEOUT, wall=120.0))
+    term = FROZEN[seed]  # the spec the seed drew when it was found
+    o = soak_one(SoakJob(seed, timeout=TIMEOUT, wall=120.0, term=term))
     assert o.error is None, o.error
-    assert not o.signatures, (render(spec_of(seed)), o.judgement and o.judgement["findings"])
+    assert not o.signatures, (render(term), o.judgement and o.judgement["findings"])
+
+
+def test_every_soak_finding_is_frozen() -> None:
+    # a finding is kept as the spec it drew: a later grammar draws another spec for its seed
+    assert set(FIXED) <= set(FROZEN)
 
 
 # -- the grammar -----------------------------------------------------------------------------

@@ -9,7 +9,7 @@ import pytest
 import z3
 
 from checker.difftest.mutants import MUTANTS, kill
-from checker.difftest.soak import spec_of
+from tests.checker.soak_findings import FROZEN
 
 BUDGET = range(300)  # soak seeds tried, in order, until the mutant is killed (the last of
 # them, (7), dies on seed 278; bench/bench_mutants.py prints where each one does)
@@ -32,7 +32,7 @@ def test_the_harness_kills_the_mutant(name: str) -> None:
 @pytest.mark.parametrize("name", sorted(FAR))
 def test_the_harness_kills_the_mutant_on_its_seed(name: str) -> None:
     # the real encoding finds nothing on that seed (kill asks it too)
-    k = kill(name, [FAR[name]])
+    k = kill(name, [FAR[name]], FROZEN)  # on the spec the seed drew when it was found
     assert k.seed == FAR[name], f"the mutant '{name}' survived its seed {FAR[name]}"
 
 
@@ -114,8 +114,8 @@ def test_a_killing_spec_shrinks_to_the_minimal_one_that_tells_the_mutant_apart()
     from checker.difftest.render import render
 
     name = next(n for n in MUTANTS if n.startswith("(3)"))
-    k = kill(name, [12])
+    k = kill(name, [12], FROZEN)
     assert k.seed == 12
-    small = render(smallest(k, budget=60.0))
+    small = render(smallest(k, budget=60.0, term=FROZEN[12]))
     assert 'message("t1")' in small and "send(" not in small
-    assert len(small) < len(render(spec_of(12)))
+    assert len(small) < len(render(FROZEN[12]))
