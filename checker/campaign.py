@@ -52,6 +52,7 @@ from runtime.randomize import (
     DEFAULT_JITTER,
     FREE_EVENTS,
     Jitter,
+    environment_events,
     random_scenario,
     random_seed,
     random_world,
@@ -292,7 +293,8 @@ def run_one(job: RunJob, crosscheck: CrossCheckFn | None = None) -> RunOutcome:
         world_data = world.to_json()
         scenario_data = random_scenario(spec, rng_for(job.campaign_seed, job.index, "scenario"),
                                         dt=job.dt, duration=job.duration, free=job.free)
-        scenario = parse_scenario(scenario_data, path=scenario_file, dt=job.dt)
+        scenario = parse_scenario(scenario_data, path=scenario_file, dt=job.dt,
+                                  events=environment_events(spec))
         r = execute(spec, world, scenario, dt=job.dt, duration=job.duration, seed=seed,
                     keep_steps=True, conflict_policy="first")
     except Exception as e:  # the spec failing on a scenario within its assumptions

@@ -126,6 +126,8 @@ from frob_spec.task import (
     mk_task,
     named,
     par_obs,
+    parallel,
+    periodic,
     pure,
     race,
     receive,
@@ -166,10 +168,11 @@ __all__ = [
     "GRIPPER", "SPEAKER", "Controller", "controller", "no_command",
     # tasks (sec. 3.2, 4, and the constructs of sec. 2)
     "Task", "task", "as_task", "mk_task", "lift_t", "wait", "pure", "snapshot_now", "time_limit",
-    "time_limit_", "TIMED_OUT", "race", "both", "par_obs", "repeat", "forever", "get_state",
-    "set_state", "state", "send", "receive", "named", "interrupt", "resume", "status",
-    "is_running", "spawn", "terminate", "scope", "fail", "catch", "TaskException", "db", "db_set",
-    "db_update", "maintain", "command", "camera", "grasp", "ungrasp", "say", "beep",
+    "time_limit_", "TIMED_OUT", "race", "both", "parallel", "par_obs", "repeat", "forever",
+    "periodic", "get_state", "set_state", "state", "send", "receive", "named", "interrupt",
+    "resume", "status", "is_running", "spawn", "terminate", "scope", "fail", "catch",
+    "TaskException", "db", "db_set", "db_update", "maintain", "command", "camera", "grasp",
+    "ungrasp", "say", "beep",
     # arbitration (sec. 4.3, 4.4)
     "Stimulus", "with_priority", "subsumes", "Situation", "situation", "vote",
     # properties and assumptions

@@ -864,9 +864,9 @@ class RaceInst(Inst):
 
 
 class BothInst(Inst):
-    """Both run until both end; the result is the pair."""
+    """All run until all end (``both``, ``parallel``); the result is the tuple of results."""
 
-    __slots__ = ("kids", "results")
+    __slots__ = ("kids", "results", "count")
 
     def start(self) -> None:
         self.kids: list[Inst] = []
@@ -874,6 +874,7 @@ class BothInst(Inst):
         self.start_kids(list(self.node.args))
 
     def start_kids(self, tasks: list[Any]) -> None:
+        self.count = len(tasks)
         sid = self.ev.serial()
         for i, t in enumerate(tasks):
             if self.done:
@@ -882,8 +883,8 @@ class BothInst(Inst):
         self.maybe_finish()
 
     def maybe_finish(self) -> None:
-        if len(self.results) == 2 and not self.done:
-            self.finish((self.results[0], self.results[1]))
+        if len(self.results) == self.count and not self.done:
+            self.finish(tuple(self.results[i] for i in range(self.count)))
 
     def check(self) -> None:
         for ch in list(self.kids):
@@ -897,7 +898,7 @@ class BothInst(Inst):
 
     def child_done(self, child: Inst, value: Any) -> None:
         self.results[len(self.kids) if child not in self.kids else self.kids.index(child)] = value
-        if len(self.kids) == 2:
+        if len(self.kids) == self.count:  # one that ends as it starts waits for the rest
             self.maybe_finish()
 
     def path_label(self) -> str:

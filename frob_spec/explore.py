@@ -146,6 +146,7 @@ class Requirements:
     """What a task needs, as far as exploration could see."""
 
     sensors: set[str] = field(default_factory=set)
+    events: set[str] = field(default_factory=set)  # the sensors read as events (sensor_event)
     effectors: set[Effector] = field(default_factory=set)
     tasks: dict[str, SourceLoc] = field(default_factory=dict)
     complete: bool = True
@@ -199,6 +200,8 @@ class _Explorer:
         for n in iter_nodes(*roots):
             if n.op == "sensor" and isinstance(n, (Behavior, Event)):
                 self.req.sensors.add(n.data)
+                if isinstance(n, Event):
+                    self.req.events.add(n.data)
                 self.req.used_at.setdefault(f"sensor:{n.data}", at)
 
     def effectors(self, effectors: Any, at: SourceLoc) -> None:

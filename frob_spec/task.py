@@ -49,9 +49,11 @@ __all__ = [
     "time_limit_",
     "race",
     "both",
+    "parallel",
     "par_obs",
     "repeat",
     "forever",
+    "periodic",
     "get_state",
     "set_state",
     "state",
@@ -258,12 +260,12 @@ def snapshot_now(b: BehaviorLike) -> Task:
     return Task("snapshot_now", (as_behavior(b, loc),), None, loc)
 
 
-def _time_limit(seconds: Any, t: Any, unit: bool, loc: SourceLoc) -> Task:
-    refuse_untracked(seconds, "a time limit's seconds", loc)
+def _time_limit(seconds: Any, t: Any, unit: bool, loc: SourceLoc, what: str = "a time limit"
+                ) -> Task:
+    refuse_untracked(seconds, f"{what}'s seconds", loc)
     if not isinstance(seconds, (int, float)) or isinstance(seconds, bool) or not seconds > 0 \
             or seconds == float("inf"):
-        raise SpecError(f"a time limit is a positive finite number of seconds, got {seconds!r}",
-                        loc)
+        raise SpecError(f"{what} is a positive finite number of seconds, got {seconds!r}", loc)
     return Task("time_limit", (as_task(t, loc),), (float(seconds), unit), loc)
 
 
@@ -299,6 +301,20 @@ def both(t1: Task, t2: Task) -> Task:
     return Task("both", (as_task(t1, loc), as_task(t2, loc)), None, loc)
 
 
+def parallel(*ts: Task) -> Task:
+    """Run all in parallel until all end; the result is the tuple of their results.
+
+    ``parallel(a, b)`` is ``both(a, b)``; the first to raise ends all. The checker
+    lowers it as one node however many tasks it has (``parallel(*[worker(i) for i in
+    range(n)])``), where nested ``both`` would be ``n`` levels deep.
+    """
+    loc = caller_loc()
+    if not ts:
+        raise SpecError("parallel needs at least one task", loc,
+                        "give it the tasks to run: parallel(a, b, ...)")
+    return Task("both", tuple(as_task(t, loc) for t in ts), None, loc)
+
+
 def par_obs(f: Callable[[Behavior], Task], g: Callable[[Behavior], Task]) -> Task:
     """FROB's ``|||``: ``f`` and ``g`` each get the other's output behavior and give a task.
 
@@ -326,6 +342,24 @@ def forever(t: Task) -> Task:
     """FROB's ``foreverT``: run ``t`` again each time it ends; never ends by itself."""
     loc = caller_loc()
     return Task("forever", (as_task(t, loc),), None, loc)
+
+
+def periodic(seconds: float, t: Task) -> Task:
+    """Start ``t`` every ``seconds`` seconds, for ever: at 0, ``seconds``, 2 ``seconds`` ...
+
+    The period is not stretched by ``t``: a ``t`` that ends early leaves the rest of its
+    period idle, and one still running when its period ends is cut off there, as a
+    :func:`time_limit` cuts it, and started afresh. For a period that waits for ``t`` to
+    end, write ``forever(both(t, wait(after(seconds))))``.
+    """
+    loc = caller_loc()
+    body = as_task(t, loc)
+
+    def idle(_: Any) -> Task:  # the rest of the period, after t has ended
+        return Task("prim", (None, Event("never", (), None, loc)), "wait", loc)
+
+    period = _time_limit(seconds, Task("then", (body,), idle, loc), True, loc, "a period")
+    return Task("forever", (period,), None, loc)
 
 
 def get_state() -> Task:

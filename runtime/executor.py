@@ -50,7 +50,7 @@ from frob_spec.task import Task, as_task
 from frob_spec.ticks import nearest_tick
 from frob_spec.trace import FORMAT_NAME, TRACE_VERSION, Trace, TraceWriter, to_json_value
 from frob_spec.validation import validate_spec
-from runtime.scenario import Scenario, load_scenario
+from runtime.scenario import Scenario, load_scenario, scriptable_events
 
 if TYPE_CHECKING:
     from runtime.world import World
@@ -267,14 +267,14 @@ def run(target: Spec | Task, world: World | str | os.PathLike[str],
     from runtime.world import World, load_world
 
     w = world if isinstance(world, World) else load_world(world)
+    task, robot, monitors = task_and_robot(target)
     scen: Scenario | None
     if scenario is None or isinstance(scenario, Scenario):
         scen = None if scenario is None else scenario.with_dt(dt)
     else:
-        scen = load_scenario(scenario, dt=dt)
+        scen = load_scenario(scenario, dt=dt, events=scriptable_events(task))
     if scen is not None:
         scen.check_world(w)
-    task, robot, monitors = task_and_robot(target)
     _refuse_wrong_spec(target)
     # "error" is decided here, after the tick is recorded: the evaluator keeps the first
     # writer so the conflicting tick still has a complete record

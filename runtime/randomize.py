@@ -31,7 +31,6 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
-from frob_spec.capabilities import event_input_names
 from frob_spec.errors import FrobError
 from frob_spec.explore import requirements
 from frob_spec.properties import (
@@ -44,6 +43,7 @@ from frob_spec.properties import (
     first_broken,
 )
 from frob_spec.ticks import first_tick_at_or_after, last_tick_at_or_before
+from runtime.scenario import scriptable_events
 from runtime.world import World, WorldError, world_from_data
 
 __all__ = [
@@ -182,8 +182,9 @@ def _objects_overlap(w: World) -> bool:
 
 def environment_events(spec: Spec) -> list[str]:
     """The environment events a run of ``spec`` may see: the sensor events its task reads
-    and those its assumptions are about, sorted."""
-    read = requirements(spec.task).sensors & event_input_names()
+    (the robot's, and its own ``sensor_event(name)``) and those its assumptions are about,
+    sorted. A scenario for ``spec`` may script each of them."""
+    read = requirements(spec.task).sensors & scriptable_events(spec.task)
     return sorted(read | {a.event for a in spec.assumptions})
 
 

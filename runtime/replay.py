@@ -51,6 +51,7 @@ from runtime.counterexample import (
     load_spec,
 )
 from runtime.executor import RunResult, run
+from runtime.scenario import scriptable_events
 from runtime.staging import Staged, stage
 from runtime.world import World
 
@@ -489,7 +490,7 @@ def replay_counterexample(path: str | os.PathLike[str], *, world: World | None =
         Path(cex.path).name.removesuffix(".jsonl").removesuffix(".cex")
     folder = Path(out) if out is not None else Path("out") / "replay" / stem
     staged = stage(cex, world, slack=slack, scenario_path=str(folder / "scenario.json"),
-                   world_path=str(folder / "world.json"))
+                   world_path=str(folder / "world.json"), events=scriptable_events(spec.task))
     t1 = wallclock.perf_counter()
     files = write_inputs(staged, folder)
     files["trace"] = str(folder / "trace.jsonl")

@@ -6,8 +6,10 @@ with three lists of timed entries:
 ``events``
     sensor events injected at one tick: a camera problem, a target lost from view,
     messages from a person, key and mouse presses (the SIGNAL example), ``stuck``,
-    ``bumped``. ``value`` is the occurrence's value (default ``true``); for
-    ``messages`` it is a list of messages, each a topic or a ``[topic, payload]`` pair.
+    ``bumped``, and any ``sensor_event(name)`` the spec's task reads (the physics
+    never produces those; :func:`scriptable_events` lists what a spec may script).
+    ``value`` is the occurrence's value (default ``true``); for ``messages`` it is a
+    list of messages, each a topic or a ``[topic, payload]`` pair.
 ``overrides``
     a sensor behaviour replaced by a fixed value over ``[from, until)`` seconds
     (``until`` left out: to the end of the run), e.g. ``front = 0.3`` from 2 s to 3 s.
@@ -57,7 +59,7 @@ import json
 import math
 import os
 import re
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Protocol
@@ -80,6 +82,7 @@ __all__ = [
     "parse_scenario",
     "load_schema",
     "round_to_tick",
+    "scriptable_events",
 ]
 
 SCENARIO_VERSION = 1
@@ -357,8 +360,17 @@ class Scenario:
 # Loading
 
 
+def scriptable_events(task: Any) -> frozenset[str]:
+    """The sensor events a scenario may script for a run of ``task``: the robot's own
+    (``bumped``, ``lbp`` ...) and every ``sensor_event(name)`` the task reads."""
+    from frob_spec.explore import requirements
+
+    return _EVENTS | frozenset(requirements(task).events - _BEHAVIOURS)
+
+
 def load_scenario(path: str | os.PathLike[str], *, dt: float = 0.01,
-                  world: _NamedWorld | None = None) -> Scenario:
+                  world: _NamedWorld | None = None,
+                  events: Iterable[str] = ()) -> Scenario:
     """Read a scenario file (``.toml`` or ``.json``) and check it.
 
     Parameters
@@ -369,6 +381,9 @@ def load_scenario(path: str | os.PathLike[str], *, dt: float = 0.01,
         The tick length to schedule the entries at (:meth:`Scenario.with_dt` changes it).
     world:
         If given, the doors and objects that actions name must be in it.
+    events:
+        The spec's own sensor events an entry of ``events`` may name besides the
+        robot's (:func:`scriptable_events` of the task the scenario is for).
 
     Raises
     ------
@@ -396,14 +411,16 @@ def load_scenario(path: str | os.PathLike[str], *, dt: float = 0.01,
             raise _fail(name, "", f"not valid JSON: {e}") from None
     else:
         raise _fail(name, "", f"a scenario file ends in .toml or .json, not {p.suffix!r}")
-    scenario = parse_scenario(data, path=name, dt=dt)
+    scenario = parse_scenario(data, path=name, dt=dt, events=events)
     if world is not None:
         scenario.check_world(world)
     return scenario
 
 
-def parse_scenario(data: Any, *, path: str = "<scenario>", dt: float = 0.01) -> Scenario:
-    """Check parsed scenario data (the file's TOML or JSON) and build the :class:`Scenario`.
+def parse_scenario(data: Any, *, path: str = "<scenario>", dt: float = 0.01,
+                   events: Iterable[str] = ()) -> Scenario:
+    """Check parsed scenario data (the file's TOML or JSON) and build the :class:`Scenario`;
+    ``events`` as for :func:`load_scenario`.
 
     Raises
     ------
@@ -411,10 +428,11 @@ def parse_scenario(data: Any, *, path: str = "<scenario>", dt: float = 0.01) -> 
         As :func:`load_scenario`.
     """
     _check_schema(data, path)
-    events = tuple(_event(i, e, path) for i, e in enumerate(data.get("events", [])))
+    known = _EVENTS | frozenset(events)
+    scripted = tuple(_event(i, e, path, known) for i, e in enumerate(data.get("events", [])))
     overrides = tuple(_override(i, o, path) for i, o in enumerate(data.get("overrides", [])))
     actions = tuple(_action(i, a, path) for i, a in enumerate(data.get("actions", [])))
-    return Scenario(path, events, overrides, actions, dt, data.get("description", ""))
+    return Scenario(path, scripted, overrides, actions, dt, data.get("description", ""))
 
 
 def _fail(path: str, entry: str, message: str, hint: str | None = None) -> ScenarioError:
@@ -509,12 +527,15 @@ def _value(x: Any, path: str, entry: str) -> Any:
     return x
 
 
-def _event(i: int, e: dict[str, Any], path: str) -> ScenarioEvent:
+def _event(i: int, e: dict[str, Any], path: str, known: frozenset[str]) -> ScenarioEvent:
     entry = f"events[{i}]"
     name = e["event"]
-    if name not in _EVENTS:
+    if name not in known:
+        own = sorted(known - _EVENTS)
         hint = ("it is a sensor behaviour: hold it with an entry of overrides"
-                if name in _BEHAVIOURS else f"the sensor events are {', '.join(sorted(_EVENTS))}")
+                if name in _BEHAVIOURS else
+                f"the sensor events are {', '.join(sorted(_EVENTS))}, and those the spec's "
+                f"task reads as sensor_event(name): {', '.join(own) if own else 'none'}")
         raise _fail(path, entry, f"unknown sensor event {name!r}", hint)
     t = _time(e["time"], path, entry, "time")
     value = _value(e.get("value", True), path, entry)

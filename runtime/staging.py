@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -281,7 +282,8 @@ def _duration(cex: Counterexample, slack: float) -> float:
 
 
 def stage(cex: Counterexample, world: World | None = None, *, slack: float | None = None,
-          scenario_path: str = "<replay>", world_path: str = "<replay>") -> Staged:
+          scenario_path: str = "<replay>", world_path: str = "<replay>",
+          events: Iterable[str] = ()) -> Staged:
     """The world and scenario that replay ``cex`` in physics.
 
     Parameters
@@ -296,6 +298,9 @@ def stage(cex: Counterexample, world: World | None = None, *, slack: float | Non
     scenario_path, world_path:
         The names the scenario and a synthesised world are known by (the files they will
         be written to; the physics trace's header names them).
+    events:
+        The spec's own sensor events (:func:`~runtime.scenario.scriptable_events`): the
+        scenario scripts them at their ticks as it does the robot's.
 
     Raises
     ------
@@ -315,21 +320,24 @@ def stage(cex: Counterexample, world: World | None = None, *, slack: float | Non
     except WorldError as e:
         raise _fail(cex.path, f"the world synthesised around its path is invalid: {e.message}",
                     "pass a world with --world") from None
-    events = []
+    known = _EVENTS | frozenset(events)
+    scripted = []
     for name, ticks in sorted(cex.events.items()):
-        if name not in _EVENTS:
+        if name not in known:
             raise _fail(cex.path, f"its event {name!r} is no sensor event a scenario can "
-                        "script", f"the sensor events: {', '.join(sorted(_EVENTS))}")
+                        "script: the robot has no such event and the spec's task reads none "
+                        "of that name", f"the sensor events: {', '.join(sorted(known))}")
         for k in ticks:
             inputs = cex.trace.ticks[k]["inputs"] if k < len(cex.trace.ticks) else {}
-            events.append({"time": k * cex.dt, "event": name, "value": inputs.get(name, True)})
-    events.sort(key=lambda e: (e["time"], e["event"]))
+            scripted.append({"time": k * cex.dt, "event": name,
+                             "value": inputs.get(name, True)})
+    scripted.sort(key=lambda e: (e["time"], e["event"]))
     data: dict[str, Any] = {
         "version": 1,
         "description": f"replay of {Path(cex.path).name}: {cex.property_name} ({cex.kind})",
-        "events": events, "overrides": s.overrides}
+        "events": scripted, "overrides": s.overrides}
     try:
-        scenario = parse_scenario(data, path=scenario_path, dt=cex.dt)
+        scenario = parse_scenario(data, path=scenario_path, dt=cex.dt, events=known)
     except ScenarioError as e:
         raise _fail(cex.path, f"its events and readings make no scenario: {e.message}") from None
     return Staged(built, s.data, s.synthesised, scenario, data, tuple(s.placements),

@@ -20,9 +20,11 @@ from frob_spec import (
     TIMED_OUT,
     HeadingControl,
     Task,
+    both,
     const,
     merge_with,
     mk_task,
+    parallel,
     pure,
     race,
     run,
@@ -137,6 +139,22 @@ def test_determinism(m: tuple[Any, ...], ev: dict[str, Any]) -> None:
     a = [s.to_record() for s in run(build(m), ticks=TICKS, dt=DT, **ev)]
     b = [s.to_record() for s in run(build(m), ticks=TICKS, dt=DT, **ev)]
     assert a == b
+
+
+@LAW
+@given(a=terms, b=terms, c=terms, ev=streams)
+def test_parallel_is_nested_both_flattened(a: tuple[Any, ...], b: tuple[Any, ...],
+                                           c: tuple[Any, ...], ev: dict[str, Any]) -> None:
+    flat = parallel(build(a), build(b), build(c))
+    nested = both(build(a), both(build(b), build(c))).map(lambda r: (r[0], *r[1]))
+    assert trace(flat, ev) == trace(nested, ev)
+
+
+@LAW
+@given(m=terms, ev=streams)
+def test_parallel_of_one_is_the_task_with_its_result_in_a_tuple(m: tuple[Any, ...],
+                                                                ev: dict[str, Any]) -> None:
+    assert trace(parallel(build(m)), ev) == trace(build(m).map(lambda r: (r,)), ev)
 
 
 # -- events and switches ----------------------------------------------------------------------

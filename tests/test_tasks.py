@@ -49,6 +49,8 @@ from frob_spec import (
     named,
     pair,
     par_obs,
+    parallel,
+    periodic,
     pure,
     race,
     receive,
@@ -200,6 +202,43 @@ def test_both_waits_for_both() -> None:
     steps = run(both(wait(e), wait(f)), e=[None, 1], f=[None, None, None, 2])
     assert end(steps) == (3, "done", (1, 2))
     assert end(run(wait(e) & pure("p"), e=[None, "x"])) == (1, "done", ("x", "p"))
+
+
+def test_parallel_waits_for_all_and_gives_their_results_in_order() -> None:
+    steps = run(parallel(wait(f), wait(e), pure("p")), e=[None, 1], f=[None, None, None, 2])
+    assert end(steps) == (3, "done", (2, 1, "p"))
+    assert end(run(parallel(pure(1), pure(2), pure(3)), ticks=2)) == (0, "done", (1, 2, 3))
+    assert end(run(parallel(wait(e)), e=[None, 5])) == (1, "done", (5,))
+
+
+def test_parallel_ends_all_when_one_raises() -> None:
+    t = parallel(speed(1.0), wait(e).then(lambda v: fail(Oops(v))), heading((0, 1)))
+    steps = run(t, ticks=4, e=[None, None, 3])
+    # the raise on tick 2 ends the other two on it: nothing drives on that tick
+    assert outs(steps, "speed") == [1.0, 1.0, None]
+    assert outs(steps, "heading") == [(0, 1), (0, 1), None]
+    assert end(steps)[:2] == (2, "failed")
+    assert isinstance(end(steps)[2], Oops)
+
+
+def test_periodic_starts_its_task_on_every_period_and_cuts_an_overrun() -> None:
+    steps = run(periodic(0.05, speed(1.0).till(after(0.02))), ticks=12)
+    assert outs(steps, "speed") == [1.0, 1.0, None, None, None] * 2 + [1.0, 1.0]
+    # a task longer than the period is cut at it and started afresh: never two at once
+    steps = run(periodic(0.03, speed(local_time()).till(after(0.05))), ticks=7)
+    assert outs(steps, "speed") == pytest.approx([0.0, 0.01, 0.02] * 2 + [0.0])
+    assert all(len(s.active) == 1 for s in steps)
+
+
+def test_periodic_needs_a_positive_period() -> None:
+    for bad in (0, -1.0, float("nan")):
+        with pytest.raises(SpecError, match="a period is a positive finite number"):
+            periodic(bad, pure(1))
+
+
+def test_parallel_needs_a_task() -> None:
+    with pytest.raises(SpecError, match="at least one task"):
+        parallel()
 
 
 def test_par_obs_sees_the_other_one_tick_late() -> None:

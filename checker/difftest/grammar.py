@@ -385,10 +385,10 @@ class _Draw:
             (3, "send"), (3, "recv"), (1, "getstate"), (1, "setstate"), (1, "dbset"),
             (1, "dbupd"), (2, "signal"), (1, "fail"), (1, "run")]
         comb_kinds: list[tuple[int, str]] = [
-            (5, "race"), (4, "both"), (3, "then"), (3, "limit"), (3, "till"), (1, "tillb"),
-            (1, "parobs"), (2, "repeat"), (2, "forever"), (1, "scope"), (2, "spawn"),
-            (2, "named"), (1, "catch"), (1, "maintain"), (1, "tmap"), (1, "bmap"),
-            (1, "tsnap"), (6, "gen"), (6, "pairup")]
+            (5, "race"), (4, "both"), (2, "par"), (3, "then"), (3, "limit"), (3, "till"),
+            (1, "tillb"), (1, "parobs"), (2, "repeat"), (2, "forever"), (1, "periodic"),
+            (1, "scope"), (2, "spawn"), (2, "named"), (1, "catch"), (1, "maintain"),
+            (1, "tmap"), (1, "bmap"), (1, "tsnap"), (6, "gen"), (6, "pairup")]
         if self.leaves <= 1 or depth >= 4:
             kind = _weighted(ch, leaf_kinds)
         else:
@@ -455,6 +455,9 @@ class _Draw:
         if kind == "both":
             (a, _), (b, _) = sub(), sub()
             return ("both", _pick(ch, ("both", "and")), a, b), "pair"
+        if kind == "par":  # N-ary parallel, of one task too
+            kids = tuple(sub()[0] for _ in range(_weighted(ch, [(1, 1), (4, 2), (3, 3), (2, 4)])))
+            return ("par", kids), "pair" if len(kids) == 2 else "list"
         if kind == "then":
             (a, _), (b, tb) = sub(), sub()
             return ("then", a, b), tb
@@ -478,6 +481,9 @@ class _Draw:
         if kind == "forever":
             a, _ = sub()
             return ("forever", a), "none"
+        if kind == "periodic":  # a body longer than the period is cut, one shorter idles
+            a, _ = sub()
+            return ("periodic", self.ticks(), a), "none"
         if kind == "scope":
             a, ta = sub()
             return ("scope", a), ta

@@ -402,6 +402,8 @@ class _Module:
                 a, b = self.t(t[2]), self.t(t[3])
                 return ["(", *_indent(a), *_indent(["& " + b[0], *b[1:]]), ")"]
             return self.call("both", self.t(t[2]), self.t(t[3]))
+        if op == "par":
+            return self.call("parallel", *(self.t(k) for k in t[1]))
         if op == "then":
             return self.method(self.t(t[1]), "then", ["lambda _: (", *_indent(self.t(t[2])),
                                                       ")"])
@@ -428,6 +430,8 @@ class _Module:
             return self.call("repeat", str(t[1]), self.t(t[2]))
         if op == "forever":
             return self.call("forever", self.t(t[1]))
+        if op == "periodic":
+            return self.call("periodic", _sec(t[1]), self.t(t[2]))
         if op == "scope":
             return self.call("scope", self.t(t[1]))
         if op == "spawn":

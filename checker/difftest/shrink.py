@@ -21,8 +21,9 @@ __all__ = ["shrink", "SORTS"]
 
 _TASKS = ("drive", "run", "mk", "wait", "pure", "snapnow", "cmd", "send", "recv", "getstate",
           "setstate", "dbset", "dbupd", "signal", "signal_db", "send_db", "fail", "race", "both",
-          "then", "limit", "till", "tillb", "parobs", "repeat", "forever", "scope", "spawn",
-          "named", "catch", "maintain", "tmap", "bmap", "tsnap", "call", "gen_seq")
+          "par", "then", "limit", "till", "tillb", "parobs", "repeat", "forever", "periodic",
+          "scope", "spawn", "named", "catch", "maintain", "tmap", "bmap", "tsnap", "call",
+          "gen_seq")
 _EVENTS = ("ev", "never", "after", "every", "when", "holds", "msg", "filter", "emap", "tag",
            "once", "bar", "merge", "mergew", "snap", "snap_", "clk", "lifte", "eplus")
 _NUMS = ("sens", "const", "lift0", "asb", "time", "ltime", "dbb", "statenum", "cmded", "bin",
@@ -95,7 +96,7 @@ def _candidates(x: Any) -> Iterator[Any]:
             if st[0] == "if":
                 yield x[:i] + st[2] + x[i + 1:]
                 yield x[:i] + st[3] + x[i + 1:]
-    if isinstance(x, tuple) and x and x[0] in ("race", "gen_seq"):
+    if isinstance(x, tuple) and x and x[0] in ("race", "par", "gen_seq"):
         kids = x[-1]
         if isinstance(kids, tuple) and len(kids) > (2 if x[0] == "race" else 1):
             for i in range(len(kids)):

@@ -38,7 +38,7 @@ from runtime.randomize import (
     schedule_breaks,
     spec_words,
 )
-from runtime.scenario import parse_scenario
+from runtime.scenario import ScenarioError, parse_scenario
 from runtime.world import World, load_world, world_from_data
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -204,6 +204,24 @@ def test_the_same_campaign_seed_and_index_give_the_same_draws() -> None:
 
     assert draws(3, 5) == draws(3, 5)
     assert draws(3, 5) != draws(3, 6) and draws(3, 5) != draws(4, 5)
+
+
+def test_the_specs_own_events_are_drawn_too_and_make_valid_scenarios() -> None:
+    from frob_spec import at_most, sensor_event, spec, wait
+
+    s = spec(wait(sensor_event("go")).then(lambda _: wait(sensor_event("stop"))), name="s",
+             assumptions=[at_most(sensor_event("stop"), 1)])
+    assert environment_events(s) == ["go", "stop"]
+    seen: set[str] = set()
+    for i in range(10):
+        data = random_scenario(s, rng_for(0, i, "scenario"), dt=DT, duration=5)
+        if data["events"]:  # not a scenario of the robot alone
+            with pytest.raises(ScenarioError, match="unknown sensor event"):
+                parse_scenario(data, dt=DT)
+        scen = parse_scenario(data, dt=DT, events=environment_events(s))
+        assert sum(e.event == "stop" for e in scen.events) <= 1
+        seen |= {e.event for e in scen.events}
+    assert seen == {"go", "stop"}
 
 
 def test_random_scenarios_are_valid_scenarios_of_the_events_the_task_reads() -> None:

@@ -19,7 +19,7 @@ from hypothesis import strategies as st
 from checker.check import CheckOptions, check_spec
 from frob_spec.loader import load_path
 from frob_spec.trace import read_trace
-from runtime.counterexample import default_slack, load_counterexample
+from runtime.counterexample import ReplayError, default_slack, load_counterexample
 from runtime.plant import PhysicsPlant
 from runtime.player import MAX_FRAMES, _frame_ticks
 from runtime.replay import replay_counterexample
@@ -55,6 +55,17 @@ def go_and_stay() -> Any:
 talk = spec(both(go_and_stay(), talk_at(1.6)), name="talk_when_idle",
             robot=Robot("pioneer", [Odometry, HeadingControl, Speaker]),
             properties=[never_(commanding(SPEAKER) & ~commanding(HEADING), "never talks idle")])
+'''
+
+# a violation that takes the spec's own events: "go" twice before "stop" keeps it driving
+# past its deadline (the robot has no such events; the scenario scripts them)
+OWN_EVENTS = '''
+from frob_spec import (SPEED, Controller, after, at_most, deadline, lift_t, repeat, sensor_event,
+                       spec, wait)
+speed = Controller({SPEED: 0.3}, name="speed")
+body = wait(sensor_event("go")).then(lambda _: lift_t(speed).till(after(0.05)))
+errand = spec(repeat(2, body).till(sensor_event("stop")), name="errand",
+              assumptions=[at_most(sensor_event("stop"), 0)], properties=[deadline(0.2, "d")])
 '''
 
 TIMELOCK = '''
@@ -191,6 +202,32 @@ def test_a_timelock_is_reproduced_by_the_first_tick_raising(
     assert "instantaneous" in report.verdict.reason
     t = read_trace(tmp_path / "replay" / "trace.jsonl")  # a complete trace, without ticks
     assert t.ticks == [] and t.end is not None and "instantaneous" in t.end["reason"]
+
+
+def test_a_counterexample_over_the_specs_own_events_replays_reproduced(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(tmp_path)
+    spec_file = tmp_path / "errand.py"
+    spec_file.write_text(OWN_EVENTS)
+    path = counterexample(spec_file, "errand", "d", tmp_path / "check")
+    report = replay_counterexample(path, out=tmp_path / "replay")
+    assert report.verdict.reproduced, report.verdict.reason
+    written = json.loads((tmp_path / "replay" / "scenario.json").read_text())
+    assert {e["event"] for e in written["events"]} <= {"go", "stop"}
+    assert any(e["event"] == "go" for e in written["events"])
+
+
+def test_an_event_neither_the_robot_nor_the_spec_has_is_refused_with_both_lists(
+        wrong_cex: dict[str, Path], tmp_path: Path) -> None:
+    def add(header: dict[str, Any]) -> None:
+        header["counterexample"]["events"] = {"go": [7]}
+
+    cex = load_counterexample(edited(wrong_cex["never"], tmp_path / "e.cex.jsonl", add))
+    with pytest.raises(ReplayError, match="no sensor event a scenario can script") as e:
+        stage(cex)
+    assert "bumped" in (e.value.hint or "")
+    staged = stage(cex, events={"go"})  # a spec that reads sensor_event("go")
+    assert [k for k in range(20) if "go" in staged.scenario.inputs_at(k, k * cex.dt)] == [7]
 
 
 # ---------------------------------------------------------------------------

@@ -14,6 +14,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from frob_spec import after, sensor_event, wait
 from frob_spec.capabilities import event_input_names
 from frob_spec.errors import FrobError
 from runtime.scenario import (
@@ -22,6 +23,7 @@ from runtime.scenario import (
     load_schema,
     parse_scenario,
     round_to_tick,
+    scriptable_events,
 )
 
 GOOD_TOML = """\
@@ -255,6 +257,23 @@ def test_every_capability_event_can_be_scripted() -> None:
     s = parse_scenario({"version": 1, "events": [
         {"time": 0.01 * (i + 1), "event": n} for i, n in enumerate(names)]}, dt=0.01)
     assert [next(iter(s.inputs_at(i + 1, 0))) for i in range(len(names))] == names
+
+
+def test_the_specs_own_events_can_be_scripted_for_it_and_only_for_it() -> None:
+    task = wait(sensor_event("go")).then(lambda _: wait(sensor_event("front")).till(after(1)))
+    names = scriptable_events(task)
+    assert "go" in names and "bumped" in names
+    assert "front" not in names  # a sensor behaviour, held by an override, not an event
+    data = {"version": 1, "events": [{"time": 0.02, "event": "go", "value": 3}]}
+    with pytest.raises(ScenarioError, match="unknown sensor event 'go'") as e:
+        parse_scenario(data, dt=0.01)
+    assert "reads as sensor_event(name): none" in (e.value.hint or "")
+    s = parse_scenario(data, dt=0.01, events=names)
+    assert [s.inputs_at(k, 0) for k in range(4)] == [{}, {}, {"go": 3}, {}]
+    with pytest.raises(ScenarioError) as e:
+        parse_scenario({"version": 1, "events": [{"time": 0.02, "event": "og"}]}, dt=0.01,
+                       events=names)
+    assert "sensor_event(name): go" in (e.value.hint or "")
 
 
 # ---------------------------------------------------------------------------
