@@ -384,6 +384,26 @@ def test_signal_click_tells_a_double_click_from_a_single_one() -> None:
 
 
 # ---------------------------------------------------------------------------
+# PRS: the goal's procedures in physics
+
+
+def test_prs_docks_around_the_crate_and_maintain_freezes_it_on_a_low_battery() -> None:
+    m = example_module("prs_goals.py")
+    r = outcome("prs_goals.py", "docking", "prs_goals.toml")
+    assert (r.ending, r.result, r.conflicts) == ("done", "around", 0)
+    x, y, _ = worlds_of(r)[-1]["pose"]
+    assert math.dist((x, y), (1.0 + m.DOCK_DISTANCE, 2.0)) < 0.15
+    low = outcome("prs_goals.py", "docking", "prs_goals.toml", "prs_low_battery.toml")
+    assert (low.ending, low.result) == ("done", "around")
+    frozen = [s for s in steps_of(low) if 310 <= s.tick < 600]
+    assert all(not {"heading", "speed", "wheels"} & s.outputs.keys() for s in frozen)
+    assert any("buzzer" in s.outputs for s in frozen)
+    said = [s.outputs["speaker"] for s in steps_of(low) if "speaker" in s.outputs]
+    assert said == ["docking"]  # the key s is answered; the key x's answer fails, dropped
+    assert 2.9 <= low.duration - r.duration <= 3.1
+
+
+# ---------------------------------------------------------------------------
 # The deliberately wrong examples show their faults in physics
 
 

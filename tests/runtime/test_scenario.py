@@ -290,6 +290,7 @@ SHIPPED = {
                              "rap_approach_track.toml", "searched"),
     "approach_stuck.toml": ("colbert_patrol.py", "approach", "colbert_patrol.toml", "stuck"),
     "tdl_recipient.toml": ("tdl_deliver_mail.py", "deliver_mail", "tdl_deliver_mail.toml", 2),
+    "prs_low_battery.toml": ("prs_goals.py", "docking", "prs_goals.toml", "around"),
 }
 
 
