@@ -44,6 +44,7 @@ from checker.ir import (
     distinct_spawns,
     ends,
     min_ticks,
+    nodes,
     spawns_in,
 )
 from frob_spec import primitives
@@ -1050,6 +1051,13 @@ def _maintain(t: Task, ctx: LowerCtx) -> list[Alt]:
     for a in lower(t.args[1], ctx.within(None)):
         if isinstance(a.result, Raised):
             raise Unsupported("a maintain's restoring task can raise: not lowered yet", t.loc)
+        if _has_messages_or_spawns(a.node):
+            # it runs each time the condition fails (soak seed 21662: a restore that spawns
+            # s1, run again while s1 still ran): one copy cannot stand for all of them
+            raise Unsupported("a maintain's restoring task that sends, receives or spawns: it "
+                              "runs any number of times, and one copy cannot stand for all "
+                              "of them", t.loc, "restore with tasks that do not send, "
+                              "receive or spawn")
         restores.append(a.node)
     return [Alt(Maintain(t.loc, a.node, tuple(restores)), a.result, a.data)
             for a in lower(t.args[2], ctx.within(None))]
@@ -1184,19 +1192,12 @@ def _summary(t: Task, body: list[Alt]) -> list[Alt]:
 
 
 def _has_messages_or_spawns(n: Any) -> bool:
-    stack = [n]
-    while stack:
-        x = stack.pop()
-        if isinstance(x, (Spawn, Terminate, Scope, Maintain)) or (
-                isinstance(x, (Instant, Phase)) and x.topic is not None):
-            return True
-        if isinstance(x, Seq):
-            stack.extend(x.items)
-        elif isinstance(x, (Race, Both)):
-            stack.extend(x.children)
-        elif isinstance(x, Loop):
-            stack.append(x.body)
-    return False
+    """Whether anything inside ``n`` (a named task's body and handlers too: soak seed
+    21662's kin, ``forever(named(n, spawn(s1, ...)))``, spawned s1 again while it ran)
+    sends, receives, spawns or terminates: what one copy of a task that runs any number of
+    times cannot stand for."""
+    return any(isinstance(x, (Spawn, Terminate, Scope, Maintain)) or (
+        isinstance(x, (Instant, Phase)) and x.topic is not None) for x in nodes(n))
 
 
 def _loop(t: Task, ctx: LowerCtx, n: int | None) -> list[Alt]:

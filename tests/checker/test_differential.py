@@ -55,6 +55,9 @@ def test_a_drawn_spec_agrees_with_the_reference_semantics(seed: int) -> None:
 # soak seeds that found something, fixed: each stays as a regression (one not fixed yet
 # goes in KNOWN's way: an xfail, strict, with what it found)
 FIXED = {
+    21662: "maintain(false_b(), spawn(s1, ...), ...): the restore runs each tick the condition "
+           "fails and spawns s1 again while it runs (the run stops); one copy of the restore "
+           "in the encoding, no clash, every property PROVEN",
     15419: "a named task whose body interrupts it on its first tick: the evaluator left the "
            "body running beside the handler (a run no lowering holds); now it is abandoned",
     19523: "both(): a terminate on one side ends the named task the other side waits on, "

@@ -1026,3 +1026,37 @@ def test_a_named_task_that_interrupts_itself_as_it_starts_stops_its_body() -> No
                    on_interrupt=receive()), name="self_interrupt")
     steps = run(s, 20)
     assert [a.task for a in steps[-1].active] == ["receive(None)"], steps[-1].active
+
+
+def test_a_restoring_task_that_spawns_is_run_again_while_its_spawn_runs(tmp_path: Path) -> None:
+    """``maintain(false_b(), spawn("s1", ...), body)``: the restore runs each tick the
+    condition fails, and spawns s1 again while the first still runs, which stops the run;
+    the encoding had one copy of the restore, one s1, and no clash (soak seed 21662, every
+    property PROVEN). A restore that sends, receives or spawns is not lowered."""
+    from frob_spec import false_b, maintain, no_command, spawn
+
+    s = spec(maintain(false_b(), spawn("s1", lift_t(no_command()).till(after(0.05))),
+                      wait(after(0.5))), name="respawning_restore",
+             properties=[deadline(1.0, "d")])
+    with pytest.raises(Exception, match="already running"):
+        run(s, 10)
+    r = verdicts(s, tmp_path / "a")
+    assert {x.verdict for x in r.values()} == {"UNKNOWN"}, r
+    # a restore that only drives keeps its proofs
+    ok = spec(maintain(false_b(), lift_t(W).till(after(0.05)), wait(after(0.5))),
+              name="driving_restore")
+    assert {x.verdict for x in verdicts(ok, tmp_path / "b").values()} == {"PROVEN"}
+
+
+def test_a_loop_whose_named_body_spawns_is_not_summarised_by_one_round(tmp_path: Path) -> None:
+    """``forever(named("n", spawn("s1", ...) then wait))``: the second round spawns s1 while
+    the first still runs. The test for what one round cannot stand for (sends, receives,
+    spawns) did not look inside named tasks, so the loop was summarised and PROVEN."""
+    from frob_spec import forever, no_command, spawn
+
+    body = spawn("s1", lift_t(no_command()).till(after(0.5))).then(lambda _: wait(after(0.1)))
+    s = spec(forever(named("n", body)), name="respawning_loop")
+    with pytest.raises(Exception, match="already running"):
+        run(s, 30)
+    r = verdicts(s, tmp_path)
+    assert {x.verdict for x in r.values()} == {"UNKNOWN"}, r
