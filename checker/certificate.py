@@ -76,7 +76,7 @@ def solve_unsat(text: str, timeout_s: float, ctx: z3.Context | None = None
         parts = asserted[0].children() if len(asserted) == 1 and z3.is_or(asserted[0]) \
             else [z3.And(*asserted)] if asserted else [z3.BoolVal(True, ctx)]
         r = z3.unsat
-        with interrupt_after(ctx, timeout_s):
+        with interrupt_after(ctx, timeout_s) as limit:
             for part in parts:
                 s.reset()
                 s.set("timeout", max(1, int(timeout_s * 1000)))
@@ -86,6 +86,8 @@ def solve_unsat(text: str, timeout_s: float, ctx: z3.Context | None = None
                     break
     except z3.Z3Exception as e:
         return False, f"the solver failed on the certificate: {e}"
+    if limit.fired:  # interrupted between calls, a part may have been half added
+        return False, f"{_INCONCLUSIVE} (canceled)"
     if r == z3.unsat:
         return True, "unsat"
     if r == z3.sat:

@@ -134,10 +134,13 @@ class _Checker:
         s.set("timeout", max(1, int(left * 1000)))
         s.add(formula.translate(ctx))
         try:
-            with interrupt_after(ctx, left):
+            with interrupt_after(ctx, left) as limit:
                 r = s.check()
         except z3.Z3Exception as e:
             return "unknown", None, f"solver failure: {e}"
+        if limit.fired:  # an interrupted context answers nothing, now or later
+            self._ctx = None
+            return "unknown", None, f"timeout: the property's {self.opts.timeout:g} s ran out"
         if r == z3.sat:
             return "sat", _Model(s.model(), ctx), ""
         if r == z3.unsat:
@@ -488,8 +491,11 @@ class _Checker:
             o.set("timeout", max(1, int(self.left() * 1000)))
             o.add(e.formula().translate(ctx))
             h = o.maximize(e.end.translate(ctx))
-            with interrupt_after(ctx, self.left()):
+            with interrupt_after(ctx, self.left()) as limit:
                 r = o.check()
+            if limit.fired:  # an interrupted context answers nothing, now or later
+                self._ctx = None
+                return None
             if r != z3.sat:
                 if r == z3.unsat:
                     continue

@@ -6,6 +6,13 @@ interrupts the context from another thread when the limit passes (``Z3_interrupt
 safe to call from another thread), so the call returns ``unknown`` ("canceled") and the
 property is UNKNOWN on a timeout, as it should be.
 
+An interrupt that lands between calls (while an assertion is added, or just after a check
+returned) cancels what runs in the context then: an assertion half added, so that the next
+check answers ``sat`` of a formula it never saw whole (a certificate "satisfiable" under
+load, that a fresh solver finds unsat). So the :class:`Limit` says whether it fired, and
+whatever was answered in an interrupted context is not an answer: the caller takes it
+for ``unknown`` and does not use that context again.
+
 One watchdog thread per process serves every limit: a thread started per solve cost
 0.4 ms each, 2% of a soak that solves thousands of small formulas. A process made by
 ``fork`` starts its own watchdog on its first limit (the parent's thread is not in it).
@@ -23,9 +30,18 @@ from contextlib import contextmanager
 
 import z3
 
-__all__ = ["interrupt_after", "GRACE"]
+__all__ = ["interrupt_after", "Limit", "GRACE"]
 
 GRACE = 0.5  # seconds past the soft limit before the context is interrupted
+
+
+class Limit:
+    """One armed limit: ``fired`` once the watchdog has interrupted its context."""
+
+    __slots__ = ("fired",)
+
+    def __init__(self) -> None:
+        self.fired = False
 
 
 class _Watchdog:
@@ -35,15 +51,15 @@ class _Watchdog:
         self.pid = os.getpid()
         self.cond = threading.Condition()
         self.heap: list[tuple[float, int]] = []  # (time.monotonic() deadline, token)
-        self.armed: dict[int, z3.Context] = {}
+        self.armed: dict[int, tuple[z3.Context, Limit]] = {}
         self.tokens = itertools.count()
         self.thread = threading.Thread(target=self._run, name="z3-watchdog", daemon=True)
         self.thread.start()
 
-    def arm(self, ctx: z3.Context, seconds: float) -> int:
+    def arm(self, ctx: z3.Context, seconds: float, limit: Limit) -> int:
         with self.cond:
             token = next(self.tokens)
-            self.armed[token] = ctx
+            self.armed[token] = (ctx, limit)
             heapq.heappush(self.heap, (time.monotonic() + seconds, token))
             self.cond.notify()
             return token
@@ -67,7 +83,9 @@ class _Watchdog:
                     continue
                 heapq.heappop(self.heap)
                 # under the lock: once disarm returns, its context is never interrupted
-                self.armed.pop(token).interrupt()
+                ctx, limit = self.armed.pop(token)
+                limit.fired = True
+                ctx.interrupt()
 
 
 _WATCHDOG: _Watchdog | None = None
@@ -96,12 +114,14 @@ os.register_at_fork(after_in_child=_forked)
 
 
 @contextmanager
-def interrupt_after(ctx: z3.Context, seconds: float) -> Iterator[None]:
+def interrupt_after(ctx: z3.Context, seconds: float) -> Iterator[Limit]:
     """Interrupt every z3 call in ``ctx`` still running ``seconds`` (+ :data:`GRACE`) from
-    now."""
+    now. The :class:`Limit` it gives says, after the block, whether it did: then nothing
+    answered in ``ctx`` counts, and ``ctx`` is not to be used again."""
     w = _watchdog()
-    token = w.arm(ctx, max(0.0, seconds) + GRACE)
+    limit = Limit()
+    token = w.arm(ctx, max(0.0, seconds) + GRACE, limit)
     try:
-        yield
+        yield limit
     finally:
         w.disarm(token)

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import time
+from collections.abc import Iterator
+from typing import Any
 
 import z3
 
@@ -66,3 +68,53 @@ def _interrupted_in_child() -> str:
     s.add(_hard(ctx))
     with interrupt_after(ctx, 0.1):
         return str(s.check())
+
+
+def test_the_limit_says_whether_it_fired() -> None:
+    ctx = z3.Context()
+    s = z3.Solver(ctx=ctx)
+    s.add(_hard(ctx))
+    with interrupt_after(ctx, 0.1) as limit:
+        s.check()
+    assert limit.fired
+    quick = z3.Context()
+    with interrupt_after(quick, 5) as limit:
+        assert z3.Solver(ctx=quick).check() == z3.sat
+    assert not limit.fired
+
+
+def test_an_interrupt_between_calls_drops_what_is_added_next() -> None:
+    # the z3 behaviour the limit guards against: an assertion added after a stray
+    # interrupt is dropped, and the check answers sat of a formula it never saw
+    ctx = z3.Context()
+    s = z3.SimpleSolver(ctx=ctx)
+    x = z3.Int("x", ctx)
+    ctx.interrupt()
+    s.add(z3.And(x > 1, x < 0))
+    assert s.check() == z3.sat and len(s.assertions()) == 0
+
+
+def test_a_certificate_re_check_interrupted_between_its_parts_is_no_answer(
+        monkeypatch: Any) -> None:
+    """Under load the watchdog fired while a certificate's next part was added: the part
+    was dropped and the re-check said "satisfiable" of an unsat certificate (a PROVEN lost
+    at random). Whatever an interrupted context answers is inconclusive."""
+    import contextlib
+
+    import checker.certificate as certificate
+    from checker.solver_limit import Limit
+
+    text = ("(declare-fun x () Int)\n"
+            "(assert (or (and (> x 1) (< x 0)) (and (> x 2) (< x 1))))\n")
+    assert certificate.solve_unsat(text, 5.0) == (True, "unsat")
+
+    @contextlib.contextmanager
+    def fired_at_once(ctx: z3.Context, seconds: float) -> Iterator[Limit]:
+        limit = Limit()
+        limit.fired = True
+        ctx.interrupt()  # as if it had landed between two calls
+        yield limit
+
+    monkeypatch.setattr(certificate, "interrupt_after", fired_at_once)
+    ok, said = certificate.solve_unsat(text, 5.0)
+    assert not ok and "inconclusive" in said and "satisfiable" not in said
