@@ -11,14 +11,18 @@ import z3
 from checker.difftest.mutants import MUTANTS, kill
 from tests.checker.soak_findings import FROZEN
 
-BUDGET = range(300)  # soak seeds tried, in order, until the mutant is killed (the last of
-# them, (7), dies on seed 278; bench/bench_mutants.py prints where each one does)
+BUDGET = range(300)  # soak seeds tried, in order, until the mutant is killed
+# (bench/bench_mutants.py prints where each one does)
 
 
-# mutants that die beyond the budget, on the seed given (bench/bench_mutants.py finds it):
-# a read of a stand-in's class or text decides a branch in 3% of specs, and one in 150 of
-# those lowers a run the evaluator does not take
-FAR = {"(8) a stand-in's class or text read as a value": 3808}
+# mutants that die beyond the budget, on the seed given (bench/bench_mutants.py finds it),
+# judged on the spec that seed drew then (tests/checker/soak_findings.py): a read of a
+# stand-in's class or text decides a branch in 3% of specs, and one in 150 of those lowers a
+# run the evaluator does not take; (1) and (5) died within the budget until the grammar drew
+# parallel and periodic too, and now die on seeds 743 and 504
+FAR = {"(8) a stand-in's class or text read as a value": 3808,
+       "(1) a terminate does not end a named task": 743,
+       "(5) forever refused only if every way takes no time": 504}
 
 
 @pytest.mark.slow
