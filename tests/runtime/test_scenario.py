@@ -291,6 +291,7 @@ SHIPPED = {
     "approach_stuck.toml": ("colbert_patrol.py", "approach", "colbert_patrol.toml", "stuck"),
     "tdl_recipient.toml": ("tdl_deliver_mail.py", "deliver_mail", "tdl_deliver_mail.toml", 2),
     "prs_low_battery.toml": ("prs_goals.py", "docking", "prs_goals.toml", "around"),
+    "charon_bump.toml": ("charon_modes.py", "round_the_room", "charon_modes.toml", 4),
 }
 
 
