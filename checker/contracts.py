@@ -40,6 +40,14 @@ as the kinematic robot does.
 
 Lower bounds are unchanged: a plant that is slower to start is not faster.
 
+Every derived contract is for a plant that starts the primitive **at rest** (after a
+stop, a turn in place, or another primitive that ended at its goal). One started while
+the robot still moves, such as a ``move(-0.2)`` right after driving forward at 0.4 m/s,
+must first cancel that speed, and the physics robot can then take longer (or, moving the
+right way fast, less) than the contract says: the cross-check of such a run raises a
+``contract`` alarm, and the proofs do not cover it from there. Brake first (a short
+``set_speed(0)``), as ``examples/charon_modes.py`` does before it backs off.
+
 The evaluator samples the loop every ``dt`` with the command held over the tick
 (forward Euler). The clamped command is monotone in ``e`` and ``k dt <= 1``, so
 the sampled error never lags the continuous one; the task ends on the first

@@ -40,11 +40,13 @@ from frob_spec import (
     Speaker,
     Task,
     TaskException,
+    after,
     db,
     db_set,
     deadline,
     fail,
     lift,
+    lift_t,
     mk_task,
     periodic,
     race,
@@ -69,6 +71,7 @@ CREEP = 0.05  # m/s: the least speed of the flow
 INVARIANT = 90.0  # s: the longest explore may stay (its invariant)
 CORNERS = 4  # walls to follow
 PERIOD = 2.0  # s between two announcements
+BRAKE = 0.3  # s standing still before backing off (0.4 m/s stops in 0.1 s at 4 m/s^2)
 
 
 class Bumped(TaskException):
@@ -116,7 +119,11 @@ def follow() -> Any:
 
 @task
 def recover() -> Any:
+    """Brake, then back off 0.2 m. The braking is not for show: a primitive's contract is
+    derived for a robot that starts it at rest, and backing off at once from 0.4 m/s
+    forward takes the physics robot longer than the contract of move(-0.2) allows."""
     yield _enter("recover")
+    yield lift_t(HeadingControl.set_speed(0.0)).till(after(BRAKE))
     yield move(-0.2)
 
 
