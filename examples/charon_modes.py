@@ -29,6 +29,7 @@ recovers and goes on where it was.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any
 
 from frob_spec import (
@@ -62,7 +63,7 @@ from frob_spec.primitives import move, turn
 
 __all__ = ["NEAR", "TOP_SPEED", "GAIN", "CREEP", "INVARIANT", "CORNERS", "PERIOD", "Bumped",
            "GaveUp", "flow", "approach", "corner", "follow", "recover", "explore", "announcer",
-           "rover", "ROBOT"]
+           "rover", "submodes_ran", "ROBOT"]
 
 NEAR = 0.5  # m: the front range at which a driving submode's exit guard holds
 TOP_SPEED = 0.4  # m/s
@@ -166,6 +167,20 @@ def announcer() -> Task:
     """The second agent: every PERIOD seconds it reads the shared variable, and says so
     when the rover follows a wall."""
     return periodic(PERIOD, _announce())
+
+
+def submodes_ran(steps: Sequence[Any]) -> list[str]:
+    """The submodes of ``explore`` that ran in a run's steps, in order, one entry per stay
+    (what the tests and a reader of a trace look at)."""
+    out: list[str] = []
+    prev = None
+    for s in steps:
+        now = next((p for a in s.active for p in ("approach", "corner", "follow", "recover")
+                    if f"/{p}:" in a.path), None)
+        if now is not None and now != prev:
+            out.append(now)
+        prev = now
+    return out
 
 
 def rover(corners: int = CORNERS) -> Task:

@@ -18,8 +18,9 @@ from examples.charon_modes import (
     announcer,
     explore,
     flow,
+    submodes_ran,
 )
-from frob_spec import Evaluator, Step, run, sample
+from frob_spec import Evaluator, run, sample
 from frob_spec.kinematic import KinematicRobot
 from frob_spec.loader import load_path
 
@@ -32,26 +33,13 @@ def test_the_flow_slows_with_the_front_range_between_creep_and_top_speed() -> No
         [TOP_SPEED, GAIN * 0.2, CREEP, CREEP])
 
 
-def submodes(steps: list[Step]) -> list[str]:
-    """The explore submodes that ran, in order (one entry per stay)."""
-    out: list[str] = []
-    prev = None
-    for s in steps:
-        now = next((p for a in s.active for p in ("approach", "corner", "follow", "recover")
-                    if f"/{p}:" in a.path), None)
-        if now is not None and now != prev:
-            out.append(now)
-        prev = now
-    return out
-
-
 def test_explore_goes_from_wall_to_wall_and_ends_after_its_walls() -> None:
     # walls as points ahead of each leg: east of the start, then north of the first corner
     robot = KinematicRobot(objects=[(2.0, 0.0), (1.5, 2.0)])
     ev = Evaluator(explore(1), dt=0.01)
     steps = run(ev.task, ticks=6000, plant=robot, plant_inputs=robot.inputs(), evaluator=ev)
     assert steps[-1].status == "done" and steps[-1].result == 1
-    assert submodes(steps) == ["approach", "corner", "follow"]
+    assert submodes_ran(steps) == ["approach", "corner", "follow"]
     assert ev.ctx.db["mode"] == "done"  # the last entry written to the shared variable
 
 
@@ -61,7 +49,7 @@ def test_a_bump_exits_to_recover_and_history_enters_the_same_submode_again() -> 
     bumps[300] = 0.0  # during the approach
     steps = run(explore(1), ticks=6000, plant=robot, plant_inputs=robot.inputs(), bumped=bumps)
     assert steps[-1].result == 1
-    assert submodes(steps) == ["approach", "recover", "approach", "corner", "follow"]
+    assert submodes_ran(steps) == ["approach", "recover", "approach", "corner", "follow"]
 
 
 def test_a_second_bump_gives_up() -> None:

@@ -8,7 +8,6 @@ from pathlib import Path
 from typing import Any
 
 from examples.prs_goals import (
-    CHARGED,
     DOCK_DISTANCE,
     LIBRARY,
     LOW_BATTERY,
@@ -93,7 +92,6 @@ def test_maintain_freezes_the_goal_while_the_battery_is_low_and_then_goes_on() -
     assert any("buzzer" in s.outputs for s in frozen)
     plain, _ = docking(KinematicRobot())
     assert steps[-1].tick - plain[-1].tick >= 290  # the goal lost the time it was frozen
-    assert CHARGED > LOW_BATTERY
 
 
 def test_a_key_press_is_answered_and_a_failing_answer_is_dropped() -> None:

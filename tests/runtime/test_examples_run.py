@@ -407,25 +407,12 @@ def test_prs_docks_around_the_crate_and_maintain_freezes_it_on_a_low_battery() -
 # Charon: the rover's modes in physics
 
 
-def explore_submodes(steps: Sequence[Step]) -> list[str]:
-    """The explore submodes that ran, in order (one entry per stay)."""
-    out: list[str] = []
-    prev = None
-    for s in steps:
-        now = next((p for a in s.active for p in ("approach", "corner", "follow", "recover")
-                    if f"/{p}:" in a.path), None)
-        if now is not None and now != prev:
-            out.append(now)
-        prev = now
-    return out
-
-
 def test_charon_rover_follows_four_walls_and_recovers_from_a_bump_where_it_was() -> None:
     m = example_module("charon_modes.py")
     r = outcome("charon_modes.py", "round_the_room", "charon_modes.toml")
     assert (r.ending, r.result, r.conflicts) == ("done", m.CORNERS, 0)
     legs = ["approach"] + ["corner", "follow"] * m.CORNERS
-    assert explore_submodes(steps_of(r)) == legs
+    assert m.submodes_ran(steps_of(r)) == legs
     # every driving submode left by its guard: the front range under NEAR at its end
     ends = [s for prev, s in zip(steps_of(r), steps_of(r)[1:], strict=False)
             if any("/follow:" in a.path or "/approach:" in a.path for a in prev.active)
@@ -437,7 +424,7 @@ def test_charon_rover_follows_four_walls_and_recovers_from_a_bump_where_it_was()
                      "charon_bump.toml")
     assert (bumped.ending, bumped.result) == ("done", m.CORNERS)
     # the bump in the first follow: recover, then the same submode again (its history)
-    assert explore_submodes(steps_of(bumped)) == [*legs[:3], "recover", "follow", *legs[3:]]
+    assert m.submodes_ran(steps_of(bumped)) == [*legs[:3], "recover", "follow", *legs[3:]]
 
 
 # ---------------------------------------------------------------------------

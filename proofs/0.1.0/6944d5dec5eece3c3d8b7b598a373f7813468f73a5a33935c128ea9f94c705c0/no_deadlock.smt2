@@ -1,5 +1,5 @@
-; round_the_room: every chain of instantaneous tasks is finite (the lowering terminated on every alternative) and no phase ends on the tick it starts
-; frob-obligation-1: property 'no timelock' (timelock) of round_the_room (charon_modes.py:179)
+; round_the_room: no alternative reaches a wait that can never end (84 candidate wait(s) of 924 over 84 alternative(s)); a receive blocks only if every message on its topic was taken by another
+; frob-obligation-1: property 'no deadlock' (deadlock) of round_the_room (charon_modes.py:194)
 ; the constraints of every alternative of the lowered task (alt_N) and the
 ; negated property over their tick variables (violation): unsat means no
 ; alternative has a run that breaks the property
@@ -3396,23 +3396,23 @@
 (declare-fun a9_9_turn_90_ () Int)
 
 ; alternative 0 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a0_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a0_5_set_speed) (active until a0_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a0_7_wait) (active until a0_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a0_4_race_end, a0_9_turn_90_) (active until a0_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a0_9_turn_90_, a0_12_set_speed) (active until a0_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a0_9_turn_90_, a0_14_wait) (active until a0_15_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a0_11_race_end, a0_16_turn_90_) (active until a0_17_stop), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a0_16_turn_90_, a0_19_set_speed) (active until a0_20_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a0_16_turn_90_, a0_21_wait) (active until a0_22_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a0_18_race_end, a0_23_turn_90_) (active until a0_24_stop), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a0_23_turn_90_, a0_26_set_speed) (active until a0_27_stop), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a0_23_turn_90_, a0_28_wait) (active until a0_29_stop), window 1..
-;   #13 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a0_25_race_end, a0_30_turn_90_) (active until a0_31_stop), window 97..117, claims base.steer+base.throttle
-;   #14 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a0_30_turn_90_, a0_33_set_speed) (active until a0_34_stop), window 1.., claims base.throttle
-;   #15 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a0_30_turn_90_, a0_35_wait) (active until a0_36_stop), window 1..
-;   #16 time_limit(2) (line 168, branch p1.body > p2.1 > p9.0): [a0_37_iteration, a0_39_time_limit_2_) (active until a0_40_stop), window 200..200
-;   #17 wait (line 168, branch p1.body > p2.1 > p9.1): [a0_37_iteration, never ends) (active until a0_41_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a0_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a0_5_set_speed) (active until a0_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a0_7_wait) (active until a0_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a0_4_race_end, a0_9_turn_90_) (active until a0_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a0_9_turn_90_, a0_12_set_speed) (active until a0_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a0_9_turn_90_, a0_14_wait) (active until a0_15_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a0_11_race_end, a0_16_turn_90_) (active until a0_17_stop), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a0_16_turn_90_, a0_19_set_speed) (active until a0_20_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a0_16_turn_90_, a0_21_wait) (active until a0_22_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a0_18_race_end, a0_23_turn_90_) (active until a0_24_stop), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a0_23_turn_90_, a0_26_set_speed) (active until a0_27_stop), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a0_23_turn_90_, a0_28_wait) (active until a0_29_stop), window 1..
+;   #13 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a0_25_race_end, a0_30_turn_90_) (active until a0_31_stop), window 97..117, claims base.steer+base.throttle
+;   #14 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a0_30_turn_90_, a0_33_set_speed) (active until a0_34_stop), window 1.., claims base.throttle
+;   #15 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a0_30_turn_90_, a0_35_wait) (active until a0_36_stop), window 1..
+;   #16 time_limit(2) (line 169, branch p1.body > p2.1 > p9.0): [a0_37_iteration, a0_39_time_limit_2_) (active until a0_40_stop), window 200..200
+;   #17 wait (line 169, branch p1.body > p2.1 > p9.1): [a0_37_iteration, never ends) (active until a0_41_stop), window 1..
 ;   the task ends at tick a0_1_race_end
 (define-fun alt_0 () Bool
  (and (>= a0_3_time_limit_90_ (+ 0 9000))
@@ -3517,24 +3517,24 @@
      (= a0_1_race_end a0_2_race_end)))
 
 ; alternative 1 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a1_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a1_5_set_speed) (active until a1_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a1_7_wait) (active until a1_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a1_4_race_end, a1_9_turn_90_) (active until a1_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a1_9_turn_90_, a1_12_set_speed) (active until a1_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a1_9_turn_90_, a1_14_wait) (active until a1_15_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a1_11_race_end, a1_16_turn_90_) (active until a1_17_stop), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a1_16_turn_90_, a1_19_set_speed) (active until a1_20_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a1_16_turn_90_, a1_21_wait) (active until a1_22_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a1_18_race_end, a1_23_turn_90_) (active until a1_24_stop), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a1_23_turn_90_, a1_26_set_speed) (active until a1_27_stop), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a1_23_turn_90_, a1_28_wait) (active until a1_29_stop), window 1..
-;   #13 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a1_25_race_end, a1_30_turn_90_) (active until a1_31_stop), window 97..117, claims base.steer+base.throttle
-;   #14 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a1_30_turn_90_, a1_33_set_speed) (active until a1_34_stop), window 1.., claims base.throttle
-;   #15 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a1_30_turn_90_, a1_35_wait) (active until a1_36_stop), window 1..
-;   #16 time_limit(2) (line 168, branch p1.body > p2.1 > p9.0): [a1_37_iteration, a1_39_time_limit_2_) (active until a1_40_stop), window 200..200
-;   #17 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p9.1): an instant at a1_37_iteration, claims speaker
-;   #18 wait (line 168, branch p1.body > p2.1 > p9.1): [a1_37_iteration, never ends) (active until a1_42_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a1_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a1_5_set_speed) (active until a1_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a1_7_wait) (active until a1_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a1_4_race_end, a1_9_turn_90_) (active until a1_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a1_9_turn_90_, a1_12_set_speed) (active until a1_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a1_9_turn_90_, a1_14_wait) (active until a1_15_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a1_11_race_end, a1_16_turn_90_) (active until a1_17_stop), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a1_16_turn_90_, a1_19_set_speed) (active until a1_20_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a1_16_turn_90_, a1_21_wait) (active until a1_22_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a1_18_race_end, a1_23_turn_90_) (active until a1_24_stop), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a1_23_turn_90_, a1_26_set_speed) (active until a1_27_stop), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a1_23_turn_90_, a1_28_wait) (active until a1_29_stop), window 1..
+;   #13 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a1_25_race_end, a1_30_turn_90_) (active until a1_31_stop), window 97..117, claims base.steer+base.throttle
+;   #14 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a1_30_turn_90_, a1_33_set_speed) (active until a1_34_stop), window 1.., claims base.throttle
+;   #15 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a1_30_turn_90_, a1_35_wait) (active until a1_36_stop), window 1..
+;   #16 time_limit(2) (line 169, branch p1.body > p2.1 > p9.0): [a1_37_iteration, a1_39_time_limit_2_) (active until a1_40_stop), window 200..200
+;   #17 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p9.1): an instant at a1_37_iteration, claims speaker
+;   #18 wait (line 169, branch p1.body > p2.1 > p9.1): [a1_37_iteration, never ends) (active until a1_42_stop), window 1..
 ;   the task ends at tick a1_1_race_end
 (define-fun alt_1 () Bool
  (and (>= a1_3_time_limit_90_ (+ 0 9000))
@@ -3645,23 +3645,23 @@
      (= a1_1_race_end a1_2_race_end)))
 
 ; alternative 2 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a2_3_time_limit_90_) (active until a2_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a2_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a2_7_wait) (active until a2_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a2_5_race_end, a2_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a2_9_turn_90_, a2_11_set_speed), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a2_9_turn_90_, a2_12_wait) (active until a2_13_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a2_10_race_end, a2_14_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a2_14_turn_90_, a2_16_set_speed), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a2_14_turn_90_, a2_17_wait) (active until a2_18_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a2_15_race_end, a2_19_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a2_19_turn_90_, a2_21_set_speed), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a2_19_turn_90_, a2_22_wait) (active until a2_23_stop), window 1..
-;   #13 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a2_20_race_end, a2_24_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #14 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a2_24_turn_90_, a2_26_set_speed), window 1.., claims base.throttle
-;   #15 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a2_24_turn_90_, a2_27_wait) (active until a2_28_stop), window 1..
-;   #16 time_limit(2) (line 168, branch p1.body > p2.1 > p9.0): [a2_29_iteration, a2_31_time_limit_2_) (active until a2_32_stop), window 200..200
-;   #17 wait (line 168, branch p1.body > p2.1 > p9.1): [a2_29_iteration, never ends) (active until a2_33_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a2_3_time_limit_90_) (active until a2_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a2_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a2_7_wait) (active until a2_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a2_5_race_end, a2_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a2_9_turn_90_, a2_11_set_speed), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a2_9_turn_90_, a2_12_wait) (active until a2_13_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a2_10_race_end, a2_14_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a2_14_turn_90_, a2_16_set_speed), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a2_14_turn_90_, a2_17_wait) (active until a2_18_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a2_15_race_end, a2_19_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a2_19_turn_90_, a2_21_set_speed), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a2_19_turn_90_, a2_22_wait) (active until a2_23_stop), window 1..
+;   #13 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a2_20_race_end, a2_24_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #14 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a2_24_turn_90_, a2_26_set_speed), window 1.., claims base.throttle
+;   #15 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a2_24_turn_90_, a2_27_wait) (active until a2_28_stop), window 1..
+;   #16 time_limit(2) (line 169, branch p1.body > p2.1 > p9.0): [a2_29_iteration, a2_31_time_limit_2_) (active until a2_32_stop), window 200..200
+;   #17 wait (line 169, branch p1.body > p2.1 > p9.1): [a2_29_iteration, never ends) (active until a2_33_stop), window 1..
 ;   the task ends at tick a2_1_race_end
 (define-fun alt_2 () Bool
  (and (>= a2_3_time_limit_90_ (+ 0 9000))
@@ -3727,24 +3727,24 @@
      (= a2_1_race_end a2_2_race_end)))
 
 ; alternative 3 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a3_3_time_limit_90_) (active until a3_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a3_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a3_7_wait) (active until a3_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a3_5_race_end, a3_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a3_9_turn_90_, a3_11_set_speed), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a3_9_turn_90_, a3_12_wait) (active until a3_13_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a3_10_race_end, a3_14_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a3_14_turn_90_, a3_16_set_speed), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a3_14_turn_90_, a3_17_wait) (active until a3_18_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a3_15_race_end, a3_19_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a3_19_turn_90_, a3_21_set_speed), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a3_19_turn_90_, a3_22_wait) (active until a3_23_stop), window 1..
-;   #13 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a3_20_race_end, a3_24_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #14 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a3_24_turn_90_, a3_26_set_speed), window 1.., claims base.throttle
-;   #15 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a3_24_turn_90_, a3_27_wait) (active until a3_28_stop), window 1..
-;   #16 time_limit(2) (line 168, branch p1.body > p2.1 > p9.0): [a3_29_iteration, a3_31_time_limit_2_) (active until a3_32_stop), window 200..200
-;   #17 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p9.1): an instant at a3_29_iteration, claims speaker
-;   #18 wait (line 168, branch p1.body > p2.1 > p9.1): [a3_29_iteration, never ends) (active until a3_34_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a3_3_time_limit_90_) (active until a3_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a3_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a3_7_wait) (active until a3_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a3_5_race_end, a3_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a3_9_turn_90_, a3_11_set_speed), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a3_9_turn_90_, a3_12_wait) (active until a3_13_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a3_10_race_end, a3_14_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a3_14_turn_90_, a3_16_set_speed), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a3_14_turn_90_, a3_17_wait) (active until a3_18_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a3_15_race_end, a3_19_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a3_19_turn_90_, a3_21_set_speed), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a3_19_turn_90_, a3_22_wait) (active until a3_23_stop), window 1..
+;   #13 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a3_20_race_end, a3_24_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #14 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a3_24_turn_90_, a3_26_set_speed), window 1.., claims base.throttle
+;   #15 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a3_24_turn_90_, a3_27_wait) (active until a3_28_stop), window 1..
+;   #16 time_limit(2) (line 169, branch p1.body > p2.1 > p9.0): [a3_29_iteration, a3_31_time_limit_2_) (active until a3_32_stop), window 200..200
+;   #17 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p9.1): an instant at a3_29_iteration, claims speaker
+;   #18 wait (line 169, branch p1.body > p2.1 > p9.1): [a3_29_iteration, never ends) (active until a3_34_stop), window 1..
 ;   the task ends at tick a3_1_race_end
 (define-fun alt_3 () Bool
  (and (>= a3_3_time_limit_90_ (+ 0 9000))
@@ -3816,28 +3816,28 @@
      (= a3_1_race_end a3_2_race_end)))
 
 ; alternative 4 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a4_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a4_5_set_speed) (active until a4_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a4_7_wait) (active until a4_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a4_4_race_end, a4_9_turn_90_) (active until a4_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a4_9_turn_90_, a4_12_set_speed) (active until a4_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a4_9_turn_90_, a4_14_wait) (active until a4_15_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a4_11_race_end, a4_16_turn_90_) (active until a4_17_stop), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a4_16_turn_90_, a4_19_set_speed) (active until a4_20_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a4_16_turn_90_, a4_21_wait) (active until a4_22_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a4_18_race_end, a4_23_turn_90_) (active until a4_24_stop), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a4_23_turn_90_, a4_26_set_speed) (active until a4_27_stop), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a4_23_turn_90_, a4_28_wait) (active until a4_29_stop), window 1..
-;   #13 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a4_25_race_end, a4_30_turn_90_) (active until a4_31_stop), window 97..117, claims base.steer+base.throttle
-;   #14 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a4_30_turn_90_, a4_33_set_speed) (active until a4_34_stop), window 1.., claims base.throttle
-;   #15 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a4_30_turn_90_, a4_35_wait) (active until a4_36_stop), window 1..
-;   #16 till (line 126, branch p1.body > p2.0 > p3.1 > p9.0): [a4_32_race_end, a4_38_till) (active until a4_39_stop), window 30..30
-;   #17 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p9.1): [a4_32_race_end, never ends) (active until a4_40_stop), window 1.., claims base.throttle
-;   #18 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a4_37_race_end, a4_41_move__0_2_) (active until a4_42_stop), window 35..129, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a4_41_move__0_2_, a4_44_set_speed) (active until a4_45_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a4_41_move__0_2_, a4_46_wait) (active until a4_47_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a4_48_iteration, a4_50_time_limit_2_) (active until a4_51_stop), window 200..200
-;   #22 wait (line 168, branch p1.body > p2.1 > p11.1): [a4_48_iteration, never ends) (active until a4_52_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a4_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a4_5_set_speed) (active until a4_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a4_7_wait) (active until a4_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a4_4_race_end, a4_9_turn_90_) (active until a4_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a4_9_turn_90_, a4_12_set_speed) (active until a4_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a4_9_turn_90_, a4_14_wait) (active until a4_15_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a4_11_race_end, a4_16_turn_90_) (active until a4_17_stop), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a4_16_turn_90_, a4_19_set_speed) (active until a4_20_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a4_16_turn_90_, a4_21_wait) (active until a4_22_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a4_18_race_end, a4_23_turn_90_) (active until a4_24_stop), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a4_23_turn_90_, a4_26_set_speed) (active until a4_27_stop), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a4_23_turn_90_, a4_28_wait) (active until a4_29_stop), window 1..
+;   #13 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a4_25_race_end, a4_30_turn_90_) (active until a4_31_stop), window 97..117, claims base.steer+base.throttle
+;   #14 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a4_30_turn_90_, a4_33_set_speed) (active until a4_34_stop), window 1.., claims base.throttle
+;   #15 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a4_30_turn_90_, a4_35_wait) (active until a4_36_stop), window 1..
+;   #16 till (line 127, branch p1.body > p2.0 > p3.1 > p9.0): [a4_32_race_end, a4_38_till) (active until a4_39_stop), window 30..30
+;   #17 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p9.1): [a4_32_race_end, never ends) (active until a4_40_stop), window 1.., claims base.throttle
+;   #18 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a4_37_race_end, a4_41_move__0_2_) (active until a4_42_stop), window 35..129, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a4_41_move__0_2_, a4_44_set_speed) (active until a4_45_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a4_41_move__0_2_, a4_46_wait) (active until a4_47_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a4_48_iteration, a4_50_time_limit_2_) (active until a4_51_stop), window 200..200
+;   #22 wait (line 169, branch p1.body > p2.1 > p11.1): [a4_48_iteration, never ends) (active until a4_52_stop), window 1..
 ;   the task ends at tick a4_1_race_end
 (define-fun alt_4 () Bool
  (and (>= a4_3_time_limit_90_ (+ 0 9000))
@@ -3969,29 +3969,29 @@
      (= a4_1_race_end a4_2_race_end)))
 
 ; alternative 5 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a5_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a5_5_set_speed) (active until a5_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a5_7_wait) (active until a5_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a5_4_race_end, a5_9_turn_90_) (active until a5_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a5_9_turn_90_, a5_12_set_speed) (active until a5_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a5_9_turn_90_, a5_14_wait) (active until a5_15_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a5_11_race_end, a5_16_turn_90_) (active until a5_17_stop), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a5_16_turn_90_, a5_19_set_speed) (active until a5_20_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a5_16_turn_90_, a5_21_wait) (active until a5_22_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a5_18_race_end, a5_23_turn_90_) (active until a5_24_stop), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a5_23_turn_90_, a5_26_set_speed) (active until a5_27_stop), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a5_23_turn_90_, a5_28_wait) (active until a5_29_stop), window 1..
-;   #13 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a5_25_race_end, a5_30_turn_90_) (active until a5_31_stop), window 97..117, claims base.steer+base.throttle
-;   #14 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a5_30_turn_90_, a5_33_set_speed) (active until a5_34_stop), window 1.., claims base.throttle
-;   #15 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a5_30_turn_90_, a5_35_wait) (active until a5_36_stop), window 1..
-;   #16 till (line 126, branch p1.body > p2.0 > p3.1 > p9.0): [a5_32_race_end, a5_38_till) (active until a5_39_stop), window 30..30
-;   #17 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p9.1): [a5_32_race_end, never ends) (active until a5_40_stop), window 1.., claims base.throttle
-;   #18 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a5_37_race_end, a5_41_move__0_2_) (active until a5_42_stop), window 35..129, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a5_41_move__0_2_, a5_44_set_speed) (active until a5_45_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a5_41_move__0_2_, a5_46_wait) (active until a5_47_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a5_48_iteration, a5_50_time_limit_2_) (active until a5_51_stop), window 200..200
-;   #22 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p11.1): an instant at a5_48_iteration, claims speaker
-;   #23 wait (line 168, branch p1.body > p2.1 > p11.1): [a5_48_iteration, never ends) (active until a5_53_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a5_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a5_5_set_speed) (active until a5_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a5_7_wait) (active until a5_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a5_4_race_end, a5_9_turn_90_) (active until a5_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a5_9_turn_90_, a5_12_set_speed) (active until a5_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a5_9_turn_90_, a5_14_wait) (active until a5_15_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a5_11_race_end, a5_16_turn_90_) (active until a5_17_stop), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a5_16_turn_90_, a5_19_set_speed) (active until a5_20_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a5_16_turn_90_, a5_21_wait) (active until a5_22_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a5_18_race_end, a5_23_turn_90_) (active until a5_24_stop), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a5_23_turn_90_, a5_26_set_speed) (active until a5_27_stop), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a5_23_turn_90_, a5_28_wait) (active until a5_29_stop), window 1..
+;   #13 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a5_25_race_end, a5_30_turn_90_) (active until a5_31_stop), window 97..117, claims base.steer+base.throttle
+;   #14 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a5_30_turn_90_, a5_33_set_speed) (active until a5_34_stop), window 1.., claims base.throttle
+;   #15 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a5_30_turn_90_, a5_35_wait) (active until a5_36_stop), window 1..
+;   #16 till (line 127, branch p1.body > p2.0 > p3.1 > p9.0): [a5_32_race_end, a5_38_till) (active until a5_39_stop), window 30..30
+;   #17 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p9.1): [a5_32_race_end, never ends) (active until a5_40_stop), window 1.., claims base.throttle
+;   #18 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a5_37_race_end, a5_41_move__0_2_) (active until a5_42_stop), window 35..129, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a5_41_move__0_2_, a5_44_set_speed) (active until a5_45_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a5_41_move__0_2_, a5_46_wait) (active until a5_47_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a5_48_iteration, a5_50_time_limit_2_) (active until a5_51_stop), window 200..200
+;   #22 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p11.1): an instant at a5_48_iteration, claims speaker
+;   #23 wait (line 169, branch p1.body > p2.1 > p11.1): [a5_48_iteration, never ends) (active until a5_53_stop), window 1..
 ;   the task ends at tick a5_1_race_end
 (define-fun alt_5 () Bool
  (and (>= a5_3_time_limit_90_ (+ 0 9000))
@@ -4129,28 +4129,28 @@
      (= a5_1_race_end a5_2_race_end)))
 
 ; alternative 6 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a6_3_time_limit_90_) (active until a6_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a6_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a6_7_wait) (active until a6_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a6_5_race_end, a6_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a6_9_turn_90_, a6_11_set_speed), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a6_9_turn_90_, a6_12_wait) (active until a6_13_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a6_10_race_end, a6_14_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a6_14_turn_90_, a6_16_set_speed), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a6_14_turn_90_, a6_17_wait) (active until a6_18_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a6_15_race_end, a6_19_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a6_19_turn_90_, a6_21_set_speed), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a6_19_turn_90_, a6_22_wait) (active until a6_23_stop), window 1..
-;   #13 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a6_20_race_end, a6_24_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #14 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a6_24_turn_90_, a6_26_set_speed) (active until a6_27_stop), window 1.., claims base.throttle
-;   #15 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a6_24_turn_90_, a6_28_wait), window 1..
-;   #16 till (line 126, branch p1.body > p2.0 > p3.1 > p9.0): [a6_25_race_end, a6_30_till), window 30..30
-;   #17 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p9.1): [a6_25_race_end, never ends) (active until a6_29_race_end), window 1.., claims base.throttle
-;   #18 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a6_29_race_end, a6_31_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a6_31_move__0_2_, a6_33_set_speed), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a6_31_move__0_2_, a6_34_wait) (active until a6_35_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a6_36_iteration, a6_38_time_limit_2_) (active until a6_39_stop), window 200..200
-;   #22 wait (line 168, branch p1.body > p2.1 > p11.1): [a6_36_iteration, never ends) (active until a6_40_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a6_3_time_limit_90_) (active until a6_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a6_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a6_7_wait) (active until a6_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a6_5_race_end, a6_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a6_9_turn_90_, a6_11_set_speed), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a6_9_turn_90_, a6_12_wait) (active until a6_13_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a6_10_race_end, a6_14_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a6_14_turn_90_, a6_16_set_speed), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a6_14_turn_90_, a6_17_wait) (active until a6_18_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a6_15_race_end, a6_19_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a6_19_turn_90_, a6_21_set_speed), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a6_19_turn_90_, a6_22_wait) (active until a6_23_stop), window 1..
+;   #13 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a6_20_race_end, a6_24_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #14 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a6_24_turn_90_, a6_26_set_speed) (active until a6_27_stop), window 1.., claims base.throttle
+;   #15 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a6_24_turn_90_, a6_28_wait), window 1..
+;   #16 till (line 127, branch p1.body > p2.0 > p3.1 > p9.0): [a6_25_race_end, a6_30_till), window 30..30
+;   #17 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p9.1): [a6_25_race_end, never ends) (active until a6_29_race_end), window 1.., claims base.throttle
+;   #18 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a6_29_race_end, a6_31_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a6_31_move__0_2_, a6_33_set_speed), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a6_31_move__0_2_, a6_34_wait) (active until a6_35_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a6_36_iteration, a6_38_time_limit_2_) (active until a6_39_stop), window 200..200
+;   #22 wait (line 169, branch p1.body > p2.1 > p11.1): [a6_36_iteration, never ends) (active until a6_40_stop), window 1..
 ;   the task ends at tick a6_1_race_end
 (define-fun alt_6 () Bool
  (and (>= a6_3_time_limit_90_ (+ 0 9000))
@@ -4228,29 +4228,29 @@
      (= a6_1_race_end a6_2_race_end)))
 
 ; alternative 7 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a7_3_time_limit_90_) (active until a7_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a7_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a7_7_wait) (active until a7_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a7_5_race_end, a7_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a7_9_turn_90_, a7_11_set_speed), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a7_9_turn_90_, a7_12_wait) (active until a7_13_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a7_10_race_end, a7_14_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a7_14_turn_90_, a7_16_set_speed), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a7_14_turn_90_, a7_17_wait) (active until a7_18_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a7_15_race_end, a7_19_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a7_19_turn_90_, a7_21_set_speed), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a7_19_turn_90_, a7_22_wait) (active until a7_23_stop), window 1..
-;   #13 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a7_20_race_end, a7_24_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #14 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a7_24_turn_90_, a7_26_set_speed) (active until a7_27_stop), window 1.., claims base.throttle
-;   #15 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a7_24_turn_90_, a7_28_wait), window 1..
-;   #16 till (line 126, branch p1.body > p2.0 > p3.1 > p9.0): [a7_25_race_end, a7_30_till), window 30..30
-;   #17 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p9.1): [a7_25_race_end, never ends) (active until a7_29_race_end), window 1.., claims base.throttle
-;   #18 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a7_29_race_end, a7_31_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a7_31_move__0_2_, a7_33_set_speed), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a7_31_move__0_2_, a7_34_wait) (active until a7_35_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a7_36_iteration, a7_38_time_limit_2_) (active until a7_39_stop), window 200..200
-;   #22 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p11.1): an instant at a7_36_iteration, claims speaker
-;   #23 wait (line 168, branch p1.body > p2.1 > p11.1): [a7_36_iteration, never ends) (active until a7_41_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a7_3_time_limit_90_) (active until a7_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a7_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a7_7_wait) (active until a7_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a7_5_race_end, a7_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a7_9_turn_90_, a7_11_set_speed), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a7_9_turn_90_, a7_12_wait) (active until a7_13_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a7_10_race_end, a7_14_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a7_14_turn_90_, a7_16_set_speed), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a7_14_turn_90_, a7_17_wait) (active until a7_18_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a7_15_race_end, a7_19_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a7_19_turn_90_, a7_21_set_speed), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a7_19_turn_90_, a7_22_wait) (active until a7_23_stop), window 1..
+;   #13 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a7_20_race_end, a7_24_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #14 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a7_24_turn_90_, a7_26_set_speed) (active until a7_27_stop), window 1.., claims base.throttle
+;   #15 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a7_24_turn_90_, a7_28_wait), window 1..
+;   #16 till (line 127, branch p1.body > p2.0 > p3.1 > p9.0): [a7_25_race_end, a7_30_till), window 30..30
+;   #17 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p9.1): [a7_25_race_end, never ends) (active until a7_29_race_end), window 1.., claims base.throttle
+;   #18 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a7_29_race_end, a7_31_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a7_31_move__0_2_, a7_33_set_speed), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a7_31_move__0_2_, a7_34_wait) (active until a7_35_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a7_36_iteration, a7_38_time_limit_2_) (active until a7_39_stop), window 200..200
+;   #22 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p11.1): an instant at a7_36_iteration, claims speaker
+;   #23 wait (line 169, branch p1.body > p2.1 > p11.1): [a7_36_iteration, never ends) (active until a7_41_stop), window 1..
 ;   the task ends at tick a7_1_race_end
 (define-fun alt_7 () Bool
  (and (>= a7_3_time_limit_90_ (+ 0 9000))
@@ -4334,28 +4334,28 @@
      (= a7_1_race_end a7_2_race_end)))
 
 ; alternative 8 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a8_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a8_5_set_speed) (active until a8_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a8_7_wait) (active until a8_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a8_4_race_end, a8_9_turn_90_) (active until a8_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a8_9_turn_90_, a8_12_set_speed) (active until a8_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a8_9_turn_90_, a8_14_wait) (active until a8_15_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a8_11_race_end, a8_16_turn_90_) (active until a8_17_stop), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a8_16_turn_90_, a8_19_set_speed) (active until a8_20_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a8_16_turn_90_, a8_21_wait) (active until a8_22_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a8_18_race_end, a8_23_turn_90_) (active until a8_24_stop), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a8_23_turn_90_, a8_26_set_speed) (active until a8_27_stop), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a8_23_turn_90_, a8_28_wait) (active until a8_29_stop), window 1..
-;   #13 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a8_25_race_end, a8_30_turn_90_) (active until a8_31_stop), window 97..117, claims base.steer+base.throttle
-;   #14 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a8_30_turn_90_, a8_33_set_speed) (active until a8_34_stop), window 1.., claims base.throttle
-;   #15 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a8_30_turn_90_, a8_35_wait) (active until a8_36_stop), window 1..
-;   #16 till (line 126, branch p1.body > p2.0 > p3.1 > p9.0): [a8_32_race_end, a8_38_till) (active until a8_39_stop), window 30..30
-;   #17 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p9.1): [a8_32_race_end, never ends) (active until a8_40_stop), window 1.., claims base.throttle
-;   #18 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a8_37_race_end, a8_41_move__0_2_) (active until a8_42_stop), window 35..129, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a8_41_move__0_2_, a8_44_set_speed) (active until a8_45_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a8_41_move__0_2_, a8_46_wait) (active until a8_47_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a8_48_iteration, a8_50_time_limit_2_) (active until a8_51_stop), window 200..200
-;   #22 wait (line 168, branch p1.body > p2.1 > p11.1): [a8_48_iteration, never ends) (active until a8_52_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a8_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a8_5_set_speed) (active until a8_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a8_7_wait) (active until a8_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a8_4_race_end, a8_9_turn_90_) (active until a8_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a8_9_turn_90_, a8_12_set_speed) (active until a8_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a8_9_turn_90_, a8_14_wait) (active until a8_15_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a8_11_race_end, a8_16_turn_90_) (active until a8_17_stop), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a8_16_turn_90_, a8_19_set_speed) (active until a8_20_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a8_16_turn_90_, a8_21_wait) (active until a8_22_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a8_18_race_end, a8_23_turn_90_) (active until a8_24_stop), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a8_23_turn_90_, a8_26_set_speed) (active until a8_27_stop), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a8_23_turn_90_, a8_28_wait) (active until a8_29_stop), window 1..
+;   #13 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a8_25_race_end, a8_30_turn_90_) (active until a8_31_stop), window 97..117, claims base.steer+base.throttle
+;   #14 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a8_30_turn_90_, a8_33_set_speed) (active until a8_34_stop), window 1.., claims base.throttle
+;   #15 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a8_30_turn_90_, a8_35_wait) (active until a8_36_stop), window 1..
+;   #16 till (line 127, branch p1.body > p2.0 > p3.1 > p9.0): [a8_32_race_end, a8_38_till) (active until a8_39_stop), window 30..30
+;   #17 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p9.1): [a8_32_race_end, never ends) (active until a8_40_stop), window 1.., claims base.throttle
+;   #18 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a8_37_race_end, a8_41_move__0_2_) (active until a8_42_stop), window 35..129, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a8_41_move__0_2_, a8_44_set_speed) (active until a8_45_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a8_41_move__0_2_, a8_46_wait) (active until a8_47_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a8_48_iteration, a8_50_time_limit_2_) (active until a8_51_stop), window 200..200
+;   #22 wait (line 169, branch p1.body > p2.1 > p11.1): [a8_48_iteration, never ends) (active until a8_52_stop), window 1..
 ;   the task ends at tick a8_1_race_end
 (define-fun alt_8 () Bool
  (and (>= a8_3_time_limit_90_ (+ 0 9000))
@@ -4487,29 +4487,29 @@
      (= a8_1_race_end a8_2_race_end)))
 
 ; alternative 9 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a9_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a9_5_set_speed) (active until a9_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a9_7_wait) (active until a9_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a9_4_race_end, a9_9_turn_90_) (active until a9_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a9_9_turn_90_, a9_12_set_speed) (active until a9_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a9_9_turn_90_, a9_14_wait) (active until a9_15_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a9_11_race_end, a9_16_turn_90_) (active until a9_17_stop), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a9_16_turn_90_, a9_19_set_speed) (active until a9_20_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a9_16_turn_90_, a9_21_wait) (active until a9_22_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a9_18_race_end, a9_23_turn_90_) (active until a9_24_stop), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a9_23_turn_90_, a9_26_set_speed) (active until a9_27_stop), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a9_23_turn_90_, a9_28_wait) (active until a9_29_stop), window 1..
-;   #13 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a9_25_race_end, a9_30_turn_90_) (active until a9_31_stop), window 97..117, claims base.steer+base.throttle
-;   #14 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a9_30_turn_90_, a9_33_set_speed) (active until a9_34_stop), window 1.., claims base.throttle
-;   #15 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a9_30_turn_90_, a9_35_wait) (active until a9_36_stop), window 1..
-;   #16 till (line 126, branch p1.body > p2.0 > p3.1 > p9.0): [a9_32_race_end, a9_38_till) (active until a9_39_stop), window 30..30
-;   #17 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p9.1): [a9_32_race_end, never ends) (active until a9_40_stop), window 1.., claims base.throttle
-;   #18 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a9_37_race_end, a9_41_move__0_2_) (active until a9_42_stop), window 35..129, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a9_41_move__0_2_, a9_44_set_speed) (active until a9_45_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a9_41_move__0_2_, a9_46_wait) (active until a9_47_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a9_48_iteration, a9_50_time_limit_2_) (active until a9_51_stop), window 200..200
-;   #22 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p11.1): an instant at a9_48_iteration, claims speaker
-;   #23 wait (line 168, branch p1.body > p2.1 > p11.1): [a9_48_iteration, never ends) (active until a9_53_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a9_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a9_5_set_speed) (active until a9_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a9_7_wait) (active until a9_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a9_4_race_end, a9_9_turn_90_) (active until a9_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a9_9_turn_90_, a9_12_set_speed) (active until a9_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a9_9_turn_90_, a9_14_wait) (active until a9_15_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a9_11_race_end, a9_16_turn_90_) (active until a9_17_stop), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a9_16_turn_90_, a9_19_set_speed) (active until a9_20_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a9_16_turn_90_, a9_21_wait) (active until a9_22_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a9_18_race_end, a9_23_turn_90_) (active until a9_24_stop), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a9_23_turn_90_, a9_26_set_speed) (active until a9_27_stop), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a9_23_turn_90_, a9_28_wait) (active until a9_29_stop), window 1..
+;   #13 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a9_25_race_end, a9_30_turn_90_) (active until a9_31_stop), window 97..117, claims base.steer+base.throttle
+;   #14 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a9_30_turn_90_, a9_33_set_speed) (active until a9_34_stop), window 1.., claims base.throttle
+;   #15 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a9_30_turn_90_, a9_35_wait) (active until a9_36_stop), window 1..
+;   #16 till (line 127, branch p1.body > p2.0 > p3.1 > p9.0): [a9_32_race_end, a9_38_till) (active until a9_39_stop), window 30..30
+;   #17 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p9.1): [a9_32_race_end, never ends) (active until a9_40_stop), window 1.., claims base.throttle
+;   #18 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a9_37_race_end, a9_41_move__0_2_) (active until a9_42_stop), window 35..129, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a9_41_move__0_2_, a9_44_set_speed) (active until a9_45_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a9_41_move__0_2_, a9_46_wait) (active until a9_47_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a9_48_iteration, a9_50_time_limit_2_) (active until a9_51_stop), window 200..200
+;   #22 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p11.1): an instant at a9_48_iteration, claims speaker
+;   #23 wait (line 169, branch p1.body > p2.1 > p11.1): [a9_48_iteration, never ends) (active until a9_53_stop), window 1..
 ;   the task ends at tick a9_1_race_end
 (define-fun alt_9 () Bool
  (and (>= a9_3_time_limit_90_ (+ 0 9000))
@@ -4647,28 +4647,28 @@
      (= a9_1_race_end a9_2_race_end)))
 
 ; alternative 10 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a10_3_time_limit_90_) (active until a10_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a10_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a10_7_wait) (active until a10_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a10_5_race_end, a10_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a10_9_turn_90_, a10_11_set_speed), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a10_9_turn_90_, a10_12_wait) (active until a10_13_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a10_10_race_end, a10_14_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a10_14_turn_90_, a10_16_set_speed), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a10_14_turn_90_, a10_17_wait) (active until a10_18_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a10_15_race_end, a10_19_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a10_19_turn_90_, a10_21_set_speed), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a10_19_turn_90_, a10_22_wait) (active until a10_23_stop), window 1..
-;   #13 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a10_20_race_end, a10_24_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #14 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a10_24_turn_90_, a10_26_set_speed) (active until a10_27_stop), window 1.., claims base.throttle
-;   #15 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a10_24_turn_90_, a10_28_wait), window 1..
-;   #16 till (line 126, branch p1.body > p2.0 > p3.1 > p9.0): [a10_25_race_end, a10_30_till), window 30..30
-;   #17 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p9.1): [a10_25_race_end, never ends) (active until a10_29_race_end), window 1.., claims base.throttle
-;   #18 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a10_29_race_end, a10_31_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a10_31_move__0_2_, a10_33_set_speed) (active until a10_34_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a10_31_move__0_2_, a10_35_wait), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a10_36_iteration, a10_38_time_limit_2_) (active until a10_39_stop), window 200..200
-;   #22 wait (line 168, branch p1.body > p2.1 > p11.1): [a10_36_iteration, never ends) (active until a10_40_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a10_3_time_limit_90_) (active until a10_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a10_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a10_7_wait) (active until a10_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a10_5_race_end, a10_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a10_9_turn_90_, a10_11_set_speed), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a10_9_turn_90_, a10_12_wait) (active until a10_13_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a10_10_race_end, a10_14_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a10_14_turn_90_, a10_16_set_speed), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a10_14_turn_90_, a10_17_wait) (active until a10_18_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a10_15_race_end, a10_19_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a10_19_turn_90_, a10_21_set_speed), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a10_19_turn_90_, a10_22_wait) (active until a10_23_stop), window 1..
+;   #13 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a10_20_race_end, a10_24_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #14 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a10_24_turn_90_, a10_26_set_speed) (active until a10_27_stop), window 1.., claims base.throttle
+;   #15 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a10_24_turn_90_, a10_28_wait), window 1..
+;   #16 till (line 127, branch p1.body > p2.0 > p3.1 > p9.0): [a10_25_race_end, a10_30_till), window 30..30
+;   #17 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p9.1): [a10_25_race_end, never ends) (active until a10_29_race_end), window 1.., claims base.throttle
+;   #18 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a10_29_race_end, a10_31_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a10_31_move__0_2_, a10_33_set_speed) (active until a10_34_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a10_31_move__0_2_, a10_35_wait), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a10_36_iteration, a10_38_time_limit_2_) (active until a10_39_stop), window 200..200
+;   #22 wait (line 169, branch p1.body > p2.1 > p11.1): [a10_36_iteration, never ends) (active until a10_40_stop), window 1..
 ;   the task ends at tick a10_1_race_end
 (define-fun alt_10 () Bool
  (and (>= a10_3_time_limit_90_ (+ 0 9000))
@@ -4746,29 +4746,29 @@
      (= a10_1_race_end a10_2_race_end)))
 
 ; alternative 11 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a11_3_time_limit_90_) (active until a11_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a11_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a11_7_wait) (active until a11_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a11_5_race_end, a11_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a11_9_turn_90_, a11_11_set_speed), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a11_9_turn_90_, a11_12_wait) (active until a11_13_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a11_10_race_end, a11_14_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a11_14_turn_90_, a11_16_set_speed), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a11_14_turn_90_, a11_17_wait) (active until a11_18_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a11_15_race_end, a11_19_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a11_19_turn_90_, a11_21_set_speed), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a11_19_turn_90_, a11_22_wait) (active until a11_23_stop), window 1..
-;   #13 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a11_20_race_end, a11_24_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #14 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a11_24_turn_90_, a11_26_set_speed) (active until a11_27_stop), window 1.., claims base.throttle
-;   #15 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a11_24_turn_90_, a11_28_wait), window 1..
-;   #16 till (line 126, branch p1.body > p2.0 > p3.1 > p9.0): [a11_25_race_end, a11_30_till), window 30..30
-;   #17 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p9.1): [a11_25_race_end, never ends) (active until a11_29_race_end), window 1.., claims base.throttle
-;   #18 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a11_29_race_end, a11_31_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a11_31_move__0_2_, a11_33_set_speed) (active until a11_34_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a11_31_move__0_2_, a11_35_wait), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a11_36_iteration, a11_38_time_limit_2_) (active until a11_39_stop), window 200..200
-;   #22 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p11.1): an instant at a11_36_iteration, claims speaker
-;   #23 wait (line 168, branch p1.body > p2.1 > p11.1): [a11_36_iteration, never ends) (active until a11_41_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a11_3_time_limit_90_) (active until a11_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a11_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a11_7_wait) (active until a11_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a11_5_race_end, a11_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a11_9_turn_90_, a11_11_set_speed), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a11_9_turn_90_, a11_12_wait) (active until a11_13_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a11_10_race_end, a11_14_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a11_14_turn_90_, a11_16_set_speed), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a11_14_turn_90_, a11_17_wait) (active until a11_18_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a11_15_race_end, a11_19_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a11_19_turn_90_, a11_21_set_speed), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a11_19_turn_90_, a11_22_wait) (active until a11_23_stop), window 1..
+;   #13 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a11_20_race_end, a11_24_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #14 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a11_24_turn_90_, a11_26_set_speed) (active until a11_27_stop), window 1.., claims base.throttle
+;   #15 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a11_24_turn_90_, a11_28_wait), window 1..
+;   #16 till (line 127, branch p1.body > p2.0 > p3.1 > p9.0): [a11_25_race_end, a11_30_till), window 30..30
+;   #17 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p9.1): [a11_25_race_end, never ends) (active until a11_29_race_end), window 1.., claims base.throttle
+;   #18 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a11_29_race_end, a11_31_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a11_31_move__0_2_, a11_33_set_speed) (active until a11_34_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a11_31_move__0_2_, a11_35_wait), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a11_36_iteration, a11_38_time_limit_2_) (active until a11_39_stop), window 200..200
+;   #22 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p11.1): an instant at a11_36_iteration, claims speaker
+;   #23 wait (line 169, branch p1.body > p2.1 > p11.1): [a11_36_iteration, never ends) (active until a11_41_stop), window 1..
 ;   the task ends at tick a11_1_race_end
 (define-fun alt_11 () Bool
  (and (>= a11_3_time_limit_90_ (+ 0 9000))
@@ -4852,28 +4852,28 @@
      (= a11_1_race_end a11_2_race_end)))
 
 ; alternative 12 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a12_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a12_5_set_speed) (active until a12_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a12_7_wait) (active until a12_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a12_4_race_end, a12_9_turn_90_) (active until a12_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a12_9_turn_90_, a12_12_set_speed) (active until a12_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a12_9_turn_90_, a12_14_wait) (active until a12_15_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a12_11_race_end, a12_16_turn_90_) (active until a12_17_stop), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a12_16_turn_90_, a12_19_set_speed) (active until a12_20_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a12_16_turn_90_, a12_21_wait) (active until a12_22_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a12_18_race_end, a12_23_turn_90_) (active until a12_24_stop), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a12_23_turn_90_, a12_26_set_speed) (active until a12_27_stop), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a12_23_turn_90_, a12_28_wait) (active until a12_29_stop), window 1..
-;   #13 till (line 126, branch p1.body > p2.0 > p3.1 > p8.0): [a12_25_race_end, a12_31_till) (active until a12_32_stop), window 30..30
-;   #14 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p8.1): [a12_25_race_end, never ends) (active until a12_33_stop), window 1.., claims base.throttle
-;   #15 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a12_30_race_end, a12_34_move__0_2_) (active until a12_35_stop), window 35..129, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a12_34_move__0_2_, a12_37_set_speed) (active until a12_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a12_34_move__0_2_, a12_39_wait) (active until a12_40_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a12_36_race_end, a12_41_turn_90_) (active until a12_42_stop), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a12_41_turn_90_, a12_44_set_speed) (active until a12_45_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a12_41_turn_90_, a12_46_wait) (active until a12_47_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a12_48_iteration, a12_50_time_limit_2_) (active until a12_51_stop), window 200..200
-;   #22 wait (line 168, branch p1.body > p2.1 > p11.1): [a12_48_iteration, never ends) (active until a12_52_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a12_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a12_5_set_speed) (active until a12_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a12_7_wait) (active until a12_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a12_4_race_end, a12_9_turn_90_) (active until a12_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a12_9_turn_90_, a12_12_set_speed) (active until a12_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a12_9_turn_90_, a12_14_wait) (active until a12_15_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a12_11_race_end, a12_16_turn_90_) (active until a12_17_stop), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a12_16_turn_90_, a12_19_set_speed) (active until a12_20_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a12_16_turn_90_, a12_21_wait) (active until a12_22_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a12_18_race_end, a12_23_turn_90_) (active until a12_24_stop), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a12_23_turn_90_, a12_26_set_speed) (active until a12_27_stop), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a12_23_turn_90_, a12_28_wait) (active until a12_29_stop), window 1..
+;   #13 till (line 127, branch p1.body > p2.0 > p3.1 > p8.0): [a12_25_race_end, a12_31_till) (active until a12_32_stop), window 30..30
+;   #14 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p8.1): [a12_25_race_end, never ends) (active until a12_33_stop), window 1.., claims base.throttle
+;   #15 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a12_30_race_end, a12_34_move__0_2_) (active until a12_35_stop), window 35..129, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a12_34_move__0_2_, a12_37_set_speed) (active until a12_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a12_34_move__0_2_, a12_39_wait) (active until a12_40_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a12_36_race_end, a12_41_turn_90_) (active until a12_42_stop), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a12_41_turn_90_, a12_44_set_speed) (active until a12_45_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a12_41_turn_90_, a12_46_wait) (active until a12_47_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a12_48_iteration, a12_50_time_limit_2_) (active until a12_51_stop), window 200..200
+;   #22 wait (line 169, branch p1.body > p2.1 > p11.1): [a12_48_iteration, never ends) (active until a12_52_stop), window 1..
 ;   the task ends at tick a12_1_race_end
 (define-fun alt_12 () Bool
  (and (>= a12_3_time_limit_90_ (+ 0 9000))
@@ -5005,29 +5005,29 @@
      (= a12_1_race_end a12_2_race_end)))
 
 ; alternative 13 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a13_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a13_5_set_speed) (active until a13_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a13_7_wait) (active until a13_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a13_4_race_end, a13_9_turn_90_) (active until a13_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a13_9_turn_90_, a13_12_set_speed) (active until a13_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a13_9_turn_90_, a13_14_wait) (active until a13_15_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a13_11_race_end, a13_16_turn_90_) (active until a13_17_stop), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a13_16_turn_90_, a13_19_set_speed) (active until a13_20_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a13_16_turn_90_, a13_21_wait) (active until a13_22_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a13_18_race_end, a13_23_turn_90_) (active until a13_24_stop), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a13_23_turn_90_, a13_26_set_speed) (active until a13_27_stop), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a13_23_turn_90_, a13_28_wait) (active until a13_29_stop), window 1..
-;   #13 till (line 126, branch p1.body > p2.0 > p3.1 > p8.0): [a13_25_race_end, a13_31_till) (active until a13_32_stop), window 30..30
-;   #14 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p8.1): [a13_25_race_end, never ends) (active until a13_33_stop), window 1.., claims base.throttle
-;   #15 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a13_30_race_end, a13_34_move__0_2_) (active until a13_35_stop), window 35..129, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a13_34_move__0_2_, a13_37_set_speed) (active until a13_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a13_34_move__0_2_, a13_39_wait) (active until a13_40_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a13_36_race_end, a13_41_turn_90_) (active until a13_42_stop), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a13_41_turn_90_, a13_44_set_speed) (active until a13_45_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a13_41_turn_90_, a13_46_wait) (active until a13_47_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a13_48_iteration, a13_50_time_limit_2_) (active until a13_51_stop), window 200..200
-;   #22 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p11.1): an instant at a13_48_iteration, claims speaker
-;   #23 wait (line 168, branch p1.body > p2.1 > p11.1): [a13_48_iteration, never ends) (active until a13_53_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a13_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a13_5_set_speed) (active until a13_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a13_7_wait) (active until a13_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a13_4_race_end, a13_9_turn_90_) (active until a13_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a13_9_turn_90_, a13_12_set_speed) (active until a13_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a13_9_turn_90_, a13_14_wait) (active until a13_15_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a13_11_race_end, a13_16_turn_90_) (active until a13_17_stop), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a13_16_turn_90_, a13_19_set_speed) (active until a13_20_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a13_16_turn_90_, a13_21_wait) (active until a13_22_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a13_18_race_end, a13_23_turn_90_) (active until a13_24_stop), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a13_23_turn_90_, a13_26_set_speed) (active until a13_27_stop), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a13_23_turn_90_, a13_28_wait) (active until a13_29_stop), window 1..
+;   #13 till (line 127, branch p1.body > p2.0 > p3.1 > p8.0): [a13_25_race_end, a13_31_till) (active until a13_32_stop), window 30..30
+;   #14 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p8.1): [a13_25_race_end, never ends) (active until a13_33_stop), window 1.., claims base.throttle
+;   #15 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a13_30_race_end, a13_34_move__0_2_) (active until a13_35_stop), window 35..129, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a13_34_move__0_2_, a13_37_set_speed) (active until a13_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a13_34_move__0_2_, a13_39_wait) (active until a13_40_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a13_36_race_end, a13_41_turn_90_) (active until a13_42_stop), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a13_41_turn_90_, a13_44_set_speed) (active until a13_45_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a13_41_turn_90_, a13_46_wait) (active until a13_47_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a13_48_iteration, a13_50_time_limit_2_) (active until a13_51_stop), window 200..200
+;   #22 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p11.1): an instant at a13_48_iteration, claims speaker
+;   #23 wait (line 169, branch p1.body > p2.1 > p11.1): [a13_48_iteration, never ends) (active until a13_53_stop), window 1..
 ;   the task ends at tick a13_1_race_end
 (define-fun alt_13 () Bool
  (and (>= a13_3_time_limit_90_ (+ 0 9000))
@@ -5165,28 +5165,28 @@
      (= a13_1_race_end a13_2_race_end)))
 
 ; alternative 14 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a14_3_time_limit_90_) (active until a14_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a14_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a14_7_wait) (active until a14_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a14_5_race_end, a14_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a14_9_turn_90_, a14_11_set_speed), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a14_9_turn_90_, a14_12_wait) (active until a14_13_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a14_10_race_end, a14_14_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a14_14_turn_90_, a14_16_set_speed), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a14_14_turn_90_, a14_17_wait) (active until a14_18_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a14_15_race_end, a14_19_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a14_19_turn_90_, a14_21_set_speed) (active until a14_22_stop), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a14_19_turn_90_, a14_23_wait), window 1..
-;   #13 till (line 126, branch p1.body > p2.0 > p3.1 > p8.0): [a14_20_race_end, a14_25_till), window 30..30
-;   #14 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p8.1): [a14_20_race_end, never ends) (active until a14_24_race_end), window 1.., claims base.throttle
-;   #15 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a14_24_race_end, a14_26_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a14_26_move__0_2_, a14_28_set_speed), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a14_26_move__0_2_, a14_29_wait) (active until a14_30_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a14_27_race_end, a14_31_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a14_31_turn_90_, a14_33_set_speed), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a14_31_turn_90_, a14_34_wait) (active until a14_35_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a14_36_iteration, a14_38_time_limit_2_) (active until a14_39_stop), window 200..200
-;   #22 wait (line 168, branch p1.body > p2.1 > p11.1): [a14_36_iteration, never ends) (active until a14_40_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a14_3_time_limit_90_) (active until a14_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a14_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a14_7_wait) (active until a14_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a14_5_race_end, a14_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a14_9_turn_90_, a14_11_set_speed), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a14_9_turn_90_, a14_12_wait) (active until a14_13_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a14_10_race_end, a14_14_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a14_14_turn_90_, a14_16_set_speed), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a14_14_turn_90_, a14_17_wait) (active until a14_18_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a14_15_race_end, a14_19_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a14_19_turn_90_, a14_21_set_speed) (active until a14_22_stop), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a14_19_turn_90_, a14_23_wait), window 1..
+;   #13 till (line 127, branch p1.body > p2.0 > p3.1 > p8.0): [a14_20_race_end, a14_25_till), window 30..30
+;   #14 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p8.1): [a14_20_race_end, never ends) (active until a14_24_race_end), window 1.., claims base.throttle
+;   #15 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a14_24_race_end, a14_26_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a14_26_move__0_2_, a14_28_set_speed), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a14_26_move__0_2_, a14_29_wait) (active until a14_30_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a14_27_race_end, a14_31_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a14_31_turn_90_, a14_33_set_speed), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a14_31_turn_90_, a14_34_wait) (active until a14_35_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a14_36_iteration, a14_38_time_limit_2_) (active until a14_39_stop), window 200..200
+;   #22 wait (line 169, branch p1.body > p2.1 > p11.1): [a14_36_iteration, never ends) (active until a14_40_stop), window 1..
 ;   the task ends at tick a14_1_race_end
 (define-fun alt_14 () Bool
  (and (>= a14_3_time_limit_90_ (+ 0 9000))
@@ -5264,29 +5264,29 @@
      (= a14_1_race_end a14_2_race_end)))
 
 ; alternative 15 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a15_3_time_limit_90_) (active until a15_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a15_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a15_7_wait) (active until a15_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a15_5_race_end, a15_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a15_9_turn_90_, a15_11_set_speed), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a15_9_turn_90_, a15_12_wait) (active until a15_13_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a15_10_race_end, a15_14_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a15_14_turn_90_, a15_16_set_speed), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a15_14_turn_90_, a15_17_wait) (active until a15_18_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a15_15_race_end, a15_19_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a15_19_turn_90_, a15_21_set_speed) (active until a15_22_stop), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a15_19_turn_90_, a15_23_wait), window 1..
-;   #13 till (line 126, branch p1.body > p2.0 > p3.1 > p8.0): [a15_20_race_end, a15_25_till), window 30..30
-;   #14 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p8.1): [a15_20_race_end, never ends) (active until a15_24_race_end), window 1.., claims base.throttle
-;   #15 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a15_24_race_end, a15_26_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a15_26_move__0_2_, a15_28_set_speed), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a15_26_move__0_2_, a15_29_wait) (active until a15_30_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a15_27_race_end, a15_31_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a15_31_turn_90_, a15_33_set_speed), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a15_31_turn_90_, a15_34_wait) (active until a15_35_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a15_36_iteration, a15_38_time_limit_2_) (active until a15_39_stop), window 200..200
-;   #22 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p11.1): an instant at a15_36_iteration, claims speaker
-;   #23 wait (line 168, branch p1.body > p2.1 > p11.1): [a15_36_iteration, never ends) (active until a15_41_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a15_3_time_limit_90_) (active until a15_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a15_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a15_7_wait) (active until a15_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a15_5_race_end, a15_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a15_9_turn_90_, a15_11_set_speed), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a15_9_turn_90_, a15_12_wait) (active until a15_13_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a15_10_race_end, a15_14_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a15_14_turn_90_, a15_16_set_speed), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a15_14_turn_90_, a15_17_wait) (active until a15_18_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a15_15_race_end, a15_19_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a15_19_turn_90_, a15_21_set_speed) (active until a15_22_stop), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a15_19_turn_90_, a15_23_wait), window 1..
+;   #13 till (line 127, branch p1.body > p2.0 > p3.1 > p8.0): [a15_20_race_end, a15_25_till), window 30..30
+;   #14 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p8.1): [a15_20_race_end, never ends) (active until a15_24_race_end), window 1.., claims base.throttle
+;   #15 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a15_24_race_end, a15_26_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a15_26_move__0_2_, a15_28_set_speed), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a15_26_move__0_2_, a15_29_wait) (active until a15_30_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a15_27_race_end, a15_31_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a15_31_turn_90_, a15_33_set_speed), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a15_31_turn_90_, a15_34_wait) (active until a15_35_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a15_36_iteration, a15_38_time_limit_2_) (active until a15_39_stop), window 200..200
+;   #22 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p11.1): an instant at a15_36_iteration, claims speaker
+;   #23 wait (line 169, branch p1.body > p2.1 > p11.1): [a15_36_iteration, never ends) (active until a15_41_stop), window 1..
 ;   the task ends at tick a15_1_race_end
 (define-fun alt_15 () Bool
  (and (>= a15_3_time_limit_90_ (+ 0 9000))
@@ -5370,28 +5370,28 @@
      (= a15_1_race_end a15_2_race_end)))
 
 ; alternative 16 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a16_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a16_5_set_speed) (active until a16_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a16_7_wait) (active until a16_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a16_4_race_end, a16_9_turn_90_) (active until a16_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a16_9_turn_90_, a16_12_set_speed) (active until a16_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a16_9_turn_90_, a16_14_wait) (active until a16_15_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a16_11_race_end, a16_16_turn_90_) (active until a16_17_stop), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a16_16_turn_90_, a16_19_set_speed) (active until a16_20_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a16_16_turn_90_, a16_21_wait) (active until a16_22_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a16_18_race_end, a16_23_turn_90_) (active until a16_24_stop), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a16_23_turn_90_, a16_26_set_speed) (active until a16_27_stop), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a16_23_turn_90_, a16_28_wait) (active until a16_29_stop), window 1..
-;   #13 till (line 126, branch p1.body > p2.0 > p3.1 > p8.0): [a16_25_race_end, a16_31_till) (active until a16_32_stop), window 30..30
-;   #14 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p8.1): [a16_25_race_end, never ends) (active until a16_33_stop), window 1.., claims base.throttle
-;   #15 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a16_30_race_end, a16_34_move__0_2_) (active until a16_35_stop), window 35..129, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a16_34_move__0_2_, a16_37_set_speed) (active until a16_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a16_34_move__0_2_, a16_39_wait) (active until a16_40_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a16_36_race_end, a16_41_turn_90_) (active until a16_42_stop), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a16_41_turn_90_, a16_44_set_speed) (active until a16_45_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a16_41_turn_90_, a16_46_wait) (active until a16_47_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a16_48_iteration, a16_50_time_limit_2_) (active until a16_51_stop), window 200..200
-;   #22 wait (line 168, branch p1.body > p2.1 > p11.1): [a16_48_iteration, never ends) (active until a16_52_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a16_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a16_5_set_speed) (active until a16_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a16_7_wait) (active until a16_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a16_4_race_end, a16_9_turn_90_) (active until a16_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a16_9_turn_90_, a16_12_set_speed) (active until a16_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a16_9_turn_90_, a16_14_wait) (active until a16_15_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a16_11_race_end, a16_16_turn_90_) (active until a16_17_stop), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a16_16_turn_90_, a16_19_set_speed) (active until a16_20_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a16_16_turn_90_, a16_21_wait) (active until a16_22_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a16_18_race_end, a16_23_turn_90_) (active until a16_24_stop), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a16_23_turn_90_, a16_26_set_speed) (active until a16_27_stop), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a16_23_turn_90_, a16_28_wait) (active until a16_29_stop), window 1..
+;   #13 till (line 127, branch p1.body > p2.0 > p3.1 > p8.0): [a16_25_race_end, a16_31_till) (active until a16_32_stop), window 30..30
+;   #14 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p8.1): [a16_25_race_end, never ends) (active until a16_33_stop), window 1.., claims base.throttle
+;   #15 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a16_30_race_end, a16_34_move__0_2_) (active until a16_35_stop), window 35..129, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a16_34_move__0_2_, a16_37_set_speed) (active until a16_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a16_34_move__0_2_, a16_39_wait) (active until a16_40_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a16_36_race_end, a16_41_turn_90_) (active until a16_42_stop), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a16_41_turn_90_, a16_44_set_speed) (active until a16_45_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a16_41_turn_90_, a16_46_wait) (active until a16_47_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a16_48_iteration, a16_50_time_limit_2_) (active until a16_51_stop), window 200..200
+;   #22 wait (line 169, branch p1.body > p2.1 > p11.1): [a16_48_iteration, never ends) (active until a16_52_stop), window 1..
 ;   the task ends at tick a16_1_race_end
 (define-fun alt_16 () Bool
  (and (>= a16_3_time_limit_90_ (+ 0 9000))
@@ -5523,29 +5523,29 @@
      (= a16_1_race_end a16_2_race_end)))
 
 ; alternative 17 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a17_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a17_5_set_speed) (active until a17_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a17_7_wait) (active until a17_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a17_4_race_end, a17_9_turn_90_) (active until a17_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a17_9_turn_90_, a17_12_set_speed) (active until a17_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a17_9_turn_90_, a17_14_wait) (active until a17_15_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a17_11_race_end, a17_16_turn_90_) (active until a17_17_stop), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a17_16_turn_90_, a17_19_set_speed) (active until a17_20_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a17_16_turn_90_, a17_21_wait) (active until a17_22_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a17_18_race_end, a17_23_turn_90_) (active until a17_24_stop), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a17_23_turn_90_, a17_26_set_speed) (active until a17_27_stop), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a17_23_turn_90_, a17_28_wait) (active until a17_29_stop), window 1..
-;   #13 till (line 126, branch p1.body > p2.0 > p3.1 > p8.0): [a17_25_race_end, a17_31_till) (active until a17_32_stop), window 30..30
-;   #14 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p8.1): [a17_25_race_end, never ends) (active until a17_33_stop), window 1.., claims base.throttle
-;   #15 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a17_30_race_end, a17_34_move__0_2_) (active until a17_35_stop), window 35..129, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a17_34_move__0_2_, a17_37_set_speed) (active until a17_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a17_34_move__0_2_, a17_39_wait) (active until a17_40_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a17_36_race_end, a17_41_turn_90_) (active until a17_42_stop), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a17_41_turn_90_, a17_44_set_speed) (active until a17_45_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a17_41_turn_90_, a17_46_wait) (active until a17_47_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a17_48_iteration, a17_50_time_limit_2_) (active until a17_51_stop), window 200..200
-;   #22 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p11.1): an instant at a17_48_iteration, claims speaker
-;   #23 wait (line 168, branch p1.body > p2.1 > p11.1): [a17_48_iteration, never ends) (active until a17_53_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a17_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a17_5_set_speed) (active until a17_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a17_7_wait) (active until a17_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a17_4_race_end, a17_9_turn_90_) (active until a17_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a17_9_turn_90_, a17_12_set_speed) (active until a17_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a17_9_turn_90_, a17_14_wait) (active until a17_15_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a17_11_race_end, a17_16_turn_90_) (active until a17_17_stop), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a17_16_turn_90_, a17_19_set_speed) (active until a17_20_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a17_16_turn_90_, a17_21_wait) (active until a17_22_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a17_18_race_end, a17_23_turn_90_) (active until a17_24_stop), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a17_23_turn_90_, a17_26_set_speed) (active until a17_27_stop), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a17_23_turn_90_, a17_28_wait) (active until a17_29_stop), window 1..
+;   #13 till (line 127, branch p1.body > p2.0 > p3.1 > p8.0): [a17_25_race_end, a17_31_till) (active until a17_32_stop), window 30..30
+;   #14 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p8.1): [a17_25_race_end, never ends) (active until a17_33_stop), window 1.., claims base.throttle
+;   #15 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a17_30_race_end, a17_34_move__0_2_) (active until a17_35_stop), window 35..129, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a17_34_move__0_2_, a17_37_set_speed) (active until a17_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a17_34_move__0_2_, a17_39_wait) (active until a17_40_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a17_36_race_end, a17_41_turn_90_) (active until a17_42_stop), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a17_41_turn_90_, a17_44_set_speed) (active until a17_45_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a17_41_turn_90_, a17_46_wait) (active until a17_47_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a17_48_iteration, a17_50_time_limit_2_) (active until a17_51_stop), window 200..200
+;   #22 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p11.1): an instant at a17_48_iteration, claims speaker
+;   #23 wait (line 169, branch p1.body > p2.1 > p11.1): [a17_48_iteration, never ends) (active until a17_53_stop), window 1..
 ;   the task ends at tick a17_1_race_end
 (define-fun alt_17 () Bool
  (and (>= a17_3_time_limit_90_ (+ 0 9000))
@@ -5683,28 +5683,28 @@
      (= a17_1_race_end a17_2_race_end)))
 
 ; alternative 18 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a18_3_time_limit_90_) (active until a18_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a18_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a18_7_wait) (active until a18_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a18_5_race_end, a18_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a18_9_turn_90_, a18_11_set_speed), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a18_9_turn_90_, a18_12_wait) (active until a18_13_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a18_10_race_end, a18_14_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a18_14_turn_90_, a18_16_set_speed), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a18_14_turn_90_, a18_17_wait) (active until a18_18_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a18_15_race_end, a18_19_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a18_19_turn_90_, a18_21_set_speed) (active until a18_22_stop), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a18_19_turn_90_, a18_23_wait), window 1..
-;   #13 till (line 126, branch p1.body > p2.0 > p3.1 > p8.0): [a18_20_race_end, a18_25_till), window 30..30
-;   #14 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p8.1): [a18_20_race_end, never ends) (active until a18_24_race_end), window 1.., claims base.throttle
-;   #15 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a18_24_race_end, a18_26_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a18_26_move__0_2_, a18_28_set_speed), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a18_26_move__0_2_, a18_29_wait) (active until a18_30_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a18_27_race_end, a18_31_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a18_31_turn_90_, a18_33_set_speed) (active until a18_34_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a18_31_turn_90_, a18_35_wait), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a18_36_iteration, a18_38_time_limit_2_) (active until a18_39_stop), window 200..200
-;   #22 wait (line 168, branch p1.body > p2.1 > p11.1): [a18_36_iteration, never ends) (active until a18_40_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a18_3_time_limit_90_) (active until a18_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a18_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a18_7_wait) (active until a18_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a18_5_race_end, a18_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a18_9_turn_90_, a18_11_set_speed), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a18_9_turn_90_, a18_12_wait) (active until a18_13_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a18_10_race_end, a18_14_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a18_14_turn_90_, a18_16_set_speed), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a18_14_turn_90_, a18_17_wait) (active until a18_18_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a18_15_race_end, a18_19_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a18_19_turn_90_, a18_21_set_speed) (active until a18_22_stop), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a18_19_turn_90_, a18_23_wait), window 1..
+;   #13 till (line 127, branch p1.body > p2.0 > p3.1 > p8.0): [a18_20_race_end, a18_25_till), window 30..30
+;   #14 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p8.1): [a18_20_race_end, never ends) (active until a18_24_race_end), window 1.., claims base.throttle
+;   #15 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a18_24_race_end, a18_26_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a18_26_move__0_2_, a18_28_set_speed), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a18_26_move__0_2_, a18_29_wait) (active until a18_30_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a18_27_race_end, a18_31_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a18_31_turn_90_, a18_33_set_speed) (active until a18_34_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a18_31_turn_90_, a18_35_wait), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a18_36_iteration, a18_38_time_limit_2_) (active until a18_39_stop), window 200..200
+;   #22 wait (line 169, branch p1.body > p2.1 > p11.1): [a18_36_iteration, never ends) (active until a18_40_stop), window 1..
 ;   the task ends at tick a18_1_race_end
 (define-fun alt_18 () Bool
  (and (>= a18_3_time_limit_90_ (+ 0 9000))
@@ -5782,29 +5782,29 @@
      (= a18_1_race_end a18_2_race_end)))
 
 ; alternative 19 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a19_3_time_limit_90_) (active until a19_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a19_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a19_7_wait) (active until a19_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a19_5_race_end, a19_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a19_9_turn_90_, a19_11_set_speed), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a19_9_turn_90_, a19_12_wait) (active until a19_13_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a19_10_race_end, a19_14_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a19_14_turn_90_, a19_16_set_speed), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a19_14_turn_90_, a19_17_wait) (active until a19_18_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a19_15_race_end, a19_19_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a19_19_turn_90_, a19_21_set_speed) (active until a19_22_stop), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a19_19_turn_90_, a19_23_wait), window 1..
-;   #13 till (line 126, branch p1.body > p2.0 > p3.1 > p8.0): [a19_20_race_end, a19_25_till), window 30..30
-;   #14 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p8.1): [a19_20_race_end, never ends) (active until a19_24_race_end), window 1.., claims base.throttle
-;   #15 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a19_24_race_end, a19_26_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a19_26_move__0_2_, a19_28_set_speed), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a19_26_move__0_2_, a19_29_wait) (active until a19_30_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a19_27_race_end, a19_31_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a19_31_turn_90_, a19_33_set_speed) (active until a19_34_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a19_31_turn_90_, a19_35_wait), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a19_36_iteration, a19_38_time_limit_2_) (active until a19_39_stop), window 200..200
-;   #22 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p11.1): an instant at a19_36_iteration, claims speaker
-;   #23 wait (line 168, branch p1.body > p2.1 > p11.1): [a19_36_iteration, never ends) (active until a19_41_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a19_3_time_limit_90_) (active until a19_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a19_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a19_7_wait) (active until a19_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a19_5_race_end, a19_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a19_9_turn_90_, a19_11_set_speed), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a19_9_turn_90_, a19_12_wait) (active until a19_13_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a19_10_race_end, a19_14_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a19_14_turn_90_, a19_16_set_speed), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a19_14_turn_90_, a19_17_wait) (active until a19_18_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a19_15_race_end, a19_19_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a19_19_turn_90_, a19_21_set_speed) (active until a19_22_stop), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a19_19_turn_90_, a19_23_wait), window 1..
+;   #13 till (line 127, branch p1.body > p2.0 > p3.1 > p8.0): [a19_20_race_end, a19_25_till), window 30..30
+;   #14 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p8.1): [a19_20_race_end, never ends) (active until a19_24_race_end), window 1.., claims base.throttle
+;   #15 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a19_24_race_end, a19_26_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a19_26_move__0_2_, a19_28_set_speed), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a19_26_move__0_2_, a19_29_wait) (active until a19_30_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a19_27_race_end, a19_31_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a19_31_turn_90_, a19_33_set_speed) (active until a19_34_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a19_31_turn_90_, a19_35_wait), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a19_36_iteration, a19_38_time_limit_2_) (active until a19_39_stop), window 200..200
+;   #22 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p11.1): an instant at a19_36_iteration, claims speaker
+;   #23 wait (line 169, branch p1.body > p2.1 > p11.1): [a19_36_iteration, never ends) (active until a19_41_stop), window 1..
 ;   the task ends at tick a19_1_race_end
 (define-fun alt_19 () Bool
  (and (>= a19_3_time_limit_90_ (+ 0 9000))
@@ -5888,25 +5888,25 @@
      (= a19_1_race_end a19_2_race_end)))
 
 ; alternative 20 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a20_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a20_5_set_speed) (active until a20_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a20_7_wait) (active until a20_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a20_4_race_end, a20_9_turn_90_) (active until a20_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a20_9_turn_90_, a20_12_set_speed) (active until a20_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a20_9_turn_90_, a20_14_wait) (active until a20_15_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a20_11_race_end, a20_16_turn_90_) (active until a20_17_stop), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a20_16_turn_90_, a20_19_set_speed) (active until a20_20_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a20_16_turn_90_, a20_21_wait) (active until a20_22_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a20_18_race_end, a20_23_turn_90_) (active until a20_24_stop), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a20_23_turn_90_, a20_26_set_speed) (active until a20_27_stop), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a20_23_turn_90_, a20_28_wait) (active until a20_29_stop), window 1..
-;   #13 till (line 126, branch p1.body > p2.0 > p3.1 > p8.0): [a20_25_race_end, a20_31_till) (active until a20_32_stop), window 30..30
-;   #14 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p8.1): [a20_25_race_end, never ends) (active until a20_33_stop), window 1.., claims base.throttle
-;   #15 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a20_30_race_end, a20_34_move__0_2_) (active until a20_35_stop), window 35..129, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a20_34_move__0_2_, a20_37_set_speed) (active until a20_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a20_34_move__0_2_, a20_39_wait) (active until a20_40_stop), window 1..
-;   #18 time_limit(2) (line 168, branch p1.body > p2.1 > p10.0): [a20_41_iteration, a20_43_time_limit_2_) (active until a20_44_stop), window 200..200
-;   #19 wait (line 168, branch p1.body > p2.1 > p10.1): [a20_41_iteration, never ends) (active until a20_45_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a20_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a20_5_set_speed) (active until a20_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a20_7_wait) (active until a20_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a20_4_race_end, a20_9_turn_90_) (active until a20_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a20_9_turn_90_, a20_12_set_speed) (active until a20_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a20_9_turn_90_, a20_14_wait) (active until a20_15_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a20_11_race_end, a20_16_turn_90_) (active until a20_17_stop), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a20_16_turn_90_, a20_19_set_speed) (active until a20_20_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a20_16_turn_90_, a20_21_wait) (active until a20_22_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a20_18_race_end, a20_23_turn_90_) (active until a20_24_stop), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a20_23_turn_90_, a20_26_set_speed) (active until a20_27_stop), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a20_23_turn_90_, a20_28_wait) (active until a20_29_stop), window 1..
+;   #13 till (line 127, branch p1.body > p2.0 > p3.1 > p8.0): [a20_25_race_end, a20_31_till) (active until a20_32_stop), window 30..30
+;   #14 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p8.1): [a20_25_race_end, never ends) (active until a20_33_stop), window 1.., claims base.throttle
+;   #15 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a20_30_race_end, a20_34_move__0_2_) (active until a20_35_stop), window 35..129, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a20_34_move__0_2_, a20_37_set_speed) (active until a20_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a20_34_move__0_2_, a20_39_wait) (active until a20_40_stop), window 1..
+;   #18 time_limit(2) (line 169, branch p1.body > p2.1 > p10.0): [a20_41_iteration, a20_43_time_limit_2_) (active until a20_44_stop), window 200..200
+;   #19 wait (line 169, branch p1.body > p2.1 > p10.1): [a20_41_iteration, never ends) (active until a20_45_stop), window 1..
 ;   the task ends at tick a20_1_race_end
 (define-fun alt_20 () Bool
  (and (>= a20_3_time_limit_90_ (+ 0 9000))
@@ -6020,26 +6020,26 @@
      (= a20_1_race_end a20_2_race_end)))
 
 ; alternative 21 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a21_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a21_5_set_speed) (active until a21_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a21_7_wait) (active until a21_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a21_4_race_end, a21_9_turn_90_) (active until a21_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a21_9_turn_90_, a21_12_set_speed) (active until a21_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a21_9_turn_90_, a21_14_wait) (active until a21_15_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a21_11_race_end, a21_16_turn_90_) (active until a21_17_stop), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a21_16_turn_90_, a21_19_set_speed) (active until a21_20_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a21_16_turn_90_, a21_21_wait) (active until a21_22_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a21_18_race_end, a21_23_turn_90_) (active until a21_24_stop), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a21_23_turn_90_, a21_26_set_speed) (active until a21_27_stop), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a21_23_turn_90_, a21_28_wait) (active until a21_29_stop), window 1..
-;   #13 till (line 126, branch p1.body > p2.0 > p3.1 > p8.0): [a21_25_race_end, a21_31_till) (active until a21_32_stop), window 30..30
-;   #14 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p8.1): [a21_25_race_end, never ends) (active until a21_33_stop), window 1.., claims base.throttle
-;   #15 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a21_30_race_end, a21_34_move__0_2_) (active until a21_35_stop), window 35..129, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a21_34_move__0_2_, a21_37_set_speed) (active until a21_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a21_34_move__0_2_, a21_39_wait) (active until a21_40_stop), window 1..
-;   #18 time_limit(2) (line 168, branch p1.body > p2.1 > p10.0): [a21_41_iteration, a21_43_time_limit_2_) (active until a21_44_stop), window 200..200
-;   #19 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p10.1): an instant at a21_41_iteration, claims speaker
-;   #20 wait (line 168, branch p1.body > p2.1 > p10.1): [a21_41_iteration, never ends) (active until a21_46_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a21_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a21_5_set_speed) (active until a21_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a21_7_wait) (active until a21_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a21_4_race_end, a21_9_turn_90_) (active until a21_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a21_9_turn_90_, a21_12_set_speed) (active until a21_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a21_9_turn_90_, a21_14_wait) (active until a21_15_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a21_11_race_end, a21_16_turn_90_) (active until a21_17_stop), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a21_16_turn_90_, a21_19_set_speed) (active until a21_20_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a21_16_turn_90_, a21_21_wait) (active until a21_22_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a21_18_race_end, a21_23_turn_90_) (active until a21_24_stop), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a21_23_turn_90_, a21_26_set_speed) (active until a21_27_stop), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a21_23_turn_90_, a21_28_wait) (active until a21_29_stop), window 1..
+;   #13 till (line 127, branch p1.body > p2.0 > p3.1 > p8.0): [a21_25_race_end, a21_31_till) (active until a21_32_stop), window 30..30
+;   #14 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p8.1): [a21_25_race_end, never ends) (active until a21_33_stop), window 1.., claims base.throttle
+;   #15 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a21_30_race_end, a21_34_move__0_2_) (active until a21_35_stop), window 35..129, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a21_34_move__0_2_, a21_37_set_speed) (active until a21_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a21_34_move__0_2_, a21_39_wait) (active until a21_40_stop), window 1..
+;   #18 time_limit(2) (line 169, branch p1.body > p2.1 > p10.0): [a21_41_iteration, a21_43_time_limit_2_) (active until a21_44_stop), window 200..200
+;   #19 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p10.1): an instant at a21_41_iteration, claims speaker
+;   #20 wait (line 169, branch p1.body > p2.1 > p10.1): [a21_41_iteration, never ends) (active until a21_46_stop), window 1..
 ;   the task ends at tick a21_1_race_end
 (define-fun alt_21 () Bool
  (and (>= a21_3_time_limit_90_ (+ 0 9000))
@@ -6159,25 +6159,25 @@
      (= a21_1_race_end a21_2_race_end)))
 
 ; alternative 22 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a22_3_time_limit_90_) (active until a22_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a22_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a22_7_wait) (active until a22_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a22_5_race_end, a22_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a22_9_turn_90_, a22_11_set_speed), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a22_9_turn_90_, a22_12_wait) (active until a22_13_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a22_10_race_end, a22_14_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a22_14_turn_90_, a22_16_set_speed), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a22_14_turn_90_, a22_17_wait) (active until a22_18_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a22_15_race_end, a22_19_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a22_19_turn_90_, a22_21_set_speed) (active until a22_22_stop), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a22_19_turn_90_, a22_23_wait), window 1..
-;   #13 till (line 126, branch p1.body > p2.0 > p3.1 > p8.0): [a22_20_race_end, a22_25_till), window 30..30
-;   #14 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p8.1): [a22_20_race_end, never ends) (active until a22_24_race_end), window 1.., claims base.throttle
-;   #15 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a22_24_race_end, a22_26_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a22_26_move__0_2_, a22_28_set_speed) (active until a22_29_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a22_26_move__0_2_, a22_30_wait), window 1..
-;   #18 time_limit(2) (line 168, branch p1.body > p2.1 > p10.0): [a22_31_iteration, a22_33_time_limit_2_) (active until a22_34_stop), window 200..200
-;   #19 wait (line 168, branch p1.body > p2.1 > p10.1): [a22_31_iteration, never ends) (active until a22_35_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a22_3_time_limit_90_) (active until a22_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a22_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a22_7_wait) (active until a22_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a22_5_race_end, a22_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a22_9_turn_90_, a22_11_set_speed), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a22_9_turn_90_, a22_12_wait) (active until a22_13_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a22_10_race_end, a22_14_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a22_14_turn_90_, a22_16_set_speed), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a22_14_turn_90_, a22_17_wait) (active until a22_18_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a22_15_race_end, a22_19_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a22_19_turn_90_, a22_21_set_speed) (active until a22_22_stop), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a22_19_turn_90_, a22_23_wait), window 1..
+;   #13 till (line 127, branch p1.body > p2.0 > p3.1 > p8.0): [a22_20_race_end, a22_25_till), window 30..30
+;   #14 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p8.1): [a22_20_race_end, never ends) (active until a22_24_race_end), window 1.., claims base.throttle
+;   #15 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a22_24_race_end, a22_26_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a22_26_move__0_2_, a22_28_set_speed) (active until a22_29_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a22_26_move__0_2_, a22_30_wait), window 1..
+;   #18 time_limit(2) (line 169, branch p1.body > p2.1 > p10.0): [a22_31_iteration, a22_33_time_limit_2_) (active until a22_34_stop), window 200..200
+;   #19 wait (line 169, branch p1.body > p2.1 > p10.1): [a22_31_iteration, never ends) (active until a22_35_stop), window 1..
 ;   the task ends at tick a22_1_race_end
 (define-fun alt_22 () Bool
  (and (>= a22_3_time_limit_90_ (+ 0 9000))
@@ -6246,26 +6246,26 @@
      (= a22_1_race_end a22_2_race_end)))
 
 ; alternative 23 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a23_3_time_limit_90_) (active until a23_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a23_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a23_7_wait) (active until a23_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a23_5_race_end, a23_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a23_9_turn_90_, a23_11_set_speed), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a23_9_turn_90_, a23_12_wait) (active until a23_13_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a23_10_race_end, a23_14_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a23_14_turn_90_, a23_16_set_speed), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a23_14_turn_90_, a23_17_wait) (active until a23_18_stop), window 1..
-;   #10 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a23_15_race_end, a23_19_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #11 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a23_19_turn_90_, a23_21_set_speed) (active until a23_22_stop), window 1.., claims base.throttle
-;   #12 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a23_19_turn_90_, a23_23_wait), window 1..
-;   #13 till (line 126, branch p1.body > p2.0 > p3.1 > p8.0): [a23_20_race_end, a23_25_till), window 30..30
-;   #14 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p8.1): [a23_20_race_end, never ends) (active until a23_24_race_end), window 1.., claims base.throttle
-;   #15 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a23_24_race_end, a23_26_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a23_26_move__0_2_, a23_28_set_speed) (active until a23_29_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a23_26_move__0_2_, a23_30_wait), window 1..
-;   #18 time_limit(2) (line 168, branch p1.body > p2.1 > p10.0): [a23_31_iteration, a23_33_time_limit_2_) (active until a23_34_stop), window 200..200
-;   #19 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p10.1): an instant at a23_31_iteration, claims speaker
-;   #20 wait (line 168, branch p1.body > p2.1 > p10.1): [a23_31_iteration, never ends) (active until a23_36_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a23_3_time_limit_90_) (active until a23_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a23_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a23_7_wait) (active until a23_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a23_5_race_end, a23_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a23_9_turn_90_, a23_11_set_speed), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a23_9_turn_90_, a23_12_wait) (active until a23_13_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a23_10_race_end, a23_14_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a23_14_turn_90_, a23_16_set_speed), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a23_14_turn_90_, a23_17_wait) (active until a23_18_stop), window 1..
+;   #10 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a23_15_race_end, a23_19_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #11 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a23_19_turn_90_, a23_21_set_speed) (active until a23_22_stop), window 1.., claims base.throttle
+;   #12 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a23_19_turn_90_, a23_23_wait), window 1..
+;   #13 till (line 127, branch p1.body > p2.0 > p3.1 > p8.0): [a23_20_race_end, a23_25_till), window 30..30
+;   #14 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p8.1): [a23_20_race_end, never ends) (active until a23_24_race_end), window 1.., claims base.throttle
+;   #15 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a23_24_race_end, a23_26_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a23_26_move__0_2_, a23_28_set_speed) (active until a23_29_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a23_26_move__0_2_, a23_30_wait), window 1..
+;   #18 time_limit(2) (line 169, branch p1.body > p2.1 > p10.0): [a23_31_iteration, a23_33_time_limit_2_) (active until a23_34_stop), window 200..200
+;   #19 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p10.1): an instant at a23_31_iteration, claims speaker
+;   #20 wait (line 169, branch p1.body > p2.1 > p10.1): [a23_31_iteration, never ends) (active until a23_36_stop), window 1..
 ;   the task ends at tick a23_1_race_end
 (define-fun alt_23 () Bool
  (and (>= a23_3_time_limit_90_ (+ 0 9000))
@@ -6340,28 +6340,28 @@
      (= a23_1_race_end a23_2_race_end)))
 
 ; alternative 24 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a24_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a24_5_set_speed) (active until a24_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a24_7_wait) (active until a24_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a24_4_race_end, a24_9_turn_90_) (active until a24_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a24_9_turn_90_, a24_12_set_speed) (active until a24_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a24_9_turn_90_, a24_14_wait) (active until a24_15_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a24_11_race_end, a24_16_turn_90_) (active until a24_17_stop), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a24_16_turn_90_, a24_19_set_speed) (active until a24_20_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a24_16_turn_90_, a24_21_wait) (active until a24_22_stop), window 1..
-;   #10 till (line 126, branch p1.body > p2.0 > p3.1 > p7.0): [a24_18_race_end, a24_24_till) (active until a24_25_stop), window 30..30
-;   #11 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p7.1): [a24_18_race_end, never ends) (active until a24_26_stop), window 1.., claims base.throttle
-;   #12 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a24_23_race_end, a24_27_move__0_2_) (active until a24_28_stop), window 35..129, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a24_27_move__0_2_, a24_30_set_speed) (active until a24_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a24_27_move__0_2_, a24_32_wait) (active until a24_33_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a24_29_race_end, a24_34_turn_90_) (active until a24_35_stop), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a24_34_turn_90_, a24_37_set_speed) (active until a24_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a24_34_turn_90_, a24_39_wait) (active until a24_40_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a24_36_race_end, a24_41_turn_90_) (active until a24_42_stop), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a24_41_turn_90_, a24_44_set_speed) (active until a24_45_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a24_41_turn_90_, a24_46_wait) (active until a24_47_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a24_48_iteration, a24_50_time_limit_2_) (active until a24_51_stop), window 200..200
-;   #22 wait (line 168, branch p1.body > p2.1 > p11.1): [a24_48_iteration, never ends) (active until a24_52_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a24_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a24_5_set_speed) (active until a24_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a24_7_wait) (active until a24_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a24_4_race_end, a24_9_turn_90_) (active until a24_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a24_9_turn_90_, a24_12_set_speed) (active until a24_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a24_9_turn_90_, a24_14_wait) (active until a24_15_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a24_11_race_end, a24_16_turn_90_) (active until a24_17_stop), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a24_16_turn_90_, a24_19_set_speed) (active until a24_20_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a24_16_turn_90_, a24_21_wait) (active until a24_22_stop), window 1..
+;   #10 till (line 127, branch p1.body > p2.0 > p3.1 > p7.0): [a24_18_race_end, a24_24_till) (active until a24_25_stop), window 30..30
+;   #11 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p7.1): [a24_18_race_end, never ends) (active until a24_26_stop), window 1.., claims base.throttle
+;   #12 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a24_23_race_end, a24_27_move__0_2_) (active until a24_28_stop), window 35..129, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a24_27_move__0_2_, a24_30_set_speed) (active until a24_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a24_27_move__0_2_, a24_32_wait) (active until a24_33_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a24_29_race_end, a24_34_turn_90_) (active until a24_35_stop), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a24_34_turn_90_, a24_37_set_speed) (active until a24_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a24_34_turn_90_, a24_39_wait) (active until a24_40_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a24_36_race_end, a24_41_turn_90_) (active until a24_42_stop), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a24_41_turn_90_, a24_44_set_speed) (active until a24_45_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a24_41_turn_90_, a24_46_wait) (active until a24_47_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a24_48_iteration, a24_50_time_limit_2_) (active until a24_51_stop), window 200..200
+;   #22 wait (line 169, branch p1.body > p2.1 > p11.1): [a24_48_iteration, never ends) (active until a24_52_stop), window 1..
 ;   the task ends at tick a24_1_race_end
 (define-fun alt_24 () Bool
  (and (>= a24_3_time_limit_90_ (+ 0 9000))
@@ -6493,29 +6493,29 @@
      (= a24_1_race_end a24_2_race_end)))
 
 ; alternative 25 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a25_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a25_5_set_speed) (active until a25_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a25_7_wait) (active until a25_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a25_4_race_end, a25_9_turn_90_) (active until a25_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a25_9_turn_90_, a25_12_set_speed) (active until a25_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a25_9_turn_90_, a25_14_wait) (active until a25_15_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a25_11_race_end, a25_16_turn_90_) (active until a25_17_stop), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a25_16_turn_90_, a25_19_set_speed) (active until a25_20_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a25_16_turn_90_, a25_21_wait) (active until a25_22_stop), window 1..
-;   #10 till (line 126, branch p1.body > p2.0 > p3.1 > p7.0): [a25_18_race_end, a25_24_till) (active until a25_25_stop), window 30..30
-;   #11 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p7.1): [a25_18_race_end, never ends) (active until a25_26_stop), window 1.., claims base.throttle
-;   #12 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a25_23_race_end, a25_27_move__0_2_) (active until a25_28_stop), window 35..129, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a25_27_move__0_2_, a25_30_set_speed) (active until a25_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a25_27_move__0_2_, a25_32_wait) (active until a25_33_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a25_29_race_end, a25_34_turn_90_) (active until a25_35_stop), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a25_34_turn_90_, a25_37_set_speed) (active until a25_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a25_34_turn_90_, a25_39_wait) (active until a25_40_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a25_36_race_end, a25_41_turn_90_) (active until a25_42_stop), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a25_41_turn_90_, a25_44_set_speed) (active until a25_45_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a25_41_turn_90_, a25_46_wait) (active until a25_47_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a25_48_iteration, a25_50_time_limit_2_) (active until a25_51_stop), window 200..200
-;   #22 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p11.1): an instant at a25_48_iteration, claims speaker
-;   #23 wait (line 168, branch p1.body > p2.1 > p11.1): [a25_48_iteration, never ends) (active until a25_53_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a25_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a25_5_set_speed) (active until a25_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a25_7_wait) (active until a25_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a25_4_race_end, a25_9_turn_90_) (active until a25_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a25_9_turn_90_, a25_12_set_speed) (active until a25_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a25_9_turn_90_, a25_14_wait) (active until a25_15_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a25_11_race_end, a25_16_turn_90_) (active until a25_17_stop), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a25_16_turn_90_, a25_19_set_speed) (active until a25_20_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a25_16_turn_90_, a25_21_wait) (active until a25_22_stop), window 1..
+;   #10 till (line 127, branch p1.body > p2.0 > p3.1 > p7.0): [a25_18_race_end, a25_24_till) (active until a25_25_stop), window 30..30
+;   #11 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p7.1): [a25_18_race_end, never ends) (active until a25_26_stop), window 1.., claims base.throttle
+;   #12 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a25_23_race_end, a25_27_move__0_2_) (active until a25_28_stop), window 35..129, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a25_27_move__0_2_, a25_30_set_speed) (active until a25_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a25_27_move__0_2_, a25_32_wait) (active until a25_33_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a25_29_race_end, a25_34_turn_90_) (active until a25_35_stop), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a25_34_turn_90_, a25_37_set_speed) (active until a25_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a25_34_turn_90_, a25_39_wait) (active until a25_40_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a25_36_race_end, a25_41_turn_90_) (active until a25_42_stop), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a25_41_turn_90_, a25_44_set_speed) (active until a25_45_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a25_41_turn_90_, a25_46_wait) (active until a25_47_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a25_48_iteration, a25_50_time_limit_2_) (active until a25_51_stop), window 200..200
+;   #22 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p11.1): an instant at a25_48_iteration, claims speaker
+;   #23 wait (line 169, branch p1.body > p2.1 > p11.1): [a25_48_iteration, never ends) (active until a25_53_stop), window 1..
 ;   the task ends at tick a25_1_race_end
 (define-fun alt_25 () Bool
  (and (>= a25_3_time_limit_90_ (+ 0 9000))
@@ -6653,28 +6653,28 @@
      (= a25_1_race_end a25_2_race_end)))
 
 ; alternative 26 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a26_3_time_limit_90_) (active until a26_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a26_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a26_7_wait) (active until a26_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a26_5_race_end, a26_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a26_9_turn_90_, a26_11_set_speed), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a26_9_turn_90_, a26_12_wait) (active until a26_13_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a26_10_race_end, a26_14_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a26_14_turn_90_, a26_16_set_speed) (active until a26_17_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a26_14_turn_90_, a26_18_wait), window 1..
-;   #10 till (line 126, branch p1.body > p2.0 > p3.1 > p7.0): [a26_15_race_end, a26_20_till), window 30..30
-;   #11 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p7.1): [a26_15_race_end, never ends) (active until a26_19_race_end), window 1.., claims base.throttle
-;   #12 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a26_19_race_end, a26_21_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a26_21_move__0_2_, a26_23_set_speed), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a26_21_move__0_2_, a26_24_wait) (active until a26_25_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a26_22_race_end, a26_26_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a26_26_turn_90_, a26_28_set_speed), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a26_26_turn_90_, a26_29_wait) (active until a26_30_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a26_27_race_end, a26_31_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a26_31_turn_90_, a26_33_set_speed), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a26_31_turn_90_, a26_34_wait) (active until a26_35_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a26_36_iteration, a26_38_time_limit_2_) (active until a26_39_stop), window 200..200
-;   #22 wait (line 168, branch p1.body > p2.1 > p11.1): [a26_36_iteration, never ends) (active until a26_40_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a26_3_time_limit_90_) (active until a26_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a26_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a26_7_wait) (active until a26_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a26_5_race_end, a26_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a26_9_turn_90_, a26_11_set_speed), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a26_9_turn_90_, a26_12_wait) (active until a26_13_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a26_10_race_end, a26_14_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a26_14_turn_90_, a26_16_set_speed) (active until a26_17_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a26_14_turn_90_, a26_18_wait), window 1..
+;   #10 till (line 127, branch p1.body > p2.0 > p3.1 > p7.0): [a26_15_race_end, a26_20_till), window 30..30
+;   #11 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p7.1): [a26_15_race_end, never ends) (active until a26_19_race_end), window 1.., claims base.throttle
+;   #12 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a26_19_race_end, a26_21_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a26_21_move__0_2_, a26_23_set_speed), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a26_21_move__0_2_, a26_24_wait) (active until a26_25_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a26_22_race_end, a26_26_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a26_26_turn_90_, a26_28_set_speed), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a26_26_turn_90_, a26_29_wait) (active until a26_30_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a26_27_race_end, a26_31_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a26_31_turn_90_, a26_33_set_speed), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a26_31_turn_90_, a26_34_wait) (active until a26_35_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a26_36_iteration, a26_38_time_limit_2_) (active until a26_39_stop), window 200..200
+;   #22 wait (line 169, branch p1.body > p2.1 > p11.1): [a26_36_iteration, never ends) (active until a26_40_stop), window 1..
 ;   the task ends at tick a26_1_race_end
 (define-fun alt_26 () Bool
  (and (>= a26_3_time_limit_90_ (+ 0 9000))
@@ -6752,29 +6752,29 @@
      (= a26_1_race_end a26_2_race_end)))
 
 ; alternative 27 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a27_3_time_limit_90_) (active until a27_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a27_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a27_7_wait) (active until a27_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a27_5_race_end, a27_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a27_9_turn_90_, a27_11_set_speed), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a27_9_turn_90_, a27_12_wait) (active until a27_13_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a27_10_race_end, a27_14_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a27_14_turn_90_, a27_16_set_speed) (active until a27_17_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a27_14_turn_90_, a27_18_wait), window 1..
-;   #10 till (line 126, branch p1.body > p2.0 > p3.1 > p7.0): [a27_15_race_end, a27_20_till), window 30..30
-;   #11 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p7.1): [a27_15_race_end, never ends) (active until a27_19_race_end), window 1.., claims base.throttle
-;   #12 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a27_19_race_end, a27_21_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a27_21_move__0_2_, a27_23_set_speed), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a27_21_move__0_2_, a27_24_wait) (active until a27_25_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a27_22_race_end, a27_26_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a27_26_turn_90_, a27_28_set_speed), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a27_26_turn_90_, a27_29_wait) (active until a27_30_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a27_27_race_end, a27_31_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a27_31_turn_90_, a27_33_set_speed), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a27_31_turn_90_, a27_34_wait) (active until a27_35_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a27_36_iteration, a27_38_time_limit_2_) (active until a27_39_stop), window 200..200
-;   #22 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p11.1): an instant at a27_36_iteration, claims speaker
-;   #23 wait (line 168, branch p1.body > p2.1 > p11.1): [a27_36_iteration, never ends) (active until a27_41_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a27_3_time_limit_90_) (active until a27_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a27_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a27_7_wait) (active until a27_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a27_5_race_end, a27_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a27_9_turn_90_, a27_11_set_speed), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a27_9_turn_90_, a27_12_wait) (active until a27_13_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a27_10_race_end, a27_14_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a27_14_turn_90_, a27_16_set_speed) (active until a27_17_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a27_14_turn_90_, a27_18_wait), window 1..
+;   #10 till (line 127, branch p1.body > p2.0 > p3.1 > p7.0): [a27_15_race_end, a27_20_till), window 30..30
+;   #11 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p7.1): [a27_15_race_end, never ends) (active until a27_19_race_end), window 1.., claims base.throttle
+;   #12 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a27_19_race_end, a27_21_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a27_21_move__0_2_, a27_23_set_speed), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a27_21_move__0_2_, a27_24_wait) (active until a27_25_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a27_22_race_end, a27_26_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a27_26_turn_90_, a27_28_set_speed), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a27_26_turn_90_, a27_29_wait) (active until a27_30_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a27_27_race_end, a27_31_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a27_31_turn_90_, a27_33_set_speed), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a27_31_turn_90_, a27_34_wait) (active until a27_35_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a27_36_iteration, a27_38_time_limit_2_) (active until a27_39_stop), window 200..200
+;   #22 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p11.1): an instant at a27_36_iteration, claims speaker
+;   #23 wait (line 169, branch p1.body > p2.1 > p11.1): [a27_36_iteration, never ends) (active until a27_41_stop), window 1..
 ;   the task ends at tick a27_1_race_end
 (define-fun alt_27 () Bool
  (and (>= a27_3_time_limit_90_ (+ 0 9000))
@@ -6858,28 +6858,28 @@
      (= a27_1_race_end a27_2_race_end)))
 
 ; alternative 28 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a28_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a28_5_set_speed) (active until a28_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a28_7_wait) (active until a28_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a28_4_race_end, a28_9_turn_90_) (active until a28_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a28_9_turn_90_, a28_12_set_speed) (active until a28_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a28_9_turn_90_, a28_14_wait) (active until a28_15_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a28_11_race_end, a28_16_turn_90_) (active until a28_17_stop), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a28_16_turn_90_, a28_19_set_speed) (active until a28_20_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a28_16_turn_90_, a28_21_wait) (active until a28_22_stop), window 1..
-;   #10 till (line 126, branch p1.body > p2.0 > p3.1 > p7.0): [a28_18_race_end, a28_24_till) (active until a28_25_stop), window 30..30
-;   #11 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p7.1): [a28_18_race_end, never ends) (active until a28_26_stop), window 1.., claims base.throttle
-;   #12 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a28_23_race_end, a28_27_move__0_2_) (active until a28_28_stop), window 35..129, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a28_27_move__0_2_, a28_30_set_speed) (active until a28_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a28_27_move__0_2_, a28_32_wait) (active until a28_33_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a28_29_race_end, a28_34_turn_90_) (active until a28_35_stop), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a28_34_turn_90_, a28_37_set_speed) (active until a28_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a28_34_turn_90_, a28_39_wait) (active until a28_40_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a28_36_race_end, a28_41_turn_90_) (active until a28_42_stop), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a28_41_turn_90_, a28_44_set_speed) (active until a28_45_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a28_41_turn_90_, a28_46_wait) (active until a28_47_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a28_48_iteration, a28_50_time_limit_2_) (active until a28_51_stop), window 200..200
-;   #22 wait (line 168, branch p1.body > p2.1 > p11.1): [a28_48_iteration, never ends) (active until a28_52_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a28_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a28_5_set_speed) (active until a28_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a28_7_wait) (active until a28_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a28_4_race_end, a28_9_turn_90_) (active until a28_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a28_9_turn_90_, a28_12_set_speed) (active until a28_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a28_9_turn_90_, a28_14_wait) (active until a28_15_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a28_11_race_end, a28_16_turn_90_) (active until a28_17_stop), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a28_16_turn_90_, a28_19_set_speed) (active until a28_20_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a28_16_turn_90_, a28_21_wait) (active until a28_22_stop), window 1..
+;   #10 till (line 127, branch p1.body > p2.0 > p3.1 > p7.0): [a28_18_race_end, a28_24_till) (active until a28_25_stop), window 30..30
+;   #11 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p7.1): [a28_18_race_end, never ends) (active until a28_26_stop), window 1.., claims base.throttle
+;   #12 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a28_23_race_end, a28_27_move__0_2_) (active until a28_28_stop), window 35..129, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a28_27_move__0_2_, a28_30_set_speed) (active until a28_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a28_27_move__0_2_, a28_32_wait) (active until a28_33_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a28_29_race_end, a28_34_turn_90_) (active until a28_35_stop), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a28_34_turn_90_, a28_37_set_speed) (active until a28_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a28_34_turn_90_, a28_39_wait) (active until a28_40_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a28_36_race_end, a28_41_turn_90_) (active until a28_42_stop), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a28_41_turn_90_, a28_44_set_speed) (active until a28_45_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a28_41_turn_90_, a28_46_wait) (active until a28_47_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a28_48_iteration, a28_50_time_limit_2_) (active until a28_51_stop), window 200..200
+;   #22 wait (line 169, branch p1.body > p2.1 > p11.1): [a28_48_iteration, never ends) (active until a28_52_stop), window 1..
 ;   the task ends at tick a28_1_race_end
 (define-fun alt_28 () Bool
  (and (>= a28_3_time_limit_90_ (+ 0 9000))
@@ -7011,29 +7011,29 @@
      (= a28_1_race_end a28_2_race_end)))
 
 ; alternative 29 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a29_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a29_5_set_speed) (active until a29_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a29_7_wait) (active until a29_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a29_4_race_end, a29_9_turn_90_) (active until a29_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a29_9_turn_90_, a29_12_set_speed) (active until a29_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a29_9_turn_90_, a29_14_wait) (active until a29_15_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a29_11_race_end, a29_16_turn_90_) (active until a29_17_stop), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a29_16_turn_90_, a29_19_set_speed) (active until a29_20_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a29_16_turn_90_, a29_21_wait) (active until a29_22_stop), window 1..
-;   #10 till (line 126, branch p1.body > p2.0 > p3.1 > p7.0): [a29_18_race_end, a29_24_till) (active until a29_25_stop), window 30..30
-;   #11 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p7.1): [a29_18_race_end, never ends) (active until a29_26_stop), window 1.., claims base.throttle
-;   #12 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a29_23_race_end, a29_27_move__0_2_) (active until a29_28_stop), window 35..129, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a29_27_move__0_2_, a29_30_set_speed) (active until a29_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a29_27_move__0_2_, a29_32_wait) (active until a29_33_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a29_29_race_end, a29_34_turn_90_) (active until a29_35_stop), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a29_34_turn_90_, a29_37_set_speed) (active until a29_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a29_34_turn_90_, a29_39_wait) (active until a29_40_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a29_36_race_end, a29_41_turn_90_) (active until a29_42_stop), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a29_41_turn_90_, a29_44_set_speed) (active until a29_45_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a29_41_turn_90_, a29_46_wait) (active until a29_47_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a29_48_iteration, a29_50_time_limit_2_) (active until a29_51_stop), window 200..200
-;   #22 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p11.1): an instant at a29_48_iteration, claims speaker
-;   #23 wait (line 168, branch p1.body > p2.1 > p11.1): [a29_48_iteration, never ends) (active until a29_53_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a29_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a29_5_set_speed) (active until a29_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a29_7_wait) (active until a29_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a29_4_race_end, a29_9_turn_90_) (active until a29_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a29_9_turn_90_, a29_12_set_speed) (active until a29_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a29_9_turn_90_, a29_14_wait) (active until a29_15_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a29_11_race_end, a29_16_turn_90_) (active until a29_17_stop), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a29_16_turn_90_, a29_19_set_speed) (active until a29_20_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a29_16_turn_90_, a29_21_wait) (active until a29_22_stop), window 1..
+;   #10 till (line 127, branch p1.body > p2.0 > p3.1 > p7.0): [a29_18_race_end, a29_24_till) (active until a29_25_stop), window 30..30
+;   #11 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p7.1): [a29_18_race_end, never ends) (active until a29_26_stop), window 1.., claims base.throttle
+;   #12 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a29_23_race_end, a29_27_move__0_2_) (active until a29_28_stop), window 35..129, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a29_27_move__0_2_, a29_30_set_speed) (active until a29_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a29_27_move__0_2_, a29_32_wait) (active until a29_33_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a29_29_race_end, a29_34_turn_90_) (active until a29_35_stop), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a29_34_turn_90_, a29_37_set_speed) (active until a29_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a29_34_turn_90_, a29_39_wait) (active until a29_40_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a29_36_race_end, a29_41_turn_90_) (active until a29_42_stop), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a29_41_turn_90_, a29_44_set_speed) (active until a29_45_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a29_41_turn_90_, a29_46_wait) (active until a29_47_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a29_48_iteration, a29_50_time_limit_2_) (active until a29_51_stop), window 200..200
+;   #22 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p11.1): an instant at a29_48_iteration, claims speaker
+;   #23 wait (line 169, branch p1.body > p2.1 > p11.1): [a29_48_iteration, never ends) (active until a29_53_stop), window 1..
 ;   the task ends at tick a29_1_race_end
 (define-fun alt_29 () Bool
  (and (>= a29_3_time_limit_90_ (+ 0 9000))
@@ -7171,28 +7171,28 @@
      (= a29_1_race_end a29_2_race_end)))
 
 ; alternative 30 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a30_3_time_limit_90_) (active until a30_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a30_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a30_7_wait) (active until a30_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a30_5_race_end, a30_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a30_9_turn_90_, a30_11_set_speed), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a30_9_turn_90_, a30_12_wait) (active until a30_13_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a30_10_race_end, a30_14_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a30_14_turn_90_, a30_16_set_speed) (active until a30_17_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a30_14_turn_90_, a30_18_wait), window 1..
-;   #10 till (line 126, branch p1.body > p2.0 > p3.1 > p7.0): [a30_15_race_end, a30_20_till), window 30..30
-;   #11 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p7.1): [a30_15_race_end, never ends) (active until a30_19_race_end), window 1.., claims base.throttle
-;   #12 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a30_19_race_end, a30_21_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a30_21_move__0_2_, a30_23_set_speed), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a30_21_move__0_2_, a30_24_wait) (active until a30_25_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a30_22_race_end, a30_26_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a30_26_turn_90_, a30_28_set_speed), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a30_26_turn_90_, a30_29_wait) (active until a30_30_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a30_27_race_end, a30_31_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a30_31_turn_90_, a30_33_set_speed) (active until a30_34_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a30_31_turn_90_, a30_35_wait), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a30_36_iteration, a30_38_time_limit_2_) (active until a30_39_stop), window 200..200
-;   #22 wait (line 168, branch p1.body > p2.1 > p11.1): [a30_36_iteration, never ends) (active until a30_40_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a30_3_time_limit_90_) (active until a30_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a30_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a30_7_wait) (active until a30_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a30_5_race_end, a30_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a30_9_turn_90_, a30_11_set_speed), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a30_9_turn_90_, a30_12_wait) (active until a30_13_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a30_10_race_end, a30_14_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a30_14_turn_90_, a30_16_set_speed) (active until a30_17_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a30_14_turn_90_, a30_18_wait), window 1..
+;   #10 till (line 127, branch p1.body > p2.0 > p3.1 > p7.0): [a30_15_race_end, a30_20_till), window 30..30
+;   #11 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p7.1): [a30_15_race_end, never ends) (active until a30_19_race_end), window 1.., claims base.throttle
+;   #12 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a30_19_race_end, a30_21_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a30_21_move__0_2_, a30_23_set_speed), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a30_21_move__0_2_, a30_24_wait) (active until a30_25_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a30_22_race_end, a30_26_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a30_26_turn_90_, a30_28_set_speed), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a30_26_turn_90_, a30_29_wait) (active until a30_30_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a30_27_race_end, a30_31_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a30_31_turn_90_, a30_33_set_speed) (active until a30_34_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a30_31_turn_90_, a30_35_wait), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a30_36_iteration, a30_38_time_limit_2_) (active until a30_39_stop), window 200..200
+;   #22 wait (line 169, branch p1.body > p2.1 > p11.1): [a30_36_iteration, never ends) (active until a30_40_stop), window 1..
 ;   the task ends at tick a30_1_race_end
 (define-fun alt_30 () Bool
  (and (>= a30_3_time_limit_90_ (+ 0 9000))
@@ -7270,29 +7270,29 @@
      (= a30_1_race_end a30_2_race_end)))
 
 ; alternative 31 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a31_3_time_limit_90_) (active until a31_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a31_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a31_7_wait) (active until a31_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a31_5_race_end, a31_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a31_9_turn_90_, a31_11_set_speed), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a31_9_turn_90_, a31_12_wait) (active until a31_13_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a31_10_race_end, a31_14_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a31_14_turn_90_, a31_16_set_speed) (active until a31_17_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a31_14_turn_90_, a31_18_wait), window 1..
-;   #10 till (line 126, branch p1.body > p2.0 > p3.1 > p7.0): [a31_15_race_end, a31_20_till), window 30..30
-;   #11 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p7.1): [a31_15_race_end, never ends) (active until a31_19_race_end), window 1.., claims base.throttle
-;   #12 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a31_19_race_end, a31_21_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a31_21_move__0_2_, a31_23_set_speed), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a31_21_move__0_2_, a31_24_wait) (active until a31_25_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a31_22_race_end, a31_26_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a31_26_turn_90_, a31_28_set_speed), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a31_26_turn_90_, a31_29_wait) (active until a31_30_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a31_27_race_end, a31_31_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a31_31_turn_90_, a31_33_set_speed) (active until a31_34_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a31_31_turn_90_, a31_35_wait), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a31_36_iteration, a31_38_time_limit_2_) (active until a31_39_stop), window 200..200
-;   #22 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p11.1): an instant at a31_36_iteration, claims speaker
-;   #23 wait (line 168, branch p1.body > p2.1 > p11.1): [a31_36_iteration, never ends) (active until a31_41_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a31_3_time_limit_90_) (active until a31_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a31_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a31_7_wait) (active until a31_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a31_5_race_end, a31_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a31_9_turn_90_, a31_11_set_speed), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a31_9_turn_90_, a31_12_wait) (active until a31_13_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a31_10_race_end, a31_14_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a31_14_turn_90_, a31_16_set_speed) (active until a31_17_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a31_14_turn_90_, a31_18_wait), window 1..
+;   #10 till (line 127, branch p1.body > p2.0 > p3.1 > p7.0): [a31_15_race_end, a31_20_till), window 30..30
+;   #11 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p7.1): [a31_15_race_end, never ends) (active until a31_19_race_end), window 1.., claims base.throttle
+;   #12 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a31_19_race_end, a31_21_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a31_21_move__0_2_, a31_23_set_speed), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a31_21_move__0_2_, a31_24_wait) (active until a31_25_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a31_22_race_end, a31_26_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a31_26_turn_90_, a31_28_set_speed), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a31_26_turn_90_, a31_29_wait) (active until a31_30_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a31_27_race_end, a31_31_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a31_31_turn_90_, a31_33_set_speed) (active until a31_34_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a31_31_turn_90_, a31_35_wait), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a31_36_iteration, a31_38_time_limit_2_) (active until a31_39_stop), window 200..200
+;   #22 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p11.1): an instant at a31_36_iteration, claims speaker
+;   #23 wait (line 169, branch p1.body > p2.1 > p11.1): [a31_36_iteration, never ends) (active until a31_41_stop), window 1..
 ;   the task ends at tick a31_1_race_end
 (define-fun alt_31 () Bool
  (and (>= a31_3_time_limit_90_ (+ 0 9000))
@@ -7376,25 +7376,25 @@
      (= a31_1_race_end a31_2_race_end)))
 
 ; alternative 32 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a32_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a32_5_set_speed) (active until a32_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a32_7_wait) (active until a32_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a32_4_race_end, a32_9_turn_90_) (active until a32_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a32_9_turn_90_, a32_12_set_speed) (active until a32_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a32_9_turn_90_, a32_14_wait) (active until a32_15_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a32_11_race_end, a32_16_turn_90_) (active until a32_17_stop), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a32_16_turn_90_, a32_19_set_speed) (active until a32_20_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a32_16_turn_90_, a32_21_wait) (active until a32_22_stop), window 1..
-;   #10 till (line 126, branch p1.body > p2.0 > p3.1 > p7.0): [a32_18_race_end, a32_24_till) (active until a32_25_stop), window 30..30
-;   #11 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p7.1): [a32_18_race_end, never ends) (active until a32_26_stop), window 1.., claims base.throttle
-;   #12 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a32_23_race_end, a32_27_move__0_2_) (active until a32_28_stop), window 35..129, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a32_27_move__0_2_, a32_30_set_speed) (active until a32_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a32_27_move__0_2_, a32_32_wait) (active until a32_33_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a32_29_race_end, a32_34_turn_90_) (active until a32_35_stop), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a32_34_turn_90_, a32_37_set_speed) (active until a32_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a32_34_turn_90_, a32_39_wait) (active until a32_40_stop), window 1..
-;   #18 time_limit(2) (line 168, branch p1.body > p2.1 > p10.0): [a32_41_iteration, a32_43_time_limit_2_) (active until a32_44_stop), window 200..200
-;   #19 wait (line 168, branch p1.body > p2.1 > p10.1): [a32_41_iteration, never ends) (active until a32_45_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a32_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a32_5_set_speed) (active until a32_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a32_7_wait) (active until a32_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a32_4_race_end, a32_9_turn_90_) (active until a32_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a32_9_turn_90_, a32_12_set_speed) (active until a32_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a32_9_turn_90_, a32_14_wait) (active until a32_15_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a32_11_race_end, a32_16_turn_90_) (active until a32_17_stop), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a32_16_turn_90_, a32_19_set_speed) (active until a32_20_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a32_16_turn_90_, a32_21_wait) (active until a32_22_stop), window 1..
+;   #10 till (line 127, branch p1.body > p2.0 > p3.1 > p7.0): [a32_18_race_end, a32_24_till) (active until a32_25_stop), window 30..30
+;   #11 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p7.1): [a32_18_race_end, never ends) (active until a32_26_stop), window 1.., claims base.throttle
+;   #12 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a32_23_race_end, a32_27_move__0_2_) (active until a32_28_stop), window 35..129, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a32_27_move__0_2_, a32_30_set_speed) (active until a32_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a32_27_move__0_2_, a32_32_wait) (active until a32_33_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a32_29_race_end, a32_34_turn_90_) (active until a32_35_stop), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a32_34_turn_90_, a32_37_set_speed) (active until a32_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a32_34_turn_90_, a32_39_wait) (active until a32_40_stop), window 1..
+;   #18 time_limit(2) (line 169, branch p1.body > p2.1 > p10.0): [a32_41_iteration, a32_43_time_limit_2_) (active until a32_44_stop), window 200..200
+;   #19 wait (line 169, branch p1.body > p2.1 > p10.1): [a32_41_iteration, never ends) (active until a32_45_stop), window 1..
 ;   the task ends at tick a32_1_race_end
 (define-fun alt_32 () Bool
  (and (>= a32_3_time_limit_90_ (+ 0 9000))
@@ -7508,26 +7508,26 @@
      (= a32_1_race_end a32_2_race_end)))
 
 ; alternative 33 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a33_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a33_5_set_speed) (active until a33_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a33_7_wait) (active until a33_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a33_4_race_end, a33_9_turn_90_) (active until a33_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a33_9_turn_90_, a33_12_set_speed) (active until a33_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a33_9_turn_90_, a33_14_wait) (active until a33_15_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a33_11_race_end, a33_16_turn_90_) (active until a33_17_stop), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a33_16_turn_90_, a33_19_set_speed) (active until a33_20_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a33_16_turn_90_, a33_21_wait) (active until a33_22_stop), window 1..
-;   #10 till (line 126, branch p1.body > p2.0 > p3.1 > p7.0): [a33_18_race_end, a33_24_till) (active until a33_25_stop), window 30..30
-;   #11 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p7.1): [a33_18_race_end, never ends) (active until a33_26_stop), window 1.., claims base.throttle
-;   #12 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a33_23_race_end, a33_27_move__0_2_) (active until a33_28_stop), window 35..129, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a33_27_move__0_2_, a33_30_set_speed) (active until a33_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a33_27_move__0_2_, a33_32_wait) (active until a33_33_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a33_29_race_end, a33_34_turn_90_) (active until a33_35_stop), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a33_34_turn_90_, a33_37_set_speed) (active until a33_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a33_34_turn_90_, a33_39_wait) (active until a33_40_stop), window 1..
-;   #18 time_limit(2) (line 168, branch p1.body > p2.1 > p10.0): [a33_41_iteration, a33_43_time_limit_2_) (active until a33_44_stop), window 200..200
-;   #19 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p10.1): an instant at a33_41_iteration, claims speaker
-;   #20 wait (line 168, branch p1.body > p2.1 > p10.1): [a33_41_iteration, never ends) (active until a33_46_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a33_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a33_5_set_speed) (active until a33_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a33_7_wait) (active until a33_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a33_4_race_end, a33_9_turn_90_) (active until a33_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a33_9_turn_90_, a33_12_set_speed) (active until a33_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a33_9_turn_90_, a33_14_wait) (active until a33_15_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a33_11_race_end, a33_16_turn_90_) (active until a33_17_stop), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a33_16_turn_90_, a33_19_set_speed) (active until a33_20_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a33_16_turn_90_, a33_21_wait) (active until a33_22_stop), window 1..
+;   #10 till (line 127, branch p1.body > p2.0 > p3.1 > p7.0): [a33_18_race_end, a33_24_till) (active until a33_25_stop), window 30..30
+;   #11 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p7.1): [a33_18_race_end, never ends) (active until a33_26_stop), window 1.., claims base.throttle
+;   #12 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a33_23_race_end, a33_27_move__0_2_) (active until a33_28_stop), window 35..129, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a33_27_move__0_2_, a33_30_set_speed) (active until a33_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a33_27_move__0_2_, a33_32_wait) (active until a33_33_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a33_29_race_end, a33_34_turn_90_) (active until a33_35_stop), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a33_34_turn_90_, a33_37_set_speed) (active until a33_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a33_34_turn_90_, a33_39_wait) (active until a33_40_stop), window 1..
+;   #18 time_limit(2) (line 169, branch p1.body > p2.1 > p10.0): [a33_41_iteration, a33_43_time_limit_2_) (active until a33_44_stop), window 200..200
+;   #19 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p10.1): an instant at a33_41_iteration, claims speaker
+;   #20 wait (line 169, branch p1.body > p2.1 > p10.1): [a33_41_iteration, never ends) (active until a33_46_stop), window 1..
 ;   the task ends at tick a33_1_race_end
 (define-fun alt_33 () Bool
  (and (>= a33_3_time_limit_90_ (+ 0 9000))
@@ -7647,25 +7647,25 @@
      (= a33_1_race_end a33_2_race_end)))
 
 ; alternative 34 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a34_3_time_limit_90_) (active until a34_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a34_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a34_7_wait) (active until a34_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a34_5_race_end, a34_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a34_9_turn_90_, a34_11_set_speed), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a34_9_turn_90_, a34_12_wait) (active until a34_13_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a34_10_race_end, a34_14_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a34_14_turn_90_, a34_16_set_speed) (active until a34_17_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a34_14_turn_90_, a34_18_wait), window 1..
-;   #10 till (line 126, branch p1.body > p2.0 > p3.1 > p7.0): [a34_15_race_end, a34_20_till), window 30..30
-;   #11 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p7.1): [a34_15_race_end, never ends) (active until a34_19_race_end), window 1.., claims base.throttle
-;   #12 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a34_19_race_end, a34_21_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a34_21_move__0_2_, a34_23_set_speed), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a34_21_move__0_2_, a34_24_wait) (active until a34_25_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a34_22_race_end, a34_26_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a34_26_turn_90_, a34_28_set_speed) (active until a34_29_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a34_26_turn_90_, a34_30_wait), window 1..
-;   #18 time_limit(2) (line 168, branch p1.body > p2.1 > p10.0): [a34_31_iteration, a34_33_time_limit_2_) (active until a34_34_stop), window 200..200
-;   #19 wait (line 168, branch p1.body > p2.1 > p10.1): [a34_31_iteration, never ends) (active until a34_35_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a34_3_time_limit_90_) (active until a34_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a34_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a34_7_wait) (active until a34_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a34_5_race_end, a34_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a34_9_turn_90_, a34_11_set_speed), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a34_9_turn_90_, a34_12_wait) (active until a34_13_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a34_10_race_end, a34_14_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a34_14_turn_90_, a34_16_set_speed) (active until a34_17_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a34_14_turn_90_, a34_18_wait), window 1..
+;   #10 till (line 127, branch p1.body > p2.0 > p3.1 > p7.0): [a34_15_race_end, a34_20_till), window 30..30
+;   #11 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p7.1): [a34_15_race_end, never ends) (active until a34_19_race_end), window 1.., claims base.throttle
+;   #12 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a34_19_race_end, a34_21_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a34_21_move__0_2_, a34_23_set_speed), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a34_21_move__0_2_, a34_24_wait) (active until a34_25_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a34_22_race_end, a34_26_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a34_26_turn_90_, a34_28_set_speed) (active until a34_29_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a34_26_turn_90_, a34_30_wait), window 1..
+;   #18 time_limit(2) (line 169, branch p1.body > p2.1 > p10.0): [a34_31_iteration, a34_33_time_limit_2_) (active until a34_34_stop), window 200..200
+;   #19 wait (line 169, branch p1.body > p2.1 > p10.1): [a34_31_iteration, never ends) (active until a34_35_stop), window 1..
 ;   the task ends at tick a34_1_race_end
 (define-fun alt_34 () Bool
  (and (>= a34_3_time_limit_90_ (+ 0 9000))
@@ -7734,26 +7734,26 @@
      (= a34_1_race_end a34_2_race_end)))
 
 ; alternative 35 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a35_3_time_limit_90_) (active until a35_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a35_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a35_7_wait) (active until a35_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a35_5_race_end, a35_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a35_9_turn_90_, a35_11_set_speed), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a35_9_turn_90_, a35_12_wait) (active until a35_13_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a35_10_race_end, a35_14_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a35_14_turn_90_, a35_16_set_speed) (active until a35_17_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a35_14_turn_90_, a35_18_wait), window 1..
-;   #10 till (line 126, branch p1.body > p2.0 > p3.1 > p7.0): [a35_15_race_end, a35_20_till), window 30..30
-;   #11 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p7.1): [a35_15_race_end, never ends) (active until a35_19_race_end), window 1.., claims base.throttle
-;   #12 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a35_19_race_end, a35_21_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a35_21_move__0_2_, a35_23_set_speed), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a35_21_move__0_2_, a35_24_wait) (active until a35_25_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a35_22_race_end, a35_26_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a35_26_turn_90_, a35_28_set_speed) (active until a35_29_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a35_26_turn_90_, a35_30_wait), window 1..
-;   #18 time_limit(2) (line 168, branch p1.body > p2.1 > p10.0): [a35_31_iteration, a35_33_time_limit_2_) (active until a35_34_stop), window 200..200
-;   #19 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p10.1): an instant at a35_31_iteration, claims speaker
-;   #20 wait (line 168, branch p1.body > p2.1 > p10.1): [a35_31_iteration, never ends) (active until a35_36_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a35_3_time_limit_90_) (active until a35_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a35_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a35_7_wait) (active until a35_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a35_5_race_end, a35_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a35_9_turn_90_, a35_11_set_speed), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a35_9_turn_90_, a35_12_wait) (active until a35_13_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a35_10_race_end, a35_14_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a35_14_turn_90_, a35_16_set_speed) (active until a35_17_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a35_14_turn_90_, a35_18_wait), window 1..
+;   #10 till (line 127, branch p1.body > p2.0 > p3.1 > p7.0): [a35_15_race_end, a35_20_till), window 30..30
+;   #11 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p7.1): [a35_15_race_end, never ends) (active until a35_19_race_end), window 1.., claims base.throttle
+;   #12 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a35_19_race_end, a35_21_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a35_21_move__0_2_, a35_23_set_speed), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a35_21_move__0_2_, a35_24_wait) (active until a35_25_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a35_22_race_end, a35_26_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a35_26_turn_90_, a35_28_set_speed) (active until a35_29_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a35_26_turn_90_, a35_30_wait), window 1..
+;   #18 time_limit(2) (line 169, branch p1.body > p2.1 > p10.0): [a35_31_iteration, a35_33_time_limit_2_) (active until a35_34_stop), window 200..200
+;   #19 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p10.1): an instant at a35_31_iteration, claims speaker
+;   #20 wait (line 169, branch p1.body > p2.1 > p10.1): [a35_31_iteration, never ends) (active until a35_36_stop), window 1..
 ;   the task ends at tick a35_1_race_end
 (define-fun alt_35 () Bool
  (and (>= a35_3_time_limit_90_ (+ 0 9000))
@@ -7828,22 +7828,22 @@
      (= a35_1_race_end a35_2_race_end)))
 
 ; alternative 36 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a36_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a36_5_set_speed) (active until a36_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a36_7_wait) (active until a36_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a36_4_race_end, a36_9_turn_90_) (active until a36_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a36_9_turn_90_, a36_12_set_speed) (active until a36_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a36_9_turn_90_, a36_14_wait) (active until a36_15_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a36_11_race_end, a36_16_turn_90_) (active until a36_17_stop), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a36_16_turn_90_, a36_19_set_speed) (active until a36_20_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a36_16_turn_90_, a36_21_wait) (active until a36_22_stop), window 1..
-;   #10 till (line 126, branch p1.body > p2.0 > p3.1 > p7.0): [a36_18_race_end, a36_24_till) (active until a36_25_stop), window 30..30
-;   #11 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p7.1): [a36_18_race_end, never ends) (active until a36_26_stop), window 1.., claims base.throttle
-;   #12 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a36_23_race_end, a36_27_move__0_2_) (active until a36_28_stop), window 35..129, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a36_27_move__0_2_, a36_30_set_speed) (active until a36_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a36_27_move__0_2_, a36_32_wait) (active until a36_33_stop), window 1..
-;   #15 time_limit(2) (line 168, branch p1.body > p2.1 > p9.0): [a36_34_iteration, a36_36_time_limit_2_) (active until a36_37_stop), window 200..200
-;   #16 wait (line 168, branch p1.body > p2.1 > p9.1): [a36_34_iteration, never ends) (active until a36_38_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a36_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a36_5_set_speed) (active until a36_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a36_7_wait) (active until a36_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a36_4_race_end, a36_9_turn_90_) (active until a36_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a36_9_turn_90_, a36_12_set_speed) (active until a36_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a36_9_turn_90_, a36_14_wait) (active until a36_15_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a36_11_race_end, a36_16_turn_90_) (active until a36_17_stop), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a36_16_turn_90_, a36_19_set_speed) (active until a36_20_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a36_16_turn_90_, a36_21_wait) (active until a36_22_stop), window 1..
+;   #10 till (line 127, branch p1.body > p2.0 > p3.1 > p7.0): [a36_18_race_end, a36_24_till) (active until a36_25_stop), window 30..30
+;   #11 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p7.1): [a36_18_race_end, never ends) (active until a36_26_stop), window 1.., claims base.throttle
+;   #12 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a36_23_race_end, a36_27_move__0_2_) (active until a36_28_stop), window 35..129, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a36_27_move__0_2_, a36_30_set_speed) (active until a36_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a36_27_move__0_2_, a36_32_wait) (active until a36_33_stop), window 1..
+;   #15 time_limit(2) (line 169, branch p1.body > p2.1 > p9.0): [a36_34_iteration, a36_36_time_limit_2_) (active until a36_37_stop), window 200..200
+;   #16 wait (line 169, branch p1.body > p2.1 > p9.1): [a36_34_iteration, never ends) (active until a36_38_stop), window 1..
 ;   the task ends at tick a36_1_race_end
 (define-fun alt_36 () Bool
  (and (>= a36_3_time_limit_90_ (+ 0 9000))
@@ -7939,23 +7939,23 @@
      (= a36_1_race_end a36_2_race_end)))
 
 ; alternative 37 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a37_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a37_5_set_speed) (active until a37_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a37_7_wait) (active until a37_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a37_4_race_end, a37_9_turn_90_) (active until a37_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a37_9_turn_90_, a37_12_set_speed) (active until a37_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a37_9_turn_90_, a37_14_wait) (active until a37_15_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a37_11_race_end, a37_16_turn_90_) (active until a37_17_stop), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a37_16_turn_90_, a37_19_set_speed) (active until a37_20_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a37_16_turn_90_, a37_21_wait) (active until a37_22_stop), window 1..
-;   #10 till (line 126, branch p1.body > p2.0 > p3.1 > p7.0): [a37_18_race_end, a37_24_till) (active until a37_25_stop), window 30..30
-;   #11 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p7.1): [a37_18_race_end, never ends) (active until a37_26_stop), window 1.., claims base.throttle
-;   #12 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a37_23_race_end, a37_27_move__0_2_) (active until a37_28_stop), window 35..129, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a37_27_move__0_2_, a37_30_set_speed) (active until a37_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a37_27_move__0_2_, a37_32_wait) (active until a37_33_stop), window 1..
-;   #15 time_limit(2) (line 168, branch p1.body > p2.1 > p9.0): [a37_34_iteration, a37_36_time_limit_2_) (active until a37_37_stop), window 200..200
-;   #16 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p9.1): an instant at a37_34_iteration, claims speaker
-;   #17 wait (line 168, branch p1.body > p2.1 > p9.1): [a37_34_iteration, never ends) (active until a37_39_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a37_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a37_5_set_speed) (active until a37_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a37_7_wait) (active until a37_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a37_4_race_end, a37_9_turn_90_) (active until a37_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a37_9_turn_90_, a37_12_set_speed) (active until a37_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a37_9_turn_90_, a37_14_wait) (active until a37_15_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a37_11_race_end, a37_16_turn_90_) (active until a37_17_stop), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a37_16_turn_90_, a37_19_set_speed) (active until a37_20_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a37_16_turn_90_, a37_21_wait) (active until a37_22_stop), window 1..
+;   #10 till (line 127, branch p1.body > p2.0 > p3.1 > p7.0): [a37_18_race_end, a37_24_till) (active until a37_25_stop), window 30..30
+;   #11 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p7.1): [a37_18_race_end, never ends) (active until a37_26_stop), window 1.., claims base.throttle
+;   #12 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a37_23_race_end, a37_27_move__0_2_) (active until a37_28_stop), window 35..129, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a37_27_move__0_2_, a37_30_set_speed) (active until a37_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a37_27_move__0_2_, a37_32_wait) (active until a37_33_stop), window 1..
+;   #15 time_limit(2) (line 169, branch p1.body > p2.1 > p9.0): [a37_34_iteration, a37_36_time_limit_2_) (active until a37_37_stop), window 200..200
+;   #16 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p9.1): an instant at a37_34_iteration, claims speaker
+;   #17 wait (line 169, branch p1.body > p2.1 > p9.1): [a37_34_iteration, never ends) (active until a37_39_stop), window 1..
 ;   the task ends at tick a37_1_race_end
 (define-fun alt_37 () Bool
  (and (>= a37_3_time_limit_90_ (+ 0 9000))
@@ -8057,22 +8057,22 @@
      (= a37_1_race_end a37_2_race_end)))
 
 ; alternative 38 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a38_3_time_limit_90_) (active until a38_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a38_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a38_7_wait) (active until a38_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a38_5_race_end, a38_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a38_9_turn_90_, a38_11_set_speed), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a38_9_turn_90_, a38_12_wait) (active until a38_13_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a38_10_race_end, a38_14_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a38_14_turn_90_, a38_16_set_speed) (active until a38_17_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a38_14_turn_90_, a38_18_wait), window 1..
-;   #10 till (line 126, branch p1.body > p2.0 > p3.1 > p7.0): [a38_15_race_end, a38_20_till), window 30..30
-;   #11 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p7.1): [a38_15_race_end, never ends) (active until a38_19_race_end), window 1.., claims base.throttle
-;   #12 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a38_19_race_end, a38_21_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a38_21_move__0_2_, a38_23_set_speed) (active until a38_24_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a38_21_move__0_2_, a38_25_wait), window 1..
-;   #15 time_limit(2) (line 168, branch p1.body > p2.1 > p9.0): [a38_26_iteration, a38_28_time_limit_2_) (active until a38_29_stop), window 200..200
-;   #16 wait (line 168, branch p1.body > p2.1 > p9.1): [a38_26_iteration, never ends) (active until a38_30_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a38_3_time_limit_90_) (active until a38_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a38_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a38_7_wait) (active until a38_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a38_5_race_end, a38_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a38_9_turn_90_, a38_11_set_speed), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a38_9_turn_90_, a38_12_wait) (active until a38_13_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a38_10_race_end, a38_14_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a38_14_turn_90_, a38_16_set_speed) (active until a38_17_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a38_14_turn_90_, a38_18_wait), window 1..
+;   #10 till (line 127, branch p1.body > p2.0 > p3.1 > p7.0): [a38_15_race_end, a38_20_till), window 30..30
+;   #11 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p7.1): [a38_15_race_end, never ends) (active until a38_19_race_end), window 1.., claims base.throttle
+;   #12 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a38_19_race_end, a38_21_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a38_21_move__0_2_, a38_23_set_speed) (active until a38_24_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a38_21_move__0_2_, a38_25_wait), window 1..
+;   #15 time_limit(2) (line 169, branch p1.body > p2.1 > p9.0): [a38_26_iteration, a38_28_time_limit_2_) (active until a38_29_stop), window 200..200
+;   #16 wait (line 169, branch p1.body > p2.1 > p9.1): [a38_26_iteration, never ends) (active until a38_30_stop), window 1..
 ;   the task ends at tick a38_1_race_end
 (define-fun alt_38 () Bool
  (and (>= a38_3_time_limit_90_ (+ 0 9000))
@@ -8132,23 +8132,23 @@
      (= a38_1_race_end a38_2_race_end)))
 
 ; alternative 39 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a39_3_time_limit_90_) (active until a39_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a39_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a39_7_wait) (active until a39_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a39_5_race_end, a39_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a39_9_turn_90_, a39_11_set_speed), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a39_9_turn_90_, a39_12_wait) (active until a39_13_stop), window 1..
-;   #7 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a39_10_race_end, a39_14_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #8 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a39_14_turn_90_, a39_16_set_speed) (active until a39_17_stop), window 1.., claims base.throttle
-;   #9 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a39_14_turn_90_, a39_18_wait), window 1..
-;   #10 till (line 126, branch p1.body > p2.0 > p3.1 > p7.0): [a39_15_race_end, a39_20_till), window 30..30
-;   #11 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p7.1): [a39_15_race_end, never ends) (active until a39_19_race_end), window 1.., claims base.throttle
-;   #12 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a39_19_race_end, a39_21_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a39_21_move__0_2_, a39_23_set_speed) (active until a39_24_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a39_21_move__0_2_, a39_25_wait), window 1..
-;   #15 time_limit(2) (line 168, branch p1.body > p2.1 > p9.0): [a39_26_iteration, a39_28_time_limit_2_) (active until a39_29_stop), window 200..200
-;   #16 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p9.1): an instant at a39_26_iteration, claims speaker
-;   #17 wait (line 168, branch p1.body > p2.1 > p9.1): [a39_26_iteration, never ends) (active until a39_31_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a39_3_time_limit_90_) (active until a39_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a39_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a39_7_wait) (active until a39_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a39_5_race_end, a39_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a39_9_turn_90_, a39_11_set_speed), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a39_9_turn_90_, a39_12_wait) (active until a39_13_stop), window 1..
+;   #7 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a39_10_race_end, a39_14_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #8 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a39_14_turn_90_, a39_16_set_speed) (active until a39_17_stop), window 1.., claims base.throttle
+;   #9 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a39_14_turn_90_, a39_18_wait), window 1..
+;   #10 till (line 127, branch p1.body > p2.0 > p3.1 > p7.0): [a39_15_race_end, a39_20_till), window 30..30
+;   #11 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p7.1): [a39_15_race_end, never ends) (active until a39_19_race_end), window 1.., claims base.throttle
+;   #12 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a39_19_race_end, a39_21_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a39_21_move__0_2_, a39_23_set_speed) (active until a39_24_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a39_21_move__0_2_, a39_25_wait), window 1..
+;   #15 time_limit(2) (line 169, branch p1.body > p2.1 > p9.0): [a39_26_iteration, a39_28_time_limit_2_) (active until a39_29_stop), window 200..200
+;   #16 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p9.1): an instant at a39_26_iteration, claims speaker
+;   #17 wait (line 169, branch p1.body > p2.1 > p9.1): [a39_26_iteration, never ends) (active until a39_31_stop), window 1..
 ;   the task ends at tick a39_1_race_end
 (define-fun alt_39 () Bool
  (and (>= a39_3_time_limit_90_ (+ 0 9000))
@@ -8214,28 +8214,28 @@
      (= a39_1_race_end a39_2_race_end)))
 
 ; alternative 40 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a40_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a40_5_set_speed) (active until a40_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a40_7_wait) (active until a40_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a40_4_race_end, a40_9_turn_90_) (active until a40_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a40_9_turn_90_, a40_12_set_speed) (active until a40_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a40_9_turn_90_, a40_14_wait) (active until a40_15_stop), window 1..
-;   #7 till (line 126, branch p1.body > p2.0 > p3.1 > p6.0): [a40_11_race_end, a40_17_till) (active until a40_18_stop), window 30..30
-;   #8 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p6.1): [a40_11_race_end, never ends) (active until a40_19_stop), window 1.., claims base.throttle
-;   #9 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a40_16_race_end, a40_20_move__0_2_) (active until a40_21_stop), window 35..129, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a40_20_move__0_2_, a40_23_set_speed) (active until a40_24_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a40_20_move__0_2_, a40_25_wait) (active until a40_26_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a40_22_race_end, a40_27_turn_90_) (active until a40_28_stop), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a40_27_turn_90_, a40_30_set_speed) (active until a40_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a40_27_turn_90_, a40_32_wait) (active until a40_33_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a40_29_race_end, a40_34_turn_90_) (active until a40_35_stop), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a40_34_turn_90_, a40_37_set_speed) (active until a40_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a40_34_turn_90_, a40_39_wait) (active until a40_40_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a40_36_race_end, a40_41_turn_90_) (active until a40_42_stop), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a40_41_turn_90_, a40_44_set_speed) (active until a40_45_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a40_41_turn_90_, a40_46_wait) (active until a40_47_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a40_48_iteration, a40_50_time_limit_2_) (active until a40_51_stop), window 200..200
-;   #22 wait (line 168, branch p1.body > p2.1 > p11.1): [a40_48_iteration, never ends) (active until a40_52_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a40_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a40_5_set_speed) (active until a40_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a40_7_wait) (active until a40_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a40_4_race_end, a40_9_turn_90_) (active until a40_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a40_9_turn_90_, a40_12_set_speed) (active until a40_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a40_9_turn_90_, a40_14_wait) (active until a40_15_stop), window 1..
+;   #7 till (line 127, branch p1.body > p2.0 > p3.1 > p6.0): [a40_11_race_end, a40_17_till) (active until a40_18_stop), window 30..30
+;   #8 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p6.1): [a40_11_race_end, never ends) (active until a40_19_stop), window 1.., claims base.throttle
+;   #9 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a40_16_race_end, a40_20_move__0_2_) (active until a40_21_stop), window 35..129, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a40_20_move__0_2_, a40_23_set_speed) (active until a40_24_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a40_20_move__0_2_, a40_25_wait) (active until a40_26_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a40_22_race_end, a40_27_turn_90_) (active until a40_28_stop), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a40_27_turn_90_, a40_30_set_speed) (active until a40_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a40_27_turn_90_, a40_32_wait) (active until a40_33_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a40_29_race_end, a40_34_turn_90_) (active until a40_35_stop), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a40_34_turn_90_, a40_37_set_speed) (active until a40_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a40_34_turn_90_, a40_39_wait) (active until a40_40_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a40_36_race_end, a40_41_turn_90_) (active until a40_42_stop), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a40_41_turn_90_, a40_44_set_speed) (active until a40_45_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a40_41_turn_90_, a40_46_wait) (active until a40_47_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a40_48_iteration, a40_50_time_limit_2_) (active until a40_51_stop), window 200..200
+;   #22 wait (line 169, branch p1.body > p2.1 > p11.1): [a40_48_iteration, never ends) (active until a40_52_stop), window 1..
 ;   the task ends at tick a40_1_race_end
 (define-fun alt_40 () Bool
  (and (>= a40_3_time_limit_90_ (+ 0 9000))
@@ -8367,29 +8367,29 @@
      (= a40_1_race_end a40_2_race_end)))
 
 ; alternative 41 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a41_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a41_5_set_speed) (active until a41_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a41_7_wait) (active until a41_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a41_4_race_end, a41_9_turn_90_) (active until a41_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a41_9_turn_90_, a41_12_set_speed) (active until a41_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a41_9_turn_90_, a41_14_wait) (active until a41_15_stop), window 1..
-;   #7 till (line 126, branch p1.body > p2.0 > p3.1 > p6.0): [a41_11_race_end, a41_17_till) (active until a41_18_stop), window 30..30
-;   #8 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p6.1): [a41_11_race_end, never ends) (active until a41_19_stop), window 1.., claims base.throttle
-;   #9 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a41_16_race_end, a41_20_move__0_2_) (active until a41_21_stop), window 35..129, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a41_20_move__0_2_, a41_23_set_speed) (active until a41_24_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a41_20_move__0_2_, a41_25_wait) (active until a41_26_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a41_22_race_end, a41_27_turn_90_) (active until a41_28_stop), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a41_27_turn_90_, a41_30_set_speed) (active until a41_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a41_27_turn_90_, a41_32_wait) (active until a41_33_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a41_29_race_end, a41_34_turn_90_) (active until a41_35_stop), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a41_34_turn_90_, a41_37_set_speed) (active until a41_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a41_34_turn_90_, a41_39_wait) (active until a41_40_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a41_36_race_end, a41_41_turn_90_) (active until a41_42_stop), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a41_41_turn_90_, a41_44_set_speed) (active until a41_45_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a41_41_turn_90_, a41_46_wait) (active until a41_47_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a41_48_iteration, a41_50_time_limit_2_) (active until a41_51_stop), window 200..200
-;   #22 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p11.1): an instant at a41_48_iteration, claims speaker
-;   #23 wait (line 168, branch p1.body > p2.1 > p11.1): [a41_48_iteration, never ends) (active until a41_53_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a41_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a41_5_set_speed) (active until a41_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a41_7_wait) (active until a41_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a41_4_race_end, a41_9_turn_90_) (active until a41_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a41_9_turn_90_, a41_12_set_speed) (active until a41_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a41_9_turn_90_, a41_14_wait) (active until a41_15_stop), window 1..
+;   #7 till (line 127, branch p1.body > p2.0 > p3.1 > p6.0): [a41_11_race_end, a41_17_till) (active until a41_18_stop), window 30..30
+;   #8 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p6.1): [a41_11_race_end, never ends) (active until a41_19_stop), window 1.., claims base.throttle
+;   #9 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a41_16_race_end, a41_20_move__0_2_) (active until a41_21_stop), window 35..129, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a41_20_move__0_2_, a41_23_set_speed) (active until a41_24_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a41_20_move__0_2_, a41_25_wait) (active until a41_26_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a41_22_race_end, a41_27_turn_90_) (active until a41_28_stop), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a41_27_turn_90_, a41_30_set_speed) (active until a41_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a41_27_turn_90_, a41_32_wait) (active until a41_33_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a41_29_race_end, a41_34_turn_90_) (active until a41_35_stop), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a41_34_turn_90_, a41_37_set_speed) (active until a41_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a41_34_turn_90_, a41_39_wait) (active until a41_40_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a41_36_race_end, a41_41_turn_90_) (active until a41_42_stop), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a41_41_turn_90_, a41_44_set_speed) (active until a41_45_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a41_41_turn_90_, a41_46_wait) (active until a41_47_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a41_48_iteration, a41_50_time_limit_2_) (active until a41_51_stop), window 200..200
+;   #22 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p11.1): an instant at a41_48_iteration, claims speaker
+;   #23 wait (line 169, branch p1.body > p2.1 > p11.1): [a41_48_iteration, never ends) (active until a41_53_stop), window 1..
 ;   the task ends at tick a41_1_race_end
 (define-fun alt_41 () Bool
  (and (>= a41_3_time_limit_90_ (+ 0 9000))
@@ -8527,28 +8527,28 @@
      (= a41_1_race_end a41_2_race_end)))
 
 ; alternative 42 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a42_3_time_limit_90_) (active until a42_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a42_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a42_7_wait) (active until a42_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a42_5_race_end, a42_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a42_9_turn_90_, a42_11_set_speed) (active until a42_12_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a42_9_turn_90_, a42_13_wait), window 1..
-;   #7 till (line 126, branch p1.body > p2.0 > p3.1 > p6.0): [a42_10_race_end, a42_15_till), window 30..30
-;   #8 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p6.1): [a42_10_race_end, never ends) (active until a42_14_race_end), window 1.., claims base.throttle
-;   #9 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a42_14_race_end, a42_16_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a42_16_move__0_2_, a42_18_set_speed), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a42_16_move__0_2_, a42_19_wait) (active until a42_20_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a42_17_race_end, a42_21_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a42_21_turn_90_, a42_23_set_speed), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a42_21_turn_90_, a42_24_wait) (active until a42_25_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a42_22_race_end, a42_26_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a42_26_turn_90_, a42_28_set_speed), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a42_26_turn_90_, a42_29_wait) (active until a42_30_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a42_27_race_end, a42_31_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a42_31_turn_90_, a42_33_set_speed), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a42_31_turn_90_, a42_34_wait) (active until a42_35_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a42_36_iteration, a42_38_time_limit_2_) (active until a42_39_stop), window 200..200
-;   #22 wait (line 168, branch p1.body > p2.1 > p11.1): [a42_36_iteration, never ends) (active until a42_40_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a42_3_time_limit_90_) (active until a42_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a42_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a42_7_wait) (active until a42_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a42_5_race_end, a42_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a42_9_turn_90_, a42_11_set_speed) (active until a42_12_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a42_9_turn_90_, a42_13_wait), window 1..
+;   #7 till (line 127, branch p1.body > p2.0 > p3.1 > p6.0): [a42_10_race_end, a42_15_till), window 30..30
+;   #8 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p6.1): [a42_10_race_end, never ends) (active until a42_14_race_end), window 1.., claims base.throttle
+;   #9 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a42_14_race_end, a42_16_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a42_16_move__0_2_, a42_18_set_speed), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a42_16_move__0_2_, a42_19_wait) (active until a42_20_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a42_17_race_end, a42_21_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a42_21_turn_90_, a42_23_set_speed), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a42_21_turn_90_, a42_24_wait) (active until a42_25_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a42_22_race_end, a42_26_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a42_26_turn_90_, a42_28_set_speed), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a42_26_turn_90_, a42_29_wait) (active until a42_30_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a42_27_race_end, a42_31_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a42_31_turn_90_, a42_33_set_speed), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a42_31_turn_90_, a42_34_wait) (active until a42_35_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a42_36_iteration, a42_38_time_limit_2_) (active until a42_39_stop), window 200..200
+;   #22 wait (line 169, branch p1.body > p2.1 > p11.1): [a42_36_iteration, never ends) (active until a42_40_stop), window 1..
 ;   the task ends at tick a42_1_race_end
 (define-fun alt_42 () Bool
  (and (>= a42_3_time_limit_90_ (+ 0 9000))
@@ -8626,29 +8626,29 @@
      (= a42_1_race_end a42_2_race_end)))
 
 ; alternative 43 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a43_3_time_limit_90_) (active until a43_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a43_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a43_7_wait) (active until a43_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a43_5_race_end, a43_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a43_9_turn_90_, a43_11_set_speed) (active until a43_12_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a43_9_turn_90_, a43_13_wait), window 1..
-;   #7 till (line 126, branch p1.body > p2.0 > p3.1 > p6.0): [a43_10_race_end, a43_15_till), window 30..30
-;   #8 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p6.1): [a43_10_race_end, never ends) (active until a43_14_race_end), window 1.., claims base.throttle
-;   #9 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a43_14_race_end, a43_16_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a43_16_move__0_2_, a43_18_set_speed), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a43_16_move__0_2_, a43_19_wait) (active until a43_20_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a43_17_race_end, a43_21_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a43_21_turn_90_, a43_23_set_speed), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a43_21_turn_90_, a43_24_wait) (active until a43_25_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a43_22_race_end, a43_26_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a43_26_turn_90_, a43_28_set_speed), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a43_26_turn_90_, a43_29_wait) (active until a43_30_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a43_27_race_end, a43_31_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a43_31_turn_90_, a43_33_set_speed), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a43_31_turn_90_, a43_34_wait) (active until a43_35_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a43_36_iteration, a43_38_time_limit_2_) (active until a43_39_stop), window 200..200
-;   #22 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p11.1): an instant at a43_36_iteration, claims speaker
-;   #23 wait (line 168, branch p1.body > p2.1 > p11.1): [a43_36_iteration, never ends) (active until a43_41_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a43_3_time_limit_90_) (active until a43_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a43_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a43_7_wait) (active until a43_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a43_5_race_end, a43_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a43_9_turn_90_, a43_11_set_speed) (active until a43_12_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a43_9_turn_90_, a43_13_wait), window 1..
+;   #7 till (line 127, branch p1.body > p2.0 > p3.1 > p6.0): [a43_10_race_end, a43_15_till), window 30..30
+;   #8 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p6.1): [a43_10_race_end, never ends) (active until a43_14_race_end), window 1.., claims base.throttle
+;   #9 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a43_14_race_end, a43_16_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a43_16_move__0_2_, a43_18_set_speed), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a43_16_move__0_2_, a43_19_wait) (active until a43_20_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a43_17_race_end, a43_21_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a43_21_turn_90_, a43_23_set_speed), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a43_21_turn_90_, a43_24_wait) (active until a43_25_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a43_22_race_end, a43_26_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a43_26_turn_90_, a43_28_set_speed), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a43_26_turn_90_, a43_29_wait) (active until a43_30_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a43_27_race_end, a43_31_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a43_31_turn_90_, a43_33_set_speed), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a43_31_turn_90_, a43_34_wait) (active until a43_35_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a43_36_iteration, a43_38_time_limit_2_) (active until a43_39_stop), window 200..200
+;   #22 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p11.1): an instant at a43_36_iteration, claims speaker
+;   #23 wait (line 169, branch p1.body > p2.1 > p11.1): [a43_36_iteration, never ends) (active until a43_41_stop), window 1..
 ;   the task ends at tick a43_1_race_end
 (define-fun alt_43 () Bool
  (and (>= a43_3_time_limit_90_ (+ 0 9000))
@@ -8732,28 +8732,28 @@
      (= a43_1_race_end a43_2_race_end)))
 
 ; alternative 44 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a44_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a44_5_set_speed) (active until a44_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a44_7_wait) (active until a44_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a44_4_race_end, a44_9_turn_90_) (active until a44_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a44_9_turn_90_, a44_12_set_speed) (active until a44_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a44_9_turn_90_, a44_14_wait) (active until a44_15_stop), window 1..
-;   #7 till (line 126, branch p1.body > p2.0 > p3.1 > p6.0): [a44_11_race_end, a44_17_till) (active until a44_18_stop), window 30..30
-;   #8 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p6.1): [a44_11_race_end, never ends) (active until a44_19_stop), window 1.., claims base.throttle
-;   #9 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a44_16_race_end, a44_20_move__0_2_) (active until a44_21_stop), window 35..129, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a44_20_move__0_2_, a44_23_set_speed) (active until a44_24_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a44_20_move__0_2_, a44_25_wait) (active until a44_26_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a44_22_race_end, a44_27_turn_90_) (active until a44_28_stop), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a44_27_turn_90_, a44_30_set_speed) (active until a44_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a44_27_turn_90_, a44_32_wait) (active until a44_33_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a44_29_race_end, a44_34_turn_90_) (active until a44_35_stop), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a44_34_turn_90_, a44_37_set_speed) (active until a44_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a44_34_turn_90_, a44_39_wait) (active until a44_40_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a44_36_race_end, a44_41_turn_90_) (active until a44_42_stop), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a44_41_turn_90_, a44_44_set_speed) (active until a44_45_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a44_41_turn_90_, a44_46_wait) (active until a44_47_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a44_48_iteration, a44_50_time_limit_2_) (active until a44_51_stop), window 200..200
-;   #22 wait (line 168, branch p1.body > p2.1 > p11.1): [a44_48_iteration, never ends) (active until a44_52_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a44_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a44_5_set_speed) (active until a44_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a44_7_wait) (active until a44_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a44_4_race_end, a44_9_turn_90_) (active until a44_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a44_9_turn_90_, a44_12_set_speed) (active until a44_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a44_9_turn_90_, a44_14_wait) (active until a44_15_stop), window 1..
+;   #7 till (line 127, branch p1.body > p2.0 > p3.1 > p6.0): [a44_11_race_end, a44_17_till) (active until a44_18_stop), window 30..30
+;   #8 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p6.1): [a44_11_race_end, never ends) (active until a44_19_stop), window 1.., claims base.throttle
+;   #9 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a44_16_race_end, a44_20_move__0_2_) (active until a44_21_stop), window 35..129, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a44_20_move__0_2_, a44_23_set_speed) (active until a44_24_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a44_20_move__0_2_, a44_25_wait) (active until a44_26_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a44_22_race_end, a44_27_turn_90_) (active until a44_28_stop), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a44_27_turn_90_, a44_30_set_speed) (active until a44_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a44_27_turn_90_, a44_32_wait) (active until a44_33_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a44_29_race_end, a44_34_turn_90_) (active until a44_35_stop), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a44_34_turn_90_, a44_37_set_speed) (active until a44_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a44_34_turn_90_, a44_39_wait) (active until a44_40_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a44_36_race_end, a44_41_turn_90_) (active until a44_42_stop), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a44_41_turn_90_, a44_44_set_speed) (active until a44_45_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a44_41_turn_90_, a44_46_wait) (active until a44_47_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a44_48_iteration, a44_50_time_limit_2_) (active until a44_51_stop), window 200..200
+;   #22 wait (line 169, branch p1.body > p2.1 > p11.1): [a44_48_iteration, never ends) (active until a44_52_stop), window 1..
 ;   the task ends at tick a44_1_race_end
 (define-fun alt_44 () Bool
  (and (>= a44_3_time_limit_90_ (+ 0 9000))
@@ -8885,29 +8885,29 @@
      (= a44_1_race_end a44_2_race_end)))
 
 ; alternative 45 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a45_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a45_5_set_speed) (active until a45_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a45_7_wait) (active until a45_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a45_4_race_end, a45_9_turn_90_) (active until a45_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a45_9_turn_90_, a45_12_set_speed) (active until a45_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a45_9_turn_90_, a45_14_wait) (active until a45_15_stop), window 1..
-;   #7 till (line 126, branch p1.body > p2.0 > p3.1 > p6.0): [a45_11_race_end, a45_17_till) (active until a45_18_stop), window 30..30
-;   #8 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p6.1): [a45_11_race_end, never ends) (active until a45_19_stop), window 1.., claims base.throttle
-;   #9 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a45_16_race_end, a45_20_move__0_2_) (active until a45_21_stop), window 35..129, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a45_20_move__0_2_, a45_23_set_speed) (active until a45_24_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a45_20_move__0_2_, a45_25_wait) (active until a45_26_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a45_22_race_end, a45_27_turn_90_) (active until a45_28_stop), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a45_27_turn_90_, a45_30_set_speed) (active until a45_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a45_27_turn_90_, a45_32_wait) (active until a45_33_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a45_29_race_end, a45_34_turn_90_) (active until a45_35_stop), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a45_34_turn_90_, a45_37_set_speed) (active until a45_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a45_34_turn_90_, a45_39_wait) (active until a45_40_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a45_36_race_end, a45_41_turn_90_) (active until a45_42_stop), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a45_41_turn_90_, a45_44_set_speed) (active until a45_45_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a45_41_turn_90_, a45_46_wait) (active until a45_47_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a45_48_iteration, a45_50_time_limit_2_) (active until a45_51_stop), window 200..200
-;   #22 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p11.1): an instant at a45_48_iteration, claims speaker
-;   #23 wait (line 168, branch p1.body > p2.1 > p11.1): [a45_48_iteration, never ends) (active until a45_53_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a45_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a45_5_set_speed) (active until a45_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a45_7_wait) (active until a45_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a45_4_race_end, a45_9_turn_90_) (active until a45_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a45_9_turn_90_, a45_12_set_speed) (active until a45_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a45_9_turn_90_, a45_14_wait) (active until a45_15_stop), window 1..
+;   #7 till (line 127, branch p1.body > p2.0 > p3.1 > p6.0): [a45_11_race_end, a45_17_till) (active until a45_18_stop), window 30..30
+;   #8 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p6.1): [a45_11_race_end, never ends) (active until a45_19_stop), window 1.., claims base.throttle
+;   #9 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a45_16_race_end, a45_20_move__0_2_) (active until a45_21_stop), window 35..129, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a45_20_move__0_2_, a45_23_set_speed) (active until a45_24_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a45_20_move__0_2_, a45_25_wait) (active until a45_26_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a45_22_race_end, a45_27_turn_90_) (active until a45_28_stop), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a45_27_turn_90_, a45_30_set_speed) (active until a45_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a45_27_turn_90_, a45_32_wait) (active until a45_33_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a45_29_race_end, a45_34_turn_90_) (active until a45_35_stop), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a45_34_turn_90_, a45_37_set_speed) (active until a45_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a45_34_turn_90_, a45_39_wait) (active until a45_40_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a45_36_race_end, a45_41_turn_90_) (active until a45_42_stop), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a45_41_turn_90_, a45_44_set_speed) (active until a45_45_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a45_41_turn_90_, a45_46_wait) (active until a45_47_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a45_48_iteration, a45_50_time_limit_2_) (active until a45_51_stop), window 200..200
+;   #22 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p11.1): an instant at a45_48_iteration, claims speaker
+;   #23 wait (line 169, branch p1.body > p2.1 > p11.1): [a45_48_iteration, never ends) (active until a45_53_stop), window 1..
 ;   the task ends at tick a45_1_race_end
 (define-fun alt_45 () Bool
  (and (>= a45_3_time_limit_90_ (+ 0 9000))
@@ -9045,28 +9045,28 @@
      (= a45_1_race_end a45_2_race_end)))
 
 ; alternative 46 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a46_3_time_limit_90_) (active until a46_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a46_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a46_7_wait) (active until a46_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a46_5_race_end, a46_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a46_9_turn_90_, a46_11_set_speed) (active until a46_12_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a46_9_turn_90_, a46_13_wait), window 1..
-;   #7 till (line 126, branch p1.body > p2.0 > p3.1 > p6.0): [a46_10_race_end, a46_15_till), window 30..30
-;   #8 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p6.1): [a46_10_race_end, never ends) (active until a46_14_race_end), window 1.., claims base.throttle
-;   #9 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a46_14_race_end, a46_16_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a46_16_move__0_2_, a46_18_set_speed), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a46_16_move__0_2_, a46_19_wait) (active until a46_20_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a46_17_race_end, a46_21_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a46_21_turn_90_, a46_23_set_speed), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a46_21_turn_90_, a46_24_wait) (active until a46_25_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a46_22_race_end, a46_26_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a46_26_turn_90_, a46_28_set_speed), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a46_26_turn_90_, a46_29_wait) (active until a46_30_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a46_27_race_end, a46_31_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a46_31_turn_90_, a46_33_set_speed) (active until a46_34_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a46_31_turn_90_, a46_35_wait), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a46_36_iteration, a46_38_time_limit_2_) (active until a46_39_stop), window 200..200
-;   #22 wait (line 168, branch p1.body > p2.1 > p11.1): [a46_36_iteration, never ends) (active until a46_40_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a46_3_time_limit_90_) (active until a46_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a46_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a46_7_wait) (active until a46_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a46_5_race_end, a46_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a46_9_turn_90_, a46_11_set_speed) (active until a46_12_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a46_9_turn_90_, a46_13_wait), window 1..
+;   #7 till (line 127, branch p1.body > p2.0 > p3.1 > p6.0): [a46_10_race_end, a46_15_till), window 30..30
+;   #8 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p6.1): [a46_10_race_end, never ends) (active until a46_14_race_end), window 1.., claims base.throttle
+;   #9 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a46_14_race_end, a46_16_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a46_16_move__0_2_, a46_18_set_speed), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a46_16_move__0_2_, a46_19_wait) (active until a46_20_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a46_17_race_end, a46_21_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a46_21_turn_90_, a46_23_set_speed), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a46_21_turn_90_, a46_24_wait) (active until a46_25_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a46_22_race_end, a46_26_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a46_26_turn_90_, a46_28_set_speed), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a46_26_turn_90_, a46_29_wait) (active until a46_30_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a46_27_race_end, a46_31_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a46_31_turn_90_, a46_33_set_speed) (active until a46_34_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a46_31_turn_90_, a46_35_wait), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a46_36_iteration, a46_38_time_limit_2_) (active until a46_39_stop), window 200..200
+;   #22 wait (line 169, branch p1.body > p2.1 > p11.1): [a46_36_iteration, never ends) (active until a46_40_stop), window 1..
 ;   the task ends at tick a46_1_race_end
 (define-fun alt_46 () Bool
  (and (>= a46_3_time_limit_90_ (+ 0 9000))
@@ -9144,29 +9144,29 @@
      (= a46_1_race_end a46_2_race_end)))
 
 ; alternative 47 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a47_3_time_limit_90_) (active until a47_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a47_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a47_7_wait) (active until a47_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a47_5_race_end, a47_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a47_9_turn_90_, a47_11_set_speed) (active until a47_12_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a47_9_turn_90_, a47_13_wait), window 1..
-;   #7 till (line 126, branch p1.body > p2.0 > p3.1 > p6.0): [a47_10_race_end, a47_15_till), window 30..30
-;   #8 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p6.1): [a47_10_race_end, never ends) (active until a47_14_race_end), window 1.., claims base.throttle
-;   #9 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a47_14_race_end, a47_16_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a47_16_move__0_2_, a47_18_set_speed), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a47_16_move__0_2_, a47_19_wait) (active until a47_20_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a47_17_race_end, a47_21_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a47_21_turn_90_, a47_23_set_speed), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a47_21_turn_90_, a47_24_wait) (active until a47_25_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a47_22_race_end, a47_26_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a47_26_turn_90_, a47_28_set_speed), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a47_26_turn_90_, a47_29_wait) (active until a47_30_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a47_27_race_end, a47_31_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a47_31_turn_90_, a47_33_set_speed) (active until a47_34_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a47_31_turn_90_, a47_35_wait), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a47_36_iteration, a47_38_time_limit_2_) (active until a47_39_stop), window 200..200
-;   #22 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p11.1): an instant at a47_36_iteration, claims speaker
-;   #23 wait (line 168, branch p1.body > p2.1 > p11.1): [a47_36_iteration, never ends) (active until a47_41_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a47_3_time_limit_90_) (active until a47_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a47_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a47_7_wait) (active until a47_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a47_5_race_end, a47_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a47_9_turn_90_, a47_11_set_speed) (active until a47_12_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a47_9_turn_90_, a47_13_wait), window 1..
+;   #7 till (line 127, branch p1.body > p2.0 > p3.1 > p6.0): [a47_10_race_end, a47_15_till), window 30..30
+;   #8 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p6.1): [a47_10_race_end, never ends) (active until a47_14_race_end), window 1.., claims base.throttle
+;   #9 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a47_14_race_end, a47_16_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a47_16_move__0_2_, a47_18_set_speed), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a47_16_move__0_2_, a47_19_wait) (active until a47_20_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a47_17_race_end, a47_21_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a47_21_turn_90_, a47_23_set_speed), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a47_21_turn_90_, a47_24_wait) (active until a47_25_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a47_22_race_end, a47_26_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a47_26_turn_90_, a47_28_set_speed), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a47_26_turn_90_, a47_29_wait) (active until a47_30_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a47_27_race_end, a47_31_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a47_31_turn_90_, a47_33_set_speed) (active until a47_34_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a47_31_turn_90_, a47_35_wait), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a47_36_iteration, a47_38_time_limit_2_) (active until a47_39_stop), window 200..200
+;   #22 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p11.1): an instant at a47_36_iteration, claims speaker
+;   #23 wait (line 169, branch p1.body > p2.1 > p11.1): [a47_36_iteration, never ends) (active until a47_41_stop), window 1..
 ;   the task ends at tick a47_1_race_end
 (define-fun alt_47 () Bool
  (and (>= a47_3_time_limit_90_ (+ 0 9000))
@@ -9250,25 +9250,25 @@
      (= a47_1_race_end a47_2_race_end)))
 
 ; alternative 48 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a48_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a48_5_set_speed) (active until a48_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a48_7_wait) (active until a48_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a48_4_race_end, a48_9_turn_90_) (active until a48_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a48_9_turn_90_, a48_12_set_speed) (active until a48_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a48_9_turn_90_, a48_14_wait) (active until a48_15_stop), window 1..
-;   #7 till (line 126, branch p1.body > p2.0 > p3.1 > p6.0): [a48_11_race_end, a48_17_till) (active until a48_18_stop), window 30..30
-;   #8 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p6.1): [a48_11_race_end, never ends) (active until a48_19_stop), window 1.., claims base.throttle
-;   #9 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a48_16_race_end, a48_20_move__0_2_) (active until a48_21_stop), window 35..129, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a48_20_move__0_2_, a48_23_set_speed) (active until a48_24_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a48_20_move__0_2_, a48_25_wait) (active until a48_26_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a48_22_race_end, a48_27_turn_90_) (active until a48_28_stop), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a48_27_turn_90_, a48_30_set_speed) (active until a48_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a48_27_turn_90_, a48_32_wait) (active until a48_33_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a48_29_race_end, a48_34_turn_90_) (active until a48_35_stop), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a48_34_turn_90_, a48_37_set_speed) (active until a48_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a48_34_turn_90_, a48_39_wait) (active until a48_40_stop), window 1..
-;   #18 time_limit(2) (line 168, branch p1.body > p2.1 > p10.0): [a48_41_iteration, a48_43_time_limit_2_) (active until a48_44_stop), window 200..200
-;   #19 wait (line 168, branch p1.body > p2.1 > p10.1): [a48_41_iteration, never ends) (active until a48_45_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a48_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a48_5_set_speed) (active until a48_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a48_7_wait) (active until a48_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a48_4_race_end, a48_9_turn_90_) (active until a48_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a48_9_turn_90_, a48_12_set_speed) (active until a48_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a48_9_turn_90_, a48_14_wait) (active until a48_15_stop), window 1..
+;   #7 till (line 127, branch p1.body > p2.0 > p3.1 > p6.0): [a48_11_race_end, a48_17_till) (active until a48_18_stop), window 30..30
+;   #8 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p6.1): [a48_11_race_end, never ends) (active until a48_19_stop), window 1.., claims base.throttle
+;   #9 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a48_16_race_end, a48_20_move__0_2_) (active until a48_21_stop), window 35..129, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a48_20_move__0_2_, a48_23_set_speed) (active until a48_24_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a48_20_move__0_2_, a48_25_wait) (active until a48_26_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a48_22_race_end, a48_27_turn_90_) (active until a48_28_stop), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a48_27_turn_90_, a48_30_set_speed) (active until a48_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a48_27_turn_90_, a48_32_wait) (active until a48_33_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a48_29_race_end, a48_34_turn_90_) (active until a48_35_stop), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a48_34_turn_90_, a48_37_set_speed) (active until a48_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a48_34_turn_90_, a48_39_wait) (active until a48_40_stop), window 1..
+;   #18 time_limit(2) (line 169, branch p1.body > p2.1 > p10.0): [a48_41_iteration, a48_43_time_limit_2_) (active until a48_44_stop), window 200..200
+;   #19 wait (line 169, branch p1.body > p2.1 > p10.1): [a48_41_iteration, never ends) (active until a48_45_stop), window 1..
 ;   the task ends at tick a48_1_race_end
 (define-fun alt_48 () Bool
  (and (>= a48_3_time_limit_90_ (+ 0 9000))
@@ -9382,26 +9382,26 @@
      (= a48_1_race_end a48_2_race_end)))
 
 ; alternative 49 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a49_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a49_5_set_speed) (active until a49_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a49_7_wait) (active until a49_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a49_4_race_end, a49_9_turn_90_) (active until a49_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a49_9_turn_90_, a49_12_set_speed) (active until a49_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a49_9_turn_90_, a49_14_wait) (active until a49_15_stop), window 1..
-;   #7 till (line 126, branch p1.body > p2.0 > p3.1 > p6.0): [a49_11_race_end, a49_17_till) (active until a49_18_stop), window 30..30
-;   #8 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p6.1): [a49_11_race_end, never ends) (active until a49_19_stop), window 1.., claims base.throttle
-;   #9 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a49_16_race_end, a49_20_move__0_2_) (active until a49_21_stop), window 35..129, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a49_20_move__0_2_, a49_23_set_speed) (active until a49_24_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a49_20_move__0_2_, a49_25_wait) (active until a49_26_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a49_22_race_end, a49_27_turn_90_) (active until a49_28_stop), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a49_27_turn_90_, a49_30_set_speed) (active until a49_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a49_27_turn_90_, a49_32_wait) (active until a49_33_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a49_29_race_end, a49_34_turn_90_) (active until a49_35_stop), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a49_34_turn_90_, a49_37_set_speed) (active until a49_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a49_34_turn_90_, a49_39_wait) (active until a49_40_stop), window 1..
-;   #18 time_limit(2) (line 168, branch p1.body > p2.1 > p10.0): [a49_41_iteration, a49_43_time_limit_2_) (active until a49_44_stop), window 200..200
-;   #19 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p10.1): an instant at a49_41_iteration, claims speaker
-;   #20 wait (line 168, branch p1.body > p2.1 > p10.1): [a49_41_iteration, never ends) (active until a49_46_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a49_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a49_5_set_speed) (active until a49_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a49_7_wait) (active until a49_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a49_4_race_end, a49_9_turn_90_) (active until a49_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a49_9_turn_90_, a49_12_set_speed) (active until a49_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a49_9_turn_90_, a49_14_wait) (active until a49_15_stop), window 1..
+;   #7 till (line 127, branch p1.body > p2.0 > p3.1 > p6.0): [a49_11_race_end, a49_17_till) (active until a49_18_stop), window 30..30
+;   #8 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p6.1): [a49_11_race_end, never ends) (active until a49_19_stop), window 1.., claims base.throttle
+;   #9 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a49_16_race_end, a49_20_move__0_2_) (active until a49_21_stop), window 35..129, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a49_20_move__0_2_, a49_23_set_speed) (active until a49_24_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a49_20_move__0_2_, a49_25_wait) (active until a49_26_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a49_22_race_end, a49_27_turn_90_) (active until a49_28_stop), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a49_27_turn_90_, a49_30_set_speed) (active until a49_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a49_27_turn_90_, a49_32_wait) (active until a49_33_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a49_29_race_end, a49_34_turn_90_) (active until a49_35_stop), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a49_34_turn_90_, a49_37_set_speed) (active until a49_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a49_34_turn_90_, a49_39_wait) (active until a49_40_stop), window 1..
+;   #18 time_limit(2) (line 169, branch p1.body > p2.1 > p10.0): [a49_41_iteration, a49_43_time_limit_2_) (active until a49_44_stop), window 200..200
+;   #19 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p10.1): an instant at a49_41_iteration, claims speaker
+;   #20 wait (line 169, branch p1.body > p2.1 > p10.1): [a49_41_iteration, never ends) (active until a49_46_stop), window 1..
 ;   the task ends at tick a49_1_race_end
 (define-fun alt_49 () Bool
  (and (>= a49_3_time_limit_90_ (+ 0 9000))
@@ -9521,25 +9521,25 @@
      (= a49_1_race_end a49_2_race_end)))
 
 ; alternative 50 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a50_3_time_limit_90_) (active until a50_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a50_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a50_7_wait) (active until a50_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a50_5_race_end, a50_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a50_9_turn_90_, a50_11_set_speed) (active until a50_12_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a50_9_turn_90_, a50_13_wait), window 1..
-;   #7 till (line 126, branch p1.body > p2.0 > p3.1 > p6.0): [a50_10_race_end, a50_15_till), window 30..30
-;   #8 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p6.1): [a50_10_race_end, never ends) (active until a50_14_race_end), window 1.., claims base.throttle
-;   #9 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a50_14_race_end, a50_16_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a50_16_move__0_2_, a50_18_set_speed), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a50_16_move__0_2_, a50_19_wait) (active until a50_20_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a50_17_race_end, a50_21_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a50_21_turn_90_, a50_23_set_speed), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a50_21_turn_90_, a50_24_wait) (active until a50_25_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a50_22_race_end, a50_26_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a50_26_turn_90_, a50_28_set_speed) (active until a50_29_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a50_26_turn_90_, a50_30_wait), window 1..
-;   #18 time_limit(2) (line 168, branch p1.body > p2.1 > p10.0): [a50_31_iteration, a50_33_time_limit_2_) (active until a50_34_stop), window 200..200
-;   #19 wait (line 168, branch p1.body > p2.1 > p10.1): [a50_31_iteration, never ends) (active until a50_35_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a50_3_time_limit_90_) (active until a50_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a50_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a50_7_wait) (active until a50_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a50_5_race_end, a50_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a50_9_turn_90_, a50_11_set_speed) (active until a50_12_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a50_9_turn_90_, a50_13_wait), window 1..
+;   #7 till (line 127, branch p1.body > p2.0 > p3.1 > p6.0): [a50_10_race_end, a50_15_till), window 30..30
+;   #8 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p6.1): [a50_10_race_end, never ends) (active until a50_14_race_end), window 1.., claims base.throttle
+;   #9 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a50_14_race_end, a50_16_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a50_16_move__0_2_, a50_18_set_speed), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a50_16_move__0_2_, a50_19_wait) (active until a50_20_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a50_17_race_end, a50_21_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a50_21_turn_90_, a50_23_set_speed), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a50_21_turn_90_, a50_24_wait) (active until a50_25_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a50_22_race_end, a50_26_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a50_26_turn_90_, a50_28_set_speed) (active until a50_29_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a50_26_turn_90_, a50_30_wait), window 1..
+;   #18 time_limit(2) (line 169, branch p1.body > p2.1 > p10.0): [a50_31_iteration, a50_33_time_limit_2_) (active until a50_34_stop), window 200..200
+;   #19 wait (line 169, branch p1.body > p2.1 > p10.1): [a50_31_iteration, never ends) (active until a50_35_stop), window 1..
 ;   the task ends at tick a50_1_race_end
 (define-fun alt_50 () Bool
  (and (>= a50_3_time_limit_90_ (+ 0 9000))
@@ -9608,26 +9608,26 @@
      (= a50_1_race_end a50_2_race_end)))
 
 ; alternative 51 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a51_3_time_limit_90_) (active until a51_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a51_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a51_7_wait) (active until a51_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a51_5_race_end, a51_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a51_9_turn_90_, a51_11_set_speed) (active until a51_12_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a51_9_turn_90_, a51_13_wait), window 1..
-;   #7 till (line 126, branch p1.body > p2.0 > p3.1 > p6.0): [a51_10_race_end, a51_15_till), window 30..30
-;   #8 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p6.1): [a51_10_race_end, never ends) (active until a51_14_race_end), window 1.., claims base.throttle
-;   #9 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a51_14_race_end, a51_16_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a51_16_move__0_2_, a51_18_set_speed), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a51_16_move__0_2_, a51_19_wait) (active until a51_20_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a51_17_race_end, a51_21_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a51_21_turn_90_, a51_23_set_speed), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a51_21_turn_90_, a51_24_wait) (active until a51_25_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a51_22_race_end, a51_26_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a51_26_turn_90_, a51_28_set_speed) (active until a51_29_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a51_26_turn_90_, a51_30_wait), window 1..
-;   #18 time_limit(2) (line 168, branch p1.body > p2.1 > p10.0): [a51_31_iteration, a51_33_time_limit_2_) (active until a51_34_stop), window 200..200
-;   #19 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p10.1): an instant at a51_31_iteration, claims speaker
-;   #20 wait (line 168, branch p1.body > p2.1 > p10.1): [a51_31_iteration, never ends) (active until a51_36_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a51_3_time_limit_90_) (active until a51_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a51_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a51_7_wait) (active until a51_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a51_5_race_end, a51_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a51_9_turn_90_, a51_11_set_speed) (active until a51_12_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a51_9_turn_90_, a51_13_wait), window 1..
+;   #7 till (line 127, branch p1.body > p2.0 > p3.1 > p6.0): [a51_10_race_end, a51_15_till), window 30..30
+;   #8 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p6.1): [a51_10_race_end, never ends) (active until a51_14_race_end), window 1.., claims base.throttle
+;   #9 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a51_14_race_end, a51_16_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a51_16_move__0_2_, a51_18_set_speed), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a51_16_move__0_2_, a51_19_wait) (active until a51_20_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a51_17_race_end, a51_21_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a51_21_turn_90_, a51_23_set_speed), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a51_21_turn_90_, a51_24_wait) (active until a51_25_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a51_22_race_end, a51_26_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a51_26_turn_90_, a51_28_set_speed) (active until a51_29_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a51_26_turn_90_, a51_30_wait), window 1..
+;   #18 time_limit(2) (line 169, branch p1.body > p2.1 > p10.0): [a51_31_iteration, a51_33_time_limit_2_) (active until a51_34_stop), window 200..200
+;   #19 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p10.1): an instant at a51_31_iteration, claims speaker
+;   #20 wait (line 169, branch p1.body > p2.1 > p10.1): [a51_31_iteration, never ends) (active until a51_36_stop), window 1..
 ;   the task ends at tick a51_1_race_end
 (define-fun alt_51 () Bool
  (and (>= a51_3_time_limit_90_ (+ 0 9000))
@@ -9702,22 +9702,22 @@
      (= a51_1_race_end a51_2_race_end)))
 
 ; alternative 52 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a52_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a52_5_set_speed) (active until a52_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a52_7_wait) (active until a52_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a52_4_race_end, a52_9_turn_90_) (active until a52_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a52_9_turn_90_, a52_12_set_speed) (active until a52_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a52_9_turn_90_, a52_14_wait) (active until a52_15_stop), window 1..
-;   #7 till (line 126, branch p1.body > p2.0 > p3.1 > p6.0): [a52_11_race_end, a52_17_till) (active until a52_18_stop), window 30..30
-;   #8 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p6.1): [a52_11_race_end, never ends) (active until a52_19_stop), window 1.., claims base.throttle
-;   #9 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a52_16_race_end, a52_20_move__0_2_) (active until a52_21_stop), window 35..129, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a52_20_move__0_2_, a52_23_set_speed) (active until a52_24_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a52_20_move__0_2_, a52_25_wait) (active until a52_26_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a52_22_race_end, a52_27_turn_90_) (active until a52_28_stop), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a52_27_turn_90_, a52_30_set_speed) (active until a52_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a52_27_turn_90_, a52_32_wait) (active until a52_33_stop), window 1..
-;   #15 time_limit(2) (line 168, branch p1.body > p2.1 > p9.0): [a52_34_iteration, a52_36_time_limit_2_) (active until a52_37_stop), window 200..200
-;   #16 wait (line 168, branch p1.body > p2.1 > p9.1): [a52_34_iteration, never ends) (active until a52_38_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a52_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a52_5_set_speed) (active until a52_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a52_7_wait) (active until a52_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a52_4_race_end, a52_9_turn_90_) (active until a52_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a52_9_turn_90_, a52_12_set_speed) (active until a52_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a52_9_turn_90_, a52_14_wait) (active until a52_15_stop), window 1..
+;   #7 till (line 127, branch p1.body > p2.0 > p3.1 > p6.0): [a52_11_race_end, a52_17_till) (active until a52_18_stop), window 30..30
+;   #8 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p6.1): [a52_11_race_end, never ends) (active until a52_19_stop), window 1.., claims base.throttle
+;   #9 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a52_16_race_end, a52_20_move__0_2_) (active until a52_21_stop), window 35..129, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a52_20_move__0_2_, a52_23_set_speed) (active until a52_24_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a52_20_move__0_2_, a52_25_wait) (active until a52_26_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a52_22_race_end, a52_27_turn_90_) (active until a52_28_stop), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a52_27_turn_90_, a52_30_set_speed) (active until a52_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a52_27_turn_90_, a52_32_wait) (active until a52_33_stop), window 1..
+;   #15 time_limit(2) (line 169, branch p1.body > p2.1 > p9.0): [a52_34_iteration, a52_36_time_limit_2_) (active until a52_37_stop), window 200..200
+;   #16 wait (line 169, branch p1.body > p2.1 > p9.1): [a52_34_iteration, never ends) (active until a52_38_stop), window 1..
 ;   the task ends at tick a52_1_race_end
 (define-fun alt_52 () Bool
  (and (>= a52_3_time_limit_90_ (+ 0 9000))
@@ -9813,23 +9813,23 @@
      (= a52_1_race_end a52_2_race_end)))
 
 ; alternative 53 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a53_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a53_5_set_speed) (active until a53_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a53_7_wait) (active until a53_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a53_4_race_end, a53_9_turn_90_) (active until a53_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a53_9_turn_90_, a53_12_set_speed) (active until a53_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a53_9_turn_90_, a53_14_wait) (active until a53_15_stop), window 1..
-;   #7 till (line 126, branch p1.body > p2.0 > p3.1 > p6.0): [a53_11_race_end, a53_17_till) (active until a53_18_stop), window 30..30
-;   #8 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p6.1): [a53_11_race_end, never ends) (active until a53_19_stop), window 1.., claims base.throttle
-;   #9 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a53_16_race_end, a53_20_move__0_2_) (active until a53_21_stop), window 35..129, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a53_20_move__0_2_, a53_23_set_speed) (active until a53_24_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a53_20_move__0_2_, a53_25_wait) (active until a53_26_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a53_22_race_end, a53_27_turn_90_) (active until a53_28_stop), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a53_27_turn_90_, a53_30_set_speed) (active until a53_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a53_27_turn_90_, a53_32_wait) (active until a53_33_stop), window 1..
-;   #15 time_limit(2) (line 168, branch p1.body > p2.1 > p9.0): [a53_34_iteration, a53_36_time_limit_2_) (active until a53_37_stop), window 200..200
-;   #16 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p9.1): an instant at a53_34_iteration, claims speaker
-;   #17 wait (line 168, branch p1.body > p2.1 > p9.1): [a53_34_iteration, never ends) (active until a53_39_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a53_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a53_5_set_speed) (active until a53_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a53_7_wait) (active until a53_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a53_4_race_end, a53_9_turn_90_) (active until a53_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a53_9_turn_90_, a53_12_set_speed) (active until a53_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a53_9_turn_90_, a53_14_wait) (active until a53_15_stop), window 1..
+;   #7 till (line 127, branch p1.body > p2.0 > p3.1 > p6.0): [a53_11_race_end, a53_17_till) (active until a53_18_stop), window 30..30
+;   #8 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p6.1): [a53_11_race_end, never ends) (active until a53_19_stop), window 1.., claims base.throttle
+;   #9 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a53_16_race_end, a53_20_move__0_2_) (active until a53_21_stop), window 35..129, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a53_20_move__0_2_, a53_23_set_speed) (active until a53_24_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a53_20_move__0_2_, a53_25_wait) (active until a53_26_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a53_22_race_end, a53_27_turn_90_) (active until a53_28_stop), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a53_27_turn_90_, a53_30_set_speed) (active until a53_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a53_27_turn_90_, a53_32_wait) (active until a53_33_stop), window 1..
+;   #15 time_limit(2) (line 169, branch p1.body > p2.1 > p9.0): [a53_34_iteration, a53_36_time_limit_2_) (active until a53_37_stop), window 200..200
+;   #16 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p9.1): an instant at a53_34_iteration, claims speaker
+;   #17 wait (line 169, branch p1.body > p2.1 > p9.1): [a53_34_iteration, never ends) (active until a53_39_stop), window 1..
 ;   the task ends at tick a53_1_race_end
 (define-fun alt_53 () Bool
  (and (>= a53_3_time_limit_90_ (+ 0 9000))
@@ -9931,22 +9931,22 @@
      (= a53_1_race_end a53_2_race_end)))
 
 ; alternative 54 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a54_3_time_limit_90_) (active until a54_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a54_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a54_7_wait) (active until a54_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a54_5_race_end, a54_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a54_9_turn_90_, a54_11_set_speed) (active until a54_12_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a54_9_turn_90_, a54_13_wait), window 1..
-;   #7 till (line 126, branch p1.body > p2.0 > p3.1 > p6.0): [a54_10_race_end, a54_15_till), window 30..30
-;   #8 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p6.1): [a54_10_race_end, never ends) (active until a54_14_race_end), window 1.., claims base.throttle
-;   #9 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a54_14_race_end, a54_16_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a54_16_move__0_2_, a54_18_set_speed), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a54_16_move__0_2_, a54_19_wait) (active until a54_20_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a54_17_race_end, a54_21_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a54_21_turn_90_, a54_23_set_speed) (active until a54_24_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a54_21_turn_90_, a54_25_wait), window 1..
-;   #15 time_limit(2) (line 168, branch p1.body > p2.1 > p9.0): [a54_26_iteration, a54_28_time_limit_2_) (active until a54_29_stop), window 200..200
-;   #16 wait (line 168, branch p1.body > p2.1 > p9.1): [a54_26_iteration, never ends) (active until a54_30_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a54_3_time_limit_90_) (active until a54_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a54_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a54_7_wait) (active until a54_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a54_5_race_end, a54_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a54_9_turn_90_, a54_11_set_speed) (active until a54_12_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a54_9_turn_90_, a54_13_wait), window 1..
+;   #7 till (line 127, branch p1.body > p2.0 > p3.1 > p6.0): [a54_10_race_end, a54_15_till), window 30..30
+;   #8 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p6.1): [a54_10_race_end, never ends) (active until a54_14_race_end), window 1.., claims base.throttle
+;   #9 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a54_14_race_end, a54_16_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a54_16_move__0_2_, a54_18_set_speed), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a54_16_move__0_2_, a54_19_wait) (active until a54_20_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a54_17_race_end, a54_21_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a54_21_turn_90_, a54_23_set_speed) (active until a54_24_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a54_21_turn_90_, a54_25_wait), window 1..
+;   #15 time_limit(2) (line 169, branch p1.body > p2.1 > p9.0): [a54_26_iteration, a54_28_time_limit_2_) (active until a54_29_stop), window 200..200
+;   #16 wait (line 169, branch p1.body > p2.1 > p9.1): [a54_26_iteration, never ends) (active until a54_30_stop), window 1..
 ;   the task ends at tick a54_1_race_end
 (define-fun alt_54 () Bool
  (and (>= a54_3_time_limit_90_ (+ 0 9000))
@@ -10006,23 +10006,23 @@
      (= a54_1_race_end a54_2_race_end)))
 
 ; alternative 55 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a55_3_time_limit_90_) (active until a55_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a55_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a55_7_wait) (active until a55_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a55_5_race_end, a55_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a55_9_turn_90_, a55_11_set_speed) (active until a55_12_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a55_9_turn_90_, a55_13_wait), window 1..
-;   #7 till (line 126, branch p1.body > p2.0 > p3.1 > p6.0): [a55_10_race_end, a55_15_till), window 30..30
-;   #8 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p6.1): [a55_10_race_end, never ends) (active until a55_14_race_end), window 1.., claims base.throttle
-;   #9 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a55_14_race_end, a55_16_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a55_16_move__0_2_, a55_18_set_speed), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a55_16_move__0_2_, a55_19_wait) (active until a55_20_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a55_17_race_end, a55_21_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a55_21_turn_90_, a55_23_set_speed) (active until a55_24_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a55_21_turn_90_, a55_25_wait), window 1..
-;   #15 time_limit(2) (line 168, branch p1.body > p2.1 > p9.0): [a55_26_iteration, a55_28_time_limit_2_) (active until a55_29_stop), window 200..200
-;   #16 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p9.1): an instant at a55_26_iteration, claims speaker
-;   #17 wait (line 168, branch p1.body > p2.1 > p9.1): [a55_26_iteration, never ends) (active until a55_31_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a55_3_time_limit_90_) (active until a55_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a55_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a55_7_wait) (active until a55_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a55_5_race_end, a55_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a55_9_turn_90_, a55_11_set_speed) (active until a55_12_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a55_9_turn_90_, a55_13_wait), window 1..
+;   #7 till (line 127, branch p1.body > p2.0 > p3.1 > p6.0): [a55_10_race_end, a55_15_till), window 30..30
+;   #8 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p6.1): [a55_10_race_end, never ends) (active until a55_14_race_end), window 1.., claims base.throttle
+;   #9 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a55_14_race_end, a55_16_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a55_16_move__0_2_, a55_18_set_speed), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a55_16_move__0_2_, a55_19_wait) (active until a55_20_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a55_17_race_end, a55_21_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a55_21_turn_90_, a55_23_set_speed) (active until a55_24_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a55_21_turn_90_, a55_25_wait), window 1..
+;   #15 time_limit(2) (line 169, branch p1.body > p2.1 > p9.0): [a55_26_iteration, a55_28_time_limit_2_) (active until a55_29_stop), window 200..200
+;   #16 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p9.1): an instant at a55_26_iteration, claims speaker
+;   #17 wait (line 169, branch p1.body > p2.1 > p9.1): [a55_26_iteration, never ends) (active until a55_31_stop), window 1..
 ;   the task ends at tick a55_1_race_end
 (define-fun alt_55 () Bool
  (and (>= a55_3_time_limit_90_ (+ 0 9000))
@@ -10088,19 +10088,19 @@
      (= a55_1_race_end a55_2_race_end)))
 
 ; alternative 56 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a56_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a56_5_set_speed) (active until a56_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a56_7_wait) (active until a56_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a56_4_race_end, a56_9_turn_90_) (active until a56_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a56_9_turn_90_, a56_12_set_speed) (active until a56_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a56_9_turn_90_, a56_14_wait) (active until a56_15_stop), window 1..
-;   #7 till (line 126, branch p1.body > p2.0 > p3.1 > p6.0): [a56_11_race_end, a56_17_till) (active until a56_18_stop), window 30..30
-;   #8 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p6.1): [a56_11_race_end, never ends) (active until a56_19_stop), window 1.., claims base.throttle
-;   #9 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a56_16_race_end, a56_20_move__0_2_) (active until a56_21_stop), window 35..129, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a56_20_move__0_2_, a56_23_set_speed) (active until a56_24_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a56_20_move__0_2_, a56_25_wait) (active until a56_26_stop), window 1..
-;   #12 time_limit(2) (line 168, branch p1.body > p2.1 > p8.0): [a56_27_iteration, a56_29_time_limit_2_) (active until a56_30_stop), window 200..200
-;   #13 wait (line 168, branch p1.body > p2.1 > p8.1): [a56_27_iteration, never ends) (active until a56_31_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a56_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a56_5_set_speed) (active until a56_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a56_7_wait) (active until a56_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a56_4_race_end, a56_9_turn_90_) (active until a56_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a56_9_turn_90_, a56_12_set_speed) (active until a56_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a56_9_turn_90_, a56_14_wait) (active until a56_15_stop), window 1..
+;   #7 till (line 127, branch p1.body > p2.0 > p3.1 > p6.0): [a56_11_race_end, a56_17_till) (active until a56_18_stop), window 30..30
+;   #8 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p6.1): [a56_11_race_end, never ends) (active until a56_19_stop), window 1.., claims base.throttle
+;   #9 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a56_16_race_end, a56_20_move__0_2_) (active until a56_21_stop), window 35..129, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a56_20_move__0_2_, a56_23_set_speed) (active until a56_24_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a56_20_move__0_2_, a56_25_wait) (active until a56_26_stop), window 1..
+;   #12 time_limit(2) (line 169, branch p1.body > p2.1 > p8.0): [a56_27_iteration, a56_29_time_limit_2_) (active until a56_30_stop), window 200..200
+;   #13 wait (line 169, branch p1.body > p2.1 > p8.1): [a56_27_iteration, never ends) (active until a56_31_stop), window 1..
 ;   the task ends at tick a56_1_race_end
 (define-fun alt_56 () Bool
  (and (>= a56_3_time_limit_90_ (+ 0 9000))
@@ -10178,20 +10178,20 @@
      (= a56_1_race_end a56_2_race_end)))
 
 ; alternative 57 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a57_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a57_5_set_speed) (active until a57_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a57_7_wait) (active until a57_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a57_4_race_end, a57_9_turn_90_) (active until a57_10_stop), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a57_9_turn_90_, a57_12_set_speed) (active until a57_13_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a57_9_turn_90_, a57_14_wait) (active until a57_15_stop), window 1..
-;   #7 till (line 126, branch p1.body > p2.0 > p3.1 > p6.0): [a57_11_race_end, a57_17_till) (active until a57_18_stop), window 30..30
-;   #8 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p6.1): [a57_11_race_end, never ends) (active until a57_19_stop), window 1.., claims base.throttle
-;   #9 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a57_16_race_end, a57_20_move__0_2_) (active until a57_21_stop), window 35..129, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a57_20_move__0_2_, a57_23_set_speed) (active until a57_24_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a57_20_move__0_2_, a57_25_wait) (active until a57_26_stop), window 1..
-;   #12 time_limit(2) (line 168, branch p1.body > p2.1 > p8.0): [a57_27_iteration, a57_29_time_limit_2_) (active until a57_30_stop), window 200..200
-;   #13 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p8.1): an instant at a57_27_iteration, claims speaker
-;   #14 wait (line 168, branch p1.body > p2.1 > p8.1): [a57_27_iteration, never ends) (active until a57_32_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a57_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a57_5_set_speed) (active until a57_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a57_7_wait) (active until a57_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a57_4_race_end, a57_9_turn_90_) (active until a57_10_stop), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a57_9_turn_90_, a57_12_set_speed) (active until a57_13_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a57_9_turn_90_, a57_14_wait) (active until a57_15_stop), window 1..
+;   #7 till (line 127, branch p1.body > p2.0 > p3.1 > p6.0): [a57_11_race_end, a57_17_till) (active until a57_18_stop), window 30..30
+;   #8 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p6.1): [a57_11_race_end, never ends) (active until a57_19_stop), window 1.., claims base.throttle
+;   #9 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a57_16_race_end, a57_20_move__0_2_) (active until a57_21_stop), window 35..129, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a57_20_move__0_2_, a57_23_set_speed) (active until a57_24_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a57_20_move__0_2_, a57_25_wait) (active until a57_26_stop), window 1..
+;   #12 time_limit(2) (line 169, branch p1.body > p2.1 > p8.0): [a57_27_iteration, a57_29_time_limit_2_) (active until a57_30_stop), window 200..200
+;   #13 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p8.1): an instant at a57_27_iteration, claims speaker
+;   #14 wait (line 169, branch p1.body > p2.1 > p8.1): [a57_27_iteration, never ends) (active until a57_32_stop), window 1..
 ;   the task ends at tick a57_1_race_end
 (define-fun alt_57 () Bool
  (and (>= a57_3_time_limit_90_ (+ 0 9000))
@@ -10275,19 +10275,19 @@
      (= a57_1_race_end a57_2_race_end)))
 
 ; alternative 58 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a58_3_time_limit_90_) (active until a58_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a58_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a58_7_wait) (active until a58_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a58_5_race_end, a58_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a58_9_turn_90_, a58_11_set_speed) (active until a58_12_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a58_9_turn_90_, a58_13_wait), window 1..
-;   #7 till (line 126, branch p1.body > p2.0 > p3.1 > p6.0): [a58_10_race_end, a58_15_till), window 30..30
-;   #8 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p6.1): [a58_10_race_end, never ends) (active until a58_14_race_end), window 1.., claims base.throttle
-;   #9 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a58_14_race_end, a58_16_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a58_16_move__0_2_, a58_18_set_speed) (active until a58_19_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a58_16_move__0_2_, a58_20_wait), window 1..
-;   #12 time_limit(2) (line 168, branch p1.body > p2.1 > p8.0): [a58_21_iteration, a58_23_time_limit_2_) (active until a58_24_stop), window 200..200
-;   #13 wait (line 168, branch p1.body > p2.1 > p8.1): [a58_21_iteration, never ends) (active until a58_25_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a58_3_time_limit_90_) (active until a58_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a58_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a58_7_wait) (active until a58_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a58_5_race_end, a58_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a58_9_turn_90_, a58_11_set_speed) (active until a58_12_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a58_9_turn_90_, a58_13_wait), window 1..
+;   #7 till (line 127, branch p1.body > p2.0 > p3.1 > p6.0): [a58_10_race_end, a58_15_till), window 30..30
+;   #8 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p6.1): [a58_10_race_end, never ends) (active until a58_14_race_end), window 1.., claims base.throttle
+;   #9 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a58_14_race_end, a58_16_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a58_16_move__0_2_, a58_18_set_speed) (active until a58_19_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a58_16_move__0_2_, a58_20_wait), window 1..
+;   #12 time_limit(2) (line 169, branch p1.body > p2.1 > p8.0): [a58_21_iteration, a58_23_time_limit_2_) (active until a58_24_stop), window 200..200
+;   #13 wait (line 169, branch p1.body > p2.1 > p8.1): [a58_21_iteration, never ends) (active until a58_25_stop), window 1..
 ;   the task ends at tick a58_1_race_end
 (define-fun alt_58 () Bool
  (and (>= a58_3_time_limit_90_ (+ 0 9000))
@@ -10338,20 +10338,20 @@
      (= a58_1_race_end a58_2_race_end)))
 
 ; alternative 59 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a59_3_time_limit_90_) (active until a59_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a59_6_set_speed), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a59_7_wait) (active until a59_8_stop), window 1..
-;   #4 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a59_5_race_end, a59_9_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #5 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p5.0): [a59_9_turn_90_, a59_11_set_speed) (active until a59_12_stop), window 1.., claims base.throttle
-;   #6 wait (line 132, branch p1.body > p2.0 > p3.1 > p5.1): [a59_9_turn_90_, a59_13_wait), window 1..
-;   #7 till (line 126, branch p1.body > p2.0 > p3.1 > p6.0): [a59_10_race_end, a59_15_till), window 30..30
-;   #8 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p6.1): [a59_10_race_end, never ends) (active until a59_14_race_end), window 1.., claims base.throttle
-;   #9 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a59_14_race_end, a59_16_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a59_16_move__0_2_, a59_18_set_speed) (active until a59_19_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a59_16_move__0_2_, a59_20_wait), window 1..
-;   #12 time_limit(2) (line 168, branch p1.body > p2.1 > p8.0): [a59_21_iteration, a59_23_time_limit_2_) (active until a59_24_stop), window 200..200
-;   #13 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p8.1): an instant at a59_21_iteration, claims speaker
-;   #14 wait (line 168, branch p1.body > p2.1 > p8.1): [a59_21_iteration, never ends) (active until a59_26_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a59_3_time_limit_90_) (active until a59_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a59_6_set_speed), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a59_7_wait) (active until a59_8_stop), window 1..
+;   #4 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a59_5_race_end, a59_9_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #5 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p5.0): [a59_9_turn_90_, a59_11_set_speed) (active until a59_12_stop), window 1.., claims base.throttle
+;   #6 wait (line 133, branch p1.body > p2.0 > p3.1 > p5.1): [a59_9_turn_90_, a59_13_wait), window 1..
+;   #7 till (line 127, branch p1.body > p2.0 > p3.1 > p6.0): [a59_10_race_end, a59_15_till), window 30..30
+;   #8 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p6.1): [a59_10_race_end, never ends) (active until a59_14_race_end), window 1.., claims base.throttle
+;   #9 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a59_14_race_end, a59_16_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a59_16_move__0_2_, a59_18_set_speed) (active until a59_19_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a59_16_move__0_2_, a59_20_wait), window 1..
+;   #12 time_limit(2) (line 169, branch p1.body > p2.1 > p8.0): [a59_21_iteration, a59_23_time_limit_2_) (active until a59_24_stop), window 200..200
+;   #13 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p8.1): an instant at a59_21_iteration, claims speaker
+;   #14 wait (line 169, branch p1.body > p2.1 > p8.1): [a59_21_iteration, never ends) (active until a59_26_stop), window 1..
 ;   the task ends at tick a59_1_race_end
 (define-fun alt_59 () Bool
  (and (>= a59_3_time_limit_90_ (+ 0 9000))
@@ -10408,28 +10408,28 @@
      (= a59_1_race_end a59_2_race_end)))
 
 ; alternative 60 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a60_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a60_5_set_speed) (active until a60_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a60_7_wait) (active until a60_8_stop), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a60_4_race_end, a60_10_till) (active until a60_11_stop), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a60_4_race_end, never ends) (active until a60_12_stop), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a60_9_race_end, a60_13_move__0_2_) (active until a60_14_stop), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a60_13_move__0_2_, a60_16_set_speed) (active until a60_17_stop), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a60_13_move__0_2_, a60_18_wait) (active until a60_19_stop), window 1..
-;   #9 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a60_15_race_end, a60_20_turn_90_) (active until a60_21_stop), window 97..117, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a60_20_turn_90_, a60_23_set_speed) (active until a60_24_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a60_20_turn_90_, a60_25_wait) (active until a60_26_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a60_22_race_end, a60_27_turn_90_) (active until a60_28_stop), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a60_27_turn_90_, a60_30_set_speed) (active until a60_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a60_27_turn_90_, a60_32_wait) (active until a60_33_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a60_29_race_end, a60_34_turn_90_) (active until a60_35_stop), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a60_34_turn_90_, a60_37_set_speed) (active until a60_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a60_34_turn_90_, a60_39_wait) (active until a60_40_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a60_36_race_end, a60_41_turn_90_) (active until a60_42_stop), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a60_41_turn_90_, a60_44_set_speed) (active until a60_45_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a60_41_turn_90_, a60_46_wait) (active until a60_47_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a60_48_iteration, a60_50_time_limit_2_) (active until a60_51_stop), window 200..200
-;   #22 wait (line 168, branch p1.body > p2.1 > p11.1): [a60_48_iteration, never ends) (active until a60_52_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a60_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a60_5_set_speed) (active until a60_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a60_7_wait) (active until a60_8_stop), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a60_4_race_end, a60_10_till) (active until a60_11_stop), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a60_4_race_end, never ends) (active until a60_12_stop), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a60_9_race_end, a60_13_move__0_2_) (active until a60_14_stop), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a60_13_move__0_2_, a60_16_set_speed) (active until a60_17_stop), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a60_13_move__0_2_, a60_18_wait) (active until a60_19_stop), window 1..
+;   #9 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a60_15_race_end, a60_20_turn_90_) (active until a60_21_stop), window 97..117, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a60_20_turn_90_, a60_23_set_speed) (active until a60_24_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a60_20_turn_90_, a60_25_wait) (active until a60_26_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a60_22_race_end, a60_27_turn_90_) (active until a60_28_stop), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a60_27_turn_90_, a60_30_set_speed) (active until a60_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a60_27_turn_90_, a60_32_wait) (active until a60_33_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a60_29_race_end, a60_34_turn_90_) (active until a60_35_stop), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a60_34_turn_90_, a60_37_set_speed) (active until a60_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a60_34_turn_90_, a60_39_wait) (active until a60_40_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a60_36_race_end, a60_41_turn_90_) (active until a60_42_stop), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a60_41_turn_90_, a60_44_set_speed) (active until a60_45_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a60_41_turn_90_, a60_46_wait) (active until a60_47_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a60_48_iteration, a60_50_time_limit_2_) (active until a60_51_stop), window 200..200
+;   #22 wait (line 169, branch p1.body > p2.1 > p11.1): [a60_48_iteration, never ends) (active until a60_52_stop), window 1..
 ;   the task ends at tick a60_1_race_end
 (define-fun alt_60 () Bool
  (and (>= a60_3_time_limit_90_ (+ 0 9000))
@@ -10561,29 +10561,29 @@
      (= a60_1_race_end a60_2_race_end)))
 
 ; alternative 61 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a61_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a61_5_set_speed) (active until a61_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a61_7_wait) (active until a61_8_stop), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a61_4_race_end, a61_10_till) (active until a61_11_stop), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a61_4_race_end, never ends) (active until a61_12_stop), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a61_9_race_end, a61_13_move__0_2_) (active until a61_14_stop), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a61_13_move__0_2_, a61_16_set_speed) (active until a61_17_stop), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a61_13_move__0_2_, a61_18_wait) (active until a61_19_stop), window 1..
-;   #9 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a61_15_race_end, a61_20_turn_90_) (active until a61_21_stop), window 97..117, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a61_20_turn_90_, a61_23_set_speed) (active until a61_24_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a61_20_turn_90_, a61_25_wait) (active until a61_26_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a61_22_race_end, a61_27_turn_90_) (active until a61_28_stop), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a61_27_turn_90_, a61_30_set_speed) (active until a61_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a61_27_turn_90_, a61_32_wait) (active until a61_33_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a61_29_race_end, a61_34_turn_90_) (active until a61_35_stop), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a61_34_turn_90_, a61_37_set_speed) (active until a61_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a61_34_turn_90_, a61_39_wait) (active until a61_40_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a61_36_race_end, a61_41_turn_90_) (active until a61_42_stop), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a61_41_turn_90_, a61_44_set_speed) (active until a61_45_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a61_41_turn_90_, a61_46_wait) (active until a61_47_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a61_48_iteration, a61_50_time_limit_2_) (active until a61_51_stop), window 200..200
-;   #22 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p11.1): an instant at a61_48_iteration, claims speaker
-;   #23 wait (line 168, branch p1.body > p2.1 > p11.1): [a61_48_iteration, never ends) (active until a61_53_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a61_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a61_5_set_speed) (active until a61_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a61_7_wait) (active until a61_8_stop), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a61_4_race_end, a61_10_till) (active until a61_11_stop), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a61_4_race_end, never ends) (active until a61_12_stop), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a61_9_race_end, a61_13_move__0_2_) (active until a61_14_stop), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a61_13_move__0_2_, a61_16_set_speed) (active until a61_17_stop), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a61_13_move__0_2_, a61_18_wait) (active until a61_19_stop), window 1..
+;   #9 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a61_15_race_end, a61_20_turn_90_) (active until a61_21_stop), window 97..117, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a61_20_turn_90_, a61_23_set_speed) (active until a61_24_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a61_20_turn_90_, a61_25_wait) (active until a61_26_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a61_22_race_end, a61_27_turn_90_) (active until a61_28_stop), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a61_27_turn_90_, a61_30_set_speed) (active until a61_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a61_27_turn_90_, a61_32_wait) (active until a61_33_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a61_29_race_end, a61_34_turn_90_) (active until a61_35_stop), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a61_34_turn_90_, a61_37_set_speed) (active until a61_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a61_34_turn_90_, a61_39_wait) (active until a61_40_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a61_36_race_end, a61_41_turn_90_) (active until a61_42_stop), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a61_41_turn_90_, a61_44_set_speed) (active until a61_45_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a61_41_turn_90_, a61_46_wait) (active until a61_47_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a61_48_iteration, a61_50_time_limit_2_) (active until a61_51_stop), window 200..200
+;   #22 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p11.1): an instant at a61_48_iteration, claims speaker
+;   #23 wait (line 169, branch p1.body > p2.1 > p11.1): [a61_48_iteration, never ends) (active until a61_53_stop), window 1..
 ;   the task ends at tick a61_1_race_end
 (define-fun alt_61 () Bool
  (and (>= a61_3_time_limit_90_ (+ 0 9000))
@@ -10721,28 +10721,28 @@
      (= a61_1_race_end a61_2_race_end)))
 
 ; alternative 62 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a62_3_time_limit_90_) (active until a62_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a62_6_set_speed) (active until a62_7_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a62_8_wait), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a62_5_race_end, a62_10_till), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a62_5_race_end, never ends) (active until a62_9_race_end), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a62_9_race_end, a62_11_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a62_11_move__0_2_, a62_13_set_speed), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a62_11_move__0_2_, a62_14_wait) (active until a62_15_stop), window 1..
-;   #9 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a62_12_race_end, a62_16_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a62_16_turn_90_, a62_18_set_speed), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a62_16_turn_90_, a62_19_wait) (active until a62_20_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a62_17_race_end, a62_21_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a62_21_turn_90_, a62_23_set_speed), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a62_21_turn_90_, a62_24_wait) (active until a62_25_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a62_22_race_end, a62_26_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a62_26_turn_90_, a62_28_set_speed), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a62_26_turn_90_, a62_29_wait) (active until a62_30_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a62_27_race_end, a62_31_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a62_31_turn_90_, a62_33_set_speed), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a62_31_turn_90_, a62_34_wait) (active until a62_35_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a62_36_iteration, a62_38_time_limit_2_) (active until a62_39_stop), window 200..200
-;   #22 wait (line 168, branch p1.body > p2.1 > p11.1): [a62_36_iteration, never ends) (active until a62_40_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a62_3_time_limit_90_) (active until a62_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a62_6_set_speed) (active until a62_7_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a62_8_wait), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a62_5_race_end, a62_10_till), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a62_5_race_end, never ends) (active until a62_9_race_end), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a62_9_race_end, a62_11_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a62_11_move__0_2_, a62_13_set_speed), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a62_11_move__0_2_, a62_14_wait) (active until a62_15_stop), window 1..
+;   #9 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a62_12_race_end, a62_16_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a62_16_turn_90_, a62_18_set_speed), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a62_16_turn_90_, a62_19_wait) (active until a62_20_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a62_17_race_end, a62_21_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a62_21_turn_90_, a62_23_set_speed), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a62_21_turn_90_, a62_24_wait) (active until a62_25_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a62_22_race_end, a62_26_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a62_26_turn_90_, a62_28_set_speed), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a62_26_turn_90_, a62_29_wait) (active until a62_30_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a62_27_race_end, a62_31_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a62_31_turn_90_, a62_33_set_speed), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a62_31_turn_90_, a62_34_wait) (active until a62_35_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a62_36_iteration, a62_38_time_limit_2_) (active until a62_39_stop), window 200..200
+;   #22 wait (line 169, branch p1.body > p2.1 > p11.1): [a62_36_iteration, never ends) (active until a62_40_stop), window 1..
 ;   the task ends at tick a62_1_race_end
 (define-fun alt_62 () Bool
  (and (>= a62_3_time_limit_90_ (+ 0 9000))
@@ -10820,29 +10820,29 @@
      (= a62_1_race_end a62_2_race_end)))
 
 ; alternative 63 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a63_3_time_limit_90_) (active until a63_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a63_6_set_speed) (active until a63_7_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a63_8_wait), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a63_5_race_end, a63_10_till), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a63_5_race_end, never ends) (active until a63_9_race_end), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a63_9_race_end, a63_11_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a63_11_move__0_2_, a63_13_set_speed), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a63_11_move__0_2_, a63_14_wait) (active until a63_15_stop), window 1..
-;   #9 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a63_12_race_end, a63_16_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a63_16_turn_90_, a63_18_set_speed), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a63_16_turn_90_, a63_19_wait) (active until a63_20_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a63_17_race_end, a63_21_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a63_21_turn_90_, a63_23_set_speed), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a63_21_turn_90_, a63_24_wait) (active until a63_25_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a63_22_race_end, a63_26_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a63_26_turn_90_, a63_28_set_speed), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a63_26_turn_90_, a63_29_wait) (active until a63_30_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a63_27_race_end, a63_31_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a63_31_turn_90_, a63_33_set_speed), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a63_31_turn_90_, a63_34_wait) (active until a63_35_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a63_36_iteration, a63_38_time_limit_2_) (active until a63_39_stop), window 200..200
-;   #22 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p11.1): an instant at a63_36_iteration, claims speaker
-;   #23 wait (line 168, branch p1.body > p2.1 > p11.1): [a63_36_iteration, never ends) (active until a63_41_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a63_3_time_limit_90_) (active until a63_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a63_6_set_speed) (active until a63_7_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a63_8_wait), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a63_5_race_end, a63_10_till), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a63_5_race_end, never ends) (active until a63_9_race_end), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a63_9_race_end, a63_11_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a63_11_move__0_2_, a63_13_set_speed), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a63_11_move__0_2_, a63_14_wait) (active until a63_15_stop), window 1..
+;   #9 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a63_12_race_end, a63_16_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a63_16_turn_90_, a63_18_set_speed), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a63_16_turn_90_, a63_19_wait) (active until a63_20_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a63_17_race_end, a63_21_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a63_21_turn_90_, a63_23_set_speed), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a63_21_turn_90_, a63_24_wait) (active until a63_25_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a63_22_race_end, a63_26_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a63_26_turn_90_, a63_28_set_speed), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a63_26_turn_90_, a63_29_wait) (active until a63_30_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a63_27_race_end, a63_31_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a63_31_turn_90_, a63_33_set_speed), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a63_31_turn_90_, a63_34_wait) (active until a63_35_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a63_36_iteration, a63_38_time_limit_2_) (active until a63_39_stop), window 200..200
+;   #22 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p11.1): an instant at a63_36_iteration, claims speaker
+;   #23 wait (line 169, branch p1.body > p2.1 > p11.1): [a63_36_iteration, never ends) (active until a63_41_stop), window 1..
 ;   the task ends at tick a63_1_race_end
 (define-fun alt_63 () Bool
  (and (>= a63_3_time_limit_90_ (+ 0 9000))
@@ -10926,28 +10926,28 @@
      (= a63_1_race_end a63_2_race_end)))
 
 ; alternative 64 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a64_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a64_5_set_speed) (active until a64_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a64_7_wait) (active until a64_8_stop), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a64_4_race_end, a64_10_till) (active until a64_11_stop), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a64_4_race_end, never ends) (active until a64_12_stop), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a64_9_race_end, a64_13_move__0_2_) (active until a64_14_stop), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a64_13_move__0_2_, a64_16_set_speed) (active until a64_17_stop), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a64_13_move__0_2_, a64_18_wait) (active until a64_19_stop), window 1..
-;   #9 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a64_15_race_end, a64_20_turn_90_) (active until a64_21_stop), window 97..117, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a64_20_turn_90_, a64_23_set_speed) (active until a64_24_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a64_20_turn_90_, a64_25_wait) (active until a64_26_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a64_22_race_end, a64_27_turn_90_) (active until a64_28_stop), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a64_27_turn_90_, a64_30_set_speed) (active until a64_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a64_27_turn_90_, a64_32_wait) (active until a64_33_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a64_29_race_end, a64_34_turn_90_) (active until a64_35_stop), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a64_34_turn_90_, a64_37_set_speed) (active until a64_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a64_34_turn_90_, a64_39_wait) (active until a64_40_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a64_36_race_end, a64_41_turn_90_) (active until a64_42_stop), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a64_41_turn_90_, a64_44_set_speed) (active until a64_45_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a64_41_turn_90_, a64_46_wait) (active until a64_47_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a64_48_iteration, a64_50_time_limit_2_) (active until a64_51_stop), window 200..200
-;   #22 wait (line 168, branch p1.body > p2.1 > p11.1): [a64_48_iteration, never ends) (active until a64_52_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a64_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a64_5_set_speed) (active until a64_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a64_7_wait) (active until a64_8_stop), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a64_4_race_end, a64_10_till) (active until a64_11_stop), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a64_4_race_end, never ends) (active until a64_12_stop), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a64_9_race_end, a64_13_move__0_2_) (active until a64_14_stop), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a64_13_move__0_2_, a64_16_set_speed) (active until a64_17_stop), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a64_13_move__0_2_, a64_18_wait) (active until a64_19_stop), window 1..
+;   #9 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a64_15_race_end, a64_20_turn_90_) (active until a64_21_stop), window 97..117, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a64_20_turn_90_, a64_23_set_speed) (active until a64_24_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a64_20_turn_90_, a64_25_wait) (active until a64_26_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a64_22_race_end, a64_27_turn_90_) (active until a64_28_stop), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a64_27_turn_90_, a64_30_set_speed) (active until a64_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a64_27_turn_90_, a64_32_wait) (active until a64_33_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a64_29_race_end, a64_34_turn_90_) (active until a64_35_stop), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a64_34_turn_90_, a64_37_set_speed) (active until a64_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a64_34_turn_90_, a64_39_wait) (active until a64_40_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a64_36_race_end, a64_41_turn_90_) (active until a64_42_stop), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a64_41_turn_90_, a64_44_set_speed) (active until a64_45_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a64_41_turn_90_, a64_46_wait) (active until a64_47_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a64_48_iteration, a64_50_time_limit_2_) (active until a64_51_stop), window 200..200
+;   #22 wait (line 169, branch p1.body > p2.1 > p11.1): [a64_48_iteration, never ends) (active until a64_52_stop), window 1..
 ;   the task ends at tick a64_1_race_end
 (define-fun alt_64 () Bool
  (and (>= a64_3_time_limit_90_ (+ 0 9000))
@@ -11079,29 +11079,29 @@
      (= a64_1_race_end a64_2_race_end)))
 
 ; alternative 65 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a65_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a65_5_set_speed) (active until a65_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a65_7_wait) (active until a65_8_stop), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a65_4_race_end, a65_10_till) (active until a65_11_stop), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a65_4_race_end, never ends) (active until a65_12_stop), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a65_9_race_end, a65_13_move__0_2_) (active until a65_14_stop), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a65_13_move__0_2_, a65_16_set_speed) (active until a65_17_stop), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a65_13_move__0_2_, a65_18_wait) (active until a65_19_stop), window 1..
-;   #9 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a65_15_race_end, a65_20_turn_90_) (active until a65_21_stop), window 97..117, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a65_20_turn_90_, a65_23_set_speed) (active until a65_24_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a65_20_turn_90_, a65_25_wait) (active until a65_26_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a65_22_race_end, a65_27_turn_90_) (active until a65_28_stop), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a65_27_turn_90_, a65_30_set_speed) (active until a65_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a65_27_turn_90_, a65_32_wait) (active until a65_33_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a65_29_race_end, a65_34_turn_90_) (active until a65_35_stop), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a65_34_turn_90_, a65_37_set_speed) (active until a65_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a65_34_turn_90_, a65_39_wait) (active until a65_40_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a65_36_race_end, a65_41_turn_90_) (active until a65_42_stop), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a65_41_turn_90_, a65_44_set_speed) (active until a65_45_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a65_41_turn_90_, a65_46_wait) (active until a65_47_stop), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a65_48_iteration, a65_50_time_limit_2_) (active until a65_51_stop), window 200..200
-;   #22 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p11.1): an instant at a65_48_iteration, claims speaker
-;   #23 wait (line 168, branch p1.body > p2.1 > p11.1): [a65_48_iteration, never ends) (active until a65_53_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a65_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a65_5_set_speed) (active until a65_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a65_7_wait) (active until a65_8_stop), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a65_4_race_end, a65_10_till) (active until a65_11_stop), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a65_4_race_end, never ends) (active until a65_12_stop), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a65_9_race_end, a65_13_move__0_2_) (active until a65_14_stop), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a65_13_move__0_2_, a65_16_set_speed) (active until a65_17_stop), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a65_13_move__0_2_, a65_18_wait) (active until a65_19_stop), window 1..
+;   #9 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a65_15_race_end, a65_20_turn_90_) (active until a65_21_stop), window 97..117, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a65_20_turn_90_, a65_23_set_speed) (active until a65_24_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a65_20_turn_90_, a65_25_wait) (active until a65_26_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a65_22_race_end, a65_27_turn_90_) (active until a65_28_stop), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a65_27_turn_90_, a65_30_set_speed) (active until a65_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a65_27_turn_90_, a65_32_wait) (active until a65_33_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a65_29_race_end, a65_34_turn_90_) (active until a65_35_stop), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a65_34_turn_90_, a65_37_set_speed) (active until a65_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a65_34_turn_90_, a65_39_wait) (active until a65_40_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a65_36_race_end, a65_41_turn_90_) (active until a65_42_stop), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a65_41_turn_90_, a65_44_set_speed) (active until a65_45_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a65_41_turn_90_, a65_46_wait) (active until a65_47_stop), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a65_48_iteration, a65_50_time_limit_2_) (active until a65_51_stop), window 200..200
+;   #22 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p11.1): an instant at a65_48_iteration, claims speaker
+;   #23 wait (line 169, branch p1.body > p2.1 > p11.1): [a65_48_iteration, never ends) (active until a65_53_stop), window 1..
 ;   the task ends at tick a65_1_race_end
 (define-fun alt_65 () Bool
  (and (>= a65_3_time_limit_90_ (+ 0 9000))
@@ -11239,28 +11239,28 @@
      (= a65_1_race_end a65_2_race_end)))
 
 ; alternative 66 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a66_3_time_limit_90_) (active until a66_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a66_6_set_speed) (active until a66_7_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a66_8_wait), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a66_5_race_end, a66_10_till), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a66_5_race_end, never ends) (active until a66_9_race_end), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a66_9_race_end, a66_11_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a66_11_move__0_2_, a66_13_set_speed), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a66_11_move__0_2_, a66_14_wait) (active until a66_15_stop), window 1..
-;   #9 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a66_12_race_end, a66_16_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a66_16_turn_90_, a66_18_set_speed), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a66_16_turn_90_, a66_19_wait) (active until a66_20_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a66_17_race_end, a66_21_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a66_21_turn_90_, a66_23_set_speed), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a66_21_turn_90_, a66_24_wait) (active until a66_25_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a66_22_race_end, a66_26_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a66_26_turn_90_, a66_28_set_speed), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a66_26_turn_90_, a66_29_wait) (active until a66_30_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a66_27_race_end, a66_31_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a66_31_turn_90_, a66_33_set_speed) (active until a66_34_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a66_31_turn_90_, a66_35_wait), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a66_36_iteration, a66_38_time_limit_2_) (active until a66_39_stop), window 200..200
-;   #22 wait (line 168, branch p1.body > p2.1 > p11.1): [a66_36_iteration, never ends) (active until a66_40_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a66_3_time_limit_90_) (active until a66_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a66_6_set_speed) (active until a66_7_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a66_8_wait), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a66_5_race_end, a66_10_till), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a66_5_race_end, never ends) (active until a66_9_race_end), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a66_9_race_end, a66_11_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a66_11_move__0_2_, a66_13_set_speed), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a66_11_move__0_2_, a66_14_wait) (active until a66_15_stop), window 1..
+;   #9 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a66_12_race_end, a66_16_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a66_16_turn_90_, a66_18_set_speed), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a66_16_turn_90_, a66_19_wait) (active until a66_20_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a66_17_race_end, a66_21_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a66_21_turn_90_, a66_23_set_speed), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a66_21_turn_90_, a66_24_wait) (active until a66_25_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a66_22_race_end, a66_26_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a66_26_turn_90_, a66_28_set_speed), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a66_26_turn_90_, a66_29_wait) (active until a66_30_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a66_27_race_end, a66_31_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a66_31_turn_90_, a66_33_set_speed) (active until a66_34_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a66_31_turn_90_, a66_35_wait), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a66_36_iteration, a66_38_time_limit_2_) (active until a66_39_stop), window 200..200
+;   #22 wait (line 169, branch p1.body > p2.1 > p11.1): [a66_36_iteration, never ends) (active until a66_40_stop), window 1..
 ;   the task ends at tick a66_1_race_end
 (define-fun alt_66 () Bool
  (and (>= a66_3_time_limit_90_ (+ 0 9000))
@@ -11338,29 +11338,29 @@
      (= a66_1_race_end a66_2_race_end)))
 
 ; alternative 67 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a67_3_time_limit_90_) (active until a67_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a67_6_set_speed) (active until a67_7_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a67_8_wait), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a67_5_race_end, a67_10_till), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a67_5_race_end, never ends) (active until a67_9_race_end), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a67_9_race_end, a67_11_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a67_11_move__0_2_, a67_13_set_speed), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a67_11_move__0_2_, a67_14_wait) (active until a67_15_stop), window 1..
-;   #9 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a67_12_race_end, a67_16_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a67_16_turn_90_, a67_18_set_speed), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a67_16_turn_90_, a67_19_wait) (active until a67_20_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a67_17_race_end, a67_21_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a67_21_turn_90_, a67_23_set_speed), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a67_21_turn_90_, a67_24_wait) (active until a67_25_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a67_22_race_end, a67_26_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a67_26_turn_90_, a67_28_set_speed), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a67_26_turn_90_, a67_29_wait) (active until a67_30_stop), window 1..
-;   #18 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a67_27_race_end, a67_31_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #19 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p10.0): [a67_31_turn_90_, a67_33_set_speed) (active until a67_34_stop), window 1.., claims base.throttle
-;   #20 wait (line 132, branch p1.body > p2.0 > p3.1 > p10.1): [a67_31_turn_90_, a67_35_wait), window 1..
-;   #21 time_limit(2) (line 168, branch p1.body > p2.1 > p11.0): [a67_36_iteration, a67_38_time_limit_2_) (active until a67_39_stop), window 200..200
-;   #22 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p11.1): an instant at a67_36_iteration, claims speaker
-;   #23 wait (line 168, branch p1.body > p2.1 > p11.1): [a67_36_iteration, never ends) (active until a67_41_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a67_3_time_limit_90_) (active until a67_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a67_6_set_speed) (active until a67_7_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a67_8_wait), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a67_5_race_end, a67_10_till), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a67_5_race_end, never ends) (active until a67_9_race_end), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a67_9_race_end, a67_11_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a67_11_move__0_2_, a67_13_set_speed), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a67_11_move__0_2_, a67_14_wait) (active until a67_15_stop), window 1..
+;   #9 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a67_12_race_end, a67_16_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a67_16_turn_90_, a67_18_set_speed), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a67_16_turn_90_, a67_19_wait) (active until a67_20_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a67_17_race_end, a67_21_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a67_21_turn_90_, a67_23_set_speed), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a67_21_turn_90_, a67_24_wait) (active until a67_25_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a67_22_race_end, a67_26_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a67_26_turn_90_, a67_28_set_speed), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a67_26_turn_90_, a67_29_wait) (active until a67_30_stop), window 1..
+;   #18 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a67_27_race_end, a67_31_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #19 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p10.0): [a67_31_turn_90_, a67_33_set_speed) (active until a67_34_stop), window 1.., claims base.throttle
+;   #20 wait (line 133, branch p1.body > p2.0 > p3.1 > p10.1): [a67_31_turn_90_, a67_35_wait), window 1..
+;   #21 time_limit(2) (line 169, branch p1.body > p2.1 > p11.0): [a67_36_iteration, a67_38_time_limit_2_) (active until a67_39_stop), window 200..200
+;   #22 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p11.1): an instant at a67_36_iteration, claims speaker
+;   #23 wait (line 169, branch p1.body > p2.1 > p11.1): [a67_36_iteration, never ends) (active until a67_41_stop), window 1..
 ;   the task ends at tick a67_1_race_end
 (define-fun alt_67 () Bool
  (and (>= a67_3_time_limit_90_ (+ 0 9000))
@@ -11444,25 +11444,25 @@
      (= a67_1_race_end a67_2_race_end)))
 
 ; alternative 68 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a68_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a68_5_set_speed) (active until a68_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a68_7_wait) (active until a68_8_stop), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a68_4_race_end, a68_10_till) (active until a68_11_stop), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a68_4_race_end, never ends) (active until a68_12_stop), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a68_9_race_end, a68_13_move__0_2_) (active until a68_14_stop), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a68_13_move__0_2_, a68_16_set_speed) (active until a68_17_stop), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a68_13_move__0_2_, a68_18_wait) (active until a68_19_stop), window 1..
-;   #9 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a68_15_race_end, a68_20_turn_90_) (active until a68_21_stop), window 97..117, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a68_20_turn_90_, a68_23_set_speed) (active until a68_24_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a68_20_turn_90_, a68_25_wait) (active until a68_26_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a68_22_race_end, a68_27_turn_90_) (active until a68_28_stop), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a68_27_turn_90_, a68_30_set_speed) (active until a68_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a68_27_turn_90_, a68_32_wait) (active until a68_33_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a68_29_race_end, a68_34_turn_90_) (active until a68_35_stop), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a68_34_turn_90_, a68_37_set_speed) (active until a68_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a68_34_turn_90_, a68_39_wait) (active until a68_40_stop), window 1..
-;   #18 time_limit(2) (line 168, branch p1.body > p2.1 > p10.0): [a68_41_iteration, a68_43_time_limit_2_) (active until a68_44_stop), window 200..200
-;   #19 wait (line 168, branch p1.body > p2.1 > p10.1): [a68_41_iteration, never ends) (active until a68_45_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a68_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a68_5_set_speed) (active until a68_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a68_7_wait) (active until a68_8_stop), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a68_4_race_end, a68_10_till) (active until a68_11_stop), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a68_4_race_end, never ends) (active until a68_12_stop), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a68_9_race_end, a68_13_move__0_2_) (active until a68_14_stop), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a68_13_move__0_2_, a68_16_set_speed) (active until a68_17_stop), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a68_13_move__0_2_, a68_18_wait) (active until a68_19_stop), window 1..
+;   #9 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a68_15_race_end, a68_20_turn_90_) (active until a68_21_stop), window 97..117, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a68_20_turn_90_, a68_23_set_speed) (active until a68_24_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a68_20_turn_90_, a68_25_wait) (active until a68_26_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a68_22_race_end, a68_27_turn_90_) (active until a68_28_stop), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a68_27_turn_90_, a68_30_set_speed) (active until a68_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a68_27_turn_90_, a68_32_wait) (active until a68_33_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a68_29_race_end, a68_34_turn_90_) (active until a68_35_stop), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a68_34_turn_90_, a68_37_set_speed) (active until a68_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a68_34_turn_90_, a68_39_wait) (active until a68_40_stop), window 1..
+;   #18 time_limit(2) (line 169, branch p1.body > p2.1 > p10.0): [a68_41_iteration, a68_43_time_limit_2_) (active until a68_44_stop), window 200..200
+;   #19 wait (line 169, branch p1.body > p2.1 > p10.1): [a68_41_iteration, never ends) (active until a68_45_stop), window 1..
 ;   the task ends at tick a68_1_race_end
 (define-fun alt_68 () Bool
  (and (>= a68_3_time_limit_90_ (+ 0 9000))
@@ -11576,26 +11576,26 @@
      (= a68_1_race_end a68_2_race_end)))
 
 ; alternative 69 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a69_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a69_5_set_speed) (active until a69_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a69_7_wait) (active until a69_8_stop), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a69_4_race_end, a69_10_till) (active until a69_11_stop), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a69_4_race_end, never ends) (active until a69_12_stop), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a69_9_race_end, a69_13_move__0_2_) (active until a69_14_stop), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a69_13_move__0_2_, a69_16_set_speed) (active until a69_17_stop), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a69_13_move__0_2_, a69_18_wait) (active until a69_19_stop), window 1..
-;   #9 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a69_15_race_end, a69_20_turn_90_) (active until a69_21_stop), window 97..117, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a69_20_turn_90_, a69_23_set_speed) (active until a69_24_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a69_20_turn_90_, a69_25_wait) (active until a69_26_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a69_22_race_end, a69_27_turn_90_) (active until a69_28_stop), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a69_27_turn_90_, a69_30_set_speed) (active until a69_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a69_27_turn_90_, a69_32_wait) (active until a69_33_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a69_29_race_end, a69_34_turn_90_) (active until a69_35_stop), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a69_34_turn_90_, a69_37_set_speed) (active until a69_38_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a69_34_turn_90_, a69_39_wait) (active until a69_40_stop), window 1..
-;   #18 time_limit(2) (line 168, branch p1.body > p2.1 > p10.0): [a69_41_iteration, a69_43_time_limit_2_) (active until a69_44_stop), window 200..200
-;   #19 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p10.1): an instant at a69_41_iteration, claims speaker
-;   #20 wait (line 168, branch p1.body > p2.1 > p10.1): [a69_41_iteration, never ends) (active until a69_46_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a69_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a69_5_set_speed) (active until a69_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a69_7_wait) (active until a69_8_stop), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a69_4_race_end, a69_10_till) (active until a69_11_stop), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a69_4_race_end, never ends) (active until a69_12_stop), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a69_9_race_end, a69_13_move__0_2_) (active until a69_14_stop), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a69_13_move__0_2_, a69_16_set_speed) (active until a69_17_stop), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a69_13_move__0_2_, a69_18_wait) (active until a69_19_stop), window 1..
+;   #9 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a69_15_race_end, a69_20_turn_90_) (active until a69_21_stop), window 97..117, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a69_20_turn_90_, a69_23_set_speed) (active until a69_24_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a69_20_turn_90_, a69_25_wait) (active until a69_26_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a69_22_race_end, a69_27_turn_90_) (active until a69_28_stop), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a69_27_turn_90_, a69_30_set_speed) (active until a69_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a69_27_turn_90_, a69_32_wait) (active until a69_33_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a69_29_race_end, a69_34_turn_90_) (active until a69_35_stop), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a69_34_turn_90_, a69_37_set_speed) (active until a69_38_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a69_34_turn_90_, a69_39_wait) (active until a69_40_stop), window 1..
+;   #18 time_limit(2) (line 169, branch p1.body > p2.1 > p10.0): [a69_41_iteration, a69_43_time_limit_2_) (active until a69_44_stop), window 200..200
+;   #19 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p10.1): an instant at a69_41_iteration, claims speaker
+;   #20 wait (line 169, branch p1.body > p2.1 > p10.1): [a69_41_iteration, never ends) (active until a69_46_stop), window 1..
 ;   the task ends at tick a69_1_race_end
 (define-fun alt_69 () Bool
  (and (>= a69_3_time_limit_90_ (+ 0 9000))
@@ -11715,25 +11715,25 @@
      (= a69_1_race_end a69_2_race_end)))
 
 ; alternative 70 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a70_3_time_limit_90_) (active until a70_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a70_6_set_speed) (active until a70_7_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a70_8_wait), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a70_5_race_end, a70_10_till), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a70_5_race_end, never ends) (active until a70_9_race_end), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a70_9_race_end, a70_11_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a70_11_move__0_2_, a70_13_set_speed), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a70_11_move__0_2_, a70_14_wait) (active until a70_15_stop), window 1..
-;   #9 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a70_12_race_end, a70_16_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a70_16_turn_90_, a70_18_set_speed), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a70_16_turn_90_, a70_19_wait) (active until a70_20_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a70_17_race_end, a70_21_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a70_21_turn_90_, a70_23_set_speed), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a70_21_turn_90_, a70_24_wait) (active until a70_25_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a70_22_race_end, a70_26_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a70_26_turn_90_, a70_28_set_speed) (active until a70_29_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a70_26_turn_90_, a70_30_wait), window 1..
-;   #18 time_limit(2) (line 168, branch p1.body > p2.1 > p10.0): [a70_31_iteration, a70_33_time_limit_2_) (active until a70_34_stop), window 200..200
-;   #19 wait (line 168, branch p1.body > p2.1 > p10.1): [a70_31_iteration, never ends) (active until a70_35_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a70_3_time_limit_90_) (active until a70_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a70_6_set_speed) (active until a70_7_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a70_8_wait), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a70_5_race_end, a70_10_till), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a70_5_race_end, never ends) (active until a70_9_race_end), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a70_9_race_end, a70_11_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a70_11_move__0_2_, a70_13_set_speed), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a70_11_move__0_2_, a70_14_wait) (active until a70_15_stop), window 1..
+;   #9 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a70_12_race_end, a70_16_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a70_16_turn_90_, a70_18_set_speed), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a70_16_turn_90_, a70_19_wait) (active until a70_20_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a70_17_race_end, a70_21_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a70_21_turn_90_, a70_23_set_speed), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a70_21_turn_90_, a70_24_wait) (active until a70_25_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a70_22_race_end, a70_26_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a70_26_turn_90_, a70_28_set_speed) (active until a70_29_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a70_26_turn_90_, a70_30_wait), window 1..
+;   #18 time_limit(2) (line 169, branch p1.body > p2.1 > p10.0): [a70_31_iteration, a70_33_time_limit_2_) (active until a70_34_stop), window 200..200
+;   #19 wait (line 169, branch p1.body > p2.1 > p10.1): [a70_31_iteration, never ends) (active until a70_35_stop), window 1..
 ;   the task ends at tick a70_1_race_end
 (define-fun alt_70 () Bool
  (and (>= a70_3_time_limit_90_ (+ 0 9000))
@@ -11802,26 +11802,26 @@
      (= a70_1_race_end a70_2_race_end)))
 
 ; alternative 71 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a71_3_time_limit_90_) (active until a71_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a71_6_set_speed) (active until a71_7_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a71_8_wait), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a71_5_race_end, a71_10_till), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a71_5_race_end, never ends) (active until a71_9_race_end), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a71_9_race_end, a71_11_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a71_11_move__0_2_, a71_13_set_speed), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a71_11_move__0_2_, a71_14_wait) (active until a71_15_stop), window 1..
-;   #9 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a71_12_race_end, a71_16_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a71_16_turn_90_, a71_18_set_speed), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a71_16_turn_90_, a71_19_wait) (active until a71_20_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a71_17_race_end, a71_21_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a71_21_turn_90_, a71_23_set_speed), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a71_21_turn_90_, a71_24_wait) (active until a71_25_stop), window 1..
-;   #15 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a71_22_race_end, a71_26_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #16 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p9.0): [a71_26_turn_90_, a71_28_set_speed) (active until a71_29_stop), window 1.., claims base.throttle
-;   #17 wait (line 132, branch p1.body > p2.0 > p3.1 > p9.1): [a71_26_turn_90_, a71_30_wait), window 1..
-;   #18 time_limit(2) (line 168, branch p1.body > p2.1 > p10.0): [a71_31_iteration, a71_33_time_limit_2_) (active until a71_34_stop), window 200..200
-;   #19 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p10.1): an instant at a71_31_iteration, claims speaker
-;   #20 wait (line 168, branch p1.body > p2.1 > p10.1): [a71_31_iteration, never ends) (active until a71_36_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a71_3_time_limit_90_) (active until a71_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a71_6_set_speed) (active until a71_7_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a71_8_wait), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a71_5_race_end, a71_10_till), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a71_5_race_end, never ends) (active until a71_9_race_end), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a71_9_race_end, a71_11_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a71_11_move__0_2_, a71_13_set_speed), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a71_11_move__0_2_, a71_14_wait) (active until a71_15_stop), window 1..
+;   #9 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a71_12_race_end, a71_16_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a71_16_turn_90_, a71_18_set_speed), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a71_16_turn_90_, a71_19_wait) (active until a71_20_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a71_17_race_end, a71_21_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a71_21_turn_90_, a71_23_set_speed), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a71_21_turn_90_, a71_24_wait) (active until a71_25_stop), window 1..
+;   #15 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a71_22_race_end, a71_26_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #16 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p9.0): [a71_26_turn_90_, a71_28_set_speed) (active until a71_29_stop), window 1.., claims base.throttle
+;   #17 wait (line 133, branch p1.body > p2.0 > p3.1 > p9.1): [a71_26_turn_90_, a71_30_wait), window 1..
+;   #18 time_limit(2) (line 169, branch p1.body > p2.1 > p10.0): [a71_31_iteration, a71_33_time_limit_2_) (active until a71_34_stop), window 200..200
+;   #19 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p10.1): an instant at a71_31_iteration, claims speaker
+;   #20 wait (line 169, branch p1.body > p2.1 > p10.1): [a71_31_iteration, never ends) (active until a71_36_stop), window 1..
 ;   the task ends at tick a71_1_race_end
 (define-fun alt_71 () Bool
  (and (>= a71_3_time_limit_90_ (+ 0 9000))
@@ -11896,22 +11896,22 @@
      (= a71_1_race_end a71_2_race_end)))
 
 ; alternative 72 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a72_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a72_5_set_speed) (active until a72_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a72_7_wait) (active until a72_8_stop), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a72_4_race_end, a72_10_till) (active until a72_11_stop), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a72_4_race_end, never ends) (active until a72_12_stop), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a72_9_race_end, a72_13_move__0_2_) (active until a72_14_stop), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a72_13_move__0_2_, a72_16_set_speed) (active until a72_17_stop), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a72_13_move__0_2_, a72_18_wait) (active until a72_19_stop), window 1..
-;   #9 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a72_15_race_end, a72_20_turn_90_) (active until a72_21_stop), window 97..117, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a72_20_turn_90_, a72_23_set_speed) (active until a72_24_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a72_20_turn_90_, a72_25_wait) (active until a72_26_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a72_22_race_end, a72_27_turn_90_) (active until a72_28_stop), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a72_27_turn_90_, a72_30_set_speed) (active until a72_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a72_27_turn_90_, a72_32_wait) (active until a72_33_stop), window 1..
-;   #15 time_limit(2) (line 168, branch p1.body > p2.1 > p9.0): [a72_34_iteration, a72_36_time_limit_2_) (active until a72_37_stop), window 200..200
-;   #16 wait (line 168, branch p1.body > p2.1 > p9.1): [a72_34_iteration, never ends) (active until a72_38_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a72_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a72_5_set_speed) (active until a72_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a72_7_wait) (active until a72_8_stop), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a72_4_race_end, a72_10_till) (active until a72_11_stop), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a72_4_race_end, never ends) (active until a72_12_stop), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a72_9_race_end, a72_13_move__0_2_) (active until a72_14_stop), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a72_13_move__0_2_, a72_16_set_speed) (active until a72_17_stop), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a72_13_move__0_2_, a72_18_wait) (active until a72_19_stop), window 1..
+;   #9 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a72_15_race_end, a72_20_turn_90_) (active until a72_21_stop), window 97..117, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a72_20_turn_90_, a72_23_set_speed) (active until a72_24_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a72_20_turn_90_, a72_25_wait) (active until a72_26_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a72_22_race_end, a72_27_turn_90_) (active until a72_28_stop), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a72_27_turn_90_, a72_30_set_speed) (active until a72_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a72_27_turn_90_, a72_32_wait) (active until a72_33_stop), window 1..
+;   #15 time_limit(2) (line 169, branch p1.body > p2.1 > p9.0): [a72_34_iteration, a72_36_time_limit_2_) (active until a72_37_stop), window 200..200
+;   #16 wait (line 169, branch p1.body > p2.1 > p9.1): [a72_34_iteration, never ends) (active until a72_38_stop), window 1..
 ;   the task ends at tick a72_1_race_end
 (define-fun alt_72 () Bool
  (and (>= a72_3_time_limit_90_ (+ 0 9000))
@@ -12007,23 +12007,23 @@
      (= a72_1_race_end a72_2_race_end)))
 
 ; alternative 73 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a73_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a73_5_set_speed) (active until a73_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a73_7_wait) (active until a73_8_stop), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a73_4_race_end, a73_10_till) (active until a73_11_stop), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a73_4_race_end, never ends) (active until a73_12_stop), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a73_9_race_end, a73_13_move__0_2_) (active until a73_14_stop), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a73_13_move__0_2_, a73_16_set_speed) (active until a73_17_stop), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a73_13_move__0_2_, a73_18_wait) (active until a73_19_stop), window 1..
-;   #9 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a73_15_race_end, a73_20_turn_90_) (active until a73_21_stop), window 97..117, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a73_20_turn_90_, a73_23_set_speed) (active until a73_24_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a73_20_turn_90_, a73_25_wait) (active until a73_26_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a73_22_race_end, a73_27_turn_90_) (active until a73_28_stop), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a73_27_turn_90_, a73_30_set_speed) (active until a73_31_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a73_27_turn_90_, a73_32_wait) (active until a73_33_stop), window 1..
-;   #15 time_limit(2) (line 168, branch p1.body > p2.1 > p9.0): [a73_34_iteration, a73_36_time_limit_2_) (active until a73_37_stop), window 200..200
-;   #16 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p9.1): an instant at a73_34_iteration, claims speaker
-;   #17 wait (line 168, branch p1.body > p2.1 > p9.1): [a73_34_iteration, never ends) (active until a73_39_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a73_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a73_5_set_speed) (active until a73_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a73_7_wait) (active until a73_8_stop), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a73_4_race_end, a73_10_till) (active until a73_11_stop), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a73_4_race_end, never ends) (active until a73_12_stop), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a73_9_race_end, a73_13_move__0_2_) (active until a73_14_stop), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a73_13_move__0_2_, a73_16_set_speed) (active until a73_17_stop), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a73_13_move__0_2_, a73_18_wait) (active until a73_19_stop), window 1..
+;   #9 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a73_15_race_end, a73_20_turn_90_) (active until a73_21_stop), window 97..117, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a73_20_turn_90_, a73_23_set_speed) (active until a73_24_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a73_20_turn_90_, a73_25_wait) (active until a73_26_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a73_22_race_end, a73_27_turn_90_) (active until a73_28_stop), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a73_27_turn_90_, a73_30_set_speed) (active until a73_31_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a73_27_turn_90_, a73_32_wait) (active until a73_33_stop), window 1..
+;   #15 time_limit(2) (line 169, branch p1.body > p2.1 > p9.0): [a73_34_iteration, a73_36_time_limit_2_) (active until a73_37_stop), window 200..200
+;   #16 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p9.1): an instant at a73_34_iteration, claims speaker
+;   #17 wait (line 169, branch p1.body > p2.1 > p9.1): [a73_34_iteration, never ends) (active until a73_39_stop), window 1..
 ;   the task ends at tick a73_1_race_end
 (define-fun alt_73 () Bool
  (and (>= a73_3_time_limit_90_ (+ 0 9000))
@@ -12125,22 +12125,22 @@
      (= a73_1_race_end a73_2_race_end)))
 
 ; alternative 74 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a74_3_time_limit_90_) (active until a74_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a74_6_set_speed) (active until a74_7_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a74_8_wait), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a74_5_race_end, a74_10_till), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a74_5_race_end, never ends) (active until a74_9_race_end), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a74_9_race_end, a74_11_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a74_11_move__0_2_, a74_13_set_speed), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a74_11_move__0_2_, a74_14_wait) (active until a74_15_stop), window 1..
-;   #9 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a74_12_race_end, a74_16_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a74_16_turn_90_, a74_18_set_speed), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a74_16_turn_90_, a74_19_wait) (active until a74_20_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a74_17_race_end, a74_21_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a74_21_turn_90_, a74_23_set_speed) (active until a74_24_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a74_21_turn_90_, a74_25_wait), window 1..
-;   #15 time_limit(2) (line 168, branch p1.body > p2.1 > p9.0): [a74_26_iteration, a74_28_time_limit_2_) (active until a74_29_stop), window 200..200
-;   #16 wait (line 168, branch p1.body > p2.1 > p9.1): [a74_26_iteration, never ends) (active until a74_30_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a74_3_time_limit_90_) (active until a74_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a74_6_set_speed) (active until a74_7_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a74_8_wait), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a74_5_race_end, a74_10_till), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a74_5_race_end, never ends) (active until a74_9_race_end), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a74_9_race_end, a74_11_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a74_11_move__0_2_, a74_13_set_speed), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a74_11_move__0_2_, a74_14_wait) (active until a74_15_stop), window 1..
+;   #9 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a74_12_race_end, a74_16_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a74_16_turn_90_, a74_18_set_speed), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a74_16_turn_90_, a74_19_wait) (active until a74_20_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a74_17_race_end, a74_21_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a74_21_turn_90_, a74_23_set_speed) (active until a74_24_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a74_21_turn_90_, a74_25_wait), window 1..
+;   #15 time_limit(2) (line 169, branch p1.body > p2.1 > p9.0): [a74_26_iteration, a74_28_time_limit_2_) (active until a74_29_stop), window 200..200
+;   #16 wait (line 169, branch p1.body > p2.1 > p9.1): [a74_26_iteration, never ends) (active until a74_30_stop), window 1..
 ;   the task ends at tick a74_1_race_end
 (define-fun alt_74 () Bool
  (and (>= a74_3_time_limit_90_ (+ 0 9000))
@@ -12200,23 +12200,23 @@
      (= a74_1_race_end a74_2_race_end)))
 
 ; alternative 75 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a75_3_time_limit_90_) (active until a75_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a75_6_set_speed) (active until a75_7_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a75_8_wait), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a75_5_race_end, a75_10_till), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a75_5_race_end, never ends) (active until a75_9_race_end), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a75_9_race_end, a75_11_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a75_11_move__0_2_, a75_13_set_speed), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a75_11_move__0_2_, a75_14_wait) (active until a75_15_stop), window 1..
-;   #9 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a75_12_race_end, a75_16_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a75_16_turn_90_, a75_18_set_speed), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a75_16_turn_90_, a75_19_wait) (active until a75_20_stop), window 1..
-;   #12 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a75_17_race_end, a75_21_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #13 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p8.0): [a75_21_turn_90_, a75_23_set_speed) (active until a75_24_stop), window 1.., claims base.throttle
-;   #14 wait (line 132, branch p1.body > p2.0 > p3.1 > p8.1): [a75_21_turn_90_, a75_25_wait), window 1..
-;   #15 time_limit(2) (line 168, branch p1.body > p2.1 > p9.0): [a75_26_iteration, a75_28_time_limit_2_) (active until a75_29_stop), window 200..200
-;   #16 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p9.1): an instant at a75_26_iteration, claims speaker
-;   #17 wait (line 168, branch p1.body > p2.1 > p9.1): [a75_26_iteration, never ends) (active until a75_31_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a75_3_time_limit_90_) (active until a75_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a75_6_set_speed) (active until a75_7_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a75_8_wait), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a75_5_race_end, a75_10_till), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a75_5_race_end, never ends) (active until a75_9_race_end), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a75_9_race_end, a75_11_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a75_11_move__0_2_, a75_13_set_speed), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a75_11_move__0_2_, a75_14_wait) (active until a75_15_stop), window 1..
+;   #9 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a75_12_race_end, a75_16_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a75_16_turn_90_, a75_18_set_speed), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a75_16_turn_90_, a75_19_wait) (active until a75_20_stop), window 1..
+;   #12 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a75_17_race_end, a75_21_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #13 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p8.0): [a75_21_turn_90_, a75_23_set_speed) (active until a75_24_stop), window 1.., claims base.throttle
+;   #14 wait (line 133, branch p1.body > p2.0 > p3.1 > p8.1): [a75_21_turn_90_, a75_25_wait), window 1..
+;   #15 time_limit(2) (line 169, branch p1.body > p2.1 > p9.0): [a75_26_iteration, a75_28_time_limit_2_) (active until a75_29_stop), window 200..200
+;   #16 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p9.1): an instant at a75_26_iteration, claims speaker
+;   #17 wait (line 169, branch p1.body > p2.1 > p9.1): [a75_26_iteration, never ends) (active until a75_31_stop), window 1..
 ;   the task ends at tick a75_1_race_end
 (define-fun alt_75 () Bool
  (and (>= a75_3_time_limit_90_ (+ 0 9000))
@@ -12282,19 +12282,19 @@
      (= a75_1_race_end a75_2_race_end)))
 
 ; alternative 76 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a76_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a76_5_set_speed) (active until a76_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a76_7_wait) (active until a76_8_stop), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a76_4_race_end, a76_10_till) (active until a76_11_stop), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a76_4_race_end, never ends) (active until a76_12_stop), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a76_9_race_end, a76_13_move__0_2_) (active until a76_14_stop), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a76_13_move__0_2_, a76_16_set_speed) (active until a76_17_stop), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a76_13_move__0_2_, a76_18_wait) (active until a76_19_stop), window 1..
-;   #9 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a76_15_race_end, a76_20_turn_90_) (active until a76_21_stop), window 97..117, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a76_20_turn_90_, a76_23_set_speed) (active until a76_24_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a76_20_turn_90_, a76_25_wait) (active until a76_26_stop), window 1..
-;   #12 time_limit(2) (line 168, branch p1.body > p2.1 > p8.0): [a76_27_iteration, a76_29_time_limit_2_) (active until a76_30_stop), window 200..200
-;   #13 wait (line 168, branch p1.body > p2.1 > p8.1): [a76_27_iteration, never ends) (active until a76_31_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a76_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a76_5_set_speed) (active until a76_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a76_7_wait) (active until a76_8_stop), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a76_4_race_end, a76_10_till) (active until a76_11_stop), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a76_4_race_end, never ends) (active until a76_12_stop), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a76_9_race_end, a76_13_move__0_2_) (active until a76_14_stop), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a76_13_move__0_2_, a76_16_set_speed) (active until a76_17_stop), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a76_13_move__0_2_, a76_18_wait) (active until a76_19_stop), window 1..
+;   #9 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a76_15_race_end, a76_20_turn_90_) (active until a76_21_stop), window 97..117, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a76_20_turn_90_, a76_23_set_speed) (active until a76_24_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a76_20_turn_90_, a76_25_wait) (active until a76_26_stop), window 1..
+;   #12 time_limit(2) (line 169, branch p1.body > p2.1 > p8.0): [a76_27_iteration, a76_29_time_limit_2_) (active until a76_30_stop), window 200..200
+;   #13 wait (line 169, branch p1.body > p2.1 > p8.1): [a76_27_iteration, never ends) (active until a76_31_stop), window 1..
 ;   the task ends at tick a76_1_race_end
 (define-fun alt_76 () Bool
  (and (>= a76_3_time_limit_90_ (+ 0 9000))
@@ -12372,20 +12372,20 @@
      (= a76_1_race_end a76_2_race_end)))
 
 ; alternative 77 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a77_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a77_5_set_speed) (active until a77_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a77_7_wait) (active until a77_8_stop), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a77_4_race_end, a77_10_till) (active until a77_11_stop), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a77_4_race_end, never ends) (active until a77_12_stop), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a77_9_race_end, a77_13_move__0_2_) (active until a77_14_stop), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a77_13_move__0_2_, a77_16_set_speed) (active until a77_17_stop), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a77_13_move__0_2_, a77_18_wait) (active until a77_19_stop), window 1..
-;   #9 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a77_15_race_end, a77_20_turn_90_) (active until a77_21_stop), window 97..117, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a77_20_turn_90_, a77_23_set_speed) (active until a77_24_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a77_20_turn_90_, a77_25_wait) (active until a77_26_stop), window 1..
-;   #12 time_limit(2) (line 168, branch p1.body > p2.1 > p8.0): [a77_27_iteration, a77_29_time_limit_2_) (active until a77_30_stop), window 200..200
-;   #13 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p8.1): an instant at a77_27_iteration, claims speaker
-;   #14 wait (line 168, branch p1.body > p2.1 > p8.1): [a77_27_iteration, never ends) (active until a77_32_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a77_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a77_5_set_speed) (active until a77_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a77_7_wait) (active until a77_8_stop), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a77_4_race_end, a77_10_till) (active until a77_11_stop), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a77_4_race_end, never ends) (active until a77_12_stop), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a77_9_race_end, a77_13_move__0_2_) (active until a77_14_stop), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a77_13_move__0_2_, a77_16_set_speed) (active until a77_17_stop), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a77_13_move__0_2_, a77_18_wait) (active until a77_19_stop), window 1..
+;   #9 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a77_15_race_end, a77_20_turn_90_) (active until a77_21_stop), window 97..117, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a77_20_turn_90_, a77_23_set_speed) (active until a77_24_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a77_20_turn_90_, a77_25_wait) (active until a77_26_stop), window 1..
+;   #12 time_limit(2) (line 169, branch p1.body > p2.1 > p8.0): [a77_27_iteration, a77_29_time_limit_2_) (active until a77_30_stop), window 200..200
+;   #13 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p8.1): an instant at a77_27_iteration, claims speaker
+;   #14 wait (line 169, branch p1.body > p2.1 > p8.1): [a77_27_iteration, never ends) (active until a77_32_stop), window 1..
 ;   the task ends at tick a77_1_race_end
 (define-fun alt_77 () Bool
  (and (>= a77_3_time_limit_90_ (+ 0 9000))
@@ -12469,19 +12469,19 @@
      (= a77_1_race_end a77_2_race_end)))
 
 ; alternative 78 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a78_3_time_limit_90_) (active until a78_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a78_6_set_speed) (active until a78_7_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a78_8_wait), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a78_5_race_end, a78_10_till), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a78_5_race_end, never ends) (active until a78_9_race_end), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a78_9_race_end, a78_11_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a78_11_move__0_2_, a78_13_set_speed), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a78_11_move__0_2_, a78_14_wait) (active until a78_15_stop), window 1..
-;   #9 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a78_12_race_end, a78_16_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a78_16_turn_90_, a78_18_set_speed) (active until a78_19_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a78_16_turn_90_, a78_20_wait), window 1..
-;   #12 time_limit(2) (line 168, branch p1.body > p2.1 > p8.0): [a78_21_iteration, a78_23_time_limit_2_) (active until a78_24_stop), window 200..200
-;   #13 wait (line 168, branch p1.body > p2.1 > p8.1): [a78_21_iteration, never ends) (active until a78_25_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a78_3_time_limit_90_) (active until a78_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a78_6_set_speed) (active until a78_7_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a78_8_wait), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a78_5_race_end, a78_10_till), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a78_5_race_end, never ends) (active until a78_9_race_end), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a78_9_race_end, a78_11_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a78_11_move__0_2_, a78_13_set_speed), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a78_11_move__0_2_, a78_14_wait) (active until a78_15_stop), window 1..
+;   #9 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a78_12_race_end, a78_16_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a78_16_turn_90_, a78_18_set_speed) (active until a78_19_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a78_16_turn_90_, a78_20_wait), window 1..
+;   #12 time_limit(2) (line 169, branch p1.body > p2.1 > p8.0): [a78_21_iteration, a78_23_time_limit_2_) (active until a78_24_stop), window 200..200
+;   #13 wait (line 169, branch p1.body > p2.1 > p8.1): [a78_21_iteration, never ends) (active until a78_25_stop), window 1..
 ;   the task ends at tick a78_1_race_end
 (define-fun alt_78 () Bool
  (and (>= a78_3_time_limit_90_ (+ 0 9000))
@@ -12532,20 +12532,20 @@
      (= a78_1_race_end a78_2_race_end)))
 
 ; alternative 79 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a79_3_time_limit_90_) (active until a79_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a79_6_set_speed) (active until a79_7_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a79_8_wait), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a79_5_race_end, a79_10_till), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a79_5_race_end, never ends) (active until a79_9_race_end), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a79_9_race_end, a79_11_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a79_11_move__0_2_, a79_13_set_speed), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a79_11_move__0_2_, a79_14_wait) (active until a79_15_stop), window 1..
-;   #9 turn(90) (line 111, branch p1.body > p2.0 > p3.1): [a79_12_race_end, a79_16_turn_90_), window 97..117, claims base.steer+base.throttle
-;   #10 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p7.0): [a79_16_turn_90_, a79_18_set_speed) (active until a79_19_stop), window 1.., claims base.throttle
-;   #11 wait (line 132, branch p1.body > p2.0 > p3.1 > p7.1): [a79_16_turn_90_, a79_20_wait), window 1..
-;   #12 time_limit(2) (line 168, branch p1.body > p2.1 > p8.0): [a79_21_iteration, a79_23_time_limit_2_) (active until a79_24_stop), window 200..200
-;   #13 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p8.1): an instant at a79_21_iteration, claims speaker
-;   #14 wait (line 168, branch p1.body > p2.1 > p8.1): [a79_21_iteration, never ends) (active until a79_26_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a79_3_time_limit_90_) (active until a79_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a79_6_set_speed) (active until a79_7_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a79_8_wait), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a79_5_race_end, a79_10_till), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a79_5_race_end, never ends) (active until a79_9_race_end), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a79_9_race_end, a79_11_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a79_11_move__0_2_, a79_13_set_speed), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a79_11_move__0_2_, a79_14_wait) (active until a79_15_stop), window 1..
+;   #9 turn(90) (line 112, branch p1.body > p2.0 > p3.1): [a79_12_race_end, a79_16_turn_90_), window 97..117, claims base.steer+base.throttle
+;   #10 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p7.0): [a79_16_turn_90_, a79_18_set_speed) (active until a79_19_stop), window 1.., claims base.throttle
+;   #11 wait (line 133, branch p1.body > p2.0 > p3.1 > p7.1): [a79_16_turn_90_, a79_20_wait), window 1..
+;   #12 time_limit(2) (line 169, branch p1.body > p2.1 > p8.0): [a79_21_iteration, a79_23_time_limit_2_) (active until a79_24_stop), window 200..200
+;   #13 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p8.1): an instant at a79_21_iteration, claims speaker
+;   #14 wait (line 169, branch p1.body > p2.1 > p8.1): [a79_21_iteration, never ends) (active until a79_26_stop), window 1..
 ;   the task ends at tick a79_1_race_end
 (define-fun alt_79 () Bool
  (and (>= a79_3_time_limit_90_ (+ 0 9000))
@@ -12602,16 +12602,16 @@
      (= a79_1_race_end a79_2_race_end)))
 
 ; alternative 80 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a80_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a80_5_set_speed) (active until a80_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a80_7_wait) (active until a80_8_stop), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a80_4_race_end, a80_10_till) (active until a80_11_stop), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a80_4_race_end, never ends) (active until a80_12_stop), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a80_9_race_end, a80_13_move__0_2_) (active until a80_14_stop), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a80_13_move__0_2_, a80_16_set_speed) (active until a80_17_stop), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a80_13_move__0_2_, a80_18_wait) (active until a80_19_stop), window 1..
-;   #9 time_limit(2) (line 168, branch p1.body > p2.1 > p7.0): [a80_20_iteration, a80_22_time_limit_2_) (active until a80_23_stop), window 200..200
-;   #10 wait (line 168, branch p1.body > p2.1 > p7.1): [a80_20_iteration, never ends) (active until a80_24_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a80_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a80_5_set_speed) (active until a80_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a80_7_wait) (active until a80_8_stop), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a80_4_race_end, a80_10_till) (active until a80_11_stop), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a80_4_race_end, never ends) (active until a80_12_stop), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a80_9_race_end, a80_13_move__0_2_) (active until a80_14_stop), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a80_13_move__0_2_, a80_16_set_speed) (active until a80_17_stop), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a80_13_move__0_2_, a80_18_wait) (active until a80_19_stop), window 1..
+;   #9 time_limit(2) (line 169, branch p1.body > p2.1 > p7.0): [a80_20_iteration, a80_22_time_limit_2_) (active until a80_23_stop), window 200..200
+;   #10 wait (line 169, branch p1.body > p2.1 > p7.1): [a80_20_iteration, never ends) (active until a80_24_stop), window 1..
 ;   the task ends at tick a80_1_race_end
 (define-fun alt_80 () Bool
  (and (>= a80_3_time_limit_90_ (+ 0 9000))
@@ -12671,17 +12671,17 @@
      (= a80_1_race_end a80_2_race_end)))
 
 ; alternative 81 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a81_3_time_limit_90_), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a81_5_set_speed) (active until a81_6_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a81_7_wait) (active until a81_8_stop), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a81_4_race_end, a81_10_till) (active until a81_11_stop), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a81_4_race_end, never ends) (active until a81_12_stop), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a81_9_race_end, a81_13_move__0_2_) (active until a81_14_stop), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a81_13_move__0_2_, a81_16_set_speed) (active until a81_17_stop), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a81_13_move__0_2_, a81_18_wait) (active until a81_19_stop), window 1..
-;   #9 time_limit(2) (line 168, branch p1.body > p2.1 > p7.0): [a81_20_iteration, a81_22_time_limit_2_) (active until a81_23_stop), window 200..200
-;   #10 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p7.1): an instant at a81_20_iteration, claims speaker
-;   #11 wait (line 168, branch p1.body > p2.1 > p7.1): [a81_20_iteration, never ends) (active until a81_25_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a81_3_time_limit_90_), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a81_5_set_speed) (active until a81_6_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a81_7_wait) (active until a81_8_stop), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a81_4_race_end, a81_10_till) (active until a81_11_stop), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a81_4_race_end, never ends) (active until a81_12_stop), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a81_9_race_end, a81_13_move__0_2_) (active until a81_14_stop), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a81_13_move__0_2_, a81_16_set_speed) (active until a81_17_stop), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a81_13_move__0_2_, a81_18_wait) (active until a81_19_stop), window 1..
+;   #9 time_limit(2) (line 169, branch p1.body > p2.1 > p7.0): [a81_20_iteration, a81_22_time_limit_2_) (active until a81_23_stop), window 200..200
+;   #10 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p7.1): an instant at a81_20_iteration, claims speaker
+;   #11 wait (line 169, branch p1.body > p2.1 > p7.1): [a81_20_iteration, never ends) (active until a81_25_stop), window 1..
 ;   the task ends at tick a81_1_race_end
 (define-fun alt_81 () Bool
  (and (>= a81_3_time_limit_90_ (+ 0 9000))
@@ -12747,16 +12747,16 @@
      (= a81_1_race_end a81_2_race_end)))
 
 ; alternative 82 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a82_3_time_limit_90_) (active until a82_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a82_6_set_speed) (active until a82_7_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a82_8_wait), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a82_5_race_end, a82_10_till), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a82_5_race_end, never ends) (active until a82_9_race_end), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a82_9_race_end, a82_11_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a82_11_move__0_2_, a82_13_set_speed) (active until a82_14_stop), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a82_11_move__0_2_, a82_15_wait), window 1..
-;   #9 time_limit(2) (line 168, branch p1.body > p2.1 > p7.0): [a82_16_iteration, a82_18_time_limit_2_) (active until a82_19_stop), window 200..200
-;   #10 wait (line 168, branch p1.body > p2.1 > p7.1): [a82_16_iteration, never ends) (active until a82_20_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a82_3_time_limit_90_) (active until a82_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a82_6_set_speed) (active until a82_7_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a82_8_wait), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a82_5_race_end, a82_10_till), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a82_5_race_end, never ends) (active until a82_9_race_end), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a82_9_race_end, a82_11_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a82_11_move__0_2_, a82_13_set_speed) (active until a82_14_stop), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a82_11_move__0_2_, a82_15_wait), window 1..
+;   #9 time_limit(2) (line 169, branch p1.body > p2.1 > p7.0): [a82_16_iteration, a82_18_time_limit_2_) (active until a82_19_stop), window 200..200
+;   #10 wait (line 169, branch p1.body > p2.1 > p7.1): [a82_16_iteration, never ends) (active until a82_20_stop), window 1..
 ;   the task ends at tick a82_1_race_end
 (define-fun alt_82 () Bool
  (and (>= a82_3_time_limit_90_ (+ 0 9000))
@@ -12798,17 +12798,17 @@
      (= a82_1_race_end a82_2_race_end)))
 
 ; alternative 83 of 84 (it depends on data the checker does not track)
-;   #1 time_limit(90) (line 174, branch p1.body > p2.0 > p3.0): [0, a83_3_time_limit_90_) (active until a83_4_stop), window 9000..9000
-;   #2 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p4.0): [0, a83_6_set_speed) (active until a83_7_stop), window 1.., claims base.throttle
-;   #3 wait (line 132, branch p1.body > p2.0 > p3.1 > p4.1): [0, a83_8_wait), window 1..
-;   #4 till (line 126, branch p1.body > p2.0 > p3.1 > p5.0): [a83_5_race_end, a83_10_till), window 30..30
-;   #5 set_speed (line 126, branch p1.body > p2.0 > p3.1 > p5.1): [a83_5_race_end, never ends) (active until a83_9_race_end), window 1.., claims base.throttle
-;   #6 move(-0.2) (line 127, branch p1.body > p2.0 > p3.1): [a83_9_race_end, a83_11_move__0_2_), window 35..129, claims base.steer+base.throttle
-;   #7 set_speed (line 99, branch p1.body > p2.0 > p3.1 > p6.0): [a83_11_move__0_2_, a83_13_set_speed) (active until a83_14_stop), window 1.., claims base.throttle
-;   #8 wait (line 132, branch p1.body > p2.0 > p3.1 > p6.1): [a83_11_move__0_2_, a83_15_wait), window 1..
-;   #9 time_limit(2) (line 168, branch p1.body > p2.1 > p7.0): [a83_16_iteration, a83_18_time_limit_2_) (active until a83_19_stop), window 200..200
-;   #10 speaker := 'following a wall' (line 162, branch p1.body > p2.1 > p7.1): an instant at a83_16_iteration, claims speaker
-;   #11 wait (line 168, branch p1.body > p2.1 > p7.1): [a83_16_iteration, never ends) (active until a83_21_stop), window 1..
+;   #1 time_limit(90) (line 189, branch p1.body > p2.0 > p3.0): [0, a83_3_time_limit_90_) (active until a83_4_stop), window 9000..9000
+;   #2 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p4.0): [0, a83_6_set_speed) (active until a83_7_stop), window 1.., claims base.throttle
+;   #3 wait (line 133, branch p1.body > p2.0 > p3.1 > p4.1): [0, a83_8_wait), window 1..
+;   #4 till (line 127, branch p1.body > p2.0 > p3.1 > p5.0): [a83_5_race_end, a83_10_till), window 30..30
+;   #5 set_speed (line 127, branch p1.body > p2.0 > p3.1 > p5.1): [a83_5_race_end, never ends) (active until a83_9_race_end), window 1.., claims base.throttle
+;   #6 move(-0.2) (line 128, branch p1.body > p2.0 > p3.1): [a83_9_race_end, a83_11_move__0_2_), window 35..129, claims base.steer+base.throttle
+;   #7 set_speed (line 100, branch p1.body > p2.0 > p3.1 > p6.0): [a83_11_move__0_2_, a83_13_set_speed) (active until a83_14_stop), window 1.., claims base.throttle
+;   #8 wait (line 133, branch p1.body > p2.0 > p3.1 > p6.1): [a83_11_move__0_2_, a83_15_wait), window 1..
+;   #9 time_limit(2) (line 169, branch p1.body > p2.1 > p7.0): [a83_16_iteration, a83_18_time_limit_2_) (active until a83_19_stop), window 200..200
+;   #10 speaker := 'following a wall' (line 163, branch p1.body > p2.1 > p7.1): an instant at a83_16_iteration, claims speaker
+;   #11 wait (line 169, branch p1.body > p2.1 > p7.1): [a83_16_iteration, never ends) (active until a83_21_stop), window 1..
 ;   the task ends at tick a83_1_race_end
 (define-fun alt_83 () Bool
  (and (>= a83_3_time_limit_90_ (+ 0 9000))
@@ -12855,3027 +12855,1351 @@
      (= a83_17_race_end a83_18_time_limit_2_)
      (= a83_1_race_end a83_2_race_end)))
 
-; a phase of alternative 0 ends on the tick it starts, although its window (in alt_0) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 97.., #14 1.., #15 1.., #16 200..
-(define-fun alt_0_instant () Bool
- (or (and (>= a0_3_time_limit_90_ (+ 0 9000)) (>= 0 a0_3_time_limit_90_))
-    (and (>= a0_5_set_speed (+ 0 1)) (>= 0 a0_5_set_speed))
-    (and (>= a0_7_wait (+ 0 1)) (>= 0 a0_7_wait))
-    (and (>= a0_9_turn_90_ (+ a0_4_race_end 97))
-         (<= a0_9_turn_90_ a0_4_race_end))
-    (and (>= a0_12_set_speed (+ a0_9_turn_90_ 1))
-         (<= a0_12_set_speed a0_9_turn_90_))
-    (and (>= a0_14_wait (+ a0_9_turn_90_ 1)) (<= a0_14_wait a0_9_turn_90_))
-    (and (>= a0_16_turn_90_ (+ a0_11_race_end 97))
-         (<= a0_16_turn_90_ a0_11_race_end))
-    (and (>= a0_19_set_speed (+ a0_16_turn_90_ 1))
-         (<= a0_19_set_speed a0_16_turn_90_))
-    (and (>= a0_21_wait (+ a0_16_turn_90_ 1)) (<= a0_21_wait a0_16_turn_90_))
-    (and (>= a0_23_turn_90_ (+ a0_18_race_end 97))
-         (<= a0_23_turn_90_ a0_18_race_end))
-    (and (>= a0_26_set_speed (+ a0_23_turn_90_ 1))
-         (<= a0_26_set_speed a0_23_turn_90_))
-    (and (>= a0_28_wait (+ a0_23_turn_90_ 1)) (<= a0_28_wait a0_23_turn_90_))
-    (and (>= a0_30_turn_90_ (+ a0_25_race_end 97))
-         (<= a0_30_turn_90_ a0_25_race_end))
-    (and (>= a0_33_set_speed (+ a0_30_turn_90_ 1))
-         (<= a0_33_set_speed a0_30_turn_90_))
-    (and (>= a0_35_wait (+ a0_30_turn_90_ 1)) (<= a0_35_wait a0_30_turn_90_))
-    (and (>= a0_39_time_limit_2_ (+ a0_37_iteration 200))
-         (<= a0_39_time_limit_2_ a0_37_iteration))))
-
-; a phase of alternative 1 ends on the tick it starts, although its window (in alt_1) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 97.., #14 1.., #15 1.., #16 200..
-(define-fun alt_1_instant () Bool
- (or (and (>= a1_3_time_limit_90_ (+ 0 9000)) (>= 0 a1_3_time_limit_90_))
-    (and (>= a1_5_set_speed (+ 0 1)) (>= 0 a1_5_set_speed))
-    (and (>= a1_7_wait (+ 0 1)) (>= 0 a1_7_wait))
-    (and (>= a1_9_turn_90_ (+ a1_4_race_end 97))
-         (<= a1_9_turn_90_ a1_4_race_end))
-    (and (>= a1_12_set_speed (+ a1_9_turn_90_ 1))
-         (<= a1_12_set_speed a1_9_turn_90_))
-    (and (>= a1_14_wait (+ a1_9_turn_90_ 1)) (<= a1_14_wait a1_9_turn_90_))
-    (and (>= a1_16_turn_90_ (+ a1_11_race_end 97))
-         (<= a1_16_turn_90_ a1_11_race_end))
-    (and (>= a1_19_set_speed (+ a1_16_turn_90_ 1))
-         (<= a1_19_set_speed a1_16_turn_90_))
-    (and (>= a1_21_wait (+ a1_16_turn_90_ 1)) (<= a1_21_wait a1_16_turn_90_))
-    (and (>= a1_23_turn_90_ (+ a1_18_race_end 97))
-         (<= a1_23_turn_90_ a1_18_race_end))
-    (and (>= a1_26_set_speed (+ a1_23_turn_90_ 1))
-         (<= a1_26_set_speed a1_23_turn_90_))
-    (and (>= a1_28_wait (+ a1_23_turn_90_ 1)) (<= a1_28_wait a1_23_turn_90_))
-    (and (>= a1_30_turn_90_ (+ a1_25_race_end 97))
-         (<= a1_30_turn_90_ a1_25_race_end))
-    (and (>= a1_33_set_speed (+ a1_30_turn_90_ 1))
-         (<= a1_33_set_speed a1_30_turn_90_))
-    (and (>= a1_35_wait (+ a1_30_turn_90_ 1)) (<= a1_35_wait a1_30_turn_90_))
-    (and (>= a1_39_time_limit_2_ (+ a1_37_iteration 200))
-         (<= a1_39_time_limit_2_ a1_37_iteration))))
-
-; a phase of alternative 2 ends on the tick it starts, although its window (in alt_2) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 97.., #14 1.., #15 1.., #16 200..
-(define-fun alt_2_instant () Bool
- (or (and (>= a2_3_time_limit_90_ (+ 0 9000)) (>= 0 a2_3_time_limit_90_))
-    (and (>= a2_6_set_speed (+ 0 1)) (>= 0 a2_6_set_speed))
-    (and (>= a2_7_wait (+ 0 1)) (>= 0 a2_7_wait))
-    (and (>= a2_9_turn_90_ (+ a2_5_race_end 97))
-         (<= a2_9_turn_90_ a2_5_race_end))
-    (and (>= a2_11_set_speed (+ a2_9_turn_90_ 1))
-         (<= a2_11_set_speed a2_9_turn_90_))
-    (and (>= a2_12_wait (+ a2_9_turn_90_ 1)) (<= a2_12_wait a2_9_turn_90_))
-    (and (>= a2_14_turn_90_ (+ a2_10_race_end 97))
-         (<= a2_14_turn_90_ a2_10_race_end))
-    (and (>= a2_16_set_speed (+ a2_14_turn_90_ 1))
-         (<= a2_16_set_speed a2_14_turn_90_))
-    (and (>= a2_17_wait (+ a2_14_turn_90_ 1)) (<= a2_17_wait a2_14_turn_90_))
-    (and (>= a2_19_turn_90_ (+ a2_15_race_end 97))
-         (<= a2_19_turn_90_ a2_15_race_end))
-    (and (>= a2_21_set_speed (+ a2_19_turn_90_ 1))
-         (<= a2_21_set_speed a2_19_turn_90_))
-    (and (>= a2_22_wait (+ a2_19_turn_90_ 1)) (<= a2_22_wait a2_19_turn_90_))
-    (and (>= a2_24_turn_90_ (+ a2_20_race_end 97))
-         (<= a2_24_turn_90_ a2_20_race_end))
-    (and (>= a2_26_set_speed (+ a2_24_turn_90_ 1))
-         (<= a2_26_set_speed a2_24_turn_90_))
-    (and (>= a2_27_wait (+ a2_24_turn_90_ 1)) (<= a2_27_wait a2_24_turn_90_))
-    (and (>= a2_31_time_limit_2_ (+ a2_29_iteration 200))
-         (<= a2_31_time_limit_2_ a2_29_iteration))))
-
-; a phase of alternative 3 ends on the tick it starts, although its window (in alt_3) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 97.., #14 1.., #15 1.., #16 200..
-(define-fun alt_3_instant () Bool
- (or (and (>= a3_3_time_limit_90_ (+ 0 9000)) (>= 0 a3_3_time_limit_90_))
-    (and (>= a3_6_set_speed (+ 0 1)) (>= 0 a3_6_set_speed))
-    (and (>= a3_7_wait (+ 0 1)) (>= 0 a3_7_wait))
-    (and (>= a3_9_turn_90_ (+ a3_5_race_end 97))
-         (<= a3_9_turn_90_ a3_5_race_end))
-    (and (>= a3_11_set_speed (+ a3_9_turn_90_ 1))
-         (<= a3_11_set_speed a3_9_turn_90_))
-    (and (>= a3_12_wait (+ a3_9_turn_90_ 1)) (<= a3_12_wait a3_9_turn_90_))
-    (and (>= a3_14_turn_90_ (+ a3_10_race_end 97))
-         (<= a3_14_turn_90_ a3_10_race_end))
-    (and (>= a3_16_set_speed (+ a3_14_turn_90_ 1))
-         (<= a3_16_set_speed a3_14_turn_90_))
-    (and (>= a3_17_wait (+ a3_14_turn_90_ 1)) (<= a3_17_wait a3_14_turn_90_))
-    (and (>= a3_19_turn_90_ (+ a3_15_race_end 97))
-         (<= a3_19_turn_90_ a3_15_race_end))
-    (and (>= a3_21_set_speed (+ a3_19_turn_90_ 1))
-         (<= a3_21_set_speed a3_19_turn_90_))
-    (and (>= a3_22_wait (+ a3_19_turn_90_ 1)) (<= a3_22_wait a3_19_turn_90_))
-    (and (>= a3_24_turn_90_ (+ a3_20_race_end 97))
-         (<= a3_24_turn_90_ a3_20_race_end))
-    (and (>= a3_26_set_speed (+ a3_24_turn_90_ 1))
-         (<= a3_26_set_speed a3_24_turn_90_))
-    (and (>= a3_27_wait (+ a3_24_turn_90_ 1)) (<= a3_27_wait a3_24_turn_90_))
-    (and (>= a3_31_time_limit_2_ (+ a3_29_iteration 200))
-         (<= a3_31_time_limit_2_ a3_29_iteration))))
-
-; a phase of alternative 4 ends on the tick it starts, although its window (in alt_4) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 97.., #14 1.., #15 1.., #16 30.., #18 35..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_4_instant () Bool
- (or (and (>= a4_3_time_limit_90_ (+ 0 9000)) (>= 0 a4_3_time_limit_90_))
-    (and (>= a4_5_set_speed (+ 0 1)) (>= 0 a4_5_set_speed))
-    (and (>= a4_7_wait (+ 0 1)) (>= 0 a4_7_wait))
-    (and (>= a4_9_turn_90_ (+ a4_4_race_end 97))
-         (<= a4_9_turn_90_ a4_4_race_end))
-    (and (>= a4_12_set_speed (+ a4_9_turn_90_ 1))
-         (<= a4_12_set_speed a4_9_turn_90_))
-    (and (>= a4_14_wait (+ a4_9_turn_90_ 1)) (<= a4_14_wait a4_9_turn_90_))
-    (and (>= a4_16_turn_90_ (+ a4_11_race_end 97))
-         (<= a4_16_turn_90_ a4_11_race_end))
-    (and (>= a4_19_set_speed (+ a4_16_turn_90_ 1))
-         (<= a4_19_set_speed a4_16_turn_90_))
-    (and (>= a4_21_wait (+ a4_16_turn_90_ 1)) (<= a4_21_wait a4_16_turn_90_))
-    (and (>= a4_23_turn_90_ (+ a4_18_race_end 97))
-         (<= a4_23_turn_90_ a4_18_race_end))
-    (and (>= a4_26_set_speed (+ a4_23_turn_90_ 1))
-         (<= a4_26_set_speed a4_23_turn_90_))
-    (and (>= a4_28_wait (+ a4_23_turn_90_ 1)) (<= a4_28_wait a4_23_turn_90_))
-    (and (>= a4_30_turn_90_ (+ a4_25_race_end 97))
-         (<= a4_30_turn_90_ a4_25_race_end))
-    (and (>= a4_33_set_speed (+ a4_30_turn_90_ 1))
-         (<= a4_33_set_speed a4_30_turn_90_))
-    (and (>= a4_35_wait (+ a4_30_turn_90_ 1)) (<= a4_35_wait a4_30_turn_90_))
-    (and (>= a4_38_till (+ a4_32_race_end 30)) (<= a4_38_till a4_32_race_end))
-    (and (>= a4_41_move__0_2_ (+ a4_37_race_end 35))
-         (<= a4_41_move__0_2_ a4_37_race_end))
-    (and (>= a4_44_set_speed (+ a4_41_move__0_2_ 1))
-         (<= a4_44_set_speed a4_41_move__0_2_))
-    (and (>= a4_46_wait (+ a4_41_move__0_2_ 1))
-         (<= a4_46_wait a4_41_move__0_2_))
-    (and (>= a4_50_time_limit_2_ (+ a4_48_iteration 200))
-         (<= a4_50_time_limit_2_ a4_48_iteration))))
-
-; a phase of alternative 5 ends on the tick it starts, although its window (in alt_5) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 97.., #14 1.., #15 1.., #16 30.., #18 35..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_5_instant () Bool
- (or (and (>= a5_3_time_limit_90_ (+ 0 9000)) (>= 0 a5_3_time_limit_90_))
-    (and (>= a5_5_set_speed (+ 0 1)) (>= 0 a5_5_set_speed))
-    (and (>= a5_7_wait (+ 0 1)) (>= 0 a5_7_wait))
-    (and (>= a5_9_turn_90_ (+ a5_4_race_end 97))
-         (<= a5_9_turn_90_ a5_4_race_end))
-    (and (>= a5_12_set_speed (+ a5_9_turn_90_ 1))
-         (<= a5_12_set_speed a5_9_turn_90_))
-    (and (>= a5_14_wait (+ a5_9_turn_90_ 1)) (<= a5_14_wait a5_9_turn_90_))
-    (and (>= a5_16_turn_90_ (+ a5_11_race_end 97))
-         (<= a5_16_turn_90_ a5_11_race_end))
-    (and (>= a5_19_set_speed (+ a5_16_turn_90_ 1))
-         (<= a5_19_set_speed a5_16_turn_90_))
-    (and (>= a5_21_wait (+ a5_16_turn_90_ 1)) (<= a5_21_wait a5_16_turn_90_))
-    (and (>= a5_23_turn_90_ (+ a5_18_race_end 97))
-         (<= a5_23_turn_90_ a5_18_race_end))
-    (and (>= a5_26_set_speed (+ a5_23_turn_90_ 1))
-         (<= a5_26_set_speed a5_23_turn_90_))
-    (and (>= a5_28_wait (+ a5_23_turn_90_ 1)) (<= a5_28_wait a5_23_turn_90_))
-    (and (>= a5_30_turn_90_ (+ a5_25_race_end 97))
-         (<= a5_30_turn_90_ a5_25_race_end))
-    (and (>= a5_33_set_speed (+ a5_30_turn_90_ 1))
-         (<= a5_33_set_speed a5_30_turn_90_))
-    (and (>= a5_35_wait (+ a5_30_turn_90_ 1)) (<= a5_35_wait a5_30_turn_90_))
-    (and (>= a5_38_till (+ a5_32_race_end 30)) (<= a5_38_till a5_32_race_end))
-    (and (>= a5_41_move__0_2_ (+ a5_37_race_end 35))
-         (<= a5_41_move__0_2_ a5_37_race_end))
-    (and (>= a5_44_set_speed (+ a5_41_move__0_2_ 1))
-         (<= a5_44_set_speed a5_41_move__0_2_))
-    (and (>= a5_46_wait (+ a5_41_move__0_2_ 1))
-         (<= a5_46_wait a5_41_move__0_2_))
-    (and (>= a5_50_time_limit_2_ (+ a5_48_iteration 200))
-         (<= a5_50_time_limit_2_ a5_48_iteration))))
-
-; a phase of alternative 6 ends on the tick it starts, although its window (in alt_6) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 97.., #14 1.., #15 1.., #16 30.., #18 35..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_6_instant () Bool
- (or (and (>= a6_3_time_limit_90_ (+ 0 9000)) (>= 0 a6_3_time_limit_90_))
-    (and (>= a6_6_set_speed (+ 0 1)) (>= 0 a6_6_set_speed))
-    (and (>= a6_7_wait (+ 0 1)) (>= 0 a6_7_wait))
-    (and (>= a6_9_turn_90_ (+ a6_5_race_end 97))
-         (<= a6_9_turn_90_ a6_5_race_end))
-    (and (>= a6_11_set_speed (+ a6_9_turn_90_ 1))
-         (<= a6_11_set_speed a6_9_turn_90_))
-    (and (>= a6_12_wait (+ a6_9_turn_90_ 1)) (<= a6_12_wait a6_9_turn_90_))
-    (and (>= a6_14_turn_90_ (+ a6_10_race_end 97))
-         (<= a6_14_turn_90_ a6_10_race_end))
-    (and (>= a6_16_set_speed (+ a6_14_turn_90_ 1))
-         (<= a6_16_set_speed a6_14_turn_90_))
-    (and (>= a6_17_wait (+ a6_14_turn_90_ 1)) (<= a6_17_wait a6_14_turn_90_))
-    (and (>= a6_19_turn_90_ (+ a6_15_race_end 97))
-         (<= a6_19_turn_90_ a6_15_race_end))
-    (and (>= a6_21_set_speed (+ a6_19_turn_90_ 1))
-         (<= a6_21_set_speed a6_19_turn_90_))
-    (and (>= a6_22_wait (+ a6_19_turn_90_ 1)) (<= a6_22_wait a6_19_turn_90_))
-    (and (>= a6_24_turn_90_ (+ a6_20_race_end 97))
-         (<= a6_24_turn_90_ a6_20_race_end))
-    (and (>= a6_26_set_speed (+ a6_24_turn_90_ 1))
-         (<= a6_26_set_speed a6_24_turn_90_))
-    (and (>= a6_28_wait (+ a6_24_turn_90_ 1)) (<= a6_28_wait a6_24_turn_90_))
-    (and (>= a6_30_till (+ a6_25_race_end 30)) (<= a6_30_till a6_25_race_end))
-    (and (>= a6_31_move__0_2_ (+ a6_29_race_end 35))
-         (<= a6_31_move__0_2_ a6_29_race_end))
-    (and (>= a6_33_set_speed (+ a6_31_move__0_2_ 1))
-         (<= a6_33_set_speed a6_31_move__0_2_))
-    (and (>= a6_34_wait (+ a6_31_move__0_2_ 1))
-         (<= a6_34_wait a6_31_move__0_2_))
-    (and (>= a6_38_time_limit_2_ (+ a6_36_iteration 200))
-         (<= a6_38_time_limit_2_ a6_36_iteration))))
-
-; a phase of alternative 7 ends on the tick it starts, although its window (in alt_7) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 97.., #14 1.., #15 1.., #16 30.., #18 35..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_7_instant () Bool
- (or (and (>= a7_3_time_limit_90_ (+ 0 9000)) (>= 0 a7_3_time_limit_90_))
-    (and (>= a7_6_set_speed (+ 0 1)) (>= 0 a7_6_set_speed))
-    (and (>= a7_7_wait (+ 0 1)) (>= 0 a7_7_wait))
-    (and (>= a7_9_turn_90_ (+ a7_5_race_end 97))
-         (<= a7_9_turn_90_ a7_5_race_end))
-    (and (>= a7_11_set_speed (+ a7_9_turn_90_ 1))
-         (<= a7_11_set_speed a7_9_turn_90_))
-    (and (>= a7_12_wait (+ a7_9_turn_90_ 1)) (<= a7_12_wait a7_9_turn_90_))
-    (and (>= a7_14_turn_90_ (+ a7_10_race_end 97))
-         (<= a7_14_turn_90_ a7_10_race_end))
-    (and (>= a7_16_set_speed (+ a7_14_turn_90_ 1))
-         (<= a7_16_set_speed a7_14_turn_90_))
-    (and (>= a7_17_wait (+ a7_14_turn_90_ 1)) (<= a7_17_wait a7_14_turn_90_))
-    (and (>= a7_19_turn_90_ (+ a7_15_race_end 97))
-         (<= a7_19_turn_90_ a7_15_race_end))
-    (and (>= a7_21_set_speed (+ a7_19_turn_90_ 1))
-         (<= a7_21_set_speed a7_19_turn_90_))
-    (and (>= a7_22_wait (+ a7_19_turn_90_ 1)) (<= a7_22_wait a7_19_turn_90_))
-    (and (>= a7_24_turn_90_ (+ a7_20_race_end 97))
-         (<= a7_24_turn_90_ a7_20_race_end))
-    (and (>= a7_26_set_speed (+ a7_24_turn_90_ 1))
-         (<= a7_26_set_speed a7_24_turn_90_))
-    (and (>= a7_28_wait (+ a7_24_turn_90_ 1)) (<= a7_28_wait a7_24_turn_90_))
-    (and (>= a7_30_till (+ a7_25_race_end 30)) (<= a7_30_till a7_25_race_end))
-    (and (>= a7_31_move__0_2_ (+ a7_29_race_end 35))
-         (<= a7_31_move__0_2_ a7_29_race_end))
-    (and (>= a7_33_set_speed (+ a7_31_move__0_2_ 1))
-         (<= a7_33_set_speed a7_31_move__0_2_))
-    (and (>= a7_34_wait (+ a7_31_move__0_2_ 1))
-         (<= a7_34_wait a7_31_move__0_2_))
-    (and (>= a7_38_time_limit_2_ (+ a7_36_iteration 200))
-         (<= a7_38_time_limit_2_ a7_36_iteration))))
-
-; a phase of alternative 8 ends on the tick it starts, although its window (in alt_8) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 97.., #14 1.., #15 1.., #16 30.., #18 35..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_8_instant () Bool
- (or (and (>= a8_3_time_limit_90_ (+ 0 9000)) (>= 0 a8_3_time_limit_90_))
-    (and (>= a8_5_set_speed (+ 0 1)) (>= 0 a8_5_set_speed))
-    (and (>= a8_7_wait (+ 0 1)) (>= 0 a8_7_wait))
-    (and (>= a8_9_turn_90_ (+ a8_4_race_end 97))
-         (<= a8_9_turn_90_ a8_4_race_end))
-    (and (>= a8_12_set_speed (+ a8_9_turn_90_ 1))
-         (<= a8_12_set_speed a8_9_turn_90_))
-    (and (>= a8_14_wait (+ a8_9_turn_90_ 1)) (<= a8_14_wait a8_9_turn_90_))
-    (and (>= a8_16_turn_90_ (+ a8_11_race_end 97))
-         (<= a8_16_turn_90_ a8_11_race_end))
-    (and (>= a8_19_set_speed (+ a8_16_turn_90_ 1))
-         (<= a8_19_set_speed a8_16_turn_90_))
-    (and (>= a8_21_wait (+ a8_16_turn_90_ 1)) (<= a8_21_wait a8_16_turn_90_))
-    (and (>= a8_23_turn_90_ (+ a8_18_race_end 97))
-         (<= a8_23_turn_90_ a8_18_race_end))
-    (and (>= a8_26_set_speed (+ a8_23_turn_90_ 1))
-         (<= a8_26_set_speed a8_23_turn_90_))
-    (and (>= a8_28_wait (+ a8_23_turn_90_ 1)) (<= a8_28_wait a8_23_turn_90_))
-    (and (>= a8_30_turn_90_ (+ a8_25_race_end 97))
-         (<= a8_30_turn_90_ a8_25_race_end))
-    (and (>= a8_33_set_speed (+ a8_30_turn_90_ 1))
-         (<= a8_33_set_speed a8_30_turn_90_))
-    (and (>= a8_35_wait (+ a8_30_turn_90_ 1)) (<= a8_35_wait a8_30_turn_90_))
-    (and (>= a8_38_till (+ a8_32_race_end 30)) (<= a8_38_till a8_32_race_end))
-    (and (>= a8_41_move__0_2_ (+ a8_37_race_end 35))
-         (<= a8_41_move__0_2_ a8_37_race_end))
-    (and (>= a8_44_set_speed (+ a8_41_move__0_2_ 1))
-         (<= a8_44_set_speed a8_41_move__0_2_))
-    (and (>= a8_46_wait (+ a8_41_move__0_2_ 1))
-         (<= a8_46_wait a8_41_move__0_2_))
-    (and (>= a8_50_time_limit_2_ (+ a8_48_iteration 200))
-         (<= a8_50_time_limit_2_ a8_48_iteration))))
-
-; a phase of alternative 9 ends on the tick it starts, although its window (in alt_9) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 97.., #14 1.., #15 1.., #16 30.., #18 35..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_9_instant () Bool
- (or (and (>= a9_3_time_limit_90_ (+ 0 9000)) (>= 0 a9_3_time_limit_90_))
-    (and (>= a9_5_set_speed (+ 0 1)) (>= 0 a9_5_set_speed))
-    (and (>= a9_7_wait (+ 0 1)) (>= 0 a9_7_wait))
-    (and (>= a9_9_turn_90_ (+ a9_4_race_end 97))
-         (<= a9_9_turn_90_ a9_4_race_end))
-    (and (>= a9_12_set_speed (+ a9_9_turn_90_ 1))
-         (<= a9_12_set_speed a9_9_turn_90_))
-    (and (>= a9_14_wait (+ a9_9_turn_90_ 1)) (<= a9_14_wait a9_9_turn_90_))
-    (and (>= a9_16_turn_90_ (+ a9_11_race_end 97))
-         (<= a9_16_turn_90_ a9_11_race_end))
-    (and (>= a9_19_set_speed (+ a9_16_turn_90_ 1))
-         (<= a9_19_set_speed a9_16_turn_90_))
-    (and (>= a9_21_wait (+ a9_16_turn_90_ 1)) (<= a9_21_wait a9_16_turn_90_))
-    (and (>= a9_23_turn_90_ (+ a9_18_race_end 97))
-         (<= a9_23_turn_90_ a9_18_race_end))
-    (and (>= a9_26_set_speed (+ a9_23_turn_90_ 1))
-         (<= a9_26_set_speed a9_23_turn_90_))
-    (and (>= a9_28_wait (+ a9_23_turn_90_ 1)) (<= a9_28_wait a9_23_turn_90_))
-    (and (>= a9_30_turn_90_ (+ a9_25_race_end 97))
-         (<= a9_30_turn_90_ a9_25_race_end))
-    (and (>= a9_33_set_speed (+ a9_30_turn_90_ 1))
-         (<= a9_33_set_speed a9_30_turn_90_))
-    (and (>= a9_35_wait (+ a9_30_turn_90_ 1)) (<= a9_35_wait a9_30_turn_90_))
-    (and (>= a9_38_till (+ a9_32_race_end 30)) (<= a9_38_till a9_32_race_end))
-    (and (>= a9_41_move__0_2_ (+ a9_37_race_end 35))
-         (<= a9_41_move__0_2_ a9_37_race_end))
-    (and (>= a9_44_set_speed (+ a9_41_move__0_2_ 1))
-         (<= a9_44_set_speed a9_41_move__0_2_))
-    (and (>= a9_46_wait (+ a9_41_move__0_2_ 1))
-         (<= a9_46_wait a9_41_move__0_2_))
-    (and (>= a9_50_time_limit_2_ (+ a9_48_iteration 200))
-         (<= a9_50_time_limit_2_ a9_48_iteration))))
-
-; a phase of alternative 10 ends on the tick it starts, although its window (in alt_10) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 97.., #14 1.., #15 1.., #16 30.., #18 35..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_10_instant () Bool
- (or (and (>= a10_3_time_limit_90_ (+ 0 9000)) (>= 0 a10_3_time_limit_90_))
-    (and (>= a10_6_set_speed (+ 0 1)) (>= 0 a10_6_set_speed))
-    (and (>= a10_7_wait (+ 0 1)) (>= 0 a10_7_wait))
-    (and (>= a10_9_turn_90_ (+ a10_5_race_end 97))
-         (<= a10_9_turn_90_ a10_5_race_end))
-    (and (>= a10_11_set_speed (+ a10_9_turn_90_ 1))
-         (<= a10_11_set_speed a10_9_turn_90_))
-    (and (>= a10_12_wait (+ a10_9_turn_90_ 1)) (<= a10_12_wait a10_9_turn_90_))
-    (and (>= a10_14_turn_90_ (+ a10_10_race_end 97))
-         (<= a10_14_turn_90_ a10_10_race_end))
-    (and (>= a10_16_set_speed (+ a10_14_turn_90_ 1))
-         (<= a10_16_set_speed a10_14_turn_90_))
-    (and (>= a10_17_wait (+ a10_14_turn_90_ 1))
-         (<= a10_17_wait a10_14_turn_90_))
-    (and (>= a10_19_turn_90_ (+ a10_15_race_end 97))
-         (<= a10_19_turn_90_ a10_15_race_end))
-    (and (>= a10_21_set_speed (+ a10_19_turn_90_ 1))
-         (<= a10_21_set_speed a10_19_turn_90_))
-    (and (>= a10_22_wait (+ a10_19_turn_90_ 1))
-         (<= a10_22_wait a10_19_turn_90_))
-    (and (>= a10_24_turn_90_ (+ a10_20_race_end 97))
-         (<= a10_24_turn_90_ a10_20_race_end))
-    (and (>= a10_26_set_speed (+ a10_24_turn_90_ 1))
-         (<= a10_26_set_speed a10_24_turn_90_))
-    (and (>= a10_28_wait (+ a10_24_turn_90_ 1))
-         (<= a10_28_wait a10_24_turn_90_))
-    (and (>= a10_30_till (+ a10_25_race_end 30))
-         (<= a10_30_till a10_25_race_end))
-    (and (>= a10_31_move__0_2_ (+ a10_29_race_end 35))
-         (<= a10_31_move__0_2_ a10_29_race_end))
-    (and (>= a10_33_set_speed (+ a10_31_move__0_2_ 1))
-         (<= a10_33_set_speed a10_31_move__0_2_))
-    (and (>= a10_35_wait (+ a10_31_move__0_2_ 1))
-         (<= a10_35_wait a10_31_move__0_2_))
-    (and (>= a10_38_time_limit_2_ (+ a10_36_iteration 200))
-         (<= a10_38_time_limit_2_ a10_36_iteration))))
-
-; a phase of alternative 11 ends on the tick it starts, although its window (in alt_11) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 97.., #14 1.., #15 1.., #16 30.., #18 35..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_11_instant () Bool
- (or (and (>= a11_3_time_limit_90_ (+ 0 9000)) (>= 0 a11_3_time_limit_90_))
-    (and (>= a11_6_set_speed (+ 0 1)) (>= 0 a11_6_set_speed))
-    (and (>= a11_7_wait (+ 0 1)) (>= 0 a11_7_wait))
-    (and (>= a11_9_turn_90_ (+ a11_5_race_end 97))
-         (<= a11_9_turn_90_ a11_5_race_end))
-    (and (>= a11_11_set_speed (+ a11_9_turn_90_ 1))
-         (<= a11_11_set_speed a11_9_turn_90_))
-    (and (>= a11_12_wait (+ a11_9_turn_90_ 1)) (<= a11_12_wait a11_9_turn_90_))
-    (and (>= a11_14_turn_90_ (+ a11_10_race_end 97))
-         (<= a11_14_turn_90_ a11_10_race_end))
-    (and (>= a11_16_set_speed (+ a11_14_turn_90_ 1))
-         (<= a11_16_set_speed a11_14_turn_90_))
-    (and (>= a11_17_wait (+ a11_14_turn_90_ 1))
-         (<= a11_17_wait a11_14_turn_90_))
-    (and (>= a11_19_turn_90_ (+ a11_15_race_end 97))
-         (<= a11_19_turn_90_ a11_15_race_end))
-    (and (>= a11_21_set_speed (+ a11_19_turn_90_ 1))
-         (<= a11_21_set_speed a11_19_turn_90_))
-    (and (>= a11_22_wait (+ a11_19_turn_90_ 1))
-         (<= a11_22_wait a11_19_turn_90_))
-    (and (>= a11_24_turn_90_ (+ a11_20_race_end 97))
-         (<= a11_24_turn_90_ a11_20_race_end))
-    (and (>= a11_26_set_speed (+ a11_24_turn_90_ 1))
-         (<= a11_26_set_speed a11_24_turn_90_))
-    (and (>= a11_28_wait (+ a11_24_turn_90_ 1))
-         (<= a11_28_wait a11_24_turn_90_))
-    (and (>= a11_30_till (+ a11_25_race_end 30))
-         (<= a11_30_till a11_25_race_end))
-    (and (>= a11_31_move__0_2_ (+ a11_29_race_end 35))
-         (<= a11_31_move__0_2_ a11_29_race_end))
-    (and (>= a11_33_set_speed (+ a11_31_move__0_2_ 1))
-         (<= a11_33_set_speed a11_31_move__0_2_))
-    (and (>= a11_35_wait (+ a11_31_move__0_2_ 1))
-         (<= a11_35_wait a11_31_move__0_2_))
-    (and (>= a11_38_time_limit_2_ (+ a11_36_iteration 200))
-         (<= a11_38_time_limit_2_ a11_36_iteration))))
-
-; a phase of alternative 12 ends on the tick it starts, although its window (in alt_12) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 30.., #15 35.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_12_instant () Bool
- (or (and (>= a12_3_time_limit_90_ (+ 0 9000)) (>= 0 a12_3_time_limit_90_))
-    (and (>= a12_5_set_speed (+ 0 1)) (>= 0 a12_5_set_speed))
-    (and (>= a12_7_wait (+ 0 1)) (>= 0 a12_7_wait))
-    (and (>= a12_9_turn_90_ (+ a12_4_race_end 97))
-         (<= a12_9_turn_90_ a12_4_race_end))
-    (and (>= a12_12_set_speed (+ a12_9_turn_90_ 1))
-         (<= a12_12_set_speed a12_9_turn_90_))
-    (and (>= a12_14_wait (+ a12_9_turn_90_ 1)) (<= a12_14_wait a12_9_turn_90_))
-    (and (>= a12_16_turn_90_ (+ a12_11_race_end 97))
-         (<= a12_16_turn_90_ a12_11_race_end))
-    (and (>= a12_19_set_speed (+ a12_16_turn_90_ 1))
-         (<= a12_19_set_speed a12_16_turn_90_))
-    (and (>= a12_21_wait (+ a12_16_turn_90_ 1))
-         (<= a12_21_wait a12_16_turn_90_))
-    (and (>= a12_23_turn_90_ (+ a12_18_race_end 97))
-         (<= a12_23_turn_90_ a12_18_race_end))
-    (and (>= a12_26_set_speed (+ a12_23_turn_90_ 1))
-         (<= a12_26_set_speed a12_23_turn_90_))
-    (and (>= a12_28_wait (+ a12_23_turn_90_ 1))
-         (<= a12_28_wait a12_23_turn_90_))
-    (and (>= a12_31_till (+ a12_25_race_end 30))
-         (<= a12_31_till a12_25_race_end))
-    (and (>= a12_34_move__0_2_ (+ a12_30_race_end 35))
-         (<= a12_34_move__0_2_ a12_30_race_end))
-    (and (>= a12_37_set_speed (+ a12_34_move__0_2_ 1))
-         (<= a12_37_set_speed a12_34_move__0_2_))
-    (and (>= a12_39_wait (+ a12_34_move__0_2_ 1))
-         (<= a12_39_wait a12_34_move__0_2_))
-    (and (>= a12_41_turn_90_ (+ a12_36_race_end 97))
-         (<= a12_41_turn_90_ a12_36_race_end))
-    (and (>= a12_44_set_speed (+ a12_41_turn_90_ 1))
-         (<= a12_44_set_speed a12_41_turn_90_))
-    (and (>= a12_46_wait (+ a12_41_turn_90_ 1))
-         (<= a12_46_wait a12_41_turn_90_))
-    (and (>= a12_50_time_limit_2_ (+ a12_48_iteration 200))
-         (<= a12_50_time_limit_2_ a12_48_iteration))))
-
-; a phase of alternative 13 ends on the tick it starts, although its window (in alt_13) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 30.., #15 35.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_13_instant () Bool
- (or (and (>= a13_3_time_limit_90_ (+ 0 9000)) (>= 0 a13_3_time_limit_90_))
-    (and (>= a13_5_set_speed (+ 0 1)) (>= 0 a13_5_set_speed))
-    (and (>= a13_7_wait (+ 0 1)) (>= 0 a13_7_wait))
-    (and (>= a13_9_turn_90_ (+ a13_4_race_end 97))
-         (<= a13_9_turn_90_ a13_4_race_end))
-    (and (>= a13_12_set_speed (+ a13_9_turn_90_ 1))
-         (<= a13_12_set_speed a13_9_turn_90_))
-    (and (>= a13_14_wait (+ a13_9_turn_90_ 1)) (<= a13_14_wait a13_9_turn_90_))
-    (and (>= a13_16_turn_90_ (+ a13_11_race_end 97))
-         (<= a13_16_turn_90_ a13_11_race_end))
-    (and (>= a13_19_set_speed (+ a13_16_turn_90_ 1))
-         (<= a13_19_set_speed a13_16_turn_90_))
-    (and (>= a13_21_wait (+ a13_16_turn_90_ 1))
-         (<= a13_21_wait a13_16_turn_90_))
-    (and (>= a13_23_turn_90_ (+ a13_18_race_end 97))
-         (<= a13_23_turn_90_ a13_18_race_end))
-    (and (>= a13_26_set_speed (+ a13_23_turn_90_ 1))
-         (<= a13_26_set_speed a13_23_turn_90_))
-    (and (>= a13_28_wait (+ a13_23_turn_90_ 1))
-         (<= a13_28_wait a13_23_turn_90_))
-    (and (>= a13_31_till (+ a13_25_race_end 30))
-         (<= a13_31_till a13_25_race_end))
-    (and (>= a13_34_move__0_2_ (+ a13_30_race_end 35))
-         (<= a13_34_move__0_2_ a13_30_race_end))
-    (and (>= a13_37_set_speed (+ a13_34_move__0_2_ 1))
-         (<= a13_37_set_speed a13_34_move__0_2_))
-    (and (>= a13_39_wait (+ a13_34_move__0_2_ 1))
-         (<= a13_39_wait a13_34_move__0_2_))
-    (and (>= a13_41_turn_90_ (+ a13_36_race_end 97))
-         (<= a13_41_turn_90_ a13_36_race_end))
-    (and (>= a13_44_set_speed (+ a13_41_turn_90_ 1))
-         (<= a13_44_set_speed a13_41_turn_90_))
-    (and (>= a13_46_wait (+ a13_41_turn_90_ 1))
-         (<= a13_46_wait a13_41_turn_90_))
-    (and (>= a13_50_time_limit_2_ (+ a13_48_iteration 200))
-         (<= a13_50_time_limit_2_ a13_48_iteration))))
-
-; a phase of alternative 14 ends on the tick it starts, although its window (in alt_14) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 30.., #15 35.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_14_instant () Bool
- (or (and (>= a14_3_time_limit_90_ (+ 0 9000)) (>= 0 a14_3_time_limit_90_))
-    (and (>= a14_6_set_speed (+ 0 1)) (>= 0 a14_6_set_speed))
-    (and (>= a14_7_wait (+ 0 1)) (>= 0 a14_7_wait))
-    (and (>= a14_9_turn_90_ (+ a14_5_race_end 97))
-         (<= a14_9_turn_90_ a14_5_race_end))
-    (and (>= a14_11_set_speed (+ a14_9_turn_90_ 1))
-         (<= a14_11_set_speed a14_9_turn_90_))
-    (and (>= a14_12_wait (+ a14_9_turn_90_ 1)) (<= a14_12_wait a14_9_turn_90_))
-    (and (>= a14_14_turn_90_ (+ a14_10_race_end 97))
-         (<= a14_14_turn_90_ a14_10_race_end))
-    (and (>= a14_16_set_speed (+ a14_14_turn_90_ 1))
-         (<= a14_16_set_speed a14_14_turn_90_))
-    (and (>= a14_17_wait (+ a14_14_turn_90_ 1))
-         (<= a14_17_wait a14_14_turn_90_))
-    (and (>= a14_19_turn_90_ (+ a14_15_race_end 97))
-         (<= a14_19_turn_90_ a14_15_race_end))
-    (and (>= a14_21_set_speed (+ a14_19_turn_90_ 1))
-         (<= a14_21_set_speed a14_19_turn_90_))
-    (and (>= a14_23_wait (+ a14_19_turn_90_ 1))
-         (<= a14_23_wait a14_19_turn_90_))
-    (and (>= a14_25_till (+ a14_20_race_end 30))
-         (<= a14_25_till a14_20_race_end))
-    (and (>= a14_26_move__0_2_ (+ a14_24_race_end 35))
-         (<= a14_26_move__0_2_ a14_24_race_end))
-    (and (>= a14_28_set_speed (+ a14_26_move__0_2_ 1))
-         (<= a14_28_set_speed a14_26_move__0_2_))
-    (and (>= a14_29_wait (+ a14_26_move__0_2_ 1))
-         (<= a14_29_wait a14_26_move__0_2_))
-    (and (>= a14_31_turn_90_ (+ a14_27_race_end 97))
-         (<= a14_31_turn_90_ a14_27_race_end))
-    (and (>= a14_33_set_speed (+ a14_31_turn_90_ 1))
-         (<= a14_33_set_speed a14_31_turn_90_))
-    (and (>= a14_34_wait (+ a14_31_turn_90_ 1))
-         (<= a14_34_wait a14_31_turn_90_))
-    (and (>= a14_38_time_limit_2_ (+ a14_36_iteration 200))
-         (<= a14_38_time_limit_2_ a14_36_iteration))))
-
-; a phase of alternative 15 ends on the tick it starts, although its window (in alt_15) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 30.., #15 35.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_15_instant () Bool
- (or (and (>= a15_3_time_limit_90_ (+ 0 9000)) (>= 0 a15_3_time_limit_90_))
-    (and (>= a15_6_set_speed (+ 0 1)) (>= 0 a15_6_set_speed))
-    (and (>= a15_7_wait (+ 0 1)) (>= 0 a15_7_wait))
-    (and (>= a15_9_turn_90_ (+ a15_5_race_end 97))
-         (<= a15_9_turn_90_ a15_5_race_end))
-    (and (>= a15_11_set_speed (+ a15_9_turn_90_ 1))
-         (<= a15_11_set_speed a15_9_turn_90_))
-    (and (>= a15_12_wait (+ a15_9_turn_90_ 1)) (<= a15_12_wait a15_9_turn_90_))
-    (and (>= a15_14_turn_90_ (+ a15_10_race_end 97))
-         (<= a15_14_turn_90_ a15_10_race_end))
-    (and (>= a15_16_set_speed (+ a15_14_turn_90_ 1))
-         (<= a15_16_set_speed a15_14_turn_90_))
-    (and (>= a15_17_wait (+ a15_14_turn_90_ 1))
-         (<= a15_17_wait a15_14_turn_90_))
-    (and (>= a15_19_turn_90_ (+ a15_15_race_end 97))
-         (<= a15_19_turn_90_ a15_15_race_end))
-    (and (>= a15_21_set_speed (+ a15_19_turn_90_ 1))
-         (<= a15_21_set_speed a15_19_turn_90_))
-    (and (>= a15_23_wait (+ a15_19_turn_90_ 1))
-         (<= a15_23_wait a15_19_turn_90_))
-    (and (>= a15_25_till (+ a15_20_race_end 30))
-         (<= a15_25_till a15_20_race_end))
-    (and (>= a15_26_move__0_2_ (+ a15_24_race_end 35))
-         (<= a15_26_move__0_2_ a15_24_race_end))
-    (and (>= a15_28_set_speed (+ a15_26_move__0_2_ 1))
-         (<= a15_28_set_speed a15_26_move__0_2_))
-    (and (>= a15_29_wait (+ a15_26_move__0_2_ 1))
-         (<= a15_29_wait a15_26_move__0_2_))
-    (and (>= a15_31_turn_90_ (+ a15_27_race_end 97))
-         (<= a15_31_turn_90_ a15_27_race_end))
-    (and (>= a15_33_set_speed (+ a15_31_turn_90_ 1))
-         (<= a15_33_set_speed a15_31_turn_90_))
-    (and (>= a15_34_wait (+ a15_31_turn_90_ 1))
-         (<= a15_34_wait a15_31_turn_90_))
-    (and (>= a15_38_time_limit_2_ (+ a15_36_iteration 200))
-         (<= a15_38_time_limit_2_ a15_36_iteration))))
-
-; a phase of alternative 16 ends on the tick it starts, although its window (in alt_16) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 30.., #15 35.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_16_instant () Bool
- (or (and (>= a16_3_time_limit_90_ (+ 0 9000)) (>= 0 a16_3_time_limit_90_))
-    (and (>= a16_5_set_speed (+ 0 1)) (>= 0 a16_5_set_speed))
-    (and (>= a16_7_wait (+ 0 1)) (>= 0 a16_7_wait))
-    (and (>= a16_9_turn_90_ (+ a16_4_race_end 97))
-         (<= a16_9_turn_90_ a16_4_race_end))
-    (and (>= a16_12_set_speed (+ a16_9_turn_90_ 1))
-         (<= a16_12_set_speed a16_9_turn_90_))
-    (and (>= a16_14_wait (+ a16_9_turn_90_ 1)) (<= a16_14_wait a16_9_turn_90_))
-    (and (>= a16_16_turn_90_ (+ a16_11_race_end 97))
-         (<= a16_16_turn_90_ a16_11_race_end))
-    (and (>= a16_19_set_speed (+ a16_16_turn_90_ 1))
-         (<= a16_19_set_speed a16_16_turn_90_))
-    (and (>= a16_21_wait (+ a16_16_turn_90_ 1))
-         (<= a16_21_wait a16_16_turn_90_))
-    (and (>= a16_23_turn_90_ (+ a16_18_race_end 97))
-         (<= a16_23_turn_90_ a16_18_race_end))
-    (and (>= a16_26_set_speed (+ a16_23_turn_90_ 1))
-         (<= a16_26_set_speed a16_23_turn_90_))
-    (and (>= a16_28_wait (+ a16_23_turn_90_ 1))
-         (<= a16_28_wait a16_23_turn_90_))
-    (and (>= a16_31_till (+ a16_25_race_end 30))
-         (<= a16_31_till a16_25_race_end))
-    (and (>= a16_34_move__0_2_ (+ a16_30_race_end 35))
-         (<= a16_34_move__0_2_ a16_30_race_end))
-    (and (>= a16_37_set_speed (+ a16_34_move__0_2_ 1))
-         (<= a16_37_set_speed a16_34_move__0_2_))
-    (and (>= a16_39_wait (+ a16_34_move__0_2_ 1))
-         (<= a16_39_wait a16_34_move__0_2_))
-    (and (>= a16_41_turn_90_ (+ a16_36_race_end 97))
-         (<= a16_41_turn_90_ a16_36_race_end))
-    (and (>= a16_44_set_speed (+ a16_41_turn_90_ 1))
-         (<= a16_44_set_speed a16_41_turn_90_))
-    (and (>= a16_46_wait (+ a16_41_turn_90_ 1))
-         (<= a16_46_wait a16_41_turn_90_))
-    (and (>= a16_50_time_limit_2_ (+ a16_48_iteration 200))
-         (<= a16_50_time_limit_2_ a16_48_iteration))))
-
-; a phase of alternative 17 ends on the tick it starts, although its window (in alt_17) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 30.., #15 35.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_17_instant () Bool
- (or (and (>= a17_3_time_limit_90_ (+ 0 9000)) (>= 0 a17_3_time_limit_90_))
-    (and (>= a17_5_set_speed (+ 0 1)) (>= 0 a17_5_set_speed))
-    (and (>= a17_7_wait (+ 0 1)) (>= 0 a17_7_wait))
-    (and (>= a17_9_turn_90_ (+ a17_4_race_end 97))
-         (<= a17_9_turn_90_ a17_4_race_end))
-    (and (>= a17_12_set_speed (+ a17_9_turn_90_ 1))
-         (<= a17_12_set_speed a17_9_turn_90_))
-    (and (>= a17_14_wait (+ a17_9_turn_90_ 1)) (<= a17_14_wait a17_9_turn_90_))
-    (and (>= a17_16_turn_90_ (+ a17_11_race_end 97))
-         (<= a17_16_turn_90_ a17_11_race_end))
-    (and (>= a17_19_set_speed (+ a17_16_turn_90_ 1))
-         (<= a17_19_set_speed a17_16_turn_90_))
-    (and (>= a17_21_wait (+ a17_16_turn_90_ 1))
-         (<= a17_21_wait a17_16_turn_90_))
-    (and (>= a17_23_turn_90_ (+ a17_18_race_end 97))
-         (<= a17_23_turn_90_ a17_18_race_end))
-    (and (>= a17_26_set_speed (+ a17_23_turn_90_ 1))
-         (<= a17_26_set_speed a17_23_turn_90_))
-    (and (>= a17_28_wait (+ a17_23_turn_90_ 1))
-         (<= a17_28_wait a17_23_turn_90_))
-    (and (>= a17_31_till (+ a17_25_race_end 30))
-         (<= a17_31_till a17_25_race_end))
-    (and (>= a17_34_move__0_2_ (+ a17_30_race_end 35))
-         (<= a17_34_move__0_2_ a17_30_race_end))
-    (and (>= a17_37_set_speed (+ a17_34_move__0_2_ 1))
-         (<= a17_37_set_speed a17_34_move__0_2_))
-    (and (>= a17_39_wait (+ a17_34_move__0_2_ 1))
-         (<= a17_39_wait a17_34_move__0_2_))
-    (and (>= a17_41_turn_90_ (+ a17_36_race_end 97))
-         (<= a17_41_turn_90_ a17_36_race_end))
-    (and (>= a17_44_set_speed (+ a17_41_turn_90_ 1))
-         (<= a17_44_set_speed a17_41_turn_90_))
-    (and (>= a17_46_wait (+ a17_41_turn_90_ 1))
-         (<= a17_46_wait a17_41_turn_90_))
-    (and (>= a17_50_time_limit_2_ (+ a17_48_iteration 200))
-         (<= a17_50_time_limit_2_ a17_48_iteration))))
-
-; a phase of alternative 18 ends on the tick it starts, although its window (in alt_18) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 30.., #15 35.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_18_instant () Bool
- (or (and (>= a18_3_time_limit_90_ (+ 0 9000)) (>= 0 a18_3_time_limit_90_))
-    (and (>= a18_6_set_speed (+ 0 1)) (>= 0 a18_6_set_speed))
-    (and (>= a18_7_wait (+ 0 1)) (>= 0 a18_7_wait))
-    (and (>= a18_9_turn_90_ (+ a18_5_race_end 97))
-         (<= a18_9_turn_90_ a18_5_race_end))
-    (and (>= a18_11_set_speed (+ a18_9_turn_90_ 1))
-         (<= a18_11_set_speed a18_9_turn_90_))
-    (and (>= a18_12_wait (+ a18_9_turn_90_ 1)) (<= a18_12_wait a18_9_turn_90_))
-    (and (>= a18_14_turn_90_ (+ a18_10_race_end 97))
-         (<= a18_14_turn_90_ a18_10_race_end))
-    (and (>= a18_16_set_speed (+ a18_14_turn_90_ 1))
-         (<= a18_16_set_speed a18_14_turn_90_))
-    (and (>= a18_17_wait (+ a18_14_turn_90_ 1))
-         (<= a18_17_wait a18_14_turn_90_))
-    (and (>= a18_19_turn_90_ (+ a18_15_race_end 97))
-         (<= a18_19_turn_90_ a18_15_race_end))
-    (and (>= a18_21_set_speed (+ a18_19_turn_90_ 1))
-         (<= a18_21_set_speed a18_19_turn_90_))
-    (and (>= a18_23_wait (+ a18_19_turn_90_ 1))
-         (<= a18_23_wait a18_19_turn_90_))
-    (and (>= a18_25_till (+ a18_20_race_end 30))
-         (<= a18_25_till a18_20_race_end))
-    (and (>= a18_26_move__0_2_ (+ a18_24_race_end 35))
-         (<= a18_26_move__0_2_ a18_24_race_end))
-    (and (>= a18_28_set_speed (+ a18_26_move__0_2_ 1))
-         (<= a18_28_set_speed a18_26_move__0_2_))
-    (and (>= a18_29_wait (+ a18_26_move__0_2_ 1))
-         (<= a18_29_wait a18_26_move__0_2_))
-    (and (>= a18_31_turn_90_ (+ a18_27_race_end 97))
-         (<= a18_31_turn_90_ a18_27_race_end))
-    (and (>= a18_33_set_speed (+ a18_31_turn_90_ 1))
-         (<= a18_33_set_speed a18_31_turn_90_))
-    (and (>= a18_35_wait (+ a18_31_turn_90_ 1))
-         (<= a18_35_wait a18_31_turn_90_))
-    (and (>= a18_38_time_limit_2_ (+ a18_36_iteration 200))
-         (<= a18_38_time_limit_2_ a18_36_iteration))))
-
-; a phase of alternative 19 ends on the tick it starts, although its window (in alt_19) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 30.., #15 35.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_19_instant () Bool
- (or (and (>= a19_3_time_limit_90_ (+ 0 9000)) (>= 0 a19_3_time_limit_90_))
-    (and (>= a19_6_set_speed (+ 0 1)) (>= 0 a19_6_set_speed))
-    (and (>= a19_7_wait (+ 0 1)) (>= 0 a19_7_wait))
-    (and (>= a19_9_turn_90_ (+ a19_5_race_end 97))
-         (<= a19_9_turn_90_ a19_5_race_end))
-    (and (>= a19_11_set_speed (+ a19_9_turn_90_ 1))
-         (<= a19_11_set_speed a19_9_turn_90_))
-    (and (>= a19_12_wait (+ a19_9_turn_90_ 1)) (<= a19_12_wait a19_9_turn_90_))
-    (and (>= a19_14_turn_90_ (+ a19_10_race_end 97))
-         (<= a19_14_turn_90_ a19_10_race_end))
-    (and (>= a19_16_set_speed (+ a19_14_turn_90_ 1))
-         (<= a19_16_set_speed a19_14_turn_90_))
-    (and (>= a19_17_wait (+ a19_14_turn_90_ 1))
-         (<= a19_17_wait a19_14_turn_90_))
-    (and (>= a19_19_turn_90_ (+ a19_15_race_end 97))
-         (<= a19_19_turn_90_ a19_15_race_end))
-    (and (>= a19_21_set_speed (+ a19_19_turn_90_ 1))
-         (<= a19_21_set_speed a19_19_turn_90_))
-    (and (>= a19_23_wait (+ a19_19_turn_90_ 1))
-         (<= a19_23_wait a19_19_turn_90_))
-    (and (>= a19_25_till (+ a19_20_race_end 30))
-         (<= a19_25_till a19_20_race_end))
-    (and (>= a19_26_move__0_2_ (+ a19_24_race_end 35))
-         (<= a19_26_move__0_2_ a19_24_race_end))
-    (and (>= a19_28_set_speed (+ a19_26_move__0_2_ 1))
-         (<= a19_28_set_speed a19_26_move__0_2_))
-    (and (>= a19_29_wait (+ a19_26_move__0_2_ 1))
-         (<= a19_29_wait a19_26_move__0_2_))
-    (and (>= a19_31_turn_90_ (+ a19_27_race_end 97))
-         (<= a19_31_turn_90_ a19_27_race_end))
-    (and (>= a19_33_set_speed (+ a19_31_turn_90_ 1))
-         (<= a19_33_set_speed a19_31_turn_90_))
-    (and (>= a19_35_wait (+ a19_31_turn_90_ 1))
-         (<= a19_35_wait a19_31_turn_90_))
-    (and (>= a19_38_time_limit_2_ (+ a19_36_iteration 200))
-         (<= a19_38_time_limit_2_ a19_36_iteration))))
-
-; a phase of alternative 20 ends on the tick it starts, although its window (in alt_20) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 30.., #15 35.., #16 1.., #17 1.., #18 200..
-(define-fun alt_20_instant () Bool
- (or (and (>= a20_3_time_limit_90_ (+ 0 9000)) (>= 0 a20_3_time_limit_90_))
-    (and (>= a20_5_set_speed (+ 0 1)) (>= 0 a20_5_set_speed))
-    (and (>= a20_7_wait (+ 0 1)) (>= 0 a20_7_wait))
-    (and (>= a20_9_turn_90_ (+ a20_4_race_end 97))
-         (<= a20_9_turn_90_ a20_4_race_end))
-    (and (>= a20_12_set_speed (+ a20_9_turn_90_ 1))
-         (<= a20_12_set_speed a20_9_turn_90_))
-    (and (>= a20_14_wait (+ a20_9_turn_90_ 1)) (<= a20_14_wait a20_9_turn_90_))
-    (and (>= a20_16_turn_90_ (+ a20_11_race_end 97))
-         (<= a20_16_turn_90_ a20_11_race_end))
-    (and (>= a20_19_set_speed (+ a20_16_turn_90_ 1))
-         (<= a20_19_set_speed a20_16_turn_90_))
-    (and (>= a20_21_wait (+ a20_16_turn_90_ 1))
-         (<= a20_21_wait a20_16_turn_90_))
-    (and (>= a20_23_turn_90_ (+ a20_18_race_end 97))
-         (<= a20_23_turn_90_ a20_18_race_end))
-    (and (>= a20_26_set_speed (+ a20_23_turn_90_ 1))
-         (<= a20_26_set_speed a20_23_turn_90_))
-    (and (>= a20_28_wait (+ a20_23_turn_90_ 1))
-         (<= a20_28_wait a20_23_turn_90_))
-    (and (>= a20_31_till (+ a20_25_race_end 30))
-         (<= a20_31_till a20_25_race_end))
-    (and (>= a20_34_move__0_2_ (+ a20_30_race_end 35))
-         (<= a20_34_move__0_2_ a20_30_race_end))
-    (and (>= a20_37_set_speed (+ a20_34_move__0_2_ 1))
-         (<= a20_37_set_speed a20_34_move__0_2_))
-    (and (>= a20_39_wait (+ a20_34_move__0_2_ 1))
-         (<= a20_39_wait a20_34_move__0_2_))
-    (and (>= a20_43_time_limit_2_ (+ a20_41_iteration 200))
-         (<= a20_43_time_limit_2_ a20_41_iteration))))
-
-; a phase of alternative 21 ends on the tick it starts, although its window (in alt_21) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 30.., #15 35.., #16 1.., #17 1.., #18 200..
-(define-fun alt_21_instant () Bool
- (or (and (>= a21_3_time_limit_90_ (+ 0 9000)) (>= 0 a21_3_time_limit_90_))
-    (and (>= a21_5_set_speed (+ 0 1)) (>= 0 a21_5_set_speed))
-    (and (>= a21_7_wait (+ 0 1)) (>= 0 a21_7_wait))
-    (and (>= a21_9_turn_90_ (+ a21_4_race_end 97))
-         (<= a21_9_turn_90_ a21_4_race_end))
-    (and (>= a21_12_set_speed (+ a21_9_turn_90_ 1))
-         (<= a21_12_set_speed a21_9_turn_90_))
-    (and (>= a21_14_wait (+ a21_9_turn_90_ 1)) (<= a21_14_wait a21_9_turn_90_))
-    (and (>= a21_16_turn_90_ (+ a21_11_race_end 97))
-         (<= a21_16_turn_90_ a21_11_race_end))
-    (and (>= a21_19_set_speed (+ a21_16_turn_90_ 1))
-         (<= a21_19_set_speed a21_16_turn_90_))
-    (and (>= a21_21_wait (+ a21_16_turn_90_ 1))
-         (<= a21_21_wait a21_16_turn_90_))
-    (and (>= a21_23_turn_90_ (+ a21_18_race_end 97))
-         (<= a21_23_turn_90_ a21_18_race_end))
-    (and (>= a21_26_set_speed (+ a21_23_turn_90_ 1))
-         (<= a21_26_set_speed a21_23_turn_90_))
-    (and (>= a21_28_wait (+ a21_23_turn_90_ 1))
-         (<= a21_28_wait a21_23_turn_90_))
-    (and (>= a21_31_till (+ a21_25_race_end 30))
-         (<= a21_31_till a21_25_race_end))
-    (and (>= a21_34_move__0_2_ (+ a21_30_race_end 35))
-         (<= a21_34_move__0_2_ a21_30_race_end))
-    (and (>= a21_37_set_speed (+ a21_34_move__0_2_ 1))
-         (<= a21_37_set_speed a21_34_move__0_2_))
-    (and (>= a21_39_wait (+ a21_34_move__0_2_ 1))
-         (<= a21_39_wait a21_34_move__0_2_))
-    (and (>= a21_43_time_limit_2_ (+ a21_41_iteration 200))
-         (<= a21_43_time_limit_2_ a21_41_iteration))))
-
-; a phase of alternative 22 ends on the tick it starts, although its window (in alt_22) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 30.., #15 35.., #16 1.., #17 1.., #18 200..
-(define-fun alt_22_instant () Bool
- (or (and (>= a22_3_time_limit_90_ (+ 0 9000)) (>= 0 a22_3_time_limit_90_))
-    (and (>= a22_6_set_speed (+ 0 1)) (>= 0 a22_6_set_speed))
-    (and (>= a22_7_wait (+ 0 1)) (>= 0 a22_7_wait))
-    (and (>= a22_9_turn_90_ (+ a22_5_race_end 97))
-         (<= a22_9_turn_90_ a22_5_race_end))
-    (and (>= a22_11_set_speed (+ a22_9_turn_90_ 1))
-         (<= a22_11_set_speed a22_9_turn_90_))
-    (and (>= a22_12_wait (+ a22_9_turn_90_ 1)) (<= a22_12_wait a22_9_turn_90_))
-    (and (>= a22_14_turn_90_ (+ a22_10_race_end 97))
-         (<= a22_14_turn_90_ a22_10_race_end))
-    (and (>= a22_16_set_speed (+ a22_14_turn_90_ 1))
-         (<= a22_16_set_speed a22_14_turn_90_))
-    (and (>= a22_17_wait (+ a22_14_turn_90_ 1))
-         (<= a22_17_wait a22_14_turn_90_))
-    (and (>= a22_19_turn_90_ (+ a22_15_race_end 97))
-         (<= a22_19_turn_90_ a22_15_race_end))
-    (and (>= a22_21_set_speed (+ a22_19_turn_90_ 1))
-         (<= a22_21_set_speed a22_19_turn_90_))
-    (and (>= a22_23_wait (+ a22_19_turn_90_ 1))
-         (<= a22_23_wait a22_19_turn_90_))
-    (and (>= a22_25_till (+ a22_20_race_end 30))
-         (<= a22_25_till a22_20_race_end))
-    (and (>= a22_26_move__0_2_ (+ a22_24_race_end 35))
-         (<= a22_26_move__0_2_ a22_24_race_end))
-    (and (>= a22_28_set_speed (+ a22_26_move__0_2_ 1))
-         (<= a22_28_set_speed a22_26_move__0_2_))
-    (and (>= a22_30_wait (+ a22_26_move__0_2_ 1))
-         (<= a22_30_wait a22_26_move__0_2_))
-    (and (>= a22_33_time_limit_2_ (+ a22_31_iteration 200))
-         (<= a22_33_time_limit_2_ a22_31_iteration))))
-
-; a phase of alternative 23 ends on the tick it starts, although its window (in alt_23) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 97.., #11 1.., #12 1.., #13 30.., #15 35.., #16 1.., #17 1.., #18 200..
-(define-fun alt_23_instant () Bool
- (or (and (>= a23_3_time_limit_90_ (+ 0 9000)) (>= 0 a23_3_time_limit_90_))
-    (and (>= a23_6_set_speed (+ 0 1)) (>= 0 a23_6_set_speed))
-    (and (>= a23_7_wait (+ 0 1)) (>= 0 a23_7_wait))
-    (and (>= a23_9_turn_90_ (+ a23_5_race_end 97))
-         (<= a23_9_turn_90_ a23_5_race_end))
-    (and (>= a23_11_set_speed (+ a23_9_turn_90_ 1))
-         (<= a23_11_set_speed a23_9_turn_90_))
-    (and (>= a23_12_wait (+ a23_9_turn_90_ 1)) (<= a23_12_wait a23_9_turn_90_))
-    (and (>= a23_14_turn_90_ (+ a23_10_race_end 97))
-         (<= a23_14_turn_90_ a23_10_race_end))
-    (and (>= a23_16_set_speed (+ a23_14_turn_90_ 1))
-         (<= a23_16_set_speed a23_14_turn_90_))
-    (and (>= a23_17_wait (+ a23_14_turn_90_ 1))
-         (<= a23_17_wait a23_14_turn_90_))
-    (and (>= a23_19_turn_90_ (+ a23_15_race_end 97))
-         (<= a23_19_turn_90_ a23_15_race_end))
-    (and (>= a23_21_set_speed (+ a23_19_turn_90_ 1))
-         (<= a23_21_set_speed a23_19_turn_90_))
-    (and (>= a23_23_wait (+ a23_19_turn_90_ 1))
-         (<= a23_23_wait a23_19_turn_90_))
-    (and (>= a23_25_till (+ a23_20_race_end 30))
-         (<= a23_25_till a23_20_race_end))
-    (and (>= a23_26_move__0_2_ (+ a23_24_race_end 35))
-         (<= a23_26_move__0_2_ a23_24_race_end))
-    (and (>= a23_28_set_speed (+ a23_26_move__0_2_ 1))
-         (<= a23_28_set_speed a23_26_move__0_2_))
-    (and (>= a23_30_wait (+ a23_26_move__0_2_ 1))
-         (<= a23_30_wait a23_26_move__0_2_))
-    (and (>= a23_33_time_limit_2_ (+ a23_31_iteration 200))
-         (<= a23_33_time_limit_2_ a23_31_iteration))))
-
-; a phase of alternative 24 ends on the tick it starts, although its window (in alt_24) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 30.., #12 35.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_24_instant () Bool
- (or (and (>= a24_3_time_limit_90_ (+ 0 9000)) (>= 0 a24_3_time_limit_90_))
-    (and (>= a24_5_set_speed (+ 0 1)) (>= 0 a24_5_set_speed))
-    (and (>= a24_7_wait (+ 0 1)) (>= 0 a24_7_wait))
-    (and (>= a24_9_turn_90_ (+ a24_4_race_end 97))
-         (<= a24_9_turn_90_ a24_4_race_end))
-    (and (>= a24_12_set_speed (+ a24_9_turn_90_ 1))
-         (<= a24_12_set_speed a24_9_turn_90_))
-    (and (>= a24_14_wait (+ a24_9_turn_90_ 1)) (<= a24_14_wait a24_9_turn_90_))
-    (and (>= a24_16_turn_90_ (+ a24_11_race_end 97))
-         (<= a24_16_turn_90_ a24_11_race_end))
-    (and (>= a24_19_set_speed (+ a24_16_turn_90_ 1))
-         (<= a24_19_set_speed a24_16_turn_90_))
-    (and (>= a24_21_wait (+ a24_16_turn_90_ 1))
-         (<= a24_21_wait a24_16_turn_90_))
-    (and (>= a24_24_till (+ a24_18_race_end 30))
-         (<= a24_24_till a24_18_race_end))
-    (and (>= a24_27_move__0_2_ (+ a24_23_race_end 35))
-         (<= a24_27_move__0_2_ a24_23_race_end))
-    (and (>= a24_30_set_speed (+ a24_27_move__0_2_ 1))
-         (<= a24_30_set_speed a24_27_move__0_2_))
-    (and (>= a24_32_wait (+ a24_27_move__0_2_ 1))
-         (<= a24_32_wait a24_27_move__0_2_))
-    (and (>= a24_34_turn_90_ (+ a24_29_race_end 97))
-         (<= a24_34_turn_90_ a24_29_race_end))
-    (and (>= a24_37_set_speed (+ a24_34_turn_90_ 1))
-         (<= a24_37_set_speed a24_34_turn_90_))
-    (and (>= a24_39_wait (+ a24_34_turn_90_ 1))
-         (<= a24_39_wait a24_34_turn_90_))
-    (and (>= a24_41_turn_90_ (+ a24_36_race_end 97))
-         (<= a24_41_turn_90_ a24_36_race_end))
-    (and (>= a24_44_set_speed (+ a24_41_turn_90_ 1))
-         (<= a24_44_set_speed a24_41_turn_90_))
-    (and (>= a24_46_wait (+ a24_41_turn_90_ 1))
-         (<= a24_46_wait a24_41_turn_90_))
-    (and (>= a24_50_time_limit_2_ (+ a24_48_iteration 200))
-         (<= a24_50_time_limit_2_ a24_48_iteration))))
-
-; a phase of alternative 25 ends on the tick it starts, although its window (in alt_25) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 30.., #12 35.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_25_instant () Bool
- (or (and (>= a25_3_time_limit_90_ (+ 0 9000)) (>= 0 a25_3_time_limit_90_))
-    (and (>= a25_5_set_speed (+ 0 1)) (>= 0 a25_5_set_speed))
-    (and (>= a25_7_wait (+ 0 1)) (>= 0 a25_7_wait))
-    (and (>= a25_9_turn_90_ (+ a25_4_race_end 97))
-         (<= a25_9_turn_90_ a25_4_race_end))
-    (and (>= a25_12_set_speed (+ a25_9_turn_90_ 1))
-         (<= a25_12_set_speed a25_9_turn_90_))
-    (and (>= a25_14_wait (+ a25_9_turn_90_ 1)) (<= a25_14_wait a25_9_turn_90_))
-    (and (>= a25_16_turn_90_ (+ a25_11_race_end 97))
-         (<= a25_16_turn_90_ a25_11_race_end))
-    (and (>= a25_19_set_speed (+ a25_16_turn_90_ 1))
-         (<= a25_19_set_speed a25_16_turn_90_))
-    (and (>= a25_21_wait (+ a25_16_turn_90_ 1))
-         (<= a25_21_wait a25_16_turn_90_))
-    (and (>= a25_24_till (+ a25_18_race_end 30))
-         (<= a25_24_till a25_18_race_end))
-    (and (>= a25_27_move__0_2_ (+ a25_23_race_end 35))
-         (<= a25_27_move__0_2_ a25_23_race_end))
-    (and (>= a25_30_set_speed (+ a25_27_move__0_2_ 1))
-         (<= a25_30_set_speed a25_27_move__0_2_))
-    (and (>= a25_32_wait (+ a25_27_move__0_2_ 1))
-         (<= a25_32_wait a25_27_move__0_2_))
-    (and (>= a25_34_turn_90_ (+ a25_29_race_end 97))
-         (<= a25_34_turn_90_ a25_29_race_end))
-    (and (>= a25_37_set_speed (+ a25_34_turn_90_ 1))
-         (<= a25_37_set_speed a25_34_turn_90_))
-    (and (>= a25_39_wait (+ a25_34_turn_90_ 1))
-         (<= a25_39_wait a25_34_turn_90_))
-    (and (>= a25_41_turn_90_ (+ a25_36_race_end 97))
-         (<= a25_41_turn_90_ a25_36_race_end))
-    (and (>= a25_44_set_speed (+ a25_41_turn_90_ 1))
-         (<= a25_44_set_speed a25_41_turn_90_))
-    (and (>= a25_46_wait (+ a25_41_turn_90_ 1))
-         (<= a25_46_wait a25_41_turn_90_))
-    (and (>= a25_50_time_limit_2_ (+ a25_48_iteration 200))
-         (<= a25_50_time_limit_2_ a25_48_iteration))))
-
-; a phase of alternative 26 ends on the tick it starts, although its window (in alt_26) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 30.., #12 35.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_26_instant () Bool
- (or (and (>= a26_3_time_limit_90_ (+ 0 9000)) (>= 0 a26_3_time_limit_90_))
-    (and (>= a26_6_set_speed (+ 0 1)) (>= 0 a26_6_set_speed))
-    (and (>= a26_7_wait (+ 0 1)) (>= 0 a26_7_wait))
-    (and (>= a26_9_turn_90_ (+ a26_5_race_end 97))
-         (<= a26_9_turn_90_ a26_5_race_end))
-    (and (>= a26_11_set_speed (+ a26_9_turn_90_ 1))
-         (<= a26_11_set_speed a26_9_turn_90_))
-    (and (>= a26_12_wait (+ a26_9_turn_90_ 1)) (<= a26_12_wait a26_9_turn_90_))
-    (and (>= a26_14_turn_90_ (+ a26_10_race_end 97))
-         (<= a26_14_turn_90_ a26_10_race_end))
-    (and (>= a26_16_set_speed (+ a26_14_turn_90_ 1))
-         (<= a26_16_set_speed a26_14_turn_90_))
-    (and (>= a26_18_wait (+ a26_14_turn_90_ 1))
-         (<= a26_18_wait a26_14_turn_90_))
-    (and (>= a26_20_till (+ a26_15_race_end 30))
-         (<= a26_20_till a26_15_race_end))
-    (and (>= a26_21_move__0_2_ (+ a26_19_race_end 35))
-         (<= a26_21_move__0_2_ a26_19_race_end))
-    (and (>= a26_23_set_speed (+ a26_21_move__0_2_ 1))
-         (<= a26_23_set_speed a26_21_move__0_2_))
-    (and (>= a26_24_wait (+ a26_21_move__0_2_ 1))
-         (<= a26_24_wait a26_21_move__0_2_))
-    (and (>= a26_26_turn_90_ (+ a26_22_race_end 97))
-         (<= a26_26_turn_90_ a26_22_race_end))
-    (and (>= a26_28_set_speed (+ a26_26_turn_90_ 1))
-         (<= a26_28_set_speed a26_26_turn_90_))
-    (and (>= a26_29_wait (+ a26_26_turn_90_ 1))
-         (<= a26_29_wait a26_26_turn_90_))
-    (and (>= a26_31_turn_90_ (+ a26_27_race_end 97))
-         (<= a26_31_turn_90_ a26_27_race_end))
-    (and (>= a26_33_set_speed (+ a26_31_turn_90_ 1))
-         (<= a26_33_set_speed a26_31_turn_90_))
-    (and (>= a26_34_wait (+ a26_31_turn_90_ 1))
-         (<= a26_34_wait a26_31_turn_90_))
-    (and (>= a26_38_time_limit_2_ (+ a26_36_iteration 200))
-         (<= a26_38_time_limit_2_ a26_36_iteration))))
-
-; a phase of alternative 27 ends on the tick it starts, although its window (in alt_27) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 30.., #12 35.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_27_instant () Bool
- (or (and (>= a27_3_time_limit_90_ (+ 0 9000)) (>= 0 a27_3_time_limit_90_))
-    (and (>= a27_6_set_speed (+ 0 1)) (>= 0 a27_6_set_speed))
-    (and (>= a27_7_wait (+ 0 1)) (>= 0 a27_7_wait))
-    (and (>= a27_9_turn_90_ (+ a27_5_race_end 97))
-         (<= a27_9_turn_90_ a27_5_race_end))
-    (and (>= a27_11_set_speed (+ a27_9_turn_90_ 1))
-         (<= a27_11_set_speed a27_9_turn_90_))
-    (and (>= a27_12_wait (+ a27_9_turn_90_ 1)) (<= a27_12_wait a27_9_turn_90_))
-    (and (>= a27_14_turn_90_ (+ a27_10_race_end 97))
-         (<= a27_14_turn_90_ a27_10_race_end))
-    (and (>= a27_16_set_speed (+ a27_14_turn_90_ 1))
-         (<= a27_16_set_speed a27_14_turn_90_))
-    (and (>= a27_18_wait (+ a27_14_turn_90_ 1))
-         (<= a27_18_wait a27_14_turn_90_))
-    (and (>= a27_20_till (+ a27_15_race_end 30))
-         (<= a27_20_till a27_15_race_end))
-    (and (>= a27_21_move__0_2_ (+ a27_19_race_end 35))
-         (<= a27_21_move__0_2_ a27_19_race_end))
-    (and (>= a27_23_set_speed (+ a27_21_move__0_2_ 1))
-         (<= a27_23_set_speed a27_21_move__0_2_))
-    (and (>= a27_24_wait (+ a27_21_move__0_2_ 1))
-         (<= a27_24_wait a27_21_move__0_2_))
-    (and (>= a27_26_turn_90_ (+ a27_22_race_end 97))
-         (<= a27_26_turn_90_ a27_22_race_end))
-    (and (>= a27_28_set_speed (+ a27_26_turn_90_ 1))
-         (<= a27_28_set_speed a27_26_turn_90_))
-    (and (>= a27_29_wait (+ a27_26_turn_90_ 1))
-         (<= a27_29_wait a27_26_turn_90_))
-    (and (>= a27_31_turn_90_ (+ a27_27_race_end 97))
-         (<= a27_31_turn_90_ a27_27_race_end))
-    (and (>= a27_33_set_speed (+ a27_31_turn_90_ 1))
-         (<= a27_33_set_speed a27_31_turn_90_))
-    (and (>= a27_34_wait (+ a27_31_turn_90_ 1))
-         (<= a27_34_wait a27_31_turn_90_))
-    (and (>= a27_38_time_limit_2_ (+ a27_36_iteration 200))
-         (<= a27_38_time_limit_2_ a27_36_iteration))))
-
-; a phase of alternative 28 ends on the tick it starts, although its window (in alt_28) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 30.., #12 35.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_28_instant () Bool
- (or (and (>= a28_3_time_limit_90_ (+ 0 9000)) (>= 0 a28_3_time_limit_90_))
-    (and (>= a28_5_set_speed (+ 0 1)) (>= 0 a28_5_set_speed))
-    (and (>= a28_7_wait (+ 0 1)) (>= 0 a28_7_wait))
-    (and (>= a28_9_turn_90_ (+ a28_4_race_end 97))
-         (<= a28_9_turn_90_ a28_4_race_end))
-    (and (>= a28_12_set_speed (+ a28_9_turn_90_ 1))
-         (<= a28_12_set_speed a28_9_turn_90_))
-    (and (>= a28_14_wait (+ a28_9_turn_90_ 1)) (<= a28_14_wait a28_9_turn_90_))
-    (and (>= a28_16_turn_90_ (+ a28_11_race_end 97))
-         (<= a28_16_turn_90_ a28_11_race_end))
-    (and (>= a28_19_set_speed (+ a28_16_turn_90_ 1))
-         (<= a28_19_set_speed a28_16_turn_90_))
-    (and (>= a28_21_wait (+ a28_16_turn_90_ 1))
-         (<= a28_21_wait a28_16_turn_90_))
-    (and (>= a28_24_till (+ a28_18_race_end 30))
-         (<= a28_24_till a28_18_race_end))
-    (and (>= a28_27_move__0_2_ (+ a28_23_race_end 35))
-         (<= a28_27_move__0_2_ a28_23_race_end))
-    (and (>= a28_30_set_speed (+ a28_27_move__0_2_ 1))
-         (<= a28_30_set_speed a28_27_move__0_2_))
-    (and (>= a28_32_wait (+ a28_27_move__0_2_ 1))
-         (<= a28_32_wait a28_27_move__0_2_))
-    (and (>= a28_34_turn_90_ (+ a28_29_race_end 97))
-         (<= a28_34_turn_90_ a28_29_race_end))
-    (and (>= a28_37_set_speed (+ a28_34_turn_90_ 1))
-         (<= a28_37_set_speed a28_34_turn_90_))
-    (and (>= a28_39_wait (+ a28_34_turn_90_ 1))
-         (<= a28_39_wait a28_34_turn_90_))
-    (and (>= a28_41_turn_90_ (+ a28_36_race_end 97))
-         (<= a28_41_turn_90_ a28_36_race_end))
-    (and (>= a28_44_set_speed (+ a28_41_turn_90_ 1))
-         (<= a28_44_set_speed a28_41_turn_90_))
-    (and (>= a28_46_wait (+ a28_41_turn_90_ 1))
-         (<= a28_46_wait a28_41_turn_90_))
-    (and (>= a28_50_time_limit_2_ (+ a28_48_iteration 200))
-         (<= a28_50_time_limit_2_ a28_48_iteration))))
-
-; a phase of alternative 29 ends on the tick it starts, although its window (in alt_29) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 30.., #12 35.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_29_instant () Bool
- (or (and (>= a29_3_time_limit_90_ (+ 0 9000)) (>= 0 a29_3_time_limit_90_))
-    (and (>= a29_5_set_speed (+ 0 1)) (>= 0 a29_5_set_speed))
-    (and (>= a29_7_wait (+ 0 1)) (>= 0 a29_7_wait))
-    (and (>= a29_9_turn_90_ (+ a29_4_race_end 97))
-         (<= a29_9_turn_90_ a29_4_race_end))
-    (and (>= a29_12_set_speed (+ a29_9_turn_90_ 1))
-         (<= a29_12_set_speed a29_9_turn_90_))
-    (and (>= a29_14_wait (+ a29_9_turn_90_ 1)) (<= a29_14_wait a29_9_turn_90_))
-    (and (>= a29_16_turn_90_ (+ a29_11_race_end 97))
-         (<= a29_16_turn_90_ a29_11_race_end))
-    (and (>= a29_19_set_speed (+ a29_16_turn_90_ 1))
-         (<= a29_19_set_speed a29_16_turn_90_))
-    (and (>= a29_21_wait (+ a29_16_turn_90_ 1))
-         (<= a29_21_wait a29_16_turn_90_))
-    (and (>= a29_24_till (+ a29_18_race_end 30))
-         (<= a29_24_till a29_18_race_end))
-    (and (>= a29_27_move__0_2_ (+ a29_23_race_end 35))
-         (<= a29_27_move__0_2_ a29_23_race_end))
-    (and (>= a29_30_set_speed (+ a29_27_move__0_2_ 1))
-         (<= a29_30_set_speed a29_27_move__0_2_))
-    (and (>= a29_32_wait (+ a29_27_move__0_2_ 1))
-         (<= a29_32_wait a29_27_move__0_2_))
-    (and (>= a29_34_turn_90_ (+ a29_29_race_end 97))
-         (<= a29_34_turn_90_ a29_29_race_end))
-    (and (>= a29_37_set_speed (+ a29_34_turn_90_ 1))
-         (<= a29_37_set_speed a29_34_turn_90_))
-    (and (>= a29_39_wait (+ a29_34_turn_90_ 1))
-         (<= a29_39_wait a29_34_turn_90_))
-    (and (>= a29_41_turn_90_ (+ a29_36_race_end 97))
-         (<= a29_41_turn_90_ a29_36_race_end))
-    (and (>= a29_44_set_speed (+ a29_41_turn_90_ 1))
-         (<= a29_44_set_speed a29_41_turn_90_))
-    (and (>= a29_46_wait (+ a29_41_turn_90_ 1))
-         (<= a29_46_wait a29_41_turn_90_))
-    (and (>= a29_50_time_limit_2_ (+ a29_48_iteration 200))
-         (<= a29_50_time_limit_2_ a29_48_iteration))))
-
-; a phase of alternative 30 ends on the tick it starts, although its window (in alt_30) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 30.., #12 35.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_30_instant () Bool
- (or (and (>= a30_3_time_limit_90_ (+ 0 9000)) (>= 0 a30_3_time_limit_90_))
-    (and (>= a30_6_set_speed (+ 0 1)) (>= 0 a30_6_set_speed))
-    (and (>= a30_7_wait (+ 0 1)) (>= 0 a30_7_wait))
-    (and (>= a30_9_turn_90_ (+ a30_5_race_end 97))
-         (<= a30_9_turn_90_ a30_5_race_end))
-    (and (>= a30_11_set_speed (+ a30_9_turn_90_ 1))
-         (<= a30_11_set_speed a30_9_turn_90_))
-    (and (>= a30_12_wait (+ a30_9_turn_90_ 1)) (<= a30_12_wait a30_9_turn_90_))
-    (and (>= a30_14_turn_90_ (+ a30_10_race_end 97))
-         (<= a30_14_turn_90_ a30_10_race_end))
-    (and (>= a30_16_set_speed (+ a30_14_turn_90_ 1))
-         (<= a30_16_set_speed a30_14_turn_90_))
-    (and (>= a30_18_wait (+ a30_14_turn_90_ 1))
-         (<= a30_18_wait a30_14_turn_90_))
-    (and (>= a30_20_till (+ a30_15_race_end 30))
-         (<= a30_20_till a30_15_race_end))
-    (and (>= a30_21_move__0_2_ (+ a30_19_race_end 35))
-         (<= a30_21_move__0_2_ a30_19_race_end))
-    (and (>= a30_23_set_speed (+ a30_21_move__0_2_ 1))
-         (<= a30_23_set_speed a30_21_move__0_2_))
-    (and (>= a30_24_wait (+ a30_21_move__0_2_ 1))
-         (<= a30_24_wait a30_21_move__0_2_))
-    (and (>= a30_26_turn_90_ (+ a30_22_race_end 97))
-         (<= a30_26_turn_90_ a30_22_race_end))
-    (and (>= a30_28_set_speed (+ a30_26_turn_90_ 1))
-         (<= a30_28_set_speed a30_26_turn_90_))
-    (and (>= a30_29_wait (+ a30_26_turn_90_ 1))
-         (<= a30_29_wait a30_26_turn_90_))
-    (and (>= a30_31_turn_90_ (+ a30_27_race_end 97))
-         (<= a30_31_turn_90_ a30_27_race_end))
-    (and (>= a30_33_set_speed (+ a30_31_turn_90_ 1))
-         (<= a30_33_set_speed a30_31_turn_90_))
-    (and (>= a30_35_wait (+ a30_31_turn_90_ 1))
-         (<= a30_35_wait a30_31_turn_90_))
-    (and (>= a30_38_time_limit_2_ (+ a30_36_iteration 200))
-         (<= a30_38_time_limit_2_ a30_36_iteration))))
-
-; a phase of alternative 31 ends on the tick it starts, although its window (in alt_31) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 30.., #12 35.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_31_instant () Bool
- (or (and (>= a31_3_time_limit_90_ (+ 0 9000)) (>= 0 a31_3_time_limit_90_))
-    (and (>= a31_6_set_speed (+ 0 1)) (>= 0 a31_6_set_speed))
-    (and (>= a31_7_wait (+ 0 1)) (>= 0 a31_7_wait))
-    (and (>= a31_9_turn_90_ (+ a31_5_race_end 97))
-         (<= a31_9_turn_90_ a31_5_race_end))
-    (and (>= a31_11_set_speed (+ a31_9_turn_90_ 1))
-         (<= a31_11_set_speed a31_9_turn_90_))
-    (and (>= a31_12_wait (+ a31_9_turn_90_ 1)) (<= a31_12_wait a31_9_turn_90_))
-    (and (>= a31_14_turn_90_ (+ a31_10_race_end 97))
-         (<= a31_14_turn_90_ a31_10_race_end))
-    (and (>= a31_16_set_speed (+ a31_14_turn_90_ 1))
-         (<= a31_16_set_speed a31_14_turn_90_))
-    (and (>= a31_18_wait (+ a31_14_turn_90_ 1))
-         (<= a31_18_wait a31_14_turn_90_))
-    (and (>= a31_20_till (+ a31_15_race_end 30))
-         (<= a31_20_till a31_15_race_end))
-    (and (>= a31_21_move__0_2_ (+ a31_19_race_end 35))
-         (<= a31_21_move__0_2_ a31_19_race_end))
-    (and (>= a31_23_set_speed (+ a31_21_move__0_2_ 1))
-         (<= a31_23_set_speed a31_21_move__0_2_))
-    (and (>= a31_24_wait (+ a31_21_move__0_2_ 1))
-         (<= a31_24_wait a31_21_move__0_2_))
-    (and (>= a31_26_turn_90_ (+ a31_22_race_end 97))
-         (<= a31_26_turn_90_ a31_22_race_end))
-    (and (>= a31_28_set_speed (+ a31_26_turn_90_ 1))
-         (<= a31_28_set_speed a31_26_turn_90_))
-    (and (>= a31_29_wait (+ a31_26_turn_90_ 1))
-         (<= a31_29_wait a31_26_turn_90_))
-    (and (>= a31_31_turn_90_ (+ a31_27_race_end 97))
-         (<= a31_31_turn_90_ a31_27_race_end))
-    (and (>= a31_33_set_speed (+ a31_31_turn_90_ 1))
-         (<= a31_33_set_speed a31_31_turn_90_))
-    (and (>= a31_35_wait (+ a31_31_turn_90_ 1))
-         (<= a31_35_wait a31_31_turn_90_))
-    (and (>= a31_38_time_limit_2_ (+ a31_36_iteration 200))
-         (<= a31_38_time_limit_2_ a31_36_iteration))))
-
-; a phase of alternative 32 ends on the tick it starts, although its window (in alt_32) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 30.., #12 35.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 200..
-(define-fun alt_32_instant () Bool
- (or (and (>= a32_3_time_limit_90_ (+ 0 9000)) (>= 0 a32_3_time_limit_90_))
-    (and (>= a32_5_set_speed (+ 0 1)) (>= 0 a32_5_set_speed))
-    (and (>= a32_7_wait (+ 0 1)) (>= 0 a32_7_wait))
-    (and (>= a32_9_turn_90_ (+ a32_4_race_end 97))
-         (<= a32_9_turn_90_ a32_4_race_end))
-    (and (>= a32_12_set_speed (+ a32_9_turn_90_ 1))
-         (<= a32_12_set_speed a32_9_turn_90_))
-    (and (>= a32_14_wait (+ a32_9_turn_90_ 1)) (<= a32_14_wait a32_9_turn_90_))
-    (and (>= a32_16_turn_90_ (+ a32_11_race_end 97))
-         (<= a32_16_turn_90_ a32_11_race_end))
-    (and (>= a32_19_set_speed (+ a32_16_turn_90_ 1))
-         (<= a32_19_set_speed a32_16_turn_90_))
-    (and (>= a32_21_wait (+ a32_16_turn_90_ 1))
-         (<= a32_21_wait a32_16_turn_90_))
-    (and (>= a32_24_till (+ a32_18_race_end 30))
-         (<= a32_24_till a32_18_race_end))
-    (and (>= a32_27_move__0_2_ (+ a32_23_race_end 35))
-         (<= a32_27_move__0_2_ a32_23_race_end))
-    (and (>= a32_30_set_speed (+ a32_27_move__0_2_ 1))
-         (<= a32_30_set_speed a32_27_move__0_2_))
-    (and (>= a32_32_wait (+ a32_27_move__0_2_ 1))
-         (<= a32_32_wait a32_27_move__0_2_))
-    (and (>= a32_34_turn_90_ (+ a32_29_race_end 97))
-         (<= a32_34_turn_90_ a32_29_race_end))
-    (and (>= a32_37_set_speed (+ a32_34_turn_90_ 1))
-         (<= a32_37_set_speed a32_34_turn_90_))
-    (and (>= a32_39_wait (+ a32_34_turn_90_ 1))
-         (<= a32_39_wait a32_34_turn_90_))
-    (and (>= a32_43_time_limit_2_ (+ a32_41_iteration 200))
-         (<= a32_43_time_limit_2_ a32_41_iteration))))
-
-; a phase of alternative 33 ends on the tick it starts, although its window (in alt_33) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 30.., #12 35.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 200..
-(define-fun alt_33_instant () Bool
- (or (and (>= a33_3_time_limit_90_ (+ 0 9000)) (>= 0 a33_3_time_limit_90_))
-    (and (>= a33_5_set_speed (+ 0 1)) (>= 0 a33_5_set_speed))
-    (and (>= a33_7_wait (+ 0 1)) (>= 0 a33_7_wait))
-    (and (>= a33_9_turn_90_ (+ a33_4_race_end 97))
-         (<= a33_9_turn_90_ a33_4_race_end))
-    (and (>= a33_12_set_speed (+ a33_9_turn_90_ 1))
-         (<= a33_12_set_speed a33_9_turn_90_))
-    (and (>= a33_14_wait (+ a33_9_turn_90_ 1)) (<= a33_14_wait a33_9_turn_90_))
-    (and (>= a33_16_turn_90_ (+ a33_11_race_end 97))
-         (<= a33_16_turn_90_ a33_11_race_end))
-    (and (>= a33_19_set_speed (+ a33_16_turn_90_ 1))
-         (<= a33_19_set_speed a33_16_turn_90_))
-    (and (>= a33_21_wait (+ a33_16_turn_90_ 1))
-         (<= a33_21_wait a33_16_turn_90_))
-    (and (>= a33_24_till (+ a33_18_race_end 30))
-         (<= a33_24_till a33_18_race_end))
-    (and (>= a33_27_move__0_2_ (+ a33_23_race_end 35))
-         (<= a33_27_move__0_2_ a33_23_race_end))
-    (and (>= a33_30_set_speed (+ a33_27_move__0_2_ 1))
-         (<= a33_30_set_speed a33_27_move__0_2_))
-    (and (>= a33_32_wait (+ a33_27_move__0_2_ 1))
-         (<= a33_32_wait a33_27_move__0_2_))
-    (and (>= a33_34_turn_90_ (+ a33_29_race_end 97))
-         (<= a33_34_turn_90_ a33_29_race_end))
-    (and (>= a33_37_set_speed (+ a33_34_turn_90_ 1))
-         (<= a33_37_set_speed a33_34_turn_90_))
-    (and (>= a33_39_wait (+ a33_34_turn_90_ 1))
-         (<= a33_39_wait a33_34_turn_90_))
-    (and (>= a33_43_time_limit_2_ (+ a33_41_iteration 200))
-         (<= a33_43_time_limit_2_ a33_41_iteration))))
-
-; a phase of alternative 34 ends on the tick it starts, although its window (in alt_34) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 30.., #12 35.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 200..
-(define-fun alt_34_instant () Bool
- (or (and (>= a34_3_time_limit_90_ (+ 0 9000)) (>= 0 a34_3_time_limit_90_))
-    (and (>= a34_6_set_speed (+ 0 1)) (>= 0 a34_6_set_speed))
-    (and (>= a34_7_wait (+ 0 1)) (>= 0 a34_7_wait))
-    (and (>= a34_9_turn_90_ (+ a34_5_race_end 97))
-         (<= a34_9_turn_90_ a34_5_race_end))
-    (and (>= a34_11_set_speed (+ a34_9_turn_90_ 1))
-         (<= a34_11_set_speed a34_9_turn_90_))
-    (and (>= a34_12_wait (+ a34_9_turn_90_ 1)) (<= a34_12_wait a34_9_turn_90_))
-    (and (>= a34_14_turn_90_ (+ a34_10_race_end 97))
-         (<= a34_14_turn_90_ a34_10_race_end))
-    (and (>= a34_16_set_speed (+ a34_14_turn_90_ 1))
-         (<= a34_16_set_speed a34_14_turn_90_))
-    (and (>= a34_18_wait (+ a34_14_turn_90_ 1))
-         (<= a34_18_wait a34_14_turn_90_))
-    (and (>= a34_20_till (+ a34_15_race_end 30))
-         (<= a34_20_till a34_15_race_end))
-    (and (>= a34_21_move__0_2_ (+ a34_19_race_end 35))
-         (<= a34_21_move__0_2_ a34_19_race_end))
-    (and (>= a34_23_set_speed (+ a34_21_move__0_2_ 1))
-         (<= a34_23_set_speed a34_21_move__0_2_))
-    (and (>= a34_24_wait (+ a34_21_move__0_2_ 1))
-         (<= a34_24_wait a34_21_move__0_2_))
-    (and (>= a34_26_turn_90_ (+ a34_22_race_end 97))
-         (<= a34_26_turn_90_ a34_22_race_end))
-    (and (>= a34_28_set_speed (+ a34_26_turn_90_ 1))
-         (<= a34_28_set_speed a34_26_turn_90_))
-    (and (>= a34_30_wait (+ a34_26_turn_90_ 1))
-         (<= a34_30_wait a34_26_turn_90_))
-    (and (>= a34_33_time_limit_2_ (+ a34_31_iteration 200))
-         (<= a34_33_time_limit_2_ a34_31_iteration))))
-
-; a phase of alternative 35 ends on the tick it starts, although its window (in alt_35) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 30.., #12 35.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 200..
-(define-fun alt_35_instant () Bool
- (or (and (>= a35_3_time_limit_90_ (+ 0 9000)) (>= 0 a35_3_time_limit_90_))
-    (and (>= a35_6_set_speed (+ 0 1)) (>= 0 a35_6_set_speed))
-    (and (>= a35_7_wait (+ 0 1)) (>= 0 a35_7_wait))
-    (and (>= a35_9_turn_90_ (+ a35_5_race_end 97))
-         (<= a35_9_turn_90_ a35_5_race_end))
-    (and (>= a35_11_set_speed (+ a35_9_turn_90_ 1))
-         (<= a35_11_set_speed a35_9_turn_90_))
-    (and (>= a35_12_wait (+ a35_9_turn_90_ 1)) (<= a35_12_wait a35_9_turn_90_))
-    (and (>= a35_14_turn_90_ (+ a35_10_race_end 97))
-         (<= a35_14_turn_90_ a35_10_race_end))
-    (and (>= a35_16_set_speed (+ a35_14_turn_90_ 1))
-         (<= a35_16_set_speed a35_14_turn_90_))
-    (and (>= a35_18_wait (+ a35_14_turn_90_ 1))
-         (<= a35_18_wait a35_14_turn_90_))
-    (and (>= a35_20_till (+ a35_15_race_end 30))
-         (<= a35_20_till a35_15_race_end))
-    (and (>= a35_21_move__0_2_ (+ a35_19_race_end 35))
-         (<= a35_21_move__0_2_ a35_19_race_end))
-    (and (>= a35_23_set_speed (+ a35_21_move__0_2_ 1))
-         (<= a35_23_set_speed a35_21_move__0_2_))
-    (and (>= a35_24_wait (+ a35_21_move__0_2_ 1))
-         (<= a35_24_wait a35_21_move__0_2_))
-    (and (>= a35_26_turn_90_ (+ a35_22_race_end 97))
-         (<= a35_26_turn_90_ a35_22_race_end))
-    (and (>= a35_28_set_speed (+ a35_26_turn_90_ 1))
-         (<= a35_28_set_speed a35_26_turn_90_))
-    (and (>= a35_30_wait (+ a35_26_turn_90_ 1))
-         (<= a35_30_wait a35_26_turn_90_))
-    (and (>= a35_33_time_limit_2_ (+ a35_31_iteration 200))
-         (<= a35_33_time_limit_2_ a35_31_iteration))))
-
-; a phase of alternative 36 ends on the tick it starts, although its window (in alt_36) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 30.., #12 35.., #13 1.., #14 1.., #15 200..
-(define-fun alt_36_instant () Bool
- (or (and (>= a36_3_time_limit_90_ (+ 0 9000)) (>= 0 a36_3_time_limit_90_))
-    (and (>= a36_5_set_speed (+ 0 1)) (>= 0 a36_5_set_speed))
-    (and (>= a36_7_wait (+ 0 1)) (>= 0 a36_7_wait))
-    (and (>= a36_9_turn_90_ (+ a36_4_race_end 97))
-         (<= a36_9_turn_90_ a36_4_race_end))
-    (and (>= a36_12_set_speed (+ a36_9_turn_90_ 1))
-         (<= a36_12_set_speed a36_9_turn_90_))
-    (and (>= a36_14_wait (+ a36_9_turn_90_ 1)) (<= a36_14_wait a36_9_turn_90_))
-    (and (>= a36_16_turn_90_ (+ a36_11_race_end 97))
-         (<= a36_16_turn_90_ a36_11_race_end))
-    (and (>= a36_19_set_speed (+ a36_16_turn_90_ 1))
-         (<= a36_19_set_speed a36_16_turn_90_))
-    (and (>= a36_21_wait (+ a36_16_turn_90_ 1))
-         (<= a36_21_wait a36_16_turn_90_))
-    (and (>= a36_24_till (+ a36_18_race_end 30))
-         (<= a36_24_till a36_18_race_end))
-    (and (>= a36_27_move__0_2_ (+ a36_23_race_end 35))
-         (<= a36_27_move__0_2_ a36_23_race_end))
-    (and (>= a36_30_set_speed (+ a36_27_move__0_2_ 1))
-         (<= a36_30_set_speed a36_27_move__0_2_))
-    (and (>= a36_32_wait (+ a36_27_move__0_2_ 1))
-         (<= a36_32_wait a36_27_move__0_2_))
-    (and (>= a36_36_time_limit_2_ (+ a36_34_iteration 200))
-         (<= a36_36_time_limit_2_ a36_34_iteration))))
-
-; a phase of alternative 37 ends on the tick it starts, although its window (in alt_37) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 30.., #12 35.., #13 1.., #14 1.., #15 200..
-(define-fun alt_37_instant () Bool
- (or (and (>= a37_3_time_limit_90_ (+ 0 9000)) (>= 0 a37_3_time_limit_90_))
-    (and (>= a37_5_set_speed (+ 0 1)) (>= 0 a37_5_set_speed))
-    (and (>= a37_7_wait (+ 0 1)) (>= 0 a37_7_wait))
-    (and (>= a37_9_turn_90_ (+ a37_4_race_end 97))
-         (<= a37_9_turn_90_ a37_4_race_end))
-    (and (>= a37_12_set_speed (+ a37_9_turn_90_ 1))
-         (<= a37_12_set_speed a37_9_turn_90_))
-    (and (>= a37_14_wait (+ a37_9_turn_90_ 1)) (<= a37_14_wait a37_9_turn_90_))
-    (and (>= a37_16_turn_90_ (+ a37_11_race_end 97))
-         (<= a37_16_turn_90_ a37_11_race_end))
-    (and (>= a37_19_set_speed (+ a37_16_turn_90_ 1))
-         (<= a37_19_set_speed a37_16_turn_90_))
-    (and (>= a37_21_wait (+ a37_16_turn_90_ 1))
-         (<= a37_21_wait a37_16_turn_90_))
-    (and (>= a37_24_till (+ a37_18_race_end 30))
-         (<= a37_24_till a37_18_race_end))
-    (and (>= a37_27_move__0_2_ (+ a37_23_race_end 35))
-         (<= a37_27_move__0_2_ a37_23_race_end))
-    (and (>= a37_30_set_speed (+ a37_27_move__0_2_ 1))
-         (<= a37_30_set_speed a37_27_move__0_2_))
-    (and (>= a37_32_wait (+ a37_27_move__0_2_ 1))
-         (<= a37_32_wait a37_27_move__0_2_))
-    (and (>= a37_36_time_limit_2_ (+ a37_34_iteration 200))
-         (<= a37_36_time_limit_2_ a37_34_iteration))))
-
-; a phase of alternative 38 ends on the tick it starts, although its window (in alt_38) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 30.., #12 35.., #13 1.., #14 1.., #15 200..
-(define-fun alt_38_instant () Bool
- (or (and (>= a38_3_time_limit_90_ (+ 0 9000)) (>= 0 a38_3_time_limit_90_))
-    (and (>= a38_6_set_speed (+ 0 1)) (>= 0 a38_6_set_speed))
-    (and (>= a38_7_wait (+ 0 1)) (>= 0 a38_7_wait))
-    (and (>= a38_9_turn_90_ (+ a38_5_race_end 97))
-         (<= a38_9_turn_90_ a38_5_race_end))
-    (and (>= a38_11_set_speed (+ a38_9_turn_90_ 1))
-         (<= a38_11_set_speed a38_9_turn_90_))
-    (and (>= a38_12_wait (+ a38_9_turn_90_ 1)) (<= a38_12_wait a38_9_turn_90_))
-    (and (>= a38_14_turn_90_ (+ a38_10_race_end 97))
-         (<= a38_14_turn_90_ a38_10_race_end))
-    (and (>= a38_16_set_speed (+ a38_14_turn_90_ 1))
-         (<= a38_16_set_speed a38_14_turn_90_))
-    (and (>= a38_18_wait (+ a38_14_turn_90_ 1))
-         (<= a38_18_wait a38_14_turn_90_))
-    (and (>= a38_20_till (+ a38_15_race_end 30))
-         (<= a38_20_till a38_15_race_end))
-    (and (>= a38_21_move__0_2_ (+ a38_19_race_end 35))
-         (<= a38_21_move__0_2_ a38_19_race_end))
-    (and (>= a38_23_set_speed (+ a38_21_move__0_2_ 1))
-         (<= a38_23_set_speed a38_21_move__0_2_))
-    (and (>= a38_25_wait (+ a38_21_move__0_2_ 1))
-         (<= a38_25_wait a38_21_move__0_2_))
-    (and (>= a38_28_time_limit_2_ (+ a38_26_iteration 200))
-         (<= a38_28_time_limit_2_ a38_26_iteration))))
-
-; a phase of alternative 39 ends on the tick it starts, although its window (in alt_39) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 97..,
-;    #8 1.., #9 1.., #10 30.., #12 35.., #13 1.., #14 1.., #15 200..
-(define-fun alt_39_instant () Bool
- (or (and (>= a39_3_time_limit_90_ (+ 0 9000)) (>= 0 a39_3_time_limit_90_))
-    (and (>= a39_6_set_speed (+ 0 1)) (>= 0 a39_6_set_speed))
-    (and (>= a39_7_wait (+ 0 1)) (>= 0 a39_7_wait))
-    (and (>= a39_9_turn_90_ (+ a39_5_race_end 97))
-         (<= a39_9_turn_90_ a39_5_race_end))
-    (and (>= a39_11_set_speed (+ a39_9_turn_90_ 1))
-         (<= a39_11_set_speed a39_9_turn_90_))
-    (and (>= a39_12_wait (+ a39_9_turn_90_ 1)) (<= a39_12_wait a39_9_turn_90_))
-    (and (>= a39_14_turn_90_ (+ a39_10_race_end 97))
-         (<= a39_14_turn_90_ a39_10_race_end))
-    (and (>= a39_16_set_speed (+ a39_14_turn_90_ 1))
-         (<= a39_16_set_speed a39_14_turn_90_))
-    (and (>= a39_18_wait (+ a39_14_turn_90_ 1))
-         (<= a39_18_wait a39_14_turn_90_))
-    (and (>= a39_20_till (+ a39_15_race_end 30))
-         (<= a39_20_till a39_15_race_end))
-    (and (>= a39_21_move__0_2_ (+ a39_19_race_end 35))
-         (<= a39_21_move__0_2_ a39_19_race_end))
-    (and (>= a39_23_set_speed (+ a39_21_move__0_2_ 1))
-         (<= a39_23_set_speed a39_21_move__0_2_))
-    (and (>= a39_25_wait (+ a39_21_move__0_2_ 1))
-         (<= a39_25_wait a39_21_move__0_2_))
-    (and (>= a39_28_time_limit_2_ (+ a39_26_iteration 200))
-         (<= a39_28_time_limit_2_ a39_26_iteration))))
-
-; a phase of alternative 40 ends on the tick it starts, although its window (in alt_40) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 30..,
-;    #9 35.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_40_instant () Bool
- (or (and (>= a40_3_time_limit_90_ (+ 0 9000)) (>= 0 a40_3_time_limit_90_))
-    (and (>= a40_5_set_speed (+ 0 1)) (>= 0 a40_5_set_speed))
-    (and (>= a40_7_wait (+ 0 1)) (>= 0 a40_7_wait))
-    (and (>= a40_9_turn_90_ (+ a40_4_race_end 97))
-         (<= a40_9_turn_90_ a40_4_race_end))
-    (and (>= a40_12_set_speed (+ a40_9_turn_90_ 1))
-         (<= a40_12_set_speed a40_9_turn_90_))
-    (and (>= a40_14_wait (+ a40_9_turn_90_ 1)) (<= a40_14_wait a40_9_turn_90_))
-    (and (>= a40_17_till (+ a40_11_race_end 30))
-         (<= a40_17_till a40_11_race_end))
-    (and (>= a40_20_move__0_2_ (+ a40_16_race_end 35))
-         (<= a40_20_move__0_2_ a40_16_race_end))
-    (and (>= a40_23_set_speed (+ a40_20_move__0_2_ 1))
-         (<= a40_23_set_speed a40_20_move__0_2_))
-    (and (>= a40_25_wait (+ a40_20_move__0_2_ 1))
-         (<= a40_25_wait a40_20_move__0_2_))
-    (and (>= a40_27_turn_90_ (+ a40_22_race_end 97))
-         (<= a40_27_turn_90_ a40_22_race_end))
-    (and (>= a40_30_set_speed (+ a40_27_turn_90_ 1))
-         (<= a40_30_set_speed a40_27_turn_90_))
-    (and (>= a40_32_wait (+ a40_27_turn_90_ 1))
-         (<= a40_32_wait a40_27_turn_90_))
-    (and (>= a40_34_turn_90_ (+ a40_29_race_end 97))
-         (<= a40_34_turn_90_ a40_29_race_end))
-    (and (>= a40_37_set_speed (+ a40_34_turn_90_ 1))
-         (<= a40_37_set_speed a40_34_turn_90_))
-    (and (>= a40_39_wait (+ a40_34_turn_90_ 1))
-         (<= a40_39_wait a40_34_turn_90_))
-    (and (>= a40_41_turn_90_ (+ a40_36_race_end 97))
-         (<= a40_41_turn_90_ a40_36_race_end))
-    (and (>= a40_44_set_speed (+ a40_41_turn_90_ 1))
-         (<= a40_44_set_speed a40_41_turn_90_))
-    (and (>= a40_46_wait (+ a40_41_turn_90_ 1))
-         (<= a40_46_wait a40_41_turn_90_))
-    (and (>= a40_50_time_limit_2_ (+ a40_48_iteration 200))
-         (<= a40_50_time_limit_2_ a40_48_iteration))))
-
-; a phase of alternative 41 ends on the tick it starts, although its window (in alt_41) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 30..,
-;    #9 35.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_41_instant () Bool
- (or (and (>= a41_3_time_limit_90_ (+ 0 9000)) (>= 0 a41_3_time_limit_90_))
-    (and (>= a41_5_set_speed (+ 0 1)) (>= 0 a41_5_set_speed))
-    (and (>= a41_7_wait (+ 0 1)) (>= 0 a41_7_wait))
-    (and (>= a41_9_turn_90_ (+ a41_4_race_end 97))
-         (<= a41_9_turn_90_ a41_4_race_end))
-    (and (>= a41_12_set_speed (+ a41_9_turn_90_ 1))
-         (<= a41_12_set_speed a41_9_turn_90_))
-    (and (>= a41_14_wait (+ a41_9_turn_90_ 1)) (<= a41_14_wait a41_9_turn_90_))
-    (and (>= a41_17_till (+ a41_11_race_end 30))
-         (<= a41_17_till a41_11_race_end))
-    (and (>= a41_20_move__0_2_ (+ a41_16_race_end 35))
-         (<= a41_20_move__0_2_ a41_16_race_end))
-    (and (>= a41_23_set_speed (+ a41_20_move__0_2_ 1))
-         (<= a41_23_set_speed a41_20_move__0_2_))
-    (and (>= a41_25_wait (+ a41_20_move__0_2_ 1))
-         (<= a41_25_wait a41_20_move__0_2_))
-    (and (>= a41_27_turn_90_ (+ a41_22_race_end 97))
-         (<= a41_27_turn_90_ a41_22_race_end))
-    (and (>= a41_30_set_speed (+ a41_27_turn_90_ 1))
-         (<= a41_30_set_speed a41_27_turn_90_))
-    (and (>= a41_32_wait (+ a41_27_turn_90_ 1))
-         (<= a41_32_wait a41_27_turn_90_))
-    (and (>= a41_34_turn_90_ (+ a41_29_race_end 97))
-         (<= a41_34_turn_90_ a41_29_race_end))
-    (and (>= a41_37_set_speed (+ a41_34_turn_90_ 1))
-         (<= a41_37_set_speed a41_34_turn_90_))
-    (and (>= a41_39_wait (+ a41_34_turn_90_ 1))
-         (<= a41_39_wait a41_34_turn_90_))
-    (and (>= a41_41_turn_90_ (+ a41_36_race_end 97))
-         (<= a41_41_turn_90_ a41_36_race_end))
-    (and (>= a41_44_set_speed (+ a41_41_turn_90_ 1))
-         (<= a41_44_set_speed a41_41_turn_90_))
-    (and (>= a41_46_wait (+ a41_41_turn_90_ 1))
-         (<= a41_46_wait a41_41_turn_90_))
-    (and (>= a41_50_time_limit_2_ (+ a41_48_iteration 200))
-         (<= a41_50_time_limit_2_ a41_48_iteration))))
-
-; a phase of alternative 42 ends on the tick it starts, although its window (in alt_42) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 30..,
-;    #9 35.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_42_instant () Bool
- (or (and (>= a42_3_time_limit_90_ (+ 0 9000)) (>= 0 a42_3_time_limit_90_))
-    (and (>= a42_6_set_speed (+ 0 1)) (>= 0 a42_6_set_speed))
-    (and (>= a42_7_wait (+ 0 1)) (>= 0 a42_7_wait))
-    (and (>= a42_9_turn_90_ (+ a42_5_race_end 97))
-         (<= a42_9_turn_90_ a42_5_race_end))
-    (and (>= a42_11_set_speed (+ a42_9_turn_90_ 1))
-         (<= a42_11_set_speed a42_9_turn_90_))
-    (and (>= a42_13_wait (+ a42_9_turn_90_ 1)) (<= a42_13_wait a42_9_turn_90_))
-    (and (>= a42_15_till (+ a42_10_race_end 30))
-         (<= a42_15_till a42_10_race_end))
-    (and (>= a42_16_move__0_2_ (+ a42_14_race_end 35))
-         (<= a42_16_move__0_2_ a42_14_race_end))
-    (and (>= a42_18_set_speed (+ a42_16_move__0_2_ 1))
-         (<= a42_18_set_speed a42_16_move__0_2_))
-    (and (>= a42_19_wait (+ a42_16_move__0_2_ 1))
-         (<= a42_19_wait a42_16_move__0_2_))
-    (and (>= a42_21_turn_90_ (+ a42_17_race_end 97))
-         (<= a42_21_turn_90_ a42_17_race_end))
-    (and (>= a42_23_set_speed (+ a42_21_turn_90_ 1))
-         (<= a42_23_set_speed a42_21_turn_90_))
-    (and (>= a42_24_wait (+ a42_21_turn_90_ 1))
-         (<= a42_24_wait a42_21_turn_90_))
-    (and (>= a42_26_turn_90_ (+ a42_22_race_end 97))
-         (<= a42_26_turn_90_ a42_22_race_end))
-    (and (>= a42_28_set_speed (+ a42_26_turn_90_ 1))
-         (<= a42_28_set_speed a42_26_turn_90_))
-    (and (>= a42_29_wait (+ a42_26_turn_90_ 1))
-         (<= a42_29_wait a42_26_turn_90_))
-    (and (>= a42_31_turn_90_ (+ a42_27_race_end 97))
-         (<= a42_31_turn_90_ a42_27_race_end))
-    (and (>= a42_33_set_speed (+ a42_31_turn_90_ 1))
-         (<= a42_33_set_speed a42_31_turn_90_))
-    (and (>= a42_34_wait (+ a42_31_turn_90_ 1))
-         (<= a42_34_wait a42_31_turn_90_))
-    (and (>= a42_38_time_limit_2_ (+ a42_36_iteration 200))
-         (<= a42_38_time_limit_2_ a42_36_iteration))))
-
-; a phase of alternative 43 ends on the tick it starts, although its window (in alt_43) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 30..,
-;    #9 35.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_43_instant () Bool
- (or (and (>= a43_3_time_limit_90_ (+ 0 9000)) (>= 0 a43_3_time_limit_90_))
-    (and (>= a43_6_set_speed (+ 0 1)) (>= 0 a43_6_set_speed))
-    (and (>= a43_7_wait (+ 0 1)) (>= 0 a43_7_wait))
-    (and (>= a43_9_turn_90_ (+ a43_5_race_end 97))
-         (<= a43_9_turn_90_ a43_5_race_end))
-    (and (>= a43_11_set_speed (+ a43_9_turn_90_ 1))
-         (<= a43_11_set_speed a43_9_turn_90_))
-    (and (>= a43_13_wait (+ a43_9_turn_90_ 1)) (<= a43_13_wait a43_9_turn_90_))
-    (and (>= a43_15_till (+ a43_10_race_end 30))
-         (<= a43_15_till a43_10_race_end))
-    (and (>= a43_16_move__0_2_ (+ a43_14_race_end 35))
-         (<= a43_16_move__0_2_ a43_14_race_end))
-    (and (>= a43_18_set_speed (+ a43_16_move__0_2_ 1))
-         (<= a43_18_set_speed a43_16_move__0_2_))
-    (and (>= a43_19_wait (+ a43_16_move__0_2_ 1))
-         (<= a43_19_wait a43_16_move__0_2_))
-    (and (>= a43_21_turn_90_ (+ a43_17_race_end 97))
-         (<= a43_21_turn_90_ a43_17_race_end))
-    (and (>= a43_23_set_speed (+ a43_21_turn_90_ 1))
-         (<= a43_23_set_speed a43_21_turn_90_))
-    (and (>= a43_24_wait (+ a43_21_turn_90_ 1))
-         (<= a43_24_wait a43_21_turn_90_))
-    (and (>= a43_26_turn_90_ (+ a43_22_race_end 97))
-         (<= a43_26_turn_90_ a43_22_race_end))
-    (and (>= a43_28_set_speed (+ a43_26_turn_90_ 1))
-         (<= a43_28_set_speed a43_26_turn_90_))
-    (and (>= a43_29_wait (+ a43_26_turn_90_ 1))
-         (<= a43_29_wait a43_26_turn_90_))
-    (and (>= a43_31_turn_90_ (+ a43_27_race_end 97))
-         (<= a43_31_turn_90_ a43_27_race_end))
-    (and (>= a43_33_set_speed (+ a43_31_turn_90_ 1))
-         (<= a43_33_set_speed a43_31_turn_90_))
-    (and (>= a43_34_wait (+ a43_31_turn_90_ 1))
-         (<= a43_34_wait a43_31_turn_90_))
-    (and (>= a43_38_time_limit_2_ (+ a43_36_iteration 200))
-         (<= a43_38_time_limit_2_ a43_36_iteration))))
-
-; a phase of alternative 44 ends on the tick it starts, although its window (in alt_44) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 30..,
-;    #9 35.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_44_instant () Bool
- (or (and (>= a44_3_time_limit_90_ (+ 0 9000)) (>= 0 a44_3_time_limit_90_))
-    (and (>= a44_5_set_speed (+ 0 1)) (>= 0 a44_5_set_speed))
-    (and (>= a44_7_wait (+ 0 1)) (>= 0 a44_7_wait))
-    (and (>= a44_9_turn_90_ (+ a44_4_race_end 97))
-         (<= a44_9_turn_90_ a44_4_race_end))
-    (and (>= a44_12_set_speed (+ a44_9_turn_90_ 1))
-         (<= a44_12_set_speed a44_9_turn_90_))
-    (and (>= a44_14_wait (+ a44_9_turn_90_ 1)) (<= a44_14_wait a44_9_turn_90_))
-    (and (>= a44_17_till (+ a44_11_race_end 30))
-         (<= a44_17_till a44_11_race_end))
-    (and (>= a44_20_move__0_2_ (+ a44_16_race_end 35))
-         (<= a44_20_move__0_2_ a44_16_race_end))
-    (and (>= a44_23_set_speed (+ a44_20_move__0_2_ 1))
-         (<= a44_23_set_speed a44_20_move__0_2_))
-    (and (>= a44_25_wait (+ a44_20_move__0_2_ 1))
-         (<= a44_25_wait a44_20_move__0_2_))
-    (and (>= a44_27_turn_90_ (+ a44_22_race_end 97))
-         (<= a44_27_turn_90_ a44_22_race_end))
-    (and (>= a44_30_set_speed (+ a44_27_turn_90_ 1))
-         (<= a44_30_set_speed a44_27_turn_90_))
-    (and (>= a44_32_wait (+ a44_27_turn_90_ 1))
-         (<= a44_32_wait a44_27_turn_90_))
-    (and (>= a44_34_turn_90_ (+ a44_29_race_end 97))
-         (<= a44_34_turn_90_ a44_29_race_end))
-    (and (>= a44_37_set_speed (+ a44_34_turn_90_ 1))
-         (<= a44_37_set_speed a44_34_turn_90_))
-    (and (>= a44_39_wait (+ a44_34_turn_90_ 1))
-         (<= a44_39_wait a44_34_turn_90_))
-    (and (>= a44_41_turn_90_ (+ a44_36_race_end 97))
-         (<= a44_41_turn_90_ a44_36_race_end))
-    (and (>= a44_44_set_speed (+ a44_41_turn_90_ 1))
-         (<= a44_44_set_speed a44_41_turn_90_))
-    (and (>= a44_46_wait (+ a44_41_turn_90_ 1))
-         (<= a44_46_wait a44_41_turn_90_))
-    (and (>= a44_50_time_limit_2_ (+ a44_48_iteration 200))
-         (<= a44_50_time_limit_2_ a44_48_iteration))))
-
-; a phase of alternative 45 ends on the tick it starts, although its window (in alt_45) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 30..,
-;    #9 35.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_45_instant () Bool
- (or (and (>= a45_3_time_limit_90_ (+ 0 9000)) (>= 0 a45_3_time_limit_90_))
-    (and (>= a45_5_set_speed (+ 0 1)) (>= 0 a45_5_set_speed))
-    (and (>= a45_7_wait (+ 0 1)) (>= 0 a45_7_wait))
-    (and (>= a45_9_turn_90_ (+ a45_4_race_end 97))
-         (<= a45_9_turn_90_ a45_4_race_end))
-    (and (>= a45_12_set_speed (+ a45_9_turn_90_ 1))
-         (<= a45_12_set_speed a45_9_turn_90_))
-    (and (>= a45_14_wait (+ a45_9_turn_90_ 1)) (<= a45_14_wait a45_9_turn_90_))
-    (and (>= a45_17_till (+ a45_11_race_end 30))
-         (<= a45_17_till a45_11_race_end))
-    (and (>= a45_20_move__0_2_ (+ a45_16_race_end 35))
-         (<= a45_20_move__0_2_ a45_16_race_end))
-    (and (>= a45_23_set_speed (+ a45_20_move__0_2_ 1))
-         (<= a45_23_set_speed a45_20_move__0_2_))
-    (and (>= a45_25_wait (+ a45_20_move__0_2_ 1))
-         (<= a45_25_wait a45_20_move__0_2_))
-    (and (>= a45_27_turn_90_ (+ a45_22_race_end 97))
-         (<= a45_27_turn_90_ a45_22_race_end))
-    (and (>= a45_30_set_speed (+ a45_27_turn_90_ 1))
-         (<= a45_30_set_speed a45_27_turn_90_))
-    (and (>= a45_32_wait (+ a45_27_turn_90_ 1))
-         (<= a45_32_wait a45_27_turn_90_))
-    (and (>= a45_34_turn_90_ (+ a45_29_race_end 97))
-         (<= a45_34_turn_90_ a45_29_race_end))
-    (and (>= a45_37_set_speed (+ a45_34_turn_90_ 1))
-         (<= a45_37_set_speed a45_34_turn_90_))
-    (and (>= a45_39_wait (+ a45_34_turn_90_ 1))
-         (<= a45_39_wait a45_34_turn_90_))
-    (and (>= a45_41_turn_90_ (+ a45_36_race_end 97))
-         (<= a45_41_turn_90_ a45_36_race_end))
-    (and (>= a45_44_set_speed (+ a45_41_turn_90_ 1))
-         (<= a45_44_set_speed a45_41_turn_90_))
-    (and (>= a45_46_wait (+ a45_41_turn_90_ 1))
-         (<= a45_46_wait a45_41_turn_90_))
-    (and (>= a45_50_time_limit_2_ (+ a45_48_iteration 200))
-         (<= a45_50_time_limit_2_ a45_48_iteration))))
-
-; a phase of alternative 46 ends on the tick it starts, although its window (in alt_46) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 30..,
-;    #9 35.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_46_instant () Bool
- (or (and (>= a46_3_time_limit_90_ (+ 0 9000)) (>= 0 a46_3_time_limit_90_))
-    (and (>= a46_6_set_speed (+ 0 1)) (>= 0 a46_6_set_speed))
-    (and (>= a46_7_wait (+ 0 1)) (>= 0 a46_7_wait))
-    (and (>= a46_9_turn_90_ (+ a46_5_race_end 97))
-         (<= a46_9_turn_90_ a46_5_race_end))
-    (and (>= a46_11_set_speed (+ a46_9_turn_90_ 1))
-         (<= a46_11_set_speed a46_9_turn_90_))
-    (and (>= a46_13_wait (+ a46_9_turn_90_ 1)) (<= a46_13_wait a46_9_turn_90_))
-    (and (>= a46_15_till (+ a46_10_race_end 30))
-         (<= a46_15_till a46_10_race_end))
-    (and (>= a46_16_move__0_2_ (+ a46_14_race_end 35))
-         (<= a46_16_move__0_2_ a46_14_race_end))
-    (and (>= a46_18_set_speed (+ a46_16_move__0_2_ 1))
-         (<= a46_18_set_speed a46_16_move__0_2_))
-    (and (>= a46_19_wait (+ a46_16_move__0_2_ 1))
-         (<= a46_19_wait a46_16_move__0_2_))
-    (and (>= a46_21_turn_90_ (+ a46_17_race_end 97))
-         (<= a46_21_turn_90_ a46_17_race_end))
-    (and (>= a46_23_set_speed (+ a46_21_turn_90_ 1))
-         (<= a46_23_set_speed a46_21_turn_90_))
-    (and (>= a46_24_wait (+ a46_21_turn_90_ 1))
-         (<= a46_24_wait a46_21_turn_90_))
-    (and (>= a46_26_turn_90_ (+ a46_22_race_end 97))
-         (<= a46_26_turn_90_ a46_22_race_end))
-    (and (>= a46_28_set_speed (+ a46_26_turn_90_ 1))
-         (<= a46_28_set_speed a46_26_turn_90_))
-    (and (>= a46_29_wait (+ a46_26_turn_90_ 1))
-         (<= a46_29_wait a46_26_turn_90_))
-    (and (>= a46_31_turn_90_ (+ a46_27_race_end 97))
-         (<= a46_31_turn_90_ a46_27_race_end))
-    (and (>= a46_33_set_speed (+ a46_31_turn_90_ 1))
-         (<= a46_33_set_speed a46_31_turn_90_))
-    (and (>= a46_35_wait (+ a46_31_turn_90_ 1))
-         (<= a46_35_wait a46_31_turn_90_))
-    (and (>= a46_38_time_limit_2_ (+ a46_36_iteration 200))
-         (<= a46_38_time_limit_2_ a46_36_iteration))))
-
-; a phase of alternative 47 ends on the tick it starts, although its window (in alt_47) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 30..,
-;    #9 35.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_47_instant () Bool
- (or (and (>= a47_3_time_limit_90_ (+ 0 9000)) (>= 0 a47_3_time_limit_90_))
-    (and (>= a47_6_set_speed (+ 0 1)) (>= 0 a47_6_set_speed))
-    (and (>= a47_7_wait (+ 0 1)) (>= 0 a47_7_wait))
-    (and (>= a47_9_turn_90_ (+ a47_5_race_end 97))
-         (<= a47_9_turn_90_ a47_5_race_end))
-    (and (>= a47_11_set_speed (+ a47_9_turn_90_ 1))
-         (<= a47_11_set_speed a47_9_turn_90_))
-    (and (>= a47_13_wait (+ a47_9_turn_90_ 1)) (<= a47_13_wait a47_9_turn_90_))
-    (and (>= a47_15_till (+ a47_10_race_end 30))
-         (<= a47_15_till a47_10_race_end))
-    (and (>= a47_16_move__0_2_ (+ a47_14_race_end 35))
-         (<= a47_16_move__0_2_ a47_14_race_end))
-    (and (>= a47_18_set_speed (+ a47_16_move__0_2_ 1))
-         (<= a47_18_set_speed a47_16_move__0_2_))
-    (and (>= a47_19_wait (+ a47_16_move__0_2_ 1))
-         (<= a47_19_wait a47_16_move__0_2_))
-    (and (>= a47_21_turn_90_ (+ a47_17_race_end 97))
-         (<= a47_21_turn_90_ a47_17_race_end))
-    (and (>= a47_23_set_speed (+ a47_21_turn_90_ 1))
-         (<= a47_23_set_speed a47_21_turn_90_))
-    (and (>= a47_24_wait (+ a47_21_turn_90_ 1))
-         (<= a47_24_wait a47_21_turn_90_))
-    (and (>= a47_26_turn_90_ (+ a47_22_race_end 97))
-         (<= a47_26_turn_90_ a47_22_race_end))
-    (and (>= a47_28_set_speed (+ a47_26_turn_90_ 1))
-         (<= a47_28_set_speed a47_26_turn_90_))
-    (and (>= a47_29_wait (+ a47_26_turn_90_ 1))
-         (<= a47_29_wait a47_26_turn_90_))
-    (and (>= a47_31_turn_90_ (+ a47_27_race_end 97))
-         (<= a47_31_turn_90_ a47_27_race_end))
-    (and (>= a47_33_set_speed (+ a47_31_turn_90_ 1))
-         (<= a47_33_set_speed a47_31_turn_90_))
-    (and (>= a47_35_wait (+ a47_31_turn_90_ 1))
-         (<= a47_35_wait a47_31_turn_90_))
-    (and (>= a47_38_time_limit_2_ (+ a47_36_iteration 200))
-         (<= a47_38_time_limit_2_ a47_36_iteration))))
-
-; a phase of alternative 48 ends on the tick it starts, although its window (in alt_48) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 30..,
-;    #9 35.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 200..
-(define-fun alt_48_instant () Bool
- (or (and (>= a48_3_time_limit_90_ (+ 0 9000)) (>= 0 a48_3_time_limit_90_))
-    (and (>= a48_5_set_speed (+ 0 1)) (>= 0 a48_5_set_speed))
-    (and (>= a48_7_wait (+ 0 1)) (>= 0 a48_7_wait))
-    (and (>= a48_9_turn_90_ (+ a48_4_race_end 97))
-         (<= a48_9_turn_90_ a48_4_race_end))
-    (and (>= a48_12_set_speed (+ a48_9_turn_90_ 1))
-         (<= a48_12_set_speed a48_9_turn_90_))
-    (and (>= a48_14_wait (+ a48_9_turn_90_ 1)) (<= a48_14_wait a48_9_turn_90_))
-    (and (>= a48_17_till (+ a48_11_race_end 30))
-         (<= a48_17_till a48_11_race_end))
-    (and (>= a48_20_move__0_2_ (+ a48_16_race_end 35))
-         (<= a48_20_move__0_2_ a48_16_race_end))
-    (and (>= a48_23_set_speed (+ a48_20_move__0_2_ 1))
-         (<= a48_23_set_speed a48_20_move__0_2_))
-    (and (>= a48_25_wait (+ a48_20_move__0_2_ 1))
-         (<= a48_25_wait a48_20_move__0_2_))
-    (and (>= a48_27_turn_90_ (+ a48_22_race_end 97))
-         (<= a48_27_turn_90_ a48_22_race_end))
-    (and (>= a48_30_set_speed (+ a48_27_turn_90_ 1))
-         (<= a48_30_set_speed a48_27_turn_90_))
-    (and (>= a48_32_wait (+ a48_27_turn_90_ 1))
-         (<= a48_32_wait a48_27_turn_90_))
-    (and (>= a48_34_turn_90_ (+ a48_29_race_end 97))
-         (<= a48_34_turn_90_ a48_29_race_end))
-    (and (>= a48_37_set_speed (+ a48_34_turn_90_ 1))
-         (<= a48_37_set_speed a48_34_turn_90_))
-    (and (>= a48_39_wait (+ a48_34_turn_90_ 1))
-         (<= a48_39_wait a48_34_turn_90_))
-    (and (>= a48_43_time_limit_2_ (+ a48_41_iteration 200))
-         (<= a48_43_time_limit_2_ a48_41_iteration))))
-
-; a phase of alternative 49 ends on the tick it starts, although its window (in alt_49) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 30..,
-;    #9 35.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 200..
-(define-fun alt_49_instant () Bool
- (or (and (>= a49_3_time_limit_90_ (+ 0 9000)) (>= 0 a49_3_time_limit_90_))
-    (and (>= a49_5_set_speed (+ 0 1)) (>= 0 a49_5_set_speed))
-    (and (>= a49_7_wait (+ 0 1)) (>= 0 a49_7_wait))
-    (and (>= a49_9_turn_90_ (+ a49_4_race_end 97))
-         (<= a49_9_turn_90_ a49_4_race_end))
-    (and (>= a49_12_set_speed (+ a49_9_turn_90_ 1))
-         (<= a49_12_set_speed a49_9_turn_90_))
-    (and (>= a49_14_wait (+ a49_9_turn_90_ 1)) (<= a49_14_wait a49_9_turn_90_))
-    (and (>= a49_17_till (+ a49_11_race_end 30))
-         (<= a49_17_till a49_11_race_end))
-    (and (>= a49_20_move__0_2_ (+ a49_16_race_end 35))
-         (<= a49_20_move__0_2_ a49_16_race_end))
-    (and (>= a49_23_set_speed (+ a49_20_move__0_2_ 1))
-         (<= a49_23_set_speed a49_20_move__0_2_))
-    (and (>= a49_25_wait (+ a49_20_move__0_2_ 1))
-         (<= a49_25_wait a49_20_move__0_2_))
-    (and (>= a49_27_turn_90_ (+ a49_22_race_end 97))
-         (<= a49_27_turn_90_ a49_22_race_end))
-    (and (>= a49_30_set_speed (+ a49_27_turn_90_ 1))
-         (<= a49_30_set_speed a49_27_turn_90_))
-    (and (>= a49_32_wait (+ a49_27_turn_90_ 1))
-         (<= a49_32_wait a49_27_turn_90_))
-    (and (>= a49_34_turn_90_ (+ a49_29_race_end 97))
-         (<= a49_34_turn_90_ a49_29_race_end))
-    (and (>= a49_37_set_speed (+ a49_34_turn_90_ 1))
-         (<= a49_37_set_speed a49_34_turn_90_))
-    (and (>= a49_39_wait (+ a49_34_turn_90_ 1))
-         (<= a49_39_wait a49_34_turn_90_))
-    (and (>= a49_43_time_limit_2_ (+ a49_41_iteration 200))
-         (<= a49_43_time_limit_2_ a49_41_iteration))))
-
-; a phase of alternative 50 ends on the tick it starts, although its window (in alt_50) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 30..,
-;    #9 35.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 200..
-(define-fun alt_50_instant () Bool
- (or (and (>= a50_3_time_limit_90_ (+ 0 9000)) (>= 0 a50_3_time_limit_90_))
-    (and (>= a50_6_set_speed (+ 0 1)) (>= 0 a50_6_set_speed))
-    (and (>= a50_7_wait (+ 0 1)) (>= 0 a50_7_wait))
-    (and (>= a50_9_turn_90_ (+ a50_5_race_end 97))
-         (<= a50_9_turn_90_ a50_5_race_end))
-    (and (>= a50_11_set_speed (+ a50_9_turn_90_ 1))
-         (<= a50_11_set_speed a50_9_turn_90_))
-    (and (>= a50_13_wait (+ a50_9_turn_90_ 1)) (<= a50_13_wait a50_9_turn_90_))
-    (and (>= a50_15_till (+ a50_10_race_end 30))
-         (<= a50_15_till a50_10_race_end))
-    (and (>= a50_16_move__0_2_ (+ a50_14_race_end 35))
-         (<= a50_16_move__0_2_ a50_14_race_end))
-    (and (>= a50_18_set_speed (+ a50_16_move__0_2_ 1))
-         (<= a50_18_set_speed a50_16_move__0_2_))
-    (and (>= a50_19_wait (+ a50_16_move__0_2_ 1))
-         (<= a50_19_wait a50_16_move__0_2_))
-    (and (>= a50_21_turn_90_ (+ a50_17_race_end 97))
-         (<= a50_21_turn_90_ a50_17_race_end))
-    (and (>= a50_23_set_speed (+ a50_21_turn_90_ 1))
-         (<= a50_23_set_speed a50_21_turn_90_))
-    (and (>= a50_24_wait (+ a50_21_turn_90_ 1))
-         (<= a50_24_wait a50_21_turn_90_))
-    (and (>= a50_26_turn_90_ (+ a50_22_race_end 97))
-         (<= a50_26_turn_90_ a50_22_race_end))
-    (and (>= a50_28_set_speed (+ a50_26_turn_90_ 1))
-         (<= a50_28_set_speed a50_26_turn_90_))
-    (and (>= a50_30_wait (+ a50_26_turn_90_ 1))
-         (<= a50_30_wait a50_26_turn_90_))
-    (and (>= a50_33_time_limit_2_ (+ a50_31_iteration 200))
-         (<= a50_33_time_limit_2_ a50_31_iteration))))
-
-; a phase of alternative 51 ends on the tick it starts, although its window (in alt_51) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 30..,
-;    #9 35.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 200..
-(define-fun alt_51_instant () Bool
- (or (and (>= a51_3_time_limit_90_ (+ 0 9000)) (>= 0 a51_3_time_limit_90_))
-    (and (>= a51_6_set_speed (+ 0 1)) (>= 0 a51_6_set_speed))
-    (and (>= a51_7_wait (+ 0 1)) (>= 0 a51_7_wait))
-    (and (>= a51_9_turn_90_ (+ a51_5_race_end 97))
-         (<= a51_9_turn_90_ a51_5_race_end))
-    (and (>= a51_11_set_speed (+ a51_9_turn_90_ 1))
-         (<= a51_11_set_speed a51_9_turn_90_))
-    (and (>= a51_13_wait (+ a51_9_turn_90_ 1)) (<= a51_13_wait a51_9_turn_90_))
-    (and (>= a51_15_till (+ a51_10_race_end 30))
-         (<= a51_15_till a51_10_race_end))
-    (and (>= a51_16_move__0_2_ (+ a51_14_race_end 35))
-         (<= a51_16_move__0_2_ a51_14_race_end))
-    (and (>= a51_18_set_speed (+ a51_16_move__0_2_ 1))
-         (<= a51_18_set_speed a51_16_move__0_2_))
-    (and (>= a51_19_wait (+ a51_16_move__0_2_ 1))
-         (<= a51_19_wait a51_16_move__0_2_))
-    (and (>= a51_21_turn_90_ (+ a51_17_race_end 97))
-         (<= a51_21_turn_90_ a51_17_race_end))
-    (and (>= a51_23_set_speed (+ a51_21_turn_90_ 1))
-         (<= a51_23_set_speed a51_21_turn_90_))
-    (and (>= a51_24_wait (+ a51_21_turn_90_ 1))
-         (<= a51_24_wait a51_21_turn_90_))
-    (and (>= a51_26_turn_90_ (+ a51_22_race_end 97))
-         (<= a51_26_turn_90_ a51_22_race_end))
-    (and (>= a51_28_set_speed (+ a51_26_turn_90_ 1))
-         (<= a51_28_set_speed a51_26_turn_90_))
-    (and (>= a51_30_wait (+ a51_26_turn_90_ 1))
-         (<= a51_30_wait a51_26_turn_90_))
-    (and (>= a51_33_time_limit_2_ (+ a51_31_iteration 200))
-         (<= a51_33_time_limit_2_ a51_31_iteration))))
-
-; a phase of alternative 52 ends on the tick it starts, although its window (in alt_52) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 30..,
-;    #9 35.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 200..
-(define-fun alt_52_instant () Bool
- (or (and (>= a52_3_time_limit_90_ (+ 0 9000)) (>= 0 a52_3_time_limit_90_))
-    (and (>= a52_5_set_speed (+ 0 1)) (>= 0 a52_5_set_speed))
-    (and (>= a52_7_wait (+ 0 1)) (>= 0 a52_7_wait))
-    (and (>= a52_9_turn_90_ (+ a52_4_race_end 97))
-         (<= a52_9_turn_90_ a52_4_race_end))
-    (and (>= a52_12_set_speed (+ a52_9_turn_90_ 1))
-         (<= a52_12_set_speed a52_9_turn_90_))
-    (and (>= a52_14_wait (+ a52_9_turn_90_ 1)) (<= a52_14_wait a52_9_turn_90_))
-    (and (>= a52_17_till (+ a52_11_race_end 30))
-         (<= a52_17_till a52_11_race_end))
-    (and (>= a52_20_move__0_2_ (+ a52_16_race_end 35))
-         (<= a52_20_move__0_2_ a52_16_race_end))
-    (and (>= a52_23_set_speed (+ a52_20_move__0_2_ 1))
-         (<= a52_23_set_speed a52_20_move__0_2_))
-    (and (>= a52_25_wait (+ a52_20_move__0_2_ 1))
-         (<= a52_25_wait a52_20_move__0_2_))
-    (and (>= a52_27_turn_90_ (+ a52_22_race_end 97))
-         (<= a52_27_turn_90_ a52_22_race_end))
-    (and (>= a52_30_set_speed (+ a52_27_turn_90_ 1))
-         (<= a52_30_set_speed a52_27_turn_90_))
-    (and (>= a52_32_wait (+ a52_27_turn_90_ 1))
-         (<= a52_32_wait a52_27_turn_90_))
-    (and (>= a52_36_time_limit_2_ (+ a52_34_iteration 200))
-         (<= a52_36_time_limit_2_ a52_34_iteration))))
-
-; a phase of alternative 53 ends on the tick it starts, although its window (in alt_53) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 30..,
-;    #9 35.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 200..
-(define-fun alt_53_instant () Bool
- (or (and (>= a53_3_time_limit_90_ (+ 0 9000)) (>= 0 a53_3_time_limit_90_))
-    (and (>= a53_5_set_speed (+ 0 1)) (>= 0 a53_5_set_speed))
-    (and (>= a53_7_wait (+ 0 1)) (>= 0 a53_7_wait))
-    (and (>= a53_9_turn_90_ (+ a53_4_race_end 97))
-         (<= a53_9_turn_90_ a53_4_race_end))
-    (and (>= a53_12_set_speed (+ a53_9_turn_90_ 1))
-         (<= a53_12_set_speed a53_9_turn_90_))
-    (and (>= a53_14_wait (+ a53_9_turn_90_ 1)) (<= a53_14_wait a53_9_turn_90_))
-    (and (>= a53_17_till (+ a53_11_race_end 30))
-         (<= a53_17_till a53_11_race_end))
-    (and (>= a53_20_move__0_2_ (+ a53_16_race_end 35))
-         (<= a53_20_move__0_2_ a53_16_race_end))
-    (and (>= a53_23_set_speed (+ a53_20_move__0_2_ 1))
-         (<= a53_23_set_speed a53_20_move__0_2_))
-    (and (>= a53_25_wait (+ a53_20_move__0_2_ 1))
-         (<= a53_25_wait a53_20_move__0_2_))
-    (and (>= a53_27_turn_90_ (+ a53_22_race_end 97))
-         (<= a53_27_turn_90_ a53_22_race_end))
-    (and (>= a53_30_set_speed (+ a53_27_turn_90_ 1))
-         (<= a53_30_set_speed a53_27_turn_90_))
-    (and (>= a53_32_wait (+ a53_27_turn_90_ 1))
-         (<= a53_32_wait a53_27_turn_90_))
-    (and (>= a53_36_time_limit_2_ (+ a53_34_iteration 200))
-         (<= a53_36_time_limit_2_ a53_34_iteration))))
-
-; a phase of alternative 54 ends on the tick it starts, although its window (in alt_54) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 30..,
-;    #9 35.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 200..
-(define-fun alt_54_instant () Bool
- (or (and (>= a54_3_time_limit_90_ (+ 0 9000)) (>= 0 a54_3_time_limit_90_))
-    (and (>= a54_6_set_speed (+ 0 1)) (>= 0 a54_6_set_speed))
-    (and (>= a54_7_wait (+ 0 1)) (>= 0 a54_7_wait))
-    (and (>= a54_9_turn_90_ (+ a54_5_race_end 97))
-         (<= a54_9_turn_90_ a54_5_race_end))
-    (and (>= a54_11_set_speed (+ a54_9_turn_90_ 1))
-         (<= a54_11_set_speed a54_9_turn_90_))
-    (and (>= a54_13_wait (+ a54_9_turn_90_ 1)) (<= a54_13_wait a54_9_turn_90_))
-    (and (>= a54_15_till (+ a54_10_race_end 30))
-         (<= a54_15_till a54_10_race_end))
-    (and (>= a54_16_move__0_2_ (+ a54_14_race_end 35))
-         (<= a54_16_move__0_2_ a54_14_race_end))
-    (and (>= a54_18_set_speed (+ a54_16_move__0_2_ 1))
-         (<= a54_18_set_speed a54_16_move__0_2_))
-    (and (>= a54_19_wait (+ a54_16_move__0_2_ 1))
-         (<= a54_19_wait a54_16_move__0_2_))
-    (and (>= a54_21_turn_90_ (+ a54_17_race_end 97))
-         (<= a54_21_turn_90_ a54_17_race_end))
-    (and (>= a54_23_set_speed (+ a54_21_turn_90_ 1))
-         (<= a54_23_set_speed a54_21_turn_90_))
-    (and (>= a54_25_wait (+ a54_21_turn_90_ 1))
-         (<= a54_25_wait a54_21_turn_90_))
-    (and (>= a54_28_time_limit_2_ (+ a54_26_iteration 200))
-         (<= a54_28_time_limit_2_ a54_26_iteration))))
-
-; a phase of alternative 55 ends on the tick it starts, although its window (in alt_55) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 30..,
-;    #9 35.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 200..
-(define-fun alt_55_instant () Bool
- (or (and (>= a55_3_time_limit_90_ (+ 0 9000)) (>= 0 a55_3_time_limit_90_))
-    (and (>= a55_6_set_speed (+ 0 1)) (>= 0 a55_6_set_speed))
-    (and (>= a55_7_wait (+ 0 1)) (>= 0 a55_7_wait))
-    (and (>= a55_9_turn_90_ (+ a55_5_race_end 97))
-         (<= a55_9_turn_90_ a55_5_race_end))
-    (and (>= a55_11_set_speed (+ a55_9_turn_90_ 1))
-         (<= a55_11_set_speed a55_9_turn_90_))
-    (and (>= a55_13_wait (+ a55_9_turn_90_ 1)) (<= a55_13_wait a55_9_turn_90_))
-    (and (>= a55_15_till (+ a55_10_race_end 30))
-         (<= a55_15_till a55_10_race_end))
-    (and (>= a55_16_move__0_2_ (+ a55_14_race_end 35))
-         (<= a55_16_move__0_2_ a55_14_race_end))
-    (and (>= a55_18_set_speed (+ a55_16_move__0_2_ 1))
-         (<= a55_18_set_speed a55_16_move__0_2_))
-    (and (>= a55_19_wait (+ a55_16_move__0_2_ 1))
-         (<= a55_19_wait a55_16_move__0_2_))
-    (and (>= a55_21_turn_90_ (+ a55_17_race_end 97))
-         (<= a55_21_turn_90_ a55_17_race_end))
-    (and (>= a55_23_set_speed (+ a55_21_turn_90_ 1))
-         (<= a55_23_set_speed a55_21_turn_90_))
-    (and (>= a55_25_wait (+ a55_21_turn_90_ 1))
-         (<= a55_25_wait a55_21_turn_90_))
-    (and (>= a55_28_time_limit_2_ (+ a55_26_iteration 200))
-         (<= a55_28_time_limit_2_ a55_26_iteration))))
-
-; a phase of alternative 56 ends on the tick it starts, although its window (in alt_56) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 30..,
-;    #9 35.., #10 1.., #11 1.., #12 200..
-(define-fun alt_56_instant () Bool
- (or (and (>= a56_3_time_limit_90_ (+ 0 9000)) (>= 0 a56_3_time_limit_90_))
-    (and (>= a56_5_set_speed (+ 0 1)) (>= 0 a56_5_set_speed))
-    (and (>= a56_7_wait (+ 0 1)) (>= 0 a56_7_wait))
-    (and (>= a56_9_turn_90_ (+ a56_4_race_end 97))
-         (<= a56_9_turn_90_ a56_4_race_end))
-    (and (>= a56_12_set_speed (+ a56_9_turn_90_ 1))
-         (<= a56_12_set_speed a56_9_turn_90_))
-    (and (>= a56_14_wait (+ a56_9_turn_90_ 1)) (<= a56_14_wait a56_9_turn_90_))
-    (and (>= a56_17_till (+ a56_11_race_end 30))
-         (<= a56_17_till a56_11_race_end))
-    (and (>= a56_20_move__0_2_ (+ a56_16_race_end 35))
-         (<= a56_20_move__0_2_ a56_16_race_end))
-    (and (>= a56_23_set_speed (+ a56_20_move__0_2_ 1))
-         (<= a56_23_set_speed a56_20_move__0_2_))
-    (and (>= a56_25_wait (+ a56_20_move__0_2_ 1))
-         (<= a56_25_wait a56_20_move__0_2_))
-    (and (>= a56_29_time_limit_2_ (+ a56_27_iteration 200))
-         (<= a56_29_time_limit_2_ a56_27_iteration))))
-
-; a phase of alternative 57 ends on the tick it starts, although its window (in alt_57) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 30..,
-;    #9 35.., #10 1.., #11 1.., #12 200..
-(define-fun alt_57_instant () Bool
- (or (and (>= a57_3_time_limit_90_ (+ 0 9000)) (>= 0 a57_3_time_limit_90_))
-    (and (>= a57_5_set_speed (+ 0 1)) (>= 0 a57_5_set_speed))
-    (and (>= a57_7_wait (+ 0 1)) (>= 0 a57_7_wait))
-    (and (>= a57_9_turn_90_ (+ a57_4_race_end 97))
-         (<= a57_9_turn_90_ a57_4_race_end))
-    (and (>= a57_12_set_speed (+ a57_9_turn_90_ 1))
-         (<= a57_12_set_speed a57_9_turn_90_))
-    (and (>= a57_14_wait (+ a57_9_turn_90_ 1)) (<= a57_14_wait a57_9_turn_90_))
-    (and (>= a57_17_till (+ a57_11_race_end 30))
-         (<= a57_17_till a57_11_race_end))
-    (and (>= a57_20_move__0_2_ (+ a57_16_race_end 35))
-         (<= a57_20_move__0_2_ a57_16_race_end))
-    (and (>= a57_23_set_speed (+ a57_20_move__0_2_ 1))
-         (<= a57_23_set_speed a57_20_move__0_2_))
-    (and (>= a57_25_wait (+ a57_20_move__0_2_ 1))
-         (<= a57_25_wait a57_20_move__0_2_))
-    (and (>= a57_29_time_limit_2_ (+ a57_27_iteration 200))
-         (<= a57_29_time_limit_2_ a57_27_iteration))))
-
-; a phase of alternative 58 ends on the tick it starts, although its window (in alt_58) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 30..,
-;    #9 35.., #10 1.., #11 1.., #12 200..
-(define-fun alt_58_instant () Bool
- (or (and (>= a58_3_time_limit_90_ (+ 0 9000)) (>= 0 a58_3_time_limit_90_))
-    (and (>= a58_6_set_speed (+ 0 1)) (>= 0 a58_6_set_speed))
-    (and (>= a58_7_wait (+ 0 1)) (>= 0 a58_7_wait))
-    (and (>= a58_9_turn_90_ (+ a58_5_race_end 97))
-         (<= a58_9_turn_90_ a58_5_race_end))
-    (and (>= a58_11_set_speed (+ a58_9_turn_90_ 1))
-         (<= a58_11_set_speed a58_9_turn_90_))
-    (and (>= a58_13_wait (+ a58_9_turn_90_ 1)) (<= a58_13_wait a58_9_turn_90_))
-    (and (>= a58_15_till (+ a58_10_race_end 30))
-         (<= a58_15_till a58_10_race_end))
-    (and (>= a58_16_move__0_2_ (+ a58_14_race_end 35))
-         (<= a58_16_move__0_2_ a58_14_race_end))
-    (and (>= a58_18_set_speed (+ a58_16_move__0_2_ 1))
-         (<= a58_18_set_speed a58_16_move__0_2_))
-    (and (>= a58_20_wait (+ a58_16_move__0_2_ 1))
-         (<= a58_20_wait a58_16_move__0_2_))
-    (and (>= a58_23_time_limit_2_ (+ a58_21_iteration 200))
-         (<= a58_23_time_limit_2_ a58_21_iteration))))
-
-; a phase of alternative 59 ends on the tick it starts, although its window (in alt_59) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 97.., #5 1.., #6 1.., #7 30..,
-;    #9 35.., #10 1.., #11 1.., #12 200..
-(define-fun alt_59_instant () Bool
- (or (and (>= a59_3_time_limit_90_ (+ 0 9000)) (>= 0 a59_3_time_limit_90_))
-    (and (>= a59_6_set_speed (+ 0 1)) (>= 0 a59_6_set_speed))
-    (and (>= a59_7_wait (+ 0 1)) (>= 0 a59_7_wait))
-    (and (>= a59_9_turn_90_ (+ a59_5_race_end 97))
-         (<= a59_9_turn_90_ a59_5_race_end))
-    (and (>= a59_11_set_speed (+ a59_9_turn_90_ 1))
-         (<= a59_11_set_speed a59_9_turn_90_))
-    (and (>= a59_13_wait (+ a59_9_turn_90_ 1)) (<= a59_13_wait a59_9_turn_90_))
-    (and (>= a59_15_till (+ a59_10_race_end 30))
-         (<= a59_15_till a59_10_race_end))
-    (and (>= a59_16_move__0_2_ (+ a59_14_race_end 35))
-         (<= a59_16_move__0_2_ a59_14_race_end))
-    (and (>= a59_18_set_speed (+ a59_16_move__0_2_ 1))
-         (<= a59_18_set_speed a59_16_move__0_2_))
-    (and (>= a59_20_wait (+ a59_16_move__0_2_ 1))
-         (<= a59_20_wait a59_16_move__0_2_))
-    (and (>= a59_23_time_limit_2_ (+ a59_21_iteration 200))
-         (<= a59_23_time_limit_2_ a59_21_iteration))))
-
-; a phase of alternative 60 ends on the tick it starts, although its window (in alt_60) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 97.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_60_instant () Bool
- (or (and (>= a60_3_time_limit_90_ (+ 0 9000)) (>= 0 a60_3_time_limit_90_))
-    (and (>= a60_5_set_speed (+ 0 1)) (>= 0 a60_5_set_speed))
-    (and (>= a60_7_wait (+ 0 1)) (>= 0 a60_7_wait))
-    (and (>= a60_10_till (+ a60_4_race_end 30)) (<= a60_10_till a60_4_race_end))
-    (and (>= a60_13_move__0_2_ (+ a60_9_race_end 35))
-         (<= a60_13_move__0_2_ a60_9_race_end))
-    (and (>= a60_16_set_speed (+ a60_13_move__0_2_ 1))
-         (<= a60_16_set_speed a60_13_move__0_2_))
-    (and (>= a60_18_wait (+ a60_13_move__0_2_ 1))
-         (<= a60_18_wait a60_13_move__0_2_))
-    (and (>= a60_20_turn_90_ (+ a60_15_race_end 97))
-         (<= a60_20_turn_90_ a60_15_race_end))
-    (and (>= a60_23_set_speed (+ a60_20_turn_90_ 1))
-         (<= a60_23_set_speed a60_20_turn_90_))
-    (and (>= a60_25_wait (+ a60_20_turn_90_ 1))
-         (<= a60_25_wait a60_20_turn_90_))
-    (and (>= a60_27_turn_90_ (+ a60_22_race_end 97))
-         (<= a60_27_turn_90_ a60_22_race_end))
-    (and (>= a60_30_set_speed (+ a60_27_turn_90_ 1))
-         (<= a60_30_set_speed a60_27_turn_90_))
-    (and (>= a60_32_wait (+ a60_27_turn_90_ 1))
-         (<= a60_32_wait a60_27_turn_90_))
-    (and (>= a60_34_turn_90_ (+ a60_29_race_end 97))
-         (<= a60_34_turn_90_ a60_29_race_end))
-    (and (>= a60_37_set_speed (+ a60_34_turn_90_ 1))
-         (<= a60_37_set_speed a60_34_turn_90_))
-    (and (>= a60_39_wait (+ a60_34_turn_90_ 1))
-         (<= a60_39_wait a60_34_turn_90_))
-    (and (>= a60_41_turn_90_ (+ a60_36_race_end 97))
-         (<= a60_41_turn_90_ a60_36_race_end))
-    (and (>= a60_44_set_speed (+ a60_41_turn_90_ 1))
-         (<= a60_44_set_speed a60_41_turn_90_))
-    (and (>= a60_46_wait (+ a60_41_turn_90_ 1))
-         (<= a60_46_wait a60_41_turn_90_))
-    (and (>= a60_50_time_limit_2_ (+ a60_48_iteration 200))
-         (<= a60_50_time_limit_2_ a60_48_iteration))))
-
-; a phase of alternative 61 ends on the tick it starts, although its window (in alt_61) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 97.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_61_instant () Bool
- (or (and (>= a61_3_time_limit_90_ (+ 0 9000)) (>= 0 a61_3_time_limit_90_))
-    (and (>= a61_5_set_speed (+ 0 1)) (>= 0 a61_5_set_speed))
-    (and (>= a61_7_wait (+ 0 1)) (>= 0 a61_7_wait))
-    (and (>= a61_10_till (+ a61_4_race_end 30)) (<= a61_10_till a61_4_race_end))
-    (and (>= a61_13_move__0_2_ (+ a61_9_race_end 35))
-         (<= a61_13_move__0_2_ a61_9_race_end))
-    (and (>= a61_16_set_speed (+ a61_13_move__0_2_ 1))
-         (<= a61_16_set_speed a61_13_move__0_2_))
-    (and (>= a61_18_wait (+ a61_13_move__0_2_ 1))
-         (<= a61_18_wait a61_13_move__0_2_))
-    (and (>= a61_20_turn_90_ (+ a61_15_race_end 97))
-         (<= a61_20_turn_90_ a61_15_race_end))
-    (and (>= a61_23_set_speed (+ a61_20_turn_90_ 1))
-         (<= a61_23_set_speed a61_20_turn_90_))
-    (and (>= a61_25_wait (+ a61_20_turn_90_ 1))
-         (<= a61_25_wait a61_20_turn_90_))
-    (and (>= a61_27_turn_90_ (+ a61_22_race_end 97))
-         (<= a61_27_turn_90_ a61_22_race_end))
-    (and (>= a61_30_set_speed (+ a61_27_turn_90_ 1))
-         (<= a61_30_set_speed a61_27_turn_90_))
-    (and (>= a61_32_wait (+ a61_27_turn_90_ 1))
-         (<= a61_32_wait a61_27_turn_90_))
-    (and (>= a61_34_turn_90_ (+ a61_29_race_end 97))
-         (<= a61_34_turn_90_ a61_29_race_end))
-    (and (>= a61_37_set_speed (+ a61_34_turn_90_ 1))
-         (<= a61_37_set_speed a61_34_turn_90_))
-    (and (>= a61_39_wait (+ a61_34_turn_90_ 1))
-         (<= a61_39_wait a61_34_turn_90_))
-    (and (>= a61_41_turn_90_ (+ a61_36_race_end 97))
-         (<= a61_41_turn_90_ a61_36_race_end))
-    (and (>= a61_44_set_speed (+ a61_41_turn_90_ 1))
-         (<= a61_44_set_speed a61_41_turn_90_))
-    (and (>= a61_46_wait (+ a61_41_turn_90_ 1))
-         (<= a61_46_wait a61_41_turn_90_))
-    (and (>= a61_50_time_limit_2_ (+ a61_48_iteration 200))
-         (<= a61_50_time_limit_2_ a61_48_iteration))))
-
-; a phase of alternative 62 ends on the tick it starts, although its window (in alt_62) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 97.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_62_instant () Bool
- (or (and (>= a62_3_time_limit_90_ (+ 0 9000)) (>= 0 a62_3_time_limit_90_))
-    (and (>= a62_6_set_speed (+ 0 1)) (>= 0 a62_6_set_speed))
-    (and (>= a62_8_wait (+ 0 1)) (>= 0 a62_8_wait))
-    (and (>= a62_10_till (+ a62_5_race_end 30)) (<= a62_10_till a62_5_race_end))
-    (and (>= a62_11_move__0_2_ (+ a62_9_race_end 35))
-         (<= a62_11_move__0_2_ a62_9_race_end))
-    (and (>= a62_13_set_speed (+ a62_11_move__0_2_ 1))
-         (<= a62_13_set_speed a62_11_move__0_2_))
-    (and (>= a62_14_wait (+ a62_11_move__0_2_ 1))
-         (<= a62_14_wait a62_11_move__0_2_))
-    (and (>= a62_16_turn_90_ (+ a62_12_race_end 97))
-         (<= a62_16_turn_90_ a62_12_race_end))
-    (and (>= a62_18_set_speed (+ a62_16_turn_90_ 1))
-         (<= a62_18_set_speed a62_16_turn_90_))
-    (and (>= a62_19_wait (+ a62_16_turn_90_ 1))
-         (<= a62_19_wait a62_16_turn_90_))
-    (and (>= a62_21_turn_90_ (+ a62_17_race_end 97))
-         (<= a62_21_turn_90_ a62_17_race_end))
-    (and (>= a62_23_set_speed (+ a62_21_turn_90_ 1))
-         (<= a62_23_set_speed a62_21_turn_90_))
-    (and (>= a62_24_wait (+ a62_21_turn_90_ 1))
-         (<= a62_24_wait a62_21_turn_90_))
-    (and (>= a62_26_turn_90_ (+ a62_22_race_end 97))
-         (<= a62_26_turn_90_ a62_22_race_end))
-    (and (>= a62_28_set_speed (+ a62_26_turn_90_ 1))
-         (<= a62_28_set_speed a62_26_turn_90_))
-    (and (>= a62_29_wait (+ a62_26_turn_90_ 1))
-         (<= a62_29_wait a62_26_turn_90_))
-    (and (>= a62_31_turn_90_ (+ a62_27_race_end 97))
-         (<= a62_31_turn_90_ a62_27_race_end))
-    (and (>= a62_33_set_speed (+ a62_31_turn_90_ 1))
-         (<= a62_33_set_speed a62_31_turn_90_))
-    (and (>= a62_34_wait (+ a62_31_turn_90_ 1))
-         (<= a62_34_wait a62_31_turn_90_))
-    (and (>= a62_38_time_limit_2_ (+ a62_36_iteration 200))
-         (<= a62_38_time_limit_2_ a62_36_iteration))))
-
-; a phase of alternative 63 ends on the tick it starts, although its window (in alt_63) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 97.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_63_instant () Bool
- (or (and (>= a63_3_time_limit_90_ (+ 0 9000)) (>= 0 a63_3_time_limit_90_))
-    (and (>= a63_6_set_speed (+ 0 1)) (>= 0 a63_6_set_speed))
-    (and (>= a63_8_wait (+ 0 1)) (>= 0 a63_8_wait))
-    (and (>= a63_10_till (+ a63_5_race_end 30)) (<= a63_10_till a63_5_race_end))
-    (and (>= a63_11_move__0_2_ (+ a63_9_race_end 35))
-         (<= a63_11_move__0_2_ a63_9_race_end))
-    (and (>= a63_13_set_speed (+ a63_11_move__0_2_ 1))
-         (<= a63_13_set_speed a63_11_move__0_2_))
-    (and (>= a63_14_wait (+ a63_11_move__0_2_ 1))
-         (<= a63_14_wait a63_11_move__0_2_))
-    (and (>= a63_16_turn_90_ (+ a63_12_race_end 97))
-         (<= a63_16_turn_90_ a63_12_race_end))
-    (and (>= a63_18_set_speed (+ a63_16_turn_90_ 1))
-         (<= a63_18_set_speed a63_16_turn_90_))
-    (and (>= a63_19_wait (+ a63_16_turn_90_ 1))
-         (<= a63_19_wait a63_16_turn_90_))
-    (and (>= a63_21_turn_90_ (+ a63_17_race_end 97))
-         (<= a63_21_turn_90_ a63_17_race_end))
-    (and (>= a63_23_set_speed (+ a63_21_turn_90_ 1))
-         (<= a63_23_set_speed a63_21_turn_90_))
-    (and (>= a63_24_wait (+ a63_21_turn_90_ 1))
-         (<= a63_24_wait a63_21_turn_90_))
-    (and (>= a63_26_turn_90_ (+ a63_22_race_end 97))
-         (<= a63_26_turn_90_ a63_22_race_end))
-    (and (>= a63_28_set_speed (+ a63_26_turn_90_ 1))
-         (<= a63_28_set_speed a63_26_turn_90_))
-    (and (>= a63_29_wait (+ a63_26_turn_90_ 1))
-         (<= a63_29_wait a63_26_turn_90_))
-    (and (>= a63_31_turn_90_ (+ a63_27_race_end 97))
-         (<= a63_31_turn_90_ a63_27_race_end))
-    (and (>= a63_33_set_speed (+ a63_31_turn_90_ 1))
-         (<= a63_33_set_speed a63_31_turn_90_))
-    (and (>= a63_34_wait (+ a63_31_turn_90_ 1))
-         (<= a63_34_wait a63_31_turn_90_))
-    (and (>= a63_38_time_limit_2_ (+ a63_36_iteration 200))
-         (<= a63_38_time_limit_2_ a63_36_iteration))))
-
-; a phase of alternative 64 ends on the tick it starts, although its window (in alt_64) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 97.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_64_instant () Bool
- (or (and (>= a64_3_time_limit_90_ (+ 0 9000)) (>= 0 a64_3_time_limit_90_))
-    (and (>= a64_5_set_speed (+ 0 1)) (>= 0 a64_5_set_speed))
-    (and (>= a64_7_wait (+ 0 1)) (>= 0 a64_7_wait))
-    (and (>= a64_10_till (+ a64_4_race_end 30)) (<= a64_10_till a64_4_race_end))
-    (and (>= a64_13_move__0_2_ (+ a64_9_race_end 35))
-         (<= a64_13_move__0_2_ a64_9_race_end))
-    (and (>= a64_16_set_speed (+ a64_13_move__0_2_ 1))
-         (<= a64_16_set_speed a64_13_move__0_2_))
-    (and (>= a64_18_wait (+ a64_13_move__0_2_ 1))
-         (<= a64_18_wait a64_13_move__0_2_))
-    (and (>= a64_20_turn_90_ (+ a64_15_race_end 97))
-         (<= a64_20_turn_90_ a64_15_race_end))
-    (and (>= a64_23_set_speed (+ a64_20_turn_90_ 1))
-         (<= a64_23_set_speed a64_20_turn_90_))
-    (and (>= a64_25_wait (+ a64_20_turn_90_ 1))
-         (<= a64_25_wait a64_20_turn_90_))
-    (and (>= a64_27_turn_90_ (+ a64_22_race_end 97))
-         (<= a64_27_turn_90_ a64_22_race_end))
-    (and (>= a64_30_set_speed (+ a64_27_turn_90_ 1))
-         (<= a64_30_set_speed a64_27_turn_90_))
-    (and (>= a64_32_wait (+ a64_27_turn_90_ 1))
-         (<= a64_32_wait a64_27_turn_90_))
-    (and (>= a64_34_turn_90_ (+ a64_29_race_end 97))
-         (<= a64_34_turn_90_ a64_29_race_end))
-    (and (>= a64_37_set_speed (+ a64_34_turn_90_ 1))
-         (<= a64_37_set_speed a64_34_turn_90_))
-    (and (>= a64_39_wait (+ a64_34_turn_90_ 1))
-         (<= a64_39_wait a64_34_turn_90_))
-    (and (>= a64_41_turn_90_ (+ a64_36_race_end 97))
-         (<= a64_41_turn_90_ a64_36_race_end))
-    (and (>= a64_44_set_speed (+ a64_41_turn_90_ 1))
-         (<= a64_44_set_speed a64_41_turn_90_))
-    (and (>= a64_46_wait (+ a64_41_turn_90_ 1))
-         (<= a64_46_wait a64_41_turn_90_))
-    (and (>= a64_50_time_limit_2_ (+ a64_48_iteration 200))
-         (<= a64_50_time_limit_2_ a64_48_iteration))))
-
-; a phase of alternative 65 ends on the tick it starts, although its window (in alt_65) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 97.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_65_instant () Bool
- (or (and (>= a65_3_time_limit_90_ (+ 0 9000)) (>= 0 a65_3_time_limit_90_))
-    (and (>= a65_5_set_speed (+ 0 1)) (>= 0 a65_5_set_speed))
-    (and (>= a65_7_wait (+ 0 1)) (>= 0 a65_7_wait))
-    (and (>= a65_10_till (+ a65_4_race_end 30)) (<= a65_10_till a65_4_race_end))
-    (and (>= a65_13_move__0_2_ (+ a65_9_race_end 35))
-         (<= a65_13_move__0_2_ a65_9_race_end))
-    (and (>= a65_16_set_speed (+ a65_13_move__0_2_ 1))
-         (<= a65_16_set_speed a65_13_move__0_2_))
-    (and (>= a65_18_wait (+ a65_13_move__0_2_ 1))
-         (<= a65_18_wait a65_13_move__0_2_))
-    (and (>= a65_20_turn_90_ (+ a65_15_race_end 97))
-         (<= a65_20_turn_90_ a65_15_race_end))
-    (and (>= a65_23_set_speed (+ a65_20_turn_90_ 1))
-         (<= a65_23_set_speed a65_20_turn_90_))
-    (and (>= a65_25_wait (+ a65_20_turn_90_ 1))
-         (<= a65_25_wait a65_20_turn_90_))
-    (and (>= a65_27_turn_90_ (+ a65_22_race_end 97))
-         (<= a65_27_turn_90_ a65_22_race_end))
-    (and (>= a65_30_set_speed (+ a65_27_turn_90_ 1))
-         (<= a65_30_set_speed a65_27_turn_90_))
-    (and (>= a65_32_wait (+ a65_27_turn_90_ 1))
-         (<= a65_32_wait a65_27_turn_90_))
-    (and (>= a65_34_turn_90_ (+ a65_29_race_end 97))
-         (<= a65_34_turn_90_ a65_29_race_end))
-    (and (>= a65_37_set_speed (+ a65_34_turn_90_ 1))
-         (<= a65_37_set_speed a65_34_turn_90_))
-    (and (>= a65_39_wait (+ a65_34_turn_90_ 1))
-         (<= a65_39_wait a65_34_turn_90_))
-    (and (>= a65_41_turn_90_ (+ a65_36_race_end 97))
-         (<= a65_41_turn_90_ a65_36_race_end))
-    (and (>= a65_44_set_speed (+ a65_41_turn_90_ 1))
-         (<= a65_44_set_speed a65_41_turn_90_))
-    (and (>= a65_46_wait (+ a65_41_turn_90_ 1))
-         (<= a65_46_wait a65_41_turn_90_))
-    (and (>= a65_50_time_limit_2_ (+ a65_48_iteration 200))
-         (<= a65_50_time_limit_2_ a65_48_iteration))))
-
-; a phase of alternative 66 ends on the tick it starts, although its window (in alt_66) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 97.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_66_instant () Bool
- (or (and (>= a66_3_time_limit_90_ (+ 0 9000)) (>= 0 a66_3_time_limit_90_))
-    (and (>= a66_6_set_speed (+ 0 1)) (>= 0 a66_6_set_speed))
-    (and (>= a66_8_wait (+ 0 1)) (>= 0 a66_8_wait))
-    (and (>= a66_10_till (+ a66_5_race_end 30)) (<= a66_10_till a66_5_race_end))
-    (and (>= a66_11_move__0_2_ (+ a66_9_race_end 35))
-         (<= a66_11_move__0_2_ a66_9_race_end))
-    (and (>= a66_13_set_speed (+ a66_11_move__0_2_ 1))
-         (<= a66_13_set_speed a66_11_move__0_2_))
-    (and (>= a66_14_wait (+ a66_11_move__0_2_ 1))
-         (<= a66_14_wait a66_11_move__0_2_))
-    (and (>= a66_16_turn_90_ (+ a66_12_race_end 97))
-         (<= a66_16_turn_90_ a66_12_race_end))
-    (and (>= a66_18_set_speed (+ a66_16_turn_90_ 1))
-         (<= a66_18_set_speed a66_16_turn_90_))
-    (and (>= a66_19_wait (+ a66_16_turn_90_ 1))
-         (<= a66_19_wait a66_16_turn_90_))
-    (and (>= a66_21_turn_90_ (+ a66_17_race_end 97))
-         (<= a66_21_turn_90_ a66_17_race_end))
-    (and (>= a66_23_set_speed (+ a66_21_turn_90_ 1))
-         (<= a66_23_set_speed a66_21_turn_90_))
-    (and (>= a66_24_wait (+ a66_21_turn_90_ 1))
-         (<= a66_24_wait a66_21_turn_90_))
-    (and (>= a66_26_turn_90_ (+ a66_22_race_end 97))
-         (<= a66_26_turn_90_ a66_22_race_end))
-    (and (>= a66_28_set_speed (+ a66_26_turn_90_ 1))
-         (<= a66_28_set_speed a66_26_turn_90_))
-    (and (>= a66_29_wait (+ a66_26_turn_90_ 1))
-         (<= a66_29_wait a66_26_turn_90_))
-    (and (>= a66_31_turn_90_ (+ a66_27_race_end 97))
-         (<= a66_31_turn_90_ a66_27_race_end))
-    (and (>= a66_33_set_speed (+ a66_31_turn_90_ 1))
-         (<= a66_33_set_speed a66_31_turn_90_))
-    (and (>= a66_35_wait (+ a66_31_turn_90_ 1))
-         (<= a66_35_wait a66_31_turn_90_))
-    (and (>= a66_38_time_limit_2_ (+ a66_36_iteration 200))
-         (<= a66_38_time_limit_2_ a66_36_iteration))))
-
-; a phase of alternative 67 ends on the tick it starts, although its window (in alt_67) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 97.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 97..,
-;    #19 1.., #20 1.., #21 200..
-(define-fun alt_67_instant () Bool
- (or (and (>= a67_3_time_limit_90_ (+ 0 9000)) (>= 0 a67_3_time_limit_90_))
-    (and (>= a67_6_set_speed (+ 0 1)) (>= 0 a67_6_set_speed))
-    (and (>= a67_8_wait (+ 0 1)) (>= 0 a67_8_wait))
-    (and (>= a67_10_till (+ a67_5_race_end 30)) (<= a67_10_till a67_5_race_end))
-    (and (>= a67_11_move__0_2_ (+ a67_9_race_end 35))
-         (<= a67_11_move__0_2_ a67_9_race_end))
-    (and (>= a67_13_set_speed (+ a67_11_move__0_2_ 1))
-         (<= a67_13_set_speed a67_11_move__0_2_))
-    (and (>= a67_14_wait (+ a67_11_move__0_2_ 1))
-         (<= a67_14_wait a67_11_move__0_2_))
-    (and (>= a67_16_turn_90_ (+ a67_12_race_end 97))
-         (<= a67_16_turn_90_ a67_12_race_end))
-    (and (>= a67_18_set_speed (+ a67_16_turn_90_ 1))
-         (<= a67_18_set_speed a67_16_turn_90_))
-    (and (>= a67_19_wait (+ a67_16_turn_90_ 1))
-         (<= a67_19_wait a67_16_turn_90_))
-    (and (>= a67_21_turn_90_ (+ a67_17_race_end 97))
-         (<= a67_21_turn_90_ a67_17_race_end))
-    (and (>= a67_23_set_speed (+ a67_21_turn_90_ 1))
-         (<= a67_23_set_speed a67_21_turn_90_))
-    (and (>= a67_24_wait (+ a67_21_turn_90_ 1))
-         (<= a67_24_wait a67_21_turn_90_))
-    (and (>= a67_26_turn_90_ (+ a67_22_race_end 97))
-         (<= a67_26_turn_90_ a67_22_race_end))
-    (and (>= a67_28_set_speed (+ a67_26_turn_90_ 1))
-         (<= a67_28_set_speed a67_26_turn_90_))
-    (and (>= a67_29_wait (+ a67_26_turn_90_ 1))
-         (<= a67_29_wait a67_26_turn_90_))
-    (and (>= a67_31_turn_90_ (+ a67_27_race_end 97))
-         (<= a67_31_turn_90_ a67_27_race_end))
-    (and (>= a67_33_set_speed (+ a67_31_turn_90_ 1))
-         (<= a67_33_set_speed a67_31_turn_90_))
-    (and (>= a67_35_wait (+ a67_31_turn_90_ 1))
-         (<= a67_35_wait a67_31_turn_90_))
-    (and (>= a67_38_time_limit_2_ (+ a67_36_iteration 200))
-         (<= a67_38_time_limit_2_ a67_36_iteration))))
-
-; a phase of alternative 68 ends on the tick it starts, although its window (in alt_68) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 97.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 200..
-(define-fun alt_68_instant () Bool
- (or (and (>= a68_3_time_limit_90_ (+ 0 9000)) (>= 0 a68_3_time_limit_90_))
-    (and (>= a68_5_set_speed (+ 0 1)) (>= 0 a68_5_set_speed))
-    (and (>= a68_7_wait (+ 0 1)) (>= 0 a68_7_wait))
-    (and (>= a68_10_till (+ a68_4_race_end 30)) (<= a68_10_till a68_4_race_end))
-    (and (>= a68_13_move__0_2_ (+ a68_9_race_end 35))
-         (<= a68_13_move__0_2_ a68_9_race_end))
-    (and (>= a68_16_set_speed (+ a68_13_move__0_2_ 1))
-         (<= a68_16_set_speed a68_13_move__0_2_))
-    (and (>= a68_18_wait (+ a68_13_move__0_2_ 1))
-         (<= a68_18_wait a68_13_move__0_2_))
-    (and (>= a68_20_turn_90_ (+ a68_15_race_end 97))
-         (<= a68_20_turn_90_ a68_15_race_end))
-    (and (>= a68_23_set_speed (+ a68_20_turn_90_ 1))
-         (<= a68_23_set_speed a68_20_turn_90_))
-    (and (>= a68_25_wait (+ a68_20_turn_90_ 1))
-         (<= a68_25_wait a68_20_turn_90_))
-    (and (>= a68_27_turn_90_ (+ a68_22_race_end 97))
-         (<= a68_27_turn_90_ a68_22_race_end))
-    (and (>= a68_30_set_speed (+ a68_27_turn_90_ 1))
-         (<= a68_30_set_speed a68_27_turn_90_))
-    (and (>= a68_32_wait (+ a68_27_turn_90_ 1))
-         (<= a68_32_wait a68_27_turn_90_))
-    (and (>= a68_34_turn_90_ (+ a68_29_race_end 97))
-         (<= a68_34_turn_90_ a68_29_race_end))
-    (and (>= a68_37_set_speed (+ a68_34_turn_90_ 1))
-         (<= a68_37_set_speed a68_34_turn_90_))
-    (and (>= a68_39_wait (+ a68_34_turn_90_ 1))
-         (<= a68_39_wait a68_34_turn_90_))
-    (and (>= a68_43_time_limit_2_ (+ a68_41_iteration 200))
-         (<= a68_43_time_limit_2_ a68_41_iteration))))
-
-; a phase of alternative 69 ends on the tick it starts, although its window (in alt_69) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 97.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 200..
-(define-fun alt_69_instant () Bool
- (or (and (>= a69_3_time_limit_90_ (+ 0 9000)) (>= 0 a69_3_time_limit_90_))
-    (and (>= a69_5_set_speed (+ 0 1)) (>= 0 a69_5_set_speed))
-    (and (>= a69_7_wait (+ 0 1)) (>= 0 a69_7_wait))
-    (and (>= a69_10_till (+ a69_4_race_end 30)) (<= a69_10_till a69_4_race_end))
-    (and (>= a69_13_move__0_2_ (+ a69_9_race_end 35))
-         (<= a69_13_move__0_2_ a69_9_race_end))
-    (and (>= a69_16_set_speed (+ a69_13_move__0_2_ 1))
-         (<= a69_16_set_speed a69_13_move__0_2_))
-    (and (>= a69_18_wait (+ a69_13_move__0_2_ 1))
-         (<= a69_18_wait a69_13_move__0_2_))
-    (and (>= a69_20_turn_90_ (+ a69_15_race_end 97))
-         (<= a69_20_turn_90_ a69_15_race_end))
-    (and (>= a69_23_set_speed (+ a69_20_turn_90_ 1))
-         (<= a69_23_set_speed a69_20_turn_90_))
-    (and (>= a69_25_wait (+ a69_20_turn_90_ 1))
-         (<= a69_25_wait a69_20_turn_90_))
-    (and (>= a69_27_turn_90_ (+ a69_22_race_end 97))
-         (<= a69_27_turn_90_ a69_22_race_end))
-    (and (>= a69_30_set_speed (+ a69_27_turn_90_ 1))
-         (<= a69_30_set_speed a69_27_turn_90_))
-    (and (>= a69_32_wait (+ a69_27_turn_90_ 1))
-         (<= a69_32_wait a69_27_turn_90_))
-    (and (>= a69_34_turn_90_ (+ a69_29_race_end 97))
-         (<= a69_34_turn_90_ a69_29_race_end))
-    (and (>= a69_37_set_speed (+ a69_34_turn_90_ 1))
-         (<= a69_37_set_speed a69_34_turn_90_))
-    (and (>= a69_39_wait (+ a69_34_turn_90_ 1))
-         (<= a69_39_wait a69_34_turn_90_))
-    (and (>= a69_43_time_limit_2_ (+ a69_41_iteration 200))
-         (<= a69_43_time_limit_2_ a69_41_iteration))))
-
-; a phase of alternative 70 ends on the tick it starts, although its window (in alt_70) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 97.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 200..
-(define-fun alt_70_instant () Bool
- (or (and (>= a70_3_time_limit_90_ (+ 0 9000)) (>= 0 a70_3_time_limit_90_))
-    (and (>= a70_6_set_speed (+ 0 1)) (>= 0 a70_6_set_speed))
-    (and (>= a70_8_wait (+ 0 1)) (>= 0 a70_8_wait))
-    (and (>= a70_10_till (+ a70_5_race_end 30)) (<= a70_10_till a70_5_race_end))
-    (and (>= a70_11_move__0_2_ (+ a70_9_race_end 35))
-         (<= a70_11_move__0_2_ a70_9_race_end))
-    (and (>= a70_13_set_speed (+ a70_11_move__0_2_ 1))
-         (<= a70_13_set_speed a70_11_move__0_2_))
-    (and (>= a70_14_wait (+ a70_11_move__0_2_ 1))
-         (<= a70_14_wait a70_11_move__0_2_))
-    (and (>= a70_16_turn_90_ (+ a70_12_race_end 97))
-         (<= a70_16_turn_90_ a70_12_race_end))
-    (and (>= a70_18_set_speed (+ a70_16_turn_90_ 1))
-         (<= a70_18_set_speed a70_16_turn_90_))
-    (and (>= a70_19_wait (+ a70_16_turn_90_ 1))
-         (<= a70_19_wait a70_16_turn_90_))
-    (and (>= a70_21_turn_90_ (+ a70_17_race_end 97))
-         (<= a70_21_turn_90_ a70_17_race_end))
-    (and (>= a70_23_set_speed (+ a70_21_turn_90_ 1))
-         (<= a70_23_set_speed a70_21_turn_90_))
-    (and (>= a70_24_wait (+ a70_21_turn_90_ 1))
-         (<= a70_24_wait a70_21_turn_90_))
-    (and (>= a70_26_turn_90_ (+ a70_22_race_end 97))
-         (<= a70_26_turn_90_ a70_22_race_end))
-    (and (>= a70_28_set_speed (+ a70_26_turn_90_ 1))
-         (<= a70_28_set_speed a70_26_turn_90_))
-    (and (>= a70_30_wait (+ a70_26_turn_90_ 1))
-         (<= a70_30_wait a70_26_turn_90_))
-    (and (>= a70_33_time_limit_2_ (+ a70_31_iteration 200))
-         (<= a70_33_time_limit_2_ a70_31_iteration))))
-
-; a phase of alternative 71 ends on the tick it starts, although its window (in alt_71) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 97.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 97.., #16 1.., #17 1.., #18 200..
-(define-fun alt_71_instant () Bool
- (or (and (>= a71_3_time_limit_90_ (+ 0 9000)) (>= 0 a71_3_time_limit_90_))
-    (and (>= a71_6_set_speed (+ 0 1)) (>= 0 a71_6_set_speed))
-    (and (>= a71_8_wait (+ 0 1)) (>= 0 a71_8_wait))
-    (and (>= a71_10_till (+ a71_5_race_end 30)) (<= a71_10_till a71_5_race_end))
-    (and (>= a71_11_move__0_2_ (+ a71_9_race_end 35))
-         (<= a71_11_move__0_2_ a71_9_race_end))
-    (and (>= a71_13_set_speed (+ a71_11_move__0_2_ 1))
-         (<= a71_13_set_speed a71_11_move__0_2_))
-    (and (>= a71_14_wait (+ a71_11_move__0_2_ 1))
-         (<= a71_14_wait a71_11_move__0_2_))
-    (and (>= a71_16_turn_90_ (+ a71_12_race_end 97))
-         (<= a71_16_turn_90_ a71_12_race_end))
-    (and (>= a71_18_set_speed (+ a71_16_turn_90_ 1))
-         (<= a71_18_set_speed a71_16_turn_90_))
-    (and (>= a71_19_wait (+ a71_16_turn_90_ 1))
-         (<= a71_19_wait a71_16_turn_90_))
-    (and (>= a71_21_turn_90_ (+ a71_17_race_end 97))
-         (<= a71_21_turn_90_ a71_17_race_end))
-    (and (>= a71_23_set_speed (+ a71_21_turn_90_ 1))
-         (<= a71_23_set_speed a71_21_turn_90_))
-    (and (>= a71_24_wait (+ a71_21_turn_90_ 1))
-         (<= a71_24_wait a71_21_turn_90_))
-    (and (>= a71_26_turn_90_ (+ a71_22_race_end 97))
-         (<= a71_26_turn_90_ a71_22_race_end))
-    (and (>= a71_28_set_speed (+ a71_26_turn_90_ 1))
-         (<= a71_28_set_speed a71_26_turn_90_))
-    (and (>= a71_30_wait (+ a71_26_turn_90_ 1))
-         (<= a71_30_wait a71_26_turn_90_))
-    (and (>= a71_33_time_limit_2_ (+ a71_31_iteration 200))
-         (<= a71_33_time_limit_2_ a71_31_iteration))))
-
-; a phase of alternative 72 ends on the tick it starts, although its window (in alt_72) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 97.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 200..
-(define-fun alt_72_instant () Bool
- (or (and (>= a72_3_time_limit_90_ (+ 0 9000)) (>= 0 a72_3_time_limit_90_))
-    (and (>= a72_5_set_speed (+ 0 1)) (>= 0 a72_5_set_speed))
-    (and (>= a72_7_wait (+ 0 1)) (>= 0 a72_7_wait))
-    (and (>= a72_10_till (+ a72_4_race_end 30)) (<= a72_10_till a72_4_race_end))
-    (and (>= a72_13_move__0_2_ (+ a72_9_race_end 35))
-         (<= a72_13_move__0_2_ a72_9_race_end))
-    (and (>= a72_16_set_speed (+ a72_13_move__0_2_ 1))
-         (<= a72_16_set_speed a72_13_move__0_2_))
-    (and (>= a72_18_wait (+ a72_13_move__0_2_ 1))
-         (<= a72_18_wait a72_13_move__0_2_))
-    (and (>= a72_20_turn_90_ (+ a72_15_race_end 97))
-         (<= a72_20_turn_90_ a72_15_race_end))
-    (and (>= a72_23_set_speed (+ a72_20_turn_90_ 1))
-         (<= a72_23_set_speed a72_20_turn_90_))
-    (and (>= a72_25_wait (+ a72_20_turn_90_ 1))
-         (<= a72_25_wait a72_20_turn_90_))
-    (and (>= a72_27_turn_90_ (+ a72_22_race_end 97))
-         (<= a72_27_turn_90_ a72_22_race_end))
-    (and (>= a72_30_set_speed (+ a72_27_turn_90_ 1))
-         (<= a72_30_set_speed a72_27_turn_90_))
-    (and (>= a72_32_wait (+ a72_27_turn_90_ 1))
-         (<= a72_32_wait a72_27_turn_90_))
-    (and (>= a72_36_time_limit_2_ (+ a72_34_iteration 200))
-         (<= a72_36_time_limit_2_ a72_34_iteration))))
-
-; a phase of alternative 73 ends on the tick it starts, although its window (in alt_73) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 97.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 200..
-(define-fun alt_73_instant () Bool
- (or (and (>= a73_3_time_limit_90_ (+ 0 9000)) (>= 0 a73_3_time_limit_90_))
-    (and (>= a73_5_set_speed (+ 0 1)) (>= 0 a73_5_set_speed))
-    (and (>= a73_7_wait (+ 0 1)) (>= 0 a73_7_wait))
-    (and (>= a73_10_till (+ a73_4_race_end 30)) (<= a73_10_till a73_4_race_end))
-    (and (>= a73_13_move__0_2_ (+ a73_9_race_end 35))
-         (<= a73_13_move__0_2_ a73_9_race_end))
-    (and (>= a73_16_set_speed (+ a73_13_move__0_2_ 1))
-         (<= a73_16_set_speed a73_13_move__0_2_))
-    (and (>= a73_18_wait (+ a73_13_move__0_2_ 1))
-         (<= a73_18_wait a73_13_move__0_2_))
-    (and (>= a73_20_turn_90_ (+ a73_15_race_end 97))
-         (<= a73_20_turn_90_ a73_15_race_end))
-    (and (>= a73_23_set_speed (+ a73_20_turn_90_ 1))
-         (<= a73_23_set_speed a73_20_turn_90_))
-    (and (>= a73_25_wait (+ a73_20_turn_90_ 1))
-         (<= a73_25_wait a73_20_turn_90_))
-    (and (>= a73_27_turn_90_ (+ a73_22_race_end 97))
-         (<= a73_27_turn_90_ a73_22_race_end))
-    (and (>= a73_30_set_speed (+ a73_27_turn_90_ 1))
-         (<= a73_30_set_speed a73_27_turn_90_))
-    (and (>= a73_32_wait (+ a73_27_turn_90_ 1))
-         (<= a73_32_wait a73_27_turn_90_))
-    (and (>= a73_36_time_limit_2_ (+ a73_34_iteration 200))
-         (<= a73_36_time_limit_2_ a73_34_iteration))))
-
-; a phase of alternative 74 ends on the tick it starts, although its window (in alt_74) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 97.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 200..
-(define-fun alt_74_instant () Bool
- (or (and (>= a74_3_time_limit_90_ (+ 0 9000)) (>= 0 a74_3_time_limit_90_))
-    (and (>= a74_6_set_speed (+ 0 1)) (>= 0 a74_6_set_speed))
-    (and (>= a74_8_wait (+ 0 1)) (>= 0 a74_8_wait))
-    (and (>= a74_10_till (+ a74_5_race_end 30)) (<= a74_10_till a74_5_race_end))
-    (and (>= a74_11_move__0_2_ (+ a74_9_race_end 35))
-         (<= a74_11_move__0_2_ a74_9_race_end))
-    (and (>= a74_13_set_speed (+ a74_11_move__0_2_ 1))
-         (<= a74_13_set_speed a74_11_move__0_2_))
-    (and (>= a74_14_wait (+ a74_11_move__0_2_ 1))
-         (<= a74_14_wait a74_11_move__0_2_))
-    (and (>= a74_16_turn_90_ (+ a74_12_race_end 97))
-         (<= a74_16_turn_90_ a74_12_race_end))
-    (and (>= a74_18_set_speed (+ a74_16_turn_90_ 1))
-         (<= a74_18_set_speed a74_16_turn_90_))
-    (and (>= a74_19_wait (+ a74_16_turn_90_ 1))
-         (<= a74_19_wait a74_16_turn_90_))
-    (and (>= a74_21_turn_90_ (+ a74_17_race_end 97))
-         (<= a74_21_turn_90_ a74_17_race_end))
-    (and (>= a74_23_set_speed (+ a74_21_turn_90_ 1))
-         (<= a74_23_set_speed a74_21_turn_90_))
-    (and (>= a74_25_wait (+ a74_21_turn_90_ 1))
-         (<= a74_25_wait a74_21_turn_90_))
-    (and (>= a74_28_time_limit_2_ (+ a74_26_iteration 200))
-         (<= a74_28_time_limit_2_ a74_26_iteration))))
-
-; a phase of alternative 75 ends on the tick it starts, although its window (in alt_75) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 97.., #10 1.., #11 1.., #12 97.., #13 1.., #14 1.., #15 200..
-(define-fun alt_75_instant () Bool
- (or (and (>= a75_3_time_limit_90_ (+ 0 9000)) (>= 0 a75_3_time_limit_90_))
-    (and (>= a75_6_set_speed (+ 0 1)) (>= 0 a75_6_set_speed))
-    (and (>= a75_8_wait (+ 0 1)) (>= 0 a75_8_wait))
-    (and (>= a75_10_till (+ a75_5_race_end 30)) (<= a75_10_till a75_5_race_end))
-    (and (>= a75_11_move__0_2_ (+ a75_9_race_end 35))
-         (<= a75_11_move__0_2_ a75_9_race_end))
-    (and (>= a75_13_set_speed (+ a75_11_move__0_2_ 1))
-         (<= a75_13_set_speed a75_11_move__0_2_))
-    (and (>= a75_14_wait (+ a75_11_move__0_2_ 1))
-         (<= a75_14_wait a75_11_move__0_2_))
-    (and (>= a75_16_turn_90_ (+ a75_12_race_end 97))
-         (<= a75_16_turn_90_ a75_12_race_end))
-    (and (>= a75_18_set_speed (+ a75_16_turn_90_ 1))
-         (<= a75_18_set_speed a75_16_turn_90_))
-    (and (>= a75_19_wait (+ a75_16_turn_90_ 1))
-         (<= a75_19_wait a75_16_turn_90_))
-    (and (>= a75_21_turn_90_ (+ a75_17_race_end 97))
-         (<= a75_21_turn_90_ a75_17_race_end))
-    (and (>= a75_23_set_speed (+ a75_21_turn_90_ 1))
-         (<= a75_23_set_speed a75_21_turn_90_))
-    (and (>= a75_25_wait (+ a75_21_turn_90_ 1))
-         (<= a75_25_wait a75_21_turn_90_))
-    (and (>= a75_28_time_limit_2_ (+ a75_26_iteration 200))
-         (<= a75_28_time_limit_2_ a75_26_iteration))))
-
-; a phase of alternative 76 ends on the tick it starts, although its window (in alt_76) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 97.., #10 1.., #11 1.., #12 200..
-(define-fun alt_76_instant () Bool
- (or (and (>= a76_3_time_limit_90_ (+ 0 9000)) (>= 0 a76_3_time_limit_90_))
-    (and (>= a76_5_set_speed (+ 0 1)) (>= 0 a76_5_set_speed))
-    (and (>= a76_7_wait (+ 0 1)) (>= 0 a76_7_wait))
-    (and (>= a76_10_till (+ a76_4_race_end 30)) (<= a76_10_till a76_4_race_end))
-    (and (>= a76_13_move__0_2_ (+ a76_9_race_end 35))
-         (<= a76_13_move__0_2_ a76_9_race_end))
-    (and (>= a76_16_set_speed (+ a76_13_move__0_2_ 1))
-         (<= a76_16_set_speed a76_13_move__0_2_))
-    (and (>= a76_18_wait (+ a76_13_move__0_2_ 1))
-         (<= a76_18_wait a76_13_move__0_2_))
-    (and (>= a76_20_turn_90_ (+ a76_15_race_end 97))
-         (<= a76_20_turn_90_ a76_15_race_end))
-    (and (>= a76_23_set_speed (+ a76_20_turn_90_ 1))
-         (<= a76_23_set_speed a76_20_turn_90_))
-    (and (>= a76_25_wait (+ a76_20_turn_90_ 1))
-         (<= a76_25_wait a76_20_turn_90_))
-    (and (>= a76_29_time_limit_2_ (+ a76_27_iteration 200))
-         (<= a76_29_time_limit_2_ a76_27_iteration))))
-
-; a phase of alternative 77 ends on the tick it starts, although its window (in alt_77) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 97.., #10 1.., #11 1.., #12 200..
-(define-fun alt_77_instant () Bool
- (or (and (>= a77_3_time_limit_90_ (+ 0 9000)) (>= 0 a77_3_time_limit_90_))
-    (and (>= a77_5_set_speed (+ 0 1)) (>= 0 a77_5_set_speed))
-    (and (>= a77_7_wait (+ 0 1)) (>= 0 a77_7_wait))
-    (and (>= a77_10_till (+ a77_4_race_end 30)) (<= a77_10_till a77_4_race_end))
-    (and (>= a77_13_move__0_2_ (+ a77_9_race_end 35))
-         (<= a77_13_move__0_2_ a77_9_race_end))
-    (and (>= a77_16_set_speed (+ a77_13_move__0_2_ 1))
-         (<= a77_16_set_speed a77_13_move__0_2_))
-    (and (>= a77_18_wait (+ a77_13_move__0_2_ 1))
-         (<= a77_18_wait a77_13_move__0_2_))
-    (and (>= a77_20_turn_90_ (+ a77_15_race_end 97))
-         (<= a77_20_turn_90_ a77_15_race_end))
-    (and (>= a77_23_set_speed (+ a77_20_turn_90_ 1))
-         (<= a77_23_set_speed a77_20_turn_90_))
-    (and (>= a77_25_wait (+ a77_20_turn_90_ 1))
-         (<= a77_25_wait a77_20_turn_90_))
-    (and (>= a77_29_time_limit_2_ (+ a77_27_iteration 200))
-         (<= a77_29_time_limit_2_ a77_27_iteration))))
-
-; a phase of alternative 78 ends on the tick it starts, although its window (in alt_78) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 97.., #10 1.., #11 1.., #12 200..
-(define-fun alt_78_instant () Bool
- (or (and (>= a78_3_time_limit_90_ (+ 0 9000)) (>= 0 a78_3_time_limit_90_))
-    (and (>= a78_6_set_speed (+ 0 1)) (>= 0 a78_6_set_speed))
-    (and (>= a78_8_wait (+ 0 1)) (>= 0 a78_8_wait))
-    (and (>= a78_10_till (+ a78_5_race_end 30)) (<= a78_10_till a78_5_race_end))
-    (and (>= a78_11_move__0_2_ (+ a78_9_race_end 35))
-         (<= a78_11_move__0_2_ a78_9_race_end))
-    (and (>= a78_13_set_speed (+ a78_11_move__0_2_ 1))
-         (<= a78_13_set_speed a78_11_move__0_2_))
-    (and (>= a78_14_wait (+ a78_11_move__0_2_ 1))
-         (<= a78_14_wait a78_11_move__0_2_))
-    (and (>= a78_16_turn_90_ (+ a78_12_race_end 97))
-         (<= a78_16_turn_90_ a78_12_race_end))
-    (and (>= a78_18_set_speed (+ a78_16_turn_90_ 1))
-         (<= a78_18_set_speed a78_16_turn_90_))
-    (and (>= a78_20_wait (+ a78_16_turn_90_ 1))
-         (<= a78_20_wait a78_16_turn_90_))
-    (and (>= a78_23_time_limit_2_ (+ a78_21_iteration 200))
-         (<= a78_23_time_limit_2_ a78_21_iteration))))
-
-; a phase of alternative 79 ends on the tick it starts, although its window (in alt_79) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 97.., #10 1.., #11 1.., #12 200..
-(define-fun alt_79_instant () Bool
- (or (and (>= a79_3_time_limit_90_ (+ 0 9000)) (>= 0 a79_3_time_limit_90_))
-    (and (>= a79_6_set_speed (+ 0 1)) (>= 0 a79_6_set_speed))
-    (and (>= a79_8_wait (+ 0 1)) (>= 0 a79_8_wait))
-    (and (>= a79_10_till (+ a79_5_race_end 30)) (<= a79_10_till a79_5_race_end))
-    (and (>= a79_11_move__0_2_ (+ a79_9_race_end 35))
-         (<= a79_11_move__0_2_ a79_9_race_end))
-    (and (>= a79_13_set_speed (+ a79_11_move__0_2_ 1))
-         (<= a79_13_set_speed a79_11_move__0_2_))
-    (and (>= a79_14_wait (+ a79_11_move__0_2_ 1))
-         (<= a79_14_wait a79_11_move__0_2_))
-    (and (>= a79_16_turn_90_ (+ a79_12_race_end 97))
-         (<= a79_16_turn_90_ a79_12_race_end))
-    (and (>= a79_18_set_speed (+ a79_16_turn_90_ 1))
-         (<= a79_18_set_speed a79_16_turn_90_))
-    (and (>= a79_20_wait (+ a79_16_turn_90_ 1))
-         (<= a79_20_wait a79_16_turn_90_))
-    (and (>= a79_23_time_limit_2_ (+ a79_21_iteration 200))
-         (<= a79_23_time_limit_2_ a79_21_iteration))))
-
-; a phase of alternative 80 ends on the tick it starts, although its window (in alt_80) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 200..
-(define-fun alt_80_instant () Bool
- (or (and (>= a80_3_time_limit_90_ (+ 0 9000)) (>= 0 a80_3_time_limit_90_))
-    (and (>= a80_5_set_speed (+ 0 1)) (>= 0 a80_5_set_speed))
-    (and (>= a80_7_wait (+ 0 1)) (>= 0 a80_7_wait))
-    (and (>= a80_10_till (+ a80_4_race_end 30)) (<= a80_10_till a80_4_race_end))
-    (and (>= a80_13_move__0_2_ (+ a80_9_race_end 35))
-         (<= a80_13_move__0_2_ a80_9_race_end))
-    (and (>= a80_16_set_speed (+ a80_13_move__0_2_ 1))
-         (<= a80_16_set_speed a80_13_move__0_2_))
-    (and (>= a80_18_wait (+ a80_13_move__0_2_ 1))
-         (<= a80_18_wait a80_13_move__0_2_))
-    (and (>= a80_22_time_limit_2_ (+ a80_20_iteration 200))
-         (<= a80_22_time_limit_2_ a80_20_iteration))))
-
-; a phase of alternative 81 ends on the tick it starts, although its window (in alt_81) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 200..
-(define-fun alt_81_instant () Bool
- (or (and (>= a81_3_time_limit_90_ (+ 0 9000)) (>= 0 a81_3_time_limit_90_))
-    (and (>= a81_5_set_speed (+ 0 1)) (>= 0 a81_5_set_speed))
-    (and (>= a81_7_wait (+ 0 1)) (>= 0 a81_7_wait))
-    (and (>= a81_10_till (+ a81_4_race_end 30)) (<= a81_10_till a81_4_race_end))
-    (and (>= a81_13_move__0_2_ (+ a81_9_race_end 35))
-         (<= a81_13_move__0_2_ a81_9_race_end))
-    (and (>= a81_16_set_speed (+ a81_13_move__0_2_ 1))
-         (<= a81_16_set_speed a81_13_move__0_2_))
-    (and (>= a81_18_wait (+ a81_13_move__0_2_ 1))
-         (<= a81_18_wait a81_13_move__0_2_))
-    (and (>= a81_22_time_limit_2_ (+ a81_20_iteration 200))
-         (<= a81_22_time_limit_2_ a81_20_iteration))))
-
-; a phase of alternative 82 ends on the tick it starts, although its window (in alt_82) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 200..
-(define-fun alt_82_instant () Bool
- (or (and (>= a82_3_time_limit_90_ (+ 0 9000)) (>= 0 a82_3_time_limit_90_))
-    (and (>= a82_6_set_speed (+ 0 1)) (>= 0 a82_6_set_speed))
-    (and (>= a82_8_wait (+ 0 1)) (>= 0 a82_8_wait))
-    (and (>= a82_10_till (+ a82_5_race_end 30)) (<= a82_10_till a82_5_race_end))
-    (and (>= a82_11_move__0_2_ (+ a82_9_race_end 35))
-         (<= a82_11_move__0_2_ a82_9_race_end))
-    (and (>= a82_13_set_speed (+ a82_11_move__0_2_ 1))
-         (<= a82_13_set_speed a82_11_move__0_2_))
-    (and (>= a82_15_wait (+ a82_11_move__0_2_ 1))
-         (<= a82_15_wait a82_11_move__0_2_))
-    (and (>= a82_18_time_limit_2_ (+ a82_16_iteration 200))
-         (<= a82_18_time_limit_2_ a82_16_iteration))))
-
-; a phase of alternative 83 ends on the tick it starts, although its window (in alt_83) makes it
-;    take at least its lower bound: #1 9000.., #2 1.., #3 1.., #4 30.., #6 35.., #7 1.., #8 1..,
-;    #9 200..
-(define-fun alt_83_instant () Bool
- (or (and (>= a83_3_time_limit_90_ (+ 0 9000)) (>= 0 a83_3_time_limit_90_))
-    (and (>= a83_6_set_speed (+ 0 1)) (>= 0 a83_6_set_speed))
-    (and (>= a83_8_wait (+ 0 1)) (>= 0 a83_8_wait))
-    (and (>= a83_10_till (+ a83_5_race_end 30)) (<= a83_10_till a83_5_race_end))
-    (and (>= a83_11_move__0_2_ (+ a83_9_race_end 35))
-         (<= a83_11_move__0_2_ a83_9_race_end))
-    (and (>= a83_13_set_speed (+ a83_11_move__0_2_ 1))
-         (<= a83_13_set_speed a83_11_move__0_2_))
-    (and (>= a83_15_wait (+ a83_11_move__0_2_ 1))
-         (<= a83_15_wait a83_11_move__0_2_))
-    (and (>= a83_18_time_limit_2_ (+ a83_16_iteration 200))
-         (<= a83_18_time_limit_2_ a83_16_iteration))))
+; wait #17 of alternative 0: wait (line 169, branch p1.body > p2.1 > p9.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_0_wait_17_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_0_wait_17_uncut () Bool
+ (<= 1000000000 a0_41_stop))
+
+; the waits of alternative 0 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #14, #15
+(define-fun alt_0_waits_end () Bool
+ false)
+
+; wait #18 of alternative 1: wait (line 169, branch p1.body > p2.1 > p9.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_1_wait_18_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_1_wait_18_uncut () Bool
+ (<= 1000000000 a1_42_stop))
+
+; the waits of alternative 1 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #14, #15
+(define-fun alt_1_waits_end () Bool
+ false)
+
+; wait #17 of alternative 2: wait (line 169, branch p1.body > p2.1 > p9.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_2_wait_17_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_2_wait_17_uncut () Bool
+ (<= 1000000000 a2_33_stop))
+
+; the waits of alternative 2 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #14, #15
+(define-fun alt_2_waits_end () Bool
+ false)
+
+; wait #18 of alternative 3: wait (line 169, branch p1.body > p2.1 > p9.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_3_wait_18_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_3_wait_18_uncut () Bool
+ (<= 1000000000 a3_34_stop))
+
+; the waits of alternative 3 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #14, #15
+(define-fun alt_3_waits_end () Bool
+ false)
+
+; wait #22 of alternative 4: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_4_wait_22_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_4_wait_22_uncut () Bool
+ (<= 1000000000 a4_52_stop))
+
+; the waits of alternative 4 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #14, #15, #19, #20
+(define-fun alt_4_waits_end () Bool
+ false)
+
+; wait #23 of alternative 5: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_5_wait_23_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_5_wait_23_uncut () Bool
+ (<= 1000000000 a5_53_stop))
+
+; the waits of alternative 5 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #14, #15, #19, #20
+(define-fun alt_5_waits_end () Bool
+ false)
+
+; wait #22 of alternative 6: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_6_wait_22_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_6_wait_22_uncut () Bool
+ (<= 1000000000 a6_40_stop))
+
+; the waits of alternative 6 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #14, #15, #19, #20
+(define-fun alt_6_waits_end () Bool
+ false)
+
+; wait #23 of alternative 7: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_7_wait_23_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_7_wait_23_uncut () Bool
+ (<= 1000000000 a7_41_stop))
+
+; the waits of alternative 7 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #14, #15, #19, #20
+(define-fun alt_7_waits_end () Bool
+ false)
+
+; wait #22 of alternative 8: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_8_wait_22_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_8_wait_22_uncut () Bool
+ (<= 1000000000 a8_52_stop))
+
+; the waits of alternative 8 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #14, #15, #19, #20
+(define-fun alt_8_waits_end () Bool
+ false)
+
+; wait #23 of alternative 9: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_9_wait_23_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_9_wait_23_uncut () Bool
+ (<= 1000000000 a9_53_stop))
+
+; the waits of alternative 9 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #14, #15, #19, #20
+(define-fun alt_9_waits_end () Bool
+ false)
+
+; wait #22 of alternative 10: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_10_wait_22_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_10_wait_22_uncut () Bool
+ (<= 1000000000 a10_40_stop))
+
+; the waits of alternative 10 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #14, #15, #19, #20
+(define-fun alt_10_waits_end () Bool
+ false)
+
+; wait #23 of alternative 11: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_11_wait_23_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_11_wait_23_uncut () Bool
+ (<= 1000000000 a11_41_stop))
+
+; the waits of alternative 11 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #14, #15, #19, #20
+(define-fun alt_11_waits_end () Bool
+ false)
+
+; wait #22 of alternative 12: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_12_wait_22_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_12_wait_22_uncut () Bool
+ (<= 1000000000 a12_52_stop))
+
+; the waits of alternative 12 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #16, #17, #19, #20
+(define-fun alt_12_waits_end () Bool
+ false)
+
+; wait #23 of alternative 13: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_13_wait_23_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_13_wait_23_uncut () Bool
+ (<= 1000000000 a13_53_stop))
+
+; the waits of alternative 13 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #16, #17, #19, #20
+(define-fun alt_13_waits_end () Bool
+ false)
+
+; wait #22 of alternative 14: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_14_wait_22_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_14_wait_22_uncut () Bool
+ (<= 1000000000 a14_40_stop))
+
+; the waits of alternative 14 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #16, #17, #19, #20
+(define-fun alt_14_waits_end () Bool
+ false)
+
+; wait #23 of alternative 15: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_15_wait_23_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_15_wait_23_uncut () Bool
+ (<= 1000000000 a15_41_stop))
+
+; the waits of alternative 15 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #16, #17, #19, #20
+(define-fun alt_15_waits_end () Bool
+ false)
+
+; wait #22 of alternative 16: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_16_wait_22_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_16_wait_22_uncut () Bool
+ (<= 1000000000 a16_52_stop))
+
+; the waits of alternative 16 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #16, #17, #19, #20
+(define-fun alt_16_waits_end () Bool
+ false)
+
+; wait #23 of alternative 17: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_17_wait_23_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_17_wait_23_uncut () Bool
+ (<= 1000000000 a17_53_stop))
+
+; the waits of alternative 17 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #16, #17, #19, #20
+(define-fun alt_17_waits_end () Bool
+ false)
+
+; wait #22 of alternative 18: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_18_wait_22_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_18_wait_22_uncut () Bool
+ (<= 1000000000 a18_40_stop))
+
+; the waits of alternative 18 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #16, #17, #19, #20
+(define-fun alt_18_waits_end () Bool
+ false)
+
+; wait #23 of alternative 19: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_19_wait_23_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_19_wait_23_uncut () Bool
+ (<= 1000000000 a19_41_stop))
+
+; the waits of alternative 19 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #16, #17, #19, #20
+(define-fun alt_19_waits_end () Bool
+ false)
+
+; wait #19 of alternative 20: wait (line 169, branch p1.body > p2.1 > p10.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_20_wait_19_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_20_wait_19_uncut () Bool
+ (<= 1000000000 a20_45_stop))
+
+; the waits of alternative 20 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #16, #17
+(define-fun alt_20_waits_end () Bool
+ false)
+
+; wait #20 of alternative 21: wait (line 169, branch p1.body > p2.1 > p10.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_21_wait_20_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_21_wait_20_uncut () Bool
+ (<= 1000000000 a21_46_stop))
+
+; the waits of alternative 21 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #16, #17
+(define-fun alt_21_waits_end () Bool
+ false)
+
+; wait #19 of alternative 22: wait (line 169, branch p1.body > p2.1 > p10.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_22_wait_19_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_22_wait_19_uncut () Bool
+ (<= 1000000000 a22_35_stop))
+
+; the waits of alternative 22 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #16, #17
+(define-fun alt_22_waits_end () Bool
+ false)
+
+; wait #20 of alternative 23: wait (line 169, branch p1.body > p2.1 > p10.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_23_wait_20_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_23_wait_20_uncut () Bool
+ (<= 1000000000 a23_36_stop))
+
+; the waits of alternative 23 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #11, #12, #16, #17
+(define-fun alt_23_waits_end () Bool
+ false)
+
+; wait #22 of alternative 24: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_24_wait_22_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_24_wait_22_uncut () Bool
+ (<= 1000000000 a24_52_stop))
+
+; the waits of alternative 24 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #13, #14, #16, #17, #19, #20
+(define-fun alt_24_waits_end () Bool
+ false)
+
+; wait #23 of alternative 25: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_25_wait_23_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_25_wait_23_uncut () Bool
+ (<= 1000000000 a25_53_stop))
+
+; the waits of alternative 25 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #13, #14, #16, #17, #19, #20
+(define-fun alt_25_waits_end () Bool
+ false)
+
+; wait #22 of alternative 26: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_26_wait_22_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_26_wait_22_uncut () Bool
+ (<= 1000000000 a26_40_stop))
+
+; the waits of alternative 26 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #13, #14, #16, #17, #19, #20
+(define-fun alt_26_waits_end () Bool
+ false)
+
+; wait #23 of alternative 27: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_27_wait_23_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_27_wait_23_uncut () Bool
+ (<= 1000000000 a27_41_stop))
+
+; the waits of alternative 27 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #13, #14, #16, #17, #19, #20
+(define-fun alt_27_waits_end () Bool
+ false)
+
+; wait #22 of alternative 28: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_28_wait_22_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_28_wait_22_uncut () Bool
+ (<= 1000000000 a28_52_stop))
+
+; the waits of alternative 28 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #13, #14, #16, #17, #19, #20
+(define-fun alt_28_waits_end () Bool
+ false)
+
+; wait #23 of alternative 29: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_29_wait_23_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_29_wait_23_uncut () Bool
+ (<= 1000000000 a29_53_stop))
+
+; the waits of alternative 29 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #13, #14, #16, #17, #19, #20
+(define-fun alt_29_waits_end () Bool
+ false)
+
+; wait #22 of alternative 30: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_30_wait_22_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_30_wait_22_uncut () Bool
+ (<= 1000000000 a30_40_stop))
+
+; the waits of alternative 30 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #13, #14, #16, #17, #19, #20
+(define-fun alt_30_waits_end () Bool
+ false)
+
+; wait #23 of alternative 31: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_31_wait_23_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_31_wait_23_uncut () Bool
+ (<= 1000000000 a31_41_stop))
+
+; the waits of alternative 31 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #13, #14, #16, #17, #19, #20
+(define-fun alt_31_waits_end () Bool
+ false)
+
+; wait #19 of alternative 32: wait (line 169, branch p1.body > p2.1 > p10.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_32_wait_19_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_32_wait_19_uncut () Bool
+ (<= 1000000000 a32_45_stop))
+
+; the waits of alternative 32 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #13, #14, #16, #17
+(define-fun alt_32_waits_end () Bool
+ false)
+
+; wait #20 of alternative 33: wait (line 169, branch p1.body > p2.1 > p10.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_33_wait_20_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_33_wait_20_uncut () Bool
+ (<= 1000000000 a33_46_stop))
+
+; the waits of alternative 33 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #13, #14, #16, #17
+(define-fun alt_33_waits_end () Bool
+ false)
+
+; wait #19 of alternative 34: wait (line 169, branch p1.body > p2.1 > p10.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_34_wait_19_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_34_wait_19_uncut () Bool
+ (<= 1000000000 a34_35_stop))
+
+; the waits of alternative 34 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #13, #14, #16, #17
+(define-fun alt_34_waits_end () Bool
+ false)
+
+; wait #20 of alternative 35: wait (line 169, branch p1.body > p2.1 > p10.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_35_wait_20_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_35_wait_20_uncut () Bool
+ (<= 1000000000 a35_36_stop))
+
+; the waits of alternative 35 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #13, #14, #16, #17
+(define-fun alt_35_waits_end () Bool
+ false)
+
+; wait #16 of alternative 36: wait (line 169, branch p1.body > p2.1 > p9.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_36_wait_16_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_36_wait_16_uncut () Bool
+ (<= 1000000000 a36_38_stop))
+
+; the waits of alternative 36 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #13, #14
+(define-fun alt_36_waits_end () Bool
+ false)
+
+; wait #17 of alternative 37: wait (line 169, branch p1.body > p2.1 > p9.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_37_wait_17_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_37_wait_17_uncut () Bool
+ (<= 1000000000 a37_39_stop))
+
+; the waits of alternative 37 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #13, #14
+(define-fun alt_37_waits_end () Bool
+ false)
+
+; wait #16 of alternative 38: wait (line 169, branch p1.body > p2.1 > p9.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_38_wait_16_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_38_wait_16_uncut () Bool
+ (<= 1000000000 a38_30_stop))
+
+; the waits of alternative 38 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #13, #14
+(define-fun alt_38_waits_end () Bool
+ false)
+
+; wait #17 of alternative 39: wait (line 169, branch p1.body > p2.1 > p9.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_39_wait_17_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_39_wait_17_uncut () Bool
+ (<= 1000000000 a39_31_stop))
+
+; the waits of alternative 39 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #8, #9, #13, #14
+(define-fun alt_39_waits_end () Bool
+ false)
+
+; wait #22 of alternative 40: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_40_wait_22_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_40_wait_22_uncut () Bool
+ (<= 1000000000 a40_52_stop))
+
+; the waits of alternative 40 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #10, #11, #13, #14, #16, #17, #19, #20
+(define-fun alt_40_waits_end () Bool
+ false)
+
+; wait #23 of alternative 41: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_41_wait_23_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_41_wait_23_uncut () Bool
+ (<= 1000000000 a41_53_stop))
+
+; the waits of alternative 41 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #10, #11, #13, #14, #16, #17, #19, #20
+(define-fun alt_41_waits_end () Bool
+ false)
+
+; wait #22 of alternative 42: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_42_wait_22_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_42_wait_22_uncut () Bool
+ (<= 1000000000 a42_40_stop))
+
+; the waits of alternative 42 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #10, #11, #13, #14, #16, #17, #19, #20
+(define-fun alt_42_waits_end () Bool
+ false)
+
+; wait #23 of alternative 43: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_43_wait_23_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_43_wait_23_uncut () Bool
+ (<= 1000000000 a43_41_stop))
+
+; the waits of alternative 43 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #10, #11, #13, #14, #16, #17, #19, #20
+(define-fun alt_43_waits_end () Bool
+ false)
+
+; wait #22 of alternative 44: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_44_wait_22_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_44_wait_22_uncut () Bool
+ (<= 1000000000 a44_52_stop))
+
+; the waits of alternative 44 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #10, #11, #13, #14, #16, #17, #19, #20
+(define-fun alt_44_waits_end () Bool
+ false)
+
+; wait #23 of alternative 45: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_45_wait_23_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_45_wait_23_uncut () Bool
+ (<= 1000000000 a45_53_stop))
+
+; the waits of alternative 45 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #10, #11, #13, #14, #16, #17, #19, #20
+(define-fun alt_45_waits_end () Bool
+ false)
+
+; wait #22 of alternative 46: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_46_wait_22_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_46_wait_22_uncut () Bool
+ (<= 1000000000 a46_40_stop))
+
+; the waits of alternative 46 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #10, #11, #13, #14, #16, #17, #19, #20
+(define-fun alt_46_waits_end () Bool
+ false)
+
+; wait #23 of alternative 47: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_47_wait_23_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_47_wait_23_uncut () Bool
+ (<= 1000000000 a47_41_stop))
+
+; the waits of alternative 47 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #10, #11, #13, #14, #16, #17, #19, #20
+(define-fun alt_47_waits_end () Bool
+ false)
+
+; wait #19 of alternative 48: wait (line 169, branch p1.body > p2.1 > p10.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_48_wait_19_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_48_wait_19_uncut () Bool
+ (<= 1000000000 a48_45_stop))
+
+; the waits of alternative 48 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #10, #11, #13, #14, #16, #17
+(define-fun alt_48_waits_end () Bool
+ false)
+
+; wait #20 of alternative 49: wait (line 169, branch p1.body > p2.1 > p10.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_49_wait_20_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_49_wait_20_uncut () Bool
+ (<= 1000000000 a49_46_stop))
+
+; the waits of alternative 49 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #10, #11, #13, #14, #16, #17
+(define-fun alt_49_waits_end () Bool
+ false)
+
+; wait #19 of alternative 50: wait (line 169, branch p1.body > p2.1 > p10.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_50_wait_19_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_50_wait_19_uncut () Bool
+ (<= 1000000000 a50_35_stop))
+
+; the waits of alternative 50 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #10, #11, #13, #14, #16, #17
+(define-fun alt_50_waits_end () Bool
+ false)
+
+; wait #20 of alternative 51: wait (line 169, branch p1.body > p2.1 > p10.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_51_wait_20_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_51_wait_20_uncut () Bool
+ (<= 1000000000 a51_36_stop))
+
+; the waits of alternative 51 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #10, #11, #13, #14, #16, #17
+(define-fun alt_51_waits_end () Bool
+ false)
+
+; wait #16 of alternative 52: wait (line 169, branch p1.body > p2.1 > p9.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_52_wait_16_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_52_wait_16_uncut () Bool
+ (<= 1000000000 a52_38_stop))
+
+; the waits of alternative 52 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #10, #11, #13, #14
+(define-fun alt_52_waits_end () Bool
+ false)
+
+; wait #17 of alternative 53: wait (line 169, branch p1.body > p2.1 > p9.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_53_wait_17_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_53_wait_17_uncut () Bool
+ (<= 1000000000 a53_39_stop))
+
+; the waits of alternative 53 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #10, #11, #13, #14
+(define-fun alt_53_waits_end () Bool
+ false)
+
+; wait #16 of alternative 54: wait (line 169, branch p1.body > p2.1 > p9.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_54_wait_16_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_54_wait_16_uncut () Bool
+ (<= 1000000000 a54_30_stop))
+
+; the waits of alternative 54 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #10, #11, #13, #14
+(define-fun alt_54_waits_end () Bool
+ false)
+
+; wait #17 of alternative 55: wait (line 169, branch p1.body > p2.1 > p9.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_55_wait_17_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_55_wait_17_uncut () Bool
+ (<= 1000000000 a55_31_stop))
+
+; the waits of alternative 55 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #10, #11, #13, #14
+(define-fun alt_55_waits_end () Bool
+ false)
+
+; wait #13 of alternative 56: wait (line 169, branch p1.body > p2.1 > p8.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_56_wait_13_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_56_wait_13_uncut () Bool
+ (<= 1000000000 a56_31_stop))
+
+; the waits of alternative 56 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #10, #11
+(define-fun alt_56_waits_end () Bool
+ false)
+
+; wait #14 of alternative 57: wait (line 169, branch p1.body > p2.1 > p8.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_57_wait_14_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_57_wait_14_uncut () Bool
+ (<= 1000000000 a57_32_stop))
+
+; the waits of alternative 57 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #10, #11
+(define-fun alt_57_waits_end () Bool
+ false)
+
+; wait #13 of alternative 58: wait (line 169, branch p1.body > p2.1 > p8.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_58_wait_13_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_58_wait_13_uncut () Bool
+ (<= 1000000000 a58_25_stop))
+
+; the waits of alternative 58 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #10, #11
+(define-fun alt_58_waits_end () Bool
+ false)
+
+; wait #14 of alternative 59: wait (line 169, branch p1.body > p2.1 > p8.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_59_wait_14_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_59_wait_14_uncut () Bool
+ (<= 1000000000 a59_26_stop))
+
+; the waits of alternative 59 that an event or a message may always end (they cannot block): #2,
+;    #3, #5, #6, #10, #11
+(define-fun alt_59_waits_end () Bool
+ false)
+
+; wait #22 of alternative 60: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_60_wait_22_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_60_wait_22_uncut () Bool
+ (<= 1000000000 a60_52_stop))
+
+; the waits of alternative 60 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8, #10, #11, #13, #14, #16, #17, #19, #20
+(define-fun alt_60_waits_end () Bool
+ false)
+
+; wait #23 of alternative 61: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_61_wait_23_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_61_wait_23_uncut () Bool
+ (<= 1000000000 a61_53_stop))
+
+; the waits of alternative 61 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8, #10, #11, #13, #14, #16, #17, #19, #20
+(define-fun alt_61_waits_end () Bool
+ false)
+
+; wait #22 of alternative 62: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_62_wait_22_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_62_wait_22_uncut () Bool
+ (<= 1000000000 a62_40_stop))
+
+; the waits of alternative 62 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8, #10, #11, #13, #14, #16, #17, #19, #20
+(define-fun alt_62_waits_end () Bool
+ false)
+
+; wait #23 of alternative 63: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_63_wait_23_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_63_wait_23_uncut () Bool
+ (<= 1000000000 a63_41_stop))
+
+; the waits of alternative 63 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8, #10, #11, #13, #14, #16, #17, #19, #20
+(define-fun alt_63_waits_end () Bool
+ false)
+
+; wait #22 of alternative 64: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_64_wait_22_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_64_wait_22_uncut () Bool
+ (<= 1000000000 a64_52_stop))
+
+; the waits of alternative 64 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8, #10, #11, #13, #14, #16, #17, #19, #20
+(define-fun alt_64_waits_end () Bool
+ false)
+
+; wait #23 of alternative 65: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_65_wait_23_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_65_wait_23_uncut () Bool
+ (<= 1000000000 a65_53_stop))
+
+; the waits of alternative 65 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8, #10, #11, #13, #14, #16, #17, #19, #20
+(define-fun alt_65_waits_end () Bool
+ false)
+
+; wait #22 of alternative 66: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_66_wait_22_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_66_wait_22_uncut () Bool
+ (<= 1000000000 a66_40_stop))
+
+; the waits of alternative 66 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8, #10, #11, #13, #14, #16, #17, #19, #20
+(define-fun alt_66_waits_end () Bool
+ false)
+
+; wait #23 of alternative 67: wait (line 169, branch p1.body > p2.1 > p11.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_67_wait_23_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_67_wait_23_uncut () Bool
+ (<= 1000000000 a67_41_stop))
+
+; the waits of alternative 67 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8, #10, #11, #13, #14, #16, #17, #19, #20
+(define-fun alt_67_waits_end () Bool
+ false)
+
+; wait #19 of alternative 68: wait (line 169, branch p1.body > p2.1 > p10.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_68_wait_19_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_68_wait_19_uncut () Bool
+ (<= 1000000000 a68_45_stop))
+
+; the waits of alternative 68 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8, #10, #11, #13, #14, #16, #17
+(define-fun alt_68_waits_end () Bool
+ false)
+
+; wait #20 of alternative 69: wait (line 169, branch p1.body > p2.1 > p10.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_69_wait_20_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_69_wait_20_uncut () Bool
+ (<= 1000000000 a69_46_stop))
+
+; the waits of alternative 69 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8, #10, #11, #13, #14, #16, #17
+(define-fun alt_69_waits_end () Bool
+ false)
+
+; wait #19 of alternative 70: wait (line 169, branch p1.body > p2.1 > p10.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_70_wait_19_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_70_wait_19_uncut () Bool
+ (<= 1000000000 a70_35_stop))
+
+; the waits of alternative 70 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8, #10, #11, #13, #14, #16, #17
+(define-fun alt_70_waits_end () Bool
+ false)
+
+; wait #20 of alternative 71: wait (line 169, branch p1.body > p2.1 > p10.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_71_wait_20_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_71_wait_20_uncut () Bool
+ (<= 1000000000 a71_36_stop))
+
+; the waits of alternative 71 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8, #10, #11, #13, #14, #16, #17
+(define-fun alt_71_waits_end () Bool
+ false)
+
+; wait #16 of alternative 72: wait (line 169, branch p1.body > p2.1 > p9.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_72_wait_16_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_72_wait_16_uncut () Bool
+ (<= 1000000000 a72_38_stop))
+
+; the waits of alternative 72 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8, #10, #11, #13, #14
+(define-fun alt_72_waits_end () Bool
+ false)
+
+; wait #17 of alternative 73: wait (line 169, branch p1.body > p2.1 > p9.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_73_wait_17_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_73_wait_17_uncut () Bool
+ (<= 1000000000 a73_39_stop))
+
+; the waits of alternative 73 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8, #10, #11, #13, #14
+(define-fun alt_73_waits_end () Bool
+ false)
+
+; wait #16 of alternative 74: wait (line 169, branch p1.body > p2.1 > p9.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_74_wait_16_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_74_wait_16_uncut () Bool
+ (<= 1000000000 a74_30_stop))
+
+; the waits of alternative 74 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8, #10, #11, #13, #14
+(define-fun alt_74_waits_end () Bool
+ false)
+
+; wait #17 of alternative 75: wait (line 169, branch p1.body > p2.1 > p9.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_75_wait_17_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_75_wait_17_uncut () Bool
+ (<= 1000000000 a75_31_stop))
+
+; the waits of alternative 75 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8, #10, #11, #13, #14
+(define-fun alt_75_waits_end () Bool
+ false)
+
+; wait #13 of alternative 76: wait (line 169, branch p1.body > p2.1 > p8.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_76_wait_13_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_76_wait_13_uncut () Bool
+ (<= 1000000000 a76_31_stop))
+
+; the waits of alternative 76 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8, #10, #11
+(define-fun alt_76_waits_end () Bool
+ false)
+
+; wait #14 of alternative 77: wait (line 169, branch p1.body > p2.1 > p8.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_77_wait_14_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_77_wait_14_uncut () Bool
+ (<= 1000000000 a77_32_stop))
+
+; the waits of alternative 77 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8, #10, #11
+(define-fun alt_77_waits_end () Bool
+ false)
+
+; wait #13 of alternative 78: wait (line 169, branch p1.body > p2.1 > p8.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_78_wait_13_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_78_wait_13_uncut () Bool
+ (<= 1000000000 a78_25_stop))
+
+; the waits of alternative 78 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8, #10, #11
+(define-fun alt_78_waits_end () Bool
+ false)
+
+; wait #14 of alternative 79: wait (line 169, branch p1.body > p2.1 > p8.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_79_wait_14_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_79_wait_14_uncut () Bool
+ (<= 1000000000 a79_26_stop))
+
+; the waits of alternative 79 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8, #10, #11
+(define-fun alt_79_waits_end () Bool
+ false)
+
+; wait #10 of alternative 80: wait (line 169, branch p1.body > p2.1 > p7.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_80_wait_10_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_80_wait_10_uncut () Bool
+ (<= 1000000000 a80_24_stop))
+
+; the waits of alternative 80 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8
+(define-fun alt_80_waits_end () Bool
+ false)
+
+; wait #11 of alternative 81: wait (line 169, branch p1.body > p2.1 > p7.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_81_wait_11_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_81_wait_11_uncut () Bool
+ (<= 1000000000 a81_25_stop))
+
+; the waits of alternative 81 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8
+(define-fun alt_81_waits_end () Bool
+ false)
+
+; wait #10 of alternative 82: wait (line 169, branch p1.body > p2.1 > p7.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_82_wait_10_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_82_wait_10_uncut () Bool
+ (<= 1000000000 a82_20_stop))
+
+; the waits of alternative 82 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8
+(define-fun alt_82_waits_end () Bool
+ false)
+
+; wait #11 of alternative 83: wait (line 169, branch p1.body > p2.1 > p7.1)
+;   it blocks: waits for an event that never occurs
+(define-fun alt_83_wait_11_blocked () Bool
+ true)
+
+;   and nothing cuts it off (no enclosing race, bound or terminate ends it)
+(define-fun alt_83_wait_11_uncut () Bool
+ (<= 1000000000 a83_21_stop))
+
+; the waits of alternative 83 that an event or a message may always end (they cannot block): #2,
+;    #3, #7, #8
+(define-fun alt_83_waits_end () Bool
+ false)
 
 ; the negated property: an alternative together with one of its cases
 (define-fun violation () Bool
- (or (and alt_0 alt_0_instant)
-    (and alt_1 alt_1_instant)
-    (and alt_2 alt_2_instant)
-    (and alt_3 alt_3_instant)
-    (and alt_4 alt_4_instant)
-    (and alt_5 alt_5_instant)
-    (and alt_6 alt_6_instant)
-    (and alt_7 alt_7_instant)
-    (and alt_8 alt_8_instant)
-    (and alt_9 alt_9_instant)
-    (and alt_10 alt_10_instant)
-    (and alt_11 alt_11_instant)
-    (and alt_12 alt_12_instant)
-    (and alt_13 alt_13_instant)
-    (and alt_14 alt_14_instant)
-    (and alt_15 alt_15_instant)
-    (and alt_16 alt_16_instant)
-    (and alt_17 alt_17_instant)
-    (and alt_18 alt_18_instant)
-    (and alt_19 alt_19_instant)
-    (and alt_20 alt_20_instant)
-    (and alt_21 alt_21_instant)
-    (and alt_22 alt_22_instant)
-    (and alt_23 alt_23_instant)
-    (and alt_24 alt_24_instant)
-    (and alt_25 alt_25_instant)
-    (and alt_26 alt_26_instant)
-    (and alt_27 alt_27_instant)
-    (and alt_28 alt_28_instant)
-    (and alt_29 alt_29_instant)
-    (and alt_30 alt_30_instant)
-    (and alt_31 alt_31_instant)
-    (and alt_32 alt_32_instant)
-    (and alt_33 alt_33_instant)
-    (and alt_34 alt_34_instant)
-    (and alt_35 alt_35_instant)
-    (and alt_36 alt_36_instant)
-    (and alt_37 alt_37_instant)
-    (and alt_38 alt_38_instant)
-    (and alt_39 alt_39_instant)
-    (and alt_40 alt_40_instant)
-    (and alt_41 alt_41_instant)
-    (and alt_42 alt_42_instant)
-    (and alt_43 alt_43_instant)
-    (and alt_44 alt_44_instant)
-    (and alt_45 alt_45_instant)
-    (and alt_46 alt_46_instant)
-    (and alt_47 alt_47_instant)
-    (and alt_48 alt_48_instant)
-    (and alt_49 alt_49_instant)
-    (and alt_50 alt_50_instant)
-    (and alt_51 alt_51_instant)
-    (and alt_52 alt_52_instant)
-    (and alt_53 alt_53_instant)
-    (and alt_54 alt_54_instant)
-    (and alt_55 alt_55_instant)
-    (and alt_56 alt_56_instant)
-    (and alt_57 alt_57_instant)
-    (and alt_58 alt_58_instant)
-    (and alt_59 alt_59_instant)
-    (and alt_60 alt_60_instant)
-    (and alt_61 alt_61_instant)
-    (and alt_62 alt_62_instant)
-    (and alt_63 alt_63_instant)
-    (and alt_64 alt_64_instant)
-    (and alt_65 alt_65_instant)
-    (and alt_66 alt_66_instant)
-    (and alt_67 alt_67_instant)
-    (and alt_68 alt_68_instant)
-    (and alt_69 alt_69_instant)
-    (and alt_70 alt_70_instant)
-    (and alt_71 alt_71_instant)
-    (and alt_72 alt_72_instant)
-    (and alt_73 alt_73_instant)
-    (and alt_74 alt_74_instant)
-    (and alt_75 alt_75_instant)
-    (and alt_76 alt_76_instant)
-    (and alt_77 alt_77_instant)
-    (and alt_78 alt_78_instant)
-    (and alt_79 alt_79_instant)
-    (and alt_80 alt_80_instant)
-    (and alt_81 alt_81_instant)
-    (and alt_82 alt_82_instant)
-    (and alt_83 alt_83_instant)))
+ (or (and alt_0
+         (or (and alt_0_wait_17_blocked alt_0_wait_17_uncut) alt_0_waits_end))
+    (and alt_1
+         (or (and alt_1_wait_18_blocked alt_1_wait_18_uncut) alt_1_waits_end))
+    (and alt_2
+         (or (and alt_2_wait_17_blocked alt_2_wait_17_uncut) alt_2_waits_end))
+    (and alt_3
+         (or (and alt_3_wait_18_blocked alt_3_wait_18_uncut) alt_3_waits_end))
+    (and alt_4
+         (or (and alt_4_wait_22_blocked alt_4_wait_22_uncut) alt_4_waits_end))
+    (and alt_5
+         (or (and alt_5_wait_23_blocked alt_5_wait_23_uncut) alt_5_waits_end))
+    (and alt_6
+         (or (and alt_6_wait_22_blocked alt_6_wait_22_uncut) alt_6_waits_end))
+    (and alt_7
+         (or (and alt_7_wait_23_blocked alt_7_wait_23_uncut) alt_7_waits_end))
+    (and alt_8
+         (or (and alt_8_wait_22_blocked alt_8_wait_22_uncut) alt_8_waits_end))
+    (and alt_9
+         (or (and alt_9_wait_23_blocked alt_9_wait_23_uncut) alt_9_waits_end))
+    (and alt_10
+         (or (and alt_10_wait_22_blocked alt_10_wait_22_uncut) alt_10_waits_end))
+    (and alt_11
+         (or (and alt_11_wait_23_blocked alt_11_wait_23_uncut) alt_11_waits_end))
+    (and alt_12
+         (or (and alt_12_wait_22_blocked alt_12_wait_22_uncut) alt_12_waits_end))
+    (and alt_13
+         (or (and alt_13_wait_23_blocked alt_13_wait_23_uncut) alt_13_waits_end))
+    (and alt_14
+         (or (and alt_14_wait_22_blocked alt_14_wait_22_uncut) alt_14_waits_end))
+    (and alt_15
+         (or (and alt_15_wait_23_blocked alt_15_wait_23_uncut) alt_15_waits_end))
+    (and alt_16
+         (or (and alt_16_wait_22_blocked alt_16_wait_22_uncut) alt_16_waits_end))
+    (and alt_17
+         (or (and alt_17_wait_23_blocked alt_17_wait_23_uncut) alt_17_waits_end))
+    (and alt_18
+         (or (and alt_18_wait_22_blocked alt_18_wait_22_uncut) alt_18_waits_end))
+    (and alt_19
+         (or (and alt_19_wait_23_blocked alt_19_wait_23_uncut) alt_19_waits_end))
+    (and alt_20
+         (or (and alt_20_wait_19_blocked alt_20_wait_19_uncut) alt_20_waits_end))
+    (and alt_21
+         (or (and alt_21_wait_20_blocked alt_21_wait_20_uncut) alt_21_waits_end))
+    (and alt_22
+         (or (and alt_22_wait_19_blocked alt_22_wait_19_uncut) alt_22_waits_end))
+    (and alt_23
+         (or (and alt_23_wait_20_blocked alt_23_wait_20_uncut) alt_23_waits_end))
+    (and alt_24
+         (or (and alt_24_wait_22_blocked alt_24_wait_22_uncut) alt_24_waits_end))
+    (and alt_25
+         (or (and alt_25_wait_23_blocked alt_25_wait_23_uncut) alt_25_waits_end))
+    (and alt_26
+         (or (and alt_26_wait_22_blocked alt_26_wait_22_uncut) alt_26_waits_end))
+    (and alt_27
+         (or (and alt_27_wait_23_blocked alt_27_wait_23_uncut) alt_27_waits_end))
+    (and alt_28
+         (or (and alt_28_wait_22_blocked alt_28_wait_22_uncut) alt_28_waits_end))
+    (and alt_29
+         (or (and alt_29_wait_23_blocked alt_29_wait_23_uncut) alt_29_waits_end))
+    (and alt_30
+         (or (and alt_30_wait_22_blocked alt_30_wait_22_uncut) alt_30_waits_end))
+    (and alt_31
+         (or (and alt_31_wait_23_blocked alt_31_wait_23_uncut) alt_31_waits_end))
+    (and alt_32
+         (or (and alt_32_wait_19_blocked alt_32_wait_19_uncut) alt_32_waits_end))
+    (and alt_33
+         (or (and alt_33_wait_20_blocked alt_33_wait_20_uncut) alt_33_waits_end))
+    (and alt_34
+         (or (and alt_34_wait_19_blocked alt_34_wait_19_uncut) alt_34_waits_end))
+    (and alt_35
+         (or (and alt_35_wait_20_blocked alt_35_wait_20_uncut) alt_35_waits_end))
+    (and alt_36
+         (or (and alt_36_wait_16_blocked alt_36_wait_16_uncut) alt_36_waits_end))
+    (and alt_37
+         (or (and alt_37_wait_17_blocked alt_37_wait_17_uncut) alt_37_waits_end))
+    (and alt_38
+         (or (and alt_38_wait_16_blocked alt_38_wait_16_uncut) alt_38_waits_end))
+    (and alt_39
+         (or (and alt_39_wait_17_blocked alt_39_wait_17_uncut) alt_39_waits_end))
+    (and alt_40
+         (or (and alt_40_wait_22_blocked alt_40_wait_22_uncut) alt_40_waits_end))
+    (and alt_41
+         (or (and alt_41_wait_23_blocked alt_41_wait_23_uncut) alt_41_waits_end))
+    (and alt_42
+         (or (and alt_42_wait_22_blocked alt_42_wait_22_uncut) alt_42_waits_end))
+    (and alt_43
+         (or (and alt_43_wait_23_blocked alt_43_wait_23_uncut) alt_43_waits_end))
+    (and alt_44
+         (or (and alt_44_wait_22_blocked alt_44_wait_22_uncut) alt_44_waits_end))
+    (and alt_45
+         (or (and alt_45_wait_23_blocked alt_45_wait_23_uncut) alt_45_waits_end))
+    (and alt_46
+         (or (and alt_46_wait_22_blocked alt_46_wait_22_uncut) alt_46_waits_end))
+    (and alt_47
+         (or (and alt_47_wait_23_blocked alt_47_wait_23_uncut) alt_47_waits_end))
+    (and alt_48
+         (or (and alt_48_wait_19_blocked alt_48_wait_19_uncut) alt_48_waits_end))
+    (and alt_49
+         (or (and alt_49_wait_20_blocked alt_49_wait_20_uncut) alt_49_waits_end))
+    (and alt_50
+         (or (and alt_50_wait_19_blocked alt_50_wait_19_uncut) alt_50_waits_end))
+    (and alt_51
+         (or (and alt_51_wait_20_blocked alt_51_wait_20_uncut) alt_51_waits_end))
+    (and alt_52
+         (or (and alt_52_wait_16_blocked alt_52_wait_16_uncut) alt_52_waits_end))
+    (and alt_53
+         (or (and alt_53_wait_17_blocked alt_53_wait_17_uncut) alt_53_waits_end))
+    (and alt_54
+         (or (and alt_54_wait_16_blocked alt_54_wait_16_uncut) alt_54_waits_end))
+    (and alt_55
+         (or (and alt_55_wait_17_blocked alt_55_wait_17_uncut) alt_55_waits_end))
+    (and alt_56
+         (or (and alt_56_wait_13_blocked alt_56_wait_13_uncut) alt_56_waits_end))
+    (and alt_57
+         (or (and alt_57_wait_14_blocked alt_57_wait_14_uncut) alt_57_waits_end))
+    (and alt_58
+         (or (and alt_58_wait_13_blocked alt_58_wait_13_uncut) alt_58_waits_end))
+    (and alt_59
+         (or (and alt_59_wait_14_blocked alt_59_wait_14_uncut) alt_59_waits_end))
+    (and alt_60
+         (or (and alt_60_wait_22_blocked alt_60_wait_22_uncut) alt_60_waits_end))
+    (and alt_61
+         (or (and alt_61_wait_23_blocked alt_61_wait_23_uncut) alt_61_waits_end))
+    (and alt_62
+         (or (and alt_62_wait_22_blocked alt_62_wait_22_uncut) alt_62_waits_end))
+    (and alt_63
+         (or (and alt_63_wait_23_blocked alt_63_wait_23_uncut) alt_63_waits_end))
+    (and alt_64
+         (or (and alt_64_wait_22_blocked alt_64_wait_22_uncut) alt_64_waits_end))
+    (and alt_65
+         (or (and alt_65_wait_23_blocked alt_65_wait_23_uncut) alt_65_waits_end))
+    (and alt_66
+         (or (and alt_66_wait_22_blocked alt_66_wait_22_uncut) alt_66_waits_end))
+    (and alt_67
+         (or (and alt_67_wait_23_blocked alt_67_wait_23_uncut) alt_67_waits_end))
+    (and alt_68
+         (or (and alt_68_wait_19_blocked alt_68_wait_19_uncut) alt_68_waits_end))
+    (and alt_69
+         (or (and alt_69_wait_20_blocked alt_69_wait_20_uncut) alt_69_waits_end))
+    (and alt_70
+         (or (and alt_70_wait_19_blocked alt_70_wait_19_uncut) alt_70_waits_end))
+    (and alt_71
+         (or (and alt_71_wait_20_blocked alt_71_wait_20_uncut) alt_71_waits_end))
+    (and alt_72
+         (or (and alt_72_wait_16_blocked alt_72_wait_16_uncut) alt_72_waits_end))
+    (and alt_73
+         (or (and alt_73_wait_17_blocked alt_73_wait_17_uncut) alt_73_waits_end))
+    (and alt_74
+         (or (and alt_74_wait_16_blocked alt_74_wait_16_uncut) alt_74_waits_end))
+    (and alt_75
+         (or (and alt_75_wait_17_blocked alt_75_wait_17_uncut) alt_75_waits_end))
+    (and alt_76
+         (or (and alt_76_wait_13_blocked alt_76_wait_13_uncut) alt_76_waits_end))
+    (and alt_77
+         (or (and alt_77_wait_14_blocked alt_77_wait_14_uncut) alt_77_waits_end))
+    (and alt_78
+         (or (and alt_78_wait_13_blocked alt_78_wait_13_uncut) alt_78_waits_end))
+    (and alt_79
+         (or (and alt_79_wait_14_blocked alt_79_wait_14_uncut) alt_79_waits_end))
+    (and alt_80
+         (or (and alt_80_wait_10_blocked alt_80_wait_10_uncut) alt_80_waits_end))
+    (and alt_81
+         (or (and alt_81_wait_11_blocked alt_81_wait_11_uncut) alt_81_waits_end))
+    (and alt_82
+         (or (and alt_82_wait_10_blocked alt_82_wait_10_uncut) alt_82_waits_end))
+    (and alt_83
+         (or (and alt_83_wait_11_blocked alt_83_wait_11_uncut) alt_83_waits_end))))
 (assert violation)
 (check-sat)
