@@ -5,7 +5,7 @@ Continuous motion enters the checker only through these bounds. A
 later than ``hi`` seconds (``hi=None``: no bound is known). Derived contracts
 come from the closed loop the primitives of :mod:`frob_spec.primitives` run in
 (today :class:`frob_spec.kinematic.KinematicRobot`); declared ones come from the
-spec's author (:func:`declared`).
+spec's author (:func:`frob_spec.declared`, :func:`from_declared`).
 
 The derivation, for a loop that drives an error ``e`` to a tolerance:
 
@@ -76,6 +76,7 @@ import control
 import numpy as np
 
 from frob_spec import primitives
+from frob_spec.contract import Declared
 from frob_spec.do import TaskFunction
 from frob_spec.errors import SpecError
 from frob_spec.primitives import TURN_RATE
@@ -85,7 +86,7 @@ __all__ = [
     "PLANT_ACCEL",
     "PLANT_TURN_ACCEL",
     "Contract",
-    "declared",
+    "from_declared",
     "contract_of",
     "turn_to_contract",
     "turn_contract",
@@ -165,13 +166,15 @@ class Contract:
                 "derivation": self.derivation}
 
 
-def declared(lo: float, hi: float | None, source: str) -> Contract:
-    """An author-declared contract (the checker trusts it; runs are checked against it).
+def from_declared(d: Declared) -> Contract:
+    """The contract an author declared (:func:`frob_spec.declared`) in this module's terms:
+    the checker trusts it, and runs are checked against it.
 
-    >>> declared(1.0, 5.0, "arm settles within 5 s (datasheet)").derivation
+    >>> from frob_spec import declared
+    >>> from_declared(declared(1.0, 5.0, "arm settles within 5 s (datasheet)")).derivation
     'declared'
     """
-    return Contract(float(lo), None if hi is None else float(hi), source, "declared")
+    return Contract(d.lo, d.hi, d.why, "declared")
 
 
 # --------------------------------------------------------------------------- linear loop

@@ -57,7 +57,7 @@ from frob_spec.ticks import last_tick_at_or_before, tick_at
 from frob_spec.trace import Trace
 
 __all__ = ["Cause", "Alarm", "CrossCheck", "Stay", "ForeignTrace", "refuse_foreign", "crosscheck",
-           "stays", "forget"]
+           "stays", "membership", "forget"]
 
 Cause = Literal["assumption", "contract", "soundness"]
 
@@ -240,18 +240,29 @@ def _cuttable(a: Active) -> bool:
 
 def _window_alarm(s: Stay, cands: list[tuple[int, Active]], dt: float,
                   slack: int = SLACK) -> Alarm | None:
-    """The stay against its phase's windows: fine if some candidate phase allows it."""
-    fails: list[tuple[Phase, str, int]] = []  # (phase, "long" / "short", the bound in ticks)
+    """The stay against its phase's windows: fine if some candidate phase allows it. A
+    phase's window is its own end's (of a derived contract, or of the events that end it)
+    and, with a declared contract, that contract's too: a stay that keeps the first and
+    breaks the second broke the contract; one that breaks the first, the lowering."""
+    own: list[tuple[Phase, str, int]] = []  # (phase, "long" / "short", the bound in ticks)
+    declared: list[tuple[Phase, str, int]] = []
     for _, a in cands:
         p = a.item
         assert isinstance(p, Phase)
+        cut = not s.open and not _cuttable(a) and p.ends
         if p.hi is not None and not a.frozen and s.ticks > p.hi + slack:
-            fails.append((p, "long", p.hi))
-        elif not s.open and not _cuttable(a) and p.ends and s.ticks < p.lo - slack:
-            fails.append((p, "short", p.lo))
+            own.append((p, "long", p.hi))
+        elif cut and s.ticks < p.lo - slack:
+            own.append((p, "short", p.lo))
+        elif p.declared is None:
+            return None
+        elif p.declared[1] is not None and not a.frozen and s.ticks > p.declared[1] + slack:
+            declared.append((p, "long", p.declared[1]))
+        elif cut and s.ticks < p.declared[0] - slack:
+            declared.append((p, "short", p.declared[0]))
         else:
             return None
-    p, how, limit = fails[0]
+    p, how, limit = (declared or own)[0]
     by = abs(s.ticks - limit) * dt
     took = f"{s.task} ({s.file.rsplit('/', 1)[-1]}:{s.line}) was active {s.ticks * dt:g} s " \
            f"from {s.first * dt:g} s (tick {s.first})"
@@ -260,8 +271,14 @@ def _window_alarm(s: Stay, cands: list[tuple[int, Active]], dt: float,
                "seconds": round(s.ticks * dt, 6), "bound": bound, "by_seconds": round(by, 6)}
     # the first tick the window no longer allows: one past the bound (and its slack)
     tick = s.first + (limit + slack + 1 if how == "long" else s.ticks)
-    if p.contract is not None:
+    if declared or (p.contract is not None and p.declared is None):  # a derived contract
         details["contract"] = p.contract
+        if declared:
+            # an automaton held to a declared contract may have no run of anything that
+            # leads up to breaking it (nothing can end the task in time, so every prefix
+            # bound for it is already outside): whether the run is a run of the automaton
+            # says nothing then, from its first tick
+            details["dooms"] = True
         pct = f" ({100 * by / max(dt, limit * dt):.0f} %)"
         return Alarm("contract", tick, None,
                      f"a controller broke its contract: {took}; its contract ({p.contract}) "
@@ -433,6 +450,14 @@ def crosscheck(spec: Spec, trace: Trace, results: Sequence[Result], *,
         if broken is not None and done is not None and done >= broken:
             done = None
         _conformance(out, encs, seen, dt, timeout, slack, done)
+        if any(isinstance(a.item, Phase) and a.item.declared is not None
+               for e in encs for a in e.actives):
+            # held to declared contracts too, the automaton may have no run of a prefix
+            # whose every way on breaks an assumption or a contract (nothing else can end a
+            # task in time): a run that broke an assumption is no run of it as a whole
+            for a in out.alarms:
+                if a.cause == "assumption":
+                    a.details["dooms"] = True
     for r, tick, what in _property_alarms(spec, ticks, dt, proven, slack):
         out.alarms.append(Alarm("soundness", tick, r.property,
                                 f"BUG: {r.property!r} was PROVEN but this run breaks it at "
@@ -556,15 +581,29 @@ def _conformance(out: CrossCheck, encs: list[Encoding], seen: list[Stay], dt: fl
                             {"stays": [dataclasses.asdict(s) for s in at]}))
 
 
+def membership(a: Alarm) -> bool:
+    """Whether a soundness alarm says the run as a whole is no run of the automaton (rather
+    than that one stay broke its window)."""
+    return a.cause == "soundness" and ("stays" in a.details or "end" in a.details)
+
+
+def _explains(cause: Alarm, a: Alarm) -> bool:
+    """Whether assumption or contract alarm ``cause`` accounts for soundness alarm ``a``:
+    it came first, or it may doom a prefix (``details["dooms"]``) and ``a`` is about
+    membership."""
+    return cause.tick <= a.tick or (bool(cause.details.get("dooms")) and membership(a))
+
+
 def _not_covered(alarms: list[Alarm]) -> list[Alarm]:
     """A run that broke an assumption or a contract is not covered by the proofs from that
-    tick on: what goes wrong after it is its consequence, not a bug, and is listed under
-    that alarm (``details["then"]``) rather than raised again."""
+    tick on (a declared contract: not as a whole, see :func:`_window_alarm`): what goes wrong
+    after it is its consequence, not a bug, and is listed under that alarm
+    (``details["then"]``) rather than raised again."""
     causes = sorted((a for a in alarms if a.cause != "soundness"), key=lambda a: a.tick)
     then: dict[int, list[str]] = {}
     out = []
     for a in alarms:
-        first = next((b for b in causes if b.tick <= a.tick), None)
+        first = next((b for b in causes if _explains(b, a)), None)
         if a.cause != "soundness" or first is None or not a.message.startswith("BUG: "):
             out.append(a)
             continue

@@ -612,6 +612,15 @@ class _Encoder:
                     self.add(z3.Implies(s < o, e <= o))
         bounds = ([e] if e is not None else []) + cuts
         stop = self.minimum(bounds, "stop") if bounds else None
+        if p.declared is not None and not self.frozen and not self.partial:
+            # a declared contract (frob_spec.contract): its own end never comes before the
+            # window, and it is not active past it (cut off before, or ended in it); a cut
+            # needs no own end in the window, so the event's assumptions still hold of it
+            lo, hi = p.declared
+            if e is not None:
+                self.add(e >= s + lo)
+            if hi is not None:
+                self.add(z3.BoolVal(False) if stop is None else stop <= s + hi)
         self.enc.actives.append(Active(p, s, e, stop, branch, self.frozen > 0))
         return e
 

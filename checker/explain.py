@@ -64,6 +64,7 @@ class PhaseInfo:
         default_factory=list)  # (lo, hi, ends, why, env, data), distinct, first seen first
     occurrences: int = 0
     alternatives: list[int] = field(default_factory=list)
+    declared: list[tuple[int, int | None]] = field(default_factory=list)  # its contracts' windows
 
 
 def _walk(n: Any) -> list[Any]:
@@ -125,6 +126,8 @@ def _phases(alts: list[Alt]) -> tuple[list[PhaseInfo], list[PhaseInfo]]:
                 w = (item.lo, item.hi, item.ends, why, item.env, item.data)
                 if w not in info.windows:
                     info.windows.append(w)
+                if item.declared is not None and item.declared not in info.declared:
+                    info.declared.append(item.declared)
     return list(phases.values()), list(commands.values())
 
 
@@ -167,6 +170,9 @@ def explain_data(spec: Spec, dt: float) -> dict[str, Any]:
         "phases": [{"name": p.name, "line": p.loc.line, "file": shown_file(p.loc.file),
                     "effectors": list(p.effectors), "resources": list(p.resources),
                     "windows": [_window_json(w, dt) for w in p.windows],
+                    "declared": [{"lo_seconds": _seconds(lo, dt),
+                                  "hi_seconds": None if hi is None else _seconds(hi, dt)}
+                                 for lo, hi in p.declared],
                     "occurrences": p.occurrences, "alternatives": p.alternatives}
                    for p in phases],
         "commands": [{"name": c.name, "line": c.loc.line, "file": shown_file(c.loc.file),
@@ -198,6 +204,10 @@ def explain_text(d: dict[str, Any]) -> str:
             why = "no terminating event" if w["why"] == "never ends" else w["why"] or "-"
             lines.append(f"        from {why}"
                          + ("  (depends on data)" if w["data"] else ""))
+        for c in p.get("declared", ()):
+            hi = "unbounded" if c["hi_seconds"] is None else f"{c['hi_seconds']:g} s"
+            lines.append(f"      declared contract: ends by itself in [{c['lo_seconds']:g} s, "
+                         f"{hi}] unless cut off first (trusted; runs are held to it)")
     if d["commands"]:
         lines += ["", "commands (one tick each):"]
         for c in d["commands"]:

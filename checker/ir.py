@@ -67,6 +67,10 @@ class Phase:
     confirmable: bool = True  # False: a blocked wait a replay cannot show (a suspension)
     topic: str | None = None  # for ``receive``: the topic it takes a message from
     contract: str | None = None  # the controller contract its window comes from, if any
+    # a declared contract's own window in ticks (frob_spec.contract), which the window
+    # above lies in: a run outside it broke the contract; one outside only the rest of the
+    # window is the lowering's fault
+    declared: tuple[int, int | None] | None = None
     listens: tuple[str | None, ...] = ()  # waits for a message event on these topics (None: any)
 
 

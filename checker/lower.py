@@ -19,7 +19,9 @@ from __future__ import annotations
 import dis
 import functools
 import inspect
-from collections.abc import Iterator
+import math
+import operator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -49,6 +51,7 @@ from checker.ir import (
 )
 from frob_spec import primitives
 from frob_spec.behavior import Behavior
+from frob_spec.contract import Declared
 from frob_spec.controller import Controller
 from frob_spec.errors import FrobError, UntrackedValueError
 from frob_spec.event import Event, _const
@@ -64,6 +67,16 @@ __all__ = ["Unsupported", "Timelock", "Raised", "LowerCtx", "lower"]
 
 class Unsupported(FrobError, ValueError):
     """A construct the checker cannot lower (yet); names it and its line."""
+
+
+class _Unstable(Unsupported):
+    """A generator ran ``max_yields`` steps without coming back to a state it was in: the
+    locals named in ``changed`` took a new value at every return to some code position."""
+
+    def __init__(self, message: str, loc: SourceLoc | None, hint: str | None,
+                 changed: frozenset[str]) -> None:
+        super().__init__(message, loc, hint)
+        self.changed = changed
 
 
 class Timelock(Unsupported):
@@ -162,7 +175,8 @@ def _sources(e: Event, ctx: LowerCtx) -> list[EndSource]:
     if op == "sensor":
         if e.data in ctx.env_never:
             return []
-        return [EndSource(1, None, Unknown(_NO_DECIDER), e.data, f"event {e.data}")]
+        return [EndSource(1, None, Unknown(_NO_DECIDER, never_a_task=True), e.data,
+                          f"event {e.data}")]
     if op in ("when", "holds"):
         where = f"{op} at {e.loc.file.rsplit('/', 1)[-1]}:{e.loc.line}"
         return [EndSource(1, None, (), f"condition@{e.loc.line}", where,
@@ -180,7 +194,7 @@ def _sources(e: Event, ctx: LowerCtx) -> list[EndSource]:
             if isinstance(f, _const):
                 v = f.value
             elif _is_unknown(s.value):
-                v = s.value
+                v = Unknown(_NO_DECIDER)  # what a function makes of data may be a task
             else:
                 try:
                     v = f(s.value)
@@ -192,7 +206,8 @@ def _sources(e: Event, ctx: LowerCtx) -> list[EndSource]:
         return [s for a in e.args for s in _sources(a, ctx)]
     if op == "snapshot":
         keep = e.data
-        return [replace(s, value=(s.value, Unknown(_NO_DECIDER)) if keep else Unknown(_NO_DECIDER))
+        taken = _reading(e.args[1])
+        return [replace(s, value=(s.value, taken()) if keep else taken())
                 for s in _sources(e.args[0], ctx)]
     if op in ("filter", "once"):
         # only some occurrences count: an assumption that the event occurs says nothing of
@@ -201,6 +216,59 @@ def _sources(e: Event, ctx: LowerCtx) -> list[EndSource]:
     if op in ("clock_sample", "lift_e"):
         return [EndSource(1, None, Unknown(_NO_DECIDER), f"clock@{e.loc.line}", "a clocked event")]
     raise Unsupported(f"the checker cannot lower the event construct {op!r}", e.loc)
+
+
+# Functions whose result is data when their arguments are: what behaviors computed from
+# readings are made of (the operators of frob_spec.behavior, common builtins and math)
+_DATA_FUNCTIONS = frozenset({
+    len, abs, min, max, round, sum, bool, int, float, str, tuple, sorted, any, all,
+    *(getattr(operator, n) for n in ("add", "sub", "mul", "truediv", "floordiv", "mod", "pow",
+                                     "neg", "pos", "lt", "le", "gt", "ge", "eq", "ne",
+                                     "not_", "and_", "or_", "xor", "invert", "abs")),
+    *(f for f in vars(math).values() if callable(f)),
+})
+_DATA_OPS = frozenset({"sensor", "time", "local_time", "integral", "derivative", "status",
+                       "commanded", "commanding"})
+
+
+def _data_valued(b: Any, depth: int = 0) -> bool:
+    """Whether behavior ``b``'s value is data (never a task, nor holds one): built from
+    readings (the environment's values are data), constants that are not tasks, and the
+    functions of :data:`_DATA_FUNCTIONS` (an item or attribute of data is data). Anything
+    else (a lambda, the task state, db) may be a task, as far as the checker can tell."""
+    if depth > 64 or not isinstance(b, Behavior):
+        return False
+    if b.op in _DATA_OPS:
+        return True
+    if b.op == "const":
+        return _plain(b.data)
+    if b.op == "lift":
+        f = b.data[0]
+        known = f in _DATA_FUNCTIONS or isinstance(f, (operator.itemgetter, operator.attrgetter)) \
+            or getattr(f, "__qualname__", "") in ("_tuple", "_is_running")
+        return known and all(_data_valued(a, depth + 1) for a in b.args)
+    if b.op == "if":
+        return all(_data_valued(a, depth + 1) for a in b.args[1:])
+    return False
+
+
+def _plain(v: Any, depth: int = 0) -> bool:
+    """Whether ``v`` is plain data: numbers, text, None, and tuples, lists, dicts of them."""
+    if depth > 8:
+        return False
+    if v is None or isinstance(v, (bool, int, float, str, bytes)):
+        return True
+    if isinstance(v, (tuple, list)):
+        return all(_plain(x, depth + 1) for x in v)
+    if isinstance(v, dict):
+        return all(_plain(x, depth + 1) for x in (*v.keys(), *v.values()))
+    return False
+
+
+def _reading(b: Any) -> Callable[[], Unknown]:
+    """A maker of stand-ins for the value of behavior ``b`` taken at some tick."""
+    data = _data_valued(b)
+    return lambda: Unknown(_NO_DECIDER, never_a_task=data)
 
 
 # what a condition may read that no environment sets: the run's own state
@@ -249,7 +317,32 @@ def _effects(c: Controller | None) -> tuple[frozenset[str], tuple[str, ...]]:
 
 
 def _prim(t: Task, ctx: LowerCtx) -> list[Alt]:
-    c, until = t.args
+    alts = _prim_ways(t, ctx)
+    if len(t.args) < 3:
+        return alts
+    return _within_contract(t, t.args[2], alts, ctx)
+
+
+def _within_contract(t: Task, d: Declared, alts: list[Alt], ctx: LowerCtx) -> list[Alt]:
+    """The ways a task with a declared contract goes, each held to the contract's window
+    (the checker trusts it, and every run is held to it). The window is the encoding's to
+    state (``checker.encode``, its phases): the task, unless cut off first, ends by
+    itself within it; so a way that never ends must be cut off by the window's end."""
+    lo, hi = d.window(ctx.dt)
+    if not any(not a.node.ends or _meets(a.node, lo, hi) for a in alts):
+        raise Unsupported(f"{t.name} cannot end by itself within its declared contract "
+                          f"({d})", t.loc, "widen the contract, or check what ends the task")
+    return [Alt(replace(a.node, why=f"{a.node.why}; {d}", contract=str(d), declared=(lo, hi)),
+                a.result, a.data) for a in alts]
+
+
+def _meets(p: Phase, lo: int, hi: int | None) -> bool:
+    """Whether phase ``p``'s own end may fall in ``[lo, hi]`` ticks."""
+    return (hi is None or p.lo <= hi) and (p.hi is None or lo <= p.hi)
+
+
+def _prim_ways(t: Task, ctx: LowerCtx) -> list[Alt]:
+    c, until = t.args[:2]
     if c is not None and ctx.xform is not None:
         try:
             c = ctx.xform(c)
@@ -418,7 +511,7 @@ def _do(t: Task, ctx: LowerCtx) -> list[Alt]:
     prim = _primitive(t, ctx)
     if prim is not None:
         return prim
-    fn, args, kwargs, name, is_gen, def_loc = t.data
+    fn, args, kwargs, _, is_gen, def_loc = t.data
     attrib = t.loc if is_internal(def_loc.file) else None
     ctx = ctx.deeper()
     if not is_gen:
@@ -429,6 +522,29 @@ def _do(t: Task, ctx: LowerCtx) -> list[Alt]:
             return [Alt(Seq(()), Raised(e))]
         return _finish([], made, False, ctx, t) if isinstance(made, Task) else \
             lower(made, ctx)
+    try:
+        alts = _replays(t, fn, args, kwargs, ctx, attrib)
+    except _Unstable as e:
+        # a loop whose counter never comes back (``while n != 0: n -= 1`` from n = -1): the
+        # call again with that argument any number, one round of which stands for them all
+        wide = _widened_params(t, e.changed) if ctx.horizon is None else None
+        if wide is None:
+            raise
+        t = wide
+        alts = _replays(t, fn, t.data[1], t.data[2], ctx, attrib)
+        for a in alts:
+            a.data = True
+    alts = _generator_loops(t, alts)
+    backs = [a for a in alts if isinstance(a.result, _LoopBack) and a.result.target is t]
+    if not backs:
+        return alts
+    return _self_loop(t, backs, [a for a in alts if a not in backs])
+
+
+def _replays(t: Task, fn: Any, args: Any, kwargs: Any, ctx: LowerCtx,
+             attrib: SourceLoc | None) -> list[Alt]:
+    """Every way a generator's replay can go (one replay per combination of choices)."""
+    name = t.data[3]
     alts: list[Alt] = []
     pending: list[list[int]] = [[]]
     while pending:
@@ -438,11 +554,30 @@ def _do(t: Task, ctx: LowerCtx) -> list[Alt]:
             raise Unsupported(f"more than {ctx.max_paths} ways {name} can go", t.loc,
                               "split the task, or bound its loops with time_limit")
         pending.extend(dec.forks())
-    alts = _generator_loops(t, alts)
-    backs = [a for a in alts if isinstance(a.result, _LoopBack) and a.result.target is t]
-    if not backs:
-        return alts
-    return _self_loop(t, backs, [a for a in alts if a not in backs])
+    return alts
+
+
+def _widened_params(t: Task, changed: frozenset[str]) -> Task | None:
+    """Call ``t`` with every numeric argument whose parameter is among ``changed`` a
+    stand-in for any number; ``None`` when none is (the loop's counter is not an argument)."""
+    bound = _bound(t)
+    if bound is None:
+        return None
+    sig = inspect.signature(t.data[0])
+    if any(p.kind in (p.VAR_POSITIONAL, p.VAR_KEYWORD) for p in sig.parameters.values()):
+        return None
+    wide = {k: Unknown(_NO_DECIDER) if k in changed and _num_like(v) else v
+            for k, v in bound.items()}
+    if all(wide[k] is bound[k] for k in bound):
+        return None
+    args = tuple(wide[p.name] for p in sig.parameters.values()
+                 if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD))
+    kwargs = {p.name: wide[p.name] for p in sig.parameters.values() if p.kind == p.KEYWORD_ONLY}
+    return Task("do", t.args, (t.data[0], args, kwargs, *t.data[3:]), t.loc)
+
+
+def _num_like(v: Any) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
 def _lower_yielded(y: Task, ctx: LowerCtx) -> list[Alt]:
@@ -551,6 +686,8 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
         thrown: TaskException | None = None
         visits: dict[Any, int] = {}
         keep: list[Any] = []
+        seen_at: dict[int, Any] = {}  # code position -> the locals when last there
+        changed: set[str] = set()  # locals that had a new value on coming back
         for _ in range(ctx.max_yields):
             try:
                 with attribute_to(attrib):
@@ -571,6 +708,11 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
                                 visits=visits)]
                 if key is not None:
                     visits[key] = len(items)
+                    before = seen_at.get(key[0])
+                    if before is not None:
+                        changed |= {k for (k, v), (k2, v2) in zip(key[1], before, strict=False)
+                                    if k == k2 and v != v2}
+                    seen_at[key[0]] = key[1]
             choices = _lower_yielded(y, sub.after(spent))
             if y.op == "set_state":  # what follows it in this generator reads a state
                 sub = replace(sub, state_set=True)
@@ -589,8 +731,9 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
         if spent == 0:
             raise Timelock(f"{t.name} loops without taking time: it never lets a tick pass",
                            t.loc, "make the loop wait for something (an event, a timer)")
-        raise Unsupported(f"{t.name} runs more than {ctx.max_yields} steps with no bound on "
-                          "its time", t.loc, "bound the loop with time_limit(...) or till(...)")
+        raise _Unstable(f"{t.name} runs more than {ctx.max_yields} steps with no bound on "
+                        "its time", t.loc, "bound the loop with time_limit(...) or till(...)",
+                        frozenset(changed))
     except UntrackedValueError as e:  # a well-formed spec the checker cannot lower
         raise Unsupported(f"{t.name}: {e.message}", e.loc or t.loc, e.hint) from None
     except (Unsupported, FrobError):
@@ -754,7 +897,7 @@ def _state_key(gen: Any, keep: list[Any]) -> Any:
 def _rebind(x: Any, dec: _Decider) -> Any:
     """Stand-ins handed to a generator fork its replay when it branches on them."""
     if _is_unknown(x):
-        return Unknown(dec)
+        return Unknown(dec, x.never_a_task)
     if isinstance(x, tuple):
         return tuple(_rebind(y, dec) for y in x)
     if isinstance(x, list):
@@ -1103,8 +1246,9 @@ def _map(t: Task, ctx: LowerCtx) -> list[Alt]:
 
 
 def _snapshot(t: Task, ctx: LowerCtx) -> list[Alt]:
+    taken = _reading(t.args[1])
     return [a if isinstance(a.result, Raised) else
-            Alt(a.node, (a.result, Unknown(_NO_DECIDER)), a.data)
+            Alt(a.node, (a.result, taken()), a.data)
             for a in lower(t.args[0], ctx.within(None))]
 
 
@@ -1240,7 +1384,7 @@ _OPS: dict[str, Any] = {
     "do": _do,
     "then": _then,
     "return": _instant(lambda t: t.data),
-    "snapshot_now": _instant(lambda t: Unknown(_NO_DECIDER)),
+    "snapshot_now": _instant(lambda t: _reading(t.args[0])()),
     "get_state": _get_state,
     "set_state": _set_state,
     "db_set": _instant(None),

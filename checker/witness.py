@@ -94,6 +94,9 @@ def replay(spec: Spec, events: dict[str, list[int]], ticks: int, dt: float,
                               filled)
             s = ev.step(_Filled({**QUIET_WORLD, **fed, **at.get(k, {})}, given, k, filled))
             steps.append(s)
+            if ev.contract_breaks:  # a run outside what the checker was told to assume
+                return Replay(False, None, "the replay broke a declared contract: "
+                              f"{ev.contract_breaks[0].describe(dt)}", steps, filled)
             if violated(s):
                 return Replay(True, k, "", steps, filled)
             if ev.done:

@@ -218,12 +218,12 @@ EXPECTED = {
     # ``isinstance(x, Task)`` on a result the checker stands in for (a reading's snapshot)
     # has no answer it may give: a stand-in is never read as one value, so these are UNKNOWN
     # until the checker tracks which results can be tasks
-    ('fsa', 'no effector conflict'): 'UNKNOWN',
-    ('fsa', 'no deadlock'): 'UNKNOWN',
-    ('fsa', 'no timelock'): 'UNKNOWN',
-    ('fsa_alt', 'no effector conflict'): 'UNKNOWN',
-    ('fsa_alt', 'no deadlock'): 'UNKNOWN',
-    ('fsa_alt', 'no timelock'): 'UNKNOWN',
+    ('fsa', 'no effector conflict'): 'PROVEN',
+    ('fsa', 'no deadlock'): 'PROVEN',
+    ('fsa', 'no timelock'): 'PROVEN',
+    ('fsa_alt', 'no effector conflict'): 'PROVEN',
+    ('fsa_alt', 'no deadlock'): 'PROVEN',
+    ('fsa_alt', 'no timelock'): 'PROVEN',
     ('fsa_time_limited', 'no effector conflict'): 'UNKNOWN',
     ('fsa_time_limited', 'no deadlock'): 'UNKNOWN',
     ('fsa_time_limited', 'no timelock'): 'UNKNOWN',

@@ -35,6 +35,7 @@ from frob_spec import (
     WheelControl,
     controller,
     deadline,
+    declared,
     holds,
     lift,
     mk_task,
@@ -52,10 +53,13 @@ __all__ = [
     "drive_for",
     "goto_point",
     "goto_point_wheels",
+    "goto_point_within",
     "goto_point_on",
     "goto_pioneer",
     "goto_b21",
     "goto_khepera",
+    "GOTO_BOUND",
+    "goto_declared",
 ]
 
 TARGET = (1.0, 2.0)
@@ -105,6 +109,15 @@ def goto_point_wheels(p: tuple[float, float], tol: float = TOLERANCE) -> Task:
     return mk_task(drive_for(p), _arrived(p, tol), name=f"goto_point_wheels({p[0]:g}, {p[1]:g})")
 
 
+def goto_point_within(p: tuple[float, float], seconds: float, why: str,
+                      tol: float = TOLERANCE) -> Task:
+    """:func:`goto_point` with the author's bound on its time: ``contract=declared(...)``
+    (the checker trusts it, and every run, in physics too, is held to it)."""
+    p = (float(p[0]), float(p[1]))
+    return mk_task(head_for(p), _arrived(p, tol), name=f"goto_point({p[0]:g}, {p[1]:g})",
+                   contract=declared(0.0, seconds, why))
+
+
 def goto_point_on(robot: Robot, p: tuple[float, float], tol: float = TOLERANCE) -> Task:
     """gotoPoint for ``robot``: the definition its capabilities allow."""
     if robot.has("HeadingControl"):
@@ -122,6 +135,16 @@ goto_b21 = spec(goto_point(TARGET), name="goto_b21", robot=B21, properties=[dead
 goto_khepera = spec(goto_point_on(KHEPERA, TARGET), name="goto_khepera", robot=KHEPERA,
                     properties=[deadline(30.0)])
 
+# The checker does not track where the robot starts, so it cannot bound goto_point's time
+# (the deadlines above are UNKNOWN). Its author can: in this room (worlds/goto_point.toml,
+# 4 m square) the physics robot reached the target within 8.5 s from every start of a 3 x 3
+# grid with four headings each; 20 s is declared, and every run is held to it.
+GOTO_BOUND = ("arrives within 20 s from anywhere in the 4 m room (at most 8.5 s measured "
+              "in physics from a 3 x 3 grid of starts, four headings each)")
+goto_declared = spec(goto_point_within(TARGET, 20.0, GOTO_BOUND), name="goto_declared",
+                     robot=PIONEER, properties=[deadline(30.0)],
+                     description="gotoPoint with a declared bound on its time")
+
 # The verdicts `frob-check check` gives this spec (tests/checker checks them);
 # UNKNOWN says the checker cannot decide yet, with its reason in the report.
 EXPECTED = {
@@ -137,4 +160,8 @@ EXPECTED = {
     ('goto_khepera', 'no deadlock'): 'PROVEN',
     ('goto_khepera', 'no timelock'): 'PROVEN',
     ('goto_khepera', 'deadline 30s'): 'UNKNOWN',
+    ('goto_declared', 'no effector conflict'): 'PROVEN',
+    ('goto_declared', 'no deadlock'): 'PROVEN',
+    ('goto_declared', 'no timelock'): 'PROVEN',
+    ('goto_declared', 'deadline 30s'): 'PROVEN',
 }

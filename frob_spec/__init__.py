@@ -58,6 +58,7 @@ from frob_spec.capabilities import (
     WheelControl,
 )
 from frob_spec.clock import Clock
+from frob_spec.contract import ContractBreak, Declared, declared
 from frob_spec.controller import Controller, controller, no_command
 from frob_spec.do import task
 from frob_spec.errors import (
@@ -172,7 +173,7 @@ __all__ = [
     "periodic", "get_state", "set_state", "state", "send", "receive", "named", "interrupt",
     "resume", "status", "is_running", "spawn", "terminate", "scope", "fail", "catch",
     "TaskException", "db", "db_set", "db_update", "maintain", "command", "camera", "grasp",
-    "ungrasp", "say", "beep",
+    "ungrasp", "say", "beep", "declared", "Declared", "ContractBreak",
     # arbitration (sec. 4.3, 4.4)
     "Stimulus", "with_priority", "subsumes", "Situation", "situation", "vote",
     # properties and assumptions

@@ -22,6 +22,7 @@ from typing import TYPE_CHECKING, Any
 
 from frob_spec._signals import Ctx, Instantiation
 from frob_spec.behavior import Behavior
+from frob_spec.contract import ContractBreak
 from frob_spec.controller import Controller
 from frob_spec.errors import FrobError, SpecError, SpecTypeError
 from frob_spec.event import Event, after
@@ -222,10 +223,14 @@ def _observe(port: Port) -> Behavior:
 class PrimInst(Inst):
     """``mk_task``: a controller and a terminating event."""
 
-    __slots__ = ("outs", "until")
+    __slots__ = ("outs", "until", "window", "broke")
 
     def start(self) -> None:
-        c, e = self.node.args
+        c, e = self.node.args[:2]
+        # a declared contract: the window its own end must fall in, to hold the run to it
+        self.window = self.node.args[2].window(self.ev.ctx.dt) if len(self.node.args) > 2 \
+            else None
+        self.broke = False
         if c is not None and self.xform is not None:
             c = self.xform(c)
             if not isinstance(c, Controller):
@@ -243,8 +248,20 @@ class PrimInst(Inst):
         if self.started == self.ev.ctx.tick:
             return
         v = self.until.get()
+        if self.window is not None and not self.broke:
+            ran = self.ev.ctx.tick - self.started
+            lo, hi = self.window
+            if v is not _NO and ran < lo:
+                self._broken(ran, "short")
+            elif v is _NO and hi is not None and ran >= hi:  # active on a tick it must not be
+                self._broken(ran, "long")
         if v is not _NO:
             self.finish(v)
+
+    def _broken(self, ran: int, how: str) -> None:
+        self.broke = True
+        self.ev.contract_breaks.append(ContractBreak(self.label, self.node.loc, self.started,
+                                                     ran, how, self.node.args[2]))
 
     def collect(self, out: list[Write]) -> None:
         for eff, r, is_event in self.outs:

@@ -98,6 +98,10 @@ class Untracked:
 
     __slots__ = ()
 
+    def is_a_task(self, asker: Any) -> bool:
+        """``isinstance(self, Task)``, asked from frame ``asker``."""
+        return False
+
 
 class UntrackedValueError(FrobError, ValueError):
     """A parameter that must be a concrete number (a timer's seconds, a count) is a value

@@ -33,6 +33,7 @@ from frob_spec._instances import Inst, Root, parallel, show_branch, start_instan
 from frob_spec._signals import Ctx, Instantiation
 from frob_spec.behavior import Behavior
 from frob_spec.capabilities import Robot, capability_of_sensor, event_input_names
+from frob_spec.contract import ContractBreak
 from frob_spec.errors import FrobError, InstantaneousLoopError, SpecError
 from frob_spec.event import occurs
 from frob_spec.limits import dt_problem
@@ -177,6 +178,8 @@ class Evaluator:
         self.outbox: list[tuple[str, Any]] = []
         self.mailbox: deque[tuple[str, Any]] = deque()
         self.impulses: list[tuple[Any, Any, Inst]] = []
+        # every declared contract a task of this run broke (frob_spec.contract), in order
+        self.contract_breaks: list[ContractBreak] = []
         self.status = "idle"
         self.result: Any = None
         self.top: Any = None

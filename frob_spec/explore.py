@@ -40,13 +40,17 @@ class Decides(Protocol):
 
 
 class Unknown(Untracked):
-    """A stand-in for a task result during exploration."""
+    """A stand-in for a task result during exploration. ``never_a_task``: it stands for
+    data read from the environment (a sensor's reading, a snapshot of a behavior computed
+    from readings), so ``isinstance(x, Task)`` is False of it (see :class:`~frob_spec.task.Task`);
+    what is computed from it is data too."""
 
-    def __init__(self, oracle: Decides) -> None:
+    def __init__(self, oracle: Decides, never_a_task: bool = False) -> None:
         self._oracle = oracle
+        self.never_a_task = never_a_task
 
     def _same(self, *_: Any) -> Unknown:
-        return Unknown(self._oracle)
+        return Unknown(self._oracle, self.never_a_task)
 
     def _part(self, *_: Any) -> Unknown | None:
         # a part of an untracked value (an item, an attribute, a call's result) may be None
@@ -54,7 +58,7 @@ class Unknown(Untracked):
         maybe = getattr(self._oracle, "maybe_none", None)
         if maybe is not None and maybe():
             return None
-        return Unknown(self._oracle)
+        return Unknown(self._oracle, self.never_a_task)
 
     __add__ = __radd__ = __sub__ = __rsub__ = __mul__ = __rmul__ = _same
     __truediv__ = __rtruediv__ = __floordiv__ = __mod__ = __pow__ = _same
@@ -113,7 +117,14 @@ class Unknown(Untracked):
         return "?"
 
     def __round__(self, ndigits: int | None = None) -> Unknown:
-        return Unknown(self._oracle)
+        return Unknown(self._oracle, self.never_a_task)
+
+    def is_a_task(self, asker: FrameType | None) -> bool:
+        # data read from the environment never is; any value may be, which the user's code
+        # may not be told (the tool's own code sees no task, as it sees the class Unknown)
+        if not self.never_a_task and _asked_by_user(asker):
+            raise _Abandon
+        return False
 
 
 def _asked_by_user(frame: FrameType | None, depth: int = 32) -> bool:

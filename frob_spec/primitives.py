@@ -17,6 +17,7 @@ from typing import Any
 from frob_spec.behavior import Behavior, lift
 from frob_spec.capabilities import HeadingControl, Odometry
 from frob_spec.do import task
+from frob_spec.errors import Untracked
 from frob_spec.event import holds
 from frob_spec.task import Task, mk_task, snapshot_now
 
@@ -39,8 +40,16 @@ def angle_diff(a: float, b: float) -> float:
 
 
 def distance(p: Any, q: Any) -> float:
-    """Euclidean distance between two points."""
-    return math.hypot(p[0] - q[0], p[1] - q[1])
+    """Euclidean distance between two points.
+
+    Of a point the checker does not track (a stand-in while it replays a task), the
+    distance is computed with arithmetic, which a stand-in answers (with a stand-in), where
+    ``math.hypot`` would ask it for a number it cannot give.
+    """
+    dx, dy = p[0] - q[0], p[1] - q[1]
+    if isinstance(dx, Untracked) or isinstance(dy, Untracked):
+        return (dx * dx + dy * dy) ** 0.5  # type: ignore[no-any-return]
+    return math.hypot(dx, dy)
 
 
 def bearing_to(p: Any, q: Any) -> float:

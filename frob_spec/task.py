@@ -24,13 +24,21 @@ Timing, shared by every combinator (see also :mod:`frob_spec.switching`):
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Callable
 from typing import Any
 
 from frob_spec.behavior import Behavior, BehaviorLike, as_behavior
 from frob_spec.capabilities import BUZZER, CAMERA, GRIPPER, SPEAKER, Effector
+from frob_spec.contract import Declared
 from frob_spec.controller import Controller
-from frob_spec.errors import SpecError, SpecTypeError, SymbolicBranchError, refuse_untracked
+from frob_spec.errors import (
+    SpecError,
+    SpecTypeError,
+    SymbolicBranchError,
+    Untracked,
+    refuse_untracked,
+)
 from frob_spec.event import Event, never
 from frob_spec.node import Node
 from frob_spec.source import SourceLoc, caller_loc
@@ -115,7 +123,18 @@ class TaskException(Exception):
         return {"exception": type(self).__name__, "args": [repr(a) for a in self.args]}
 
 
-class Task(Node):
+class _TaskType(type):
+    """The class of :class:`Task`: whether a checker's stand-in is a task is the stand-in's
+    to answer (:meth:`~frob_spec.errors.Untracked.is_a_task`): one for data read from the
+    environment is none, one for any value refuses the user's code (it cannot pick)."""
+
+    def __instancecheck__(cls, obj: Any) -> bool:
+        if isinstance(obj, Untracked):
+            return obj.is_a_task(sys._getframe(1))
+        return type.__instancecheck__(cls, obj)
+
+
+class Task(Node, metaclass=_TaskType):
     """A robot task: runs, drives effectors, and ends with a result value (or never)."""
 
     __slots__ = ()
@@ -216,12 +235,19 @@ def as_task(x: Any, loc: SourceLoc | None = None, what: str = "a task") -> Task:
                         hint)
 
 
-def mk_task(c: Controller | None, until: Event, name: str | None = None) -> Task:
+def mk_task(c: Controller | None, until: Event, name: str | None = None, *,
+            contract: Declared | None = None) -> Task:
     """FROB's ``mkTask``: drive ``c`` until ``until`` occurs; the result is its value.
 
-    ``c`` may be ``None`` for a task that only waits.
+    ``c`` may be ``None`` for a task that only waits. ``contract``: the author's claim of
+    how long it runs before ``until`` ends it (:func:`~frob_spec.contract.declared`),
+    which the checker trusts and every run is held to.
     """
     loc = caller_loc()
+    if contract is not None and not isinstance(contract, Declared):
+        raise SpecTypeError(f"mk_task's contract is a declared(lo, hi, why), got "
+                            f"{type(contract).__name__}", loc,
+                            "contract=declared(0.5, 3.0, 'closes within 3 s (datasheet)')")
     if c is not None and not isinstance(c, Controller):
         raise SpecTypeError(f"mk_task needs a Controller, got {type(c).__name__}", loc,
                             "build one with an effector function such as "
@@ -229,7 +255,8 @@ def mk_task(c: Controller | None, until: Event, name: str | None = None) -> Task
     if not isinstance(until, Event):
         raise SpecTypeError(f"mk_task needs a terminating event, got {type(until).__name__}", loc,
                             "turn a boolean behavior into an event with when(b)")
-    return Task("prim", (c, until), name or (c.name if c is not None else "wait"), loc)
+    args = (c, until) if contract is None else (c, until, contract)
+    return Task("prim", args, name or (c.name if c is not None else "wait"), loc)
 
 
 def lift_t(c: Controller) -> Task:

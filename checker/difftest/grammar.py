@@ -381,9 +381,9 @@ class _Draw:
         """A task and the type of its result."""
         ch = self.ch
         leaf_kinds: list[tuple[int, str]] = [
-            (10, "drive"), (8, "wait"), (2, "mk"), (1, "pure"), (2, "snapnow"), (2, "cmd"),
-            (3, "send"), (3, "recv"), (1, "getstate"), (1, "setstate"), (1, "dbset"),
-            (1, "dbupd"), (2, "signal"), (1, "fail"), (1, "run")]
+            (10, "drive"), (8, "wait"), (2, "mk"), (2, "mkc"), (1, "pure"), (2, "snapnow"),
+            (2, "cmd"), (3, "send"), (3, "recv"), (1, "getstate"), (1, "setstate"),
+            (1, "dbset"), (1, "dbupd"), (2, "signal"), (1, "fail"), (1, "run")]
         comb_kinds: list[tuple[int, str]] = [
             (5, "race"), (4, "both"), (2, "par"), (3, "then"), (3, "limit"), (3, "till"),
             (1, "tillb"), (1, "parobs"), (2, "repeat"), (2, "forever"), (1, "periodic"),
@@ -412,6 +412,11 @@ class _Draw:
         if kind == "mk":
             e, ty = self.event_t("any")
             return ("mk", self.controller(), e), ty
+        if kind == "mkc":  # with a declared contract: [lo, hi] ticks, hi None for no bound
+            e, ty = self.event_t("any")
+            lo = _pick(ch, (0, 0, self.ticks()))
+            hi = None if _flag(ch, 25) else lo + self.ticks()
+            return ("mkc", self.controller(), e, lo, hi), ty
         if kind == "pure":
             return ("pure", ch.int(0, 3)), "num"
         if kind == "snapnow":
@@ -682,7 +687,9 @@ class _Draw:
                 # a loop that never yields is plain Python running for ever, in the
                 # evaluator as in the checker: no spec to judge
                 body = (*body, ("yield", self.task(depth + 1)[0]))
-            return ("loop", body)
+            # half the time it counts in the call's argument, which never comes back to a
+            # value it had: the checker widens it (any number) to find the loop's cycle
+            return ("loopn" if _flag(ch, 50) else "loop", body)
         if kind == "try":
             body = self.stmts(dict(env), fname, depth + 1, in_loop=in_loop)
             handler = self.stmts(dict(env), fname, depth + 1, in_loop=in_loop)
@@ -739,10 +746,11 @@ class _Draw:
                 # what a user asks of the value itself: its class, its text, its identity
                 # (of a result the checker stands in for, a read it must refuse)
                 # (true of a real number of either type, so the branch is one a run takes)
+                # (whether it is a task: never, of a reading, which the checker may answer)
                 return _pick(ch, (f"isinstance({v}, (int, float))", f"type({v}) in (int, float)",
                                   f'str({v}) in ("{k}", "{k}.0")', f'f"{{{v}:.0f}}" == "{k}"',
-                                  f"{v} is not True", f'repr({v}) != "{k}"')), \
-                    then_env, else_env
+                                  f"{v} is not True", f'repr({v}) != "{k}"',
+                                  f"not isinstance({v}, Task)")), then_env, else_env
             return _pick(ch, (f"{v} > {k}", f"{v} == {k}", f"int({v}) != {k}",
                               f"float({v}) >= {k}", f"{v} in (1, 2)", f"bool({v})")), \
                 then_env, else_env

@@ -42,6 +42,7 @@ from checker.difftest.environment import Env, break_env, classify, draw_env, inp
 from checker.difftest.grammar import BOUND, DT, SENSORS, Chooser, SpecTerm
 from checker.difftest.render import build, render
 from checker.result import Result
+from frob_spec.contract import ContractBreak
 from frob_spec.errors import FrobError, InstantaneousLoopError, SpecError
 from frob_spec.evaluator import Evaluator, Step
 from frob_spec.properties import AtMost, Deadline, Spec
@@ -94,6 +95,7 @@ class Run:
     refused: str | None = None  # another error of the spec the evaluator raised
     crashed: str | None = None  # a Python error inside the spec's own functions
     deadlock: str | None = None  # why the run can never end, if a finite run shows it
+    breaks: list[ContractBreak] = field(default_factory=list)  # declared contracts it broke
 
     @property
     def done_at(self) -> int | None:
@@ -161,6 +163,7 @@ def run_env(spec: Spec, env: Env, ticks: int = BOUND) -> Run:
             run.crashed = f"{type(e).__name__}: {e}"
             return run
         run.steps.append(s)
+        run.breaks = list(ev.contract_breaks)
         if ev.done:
             return run
     run.deadlock = deadlock(ev, spec, env)
@@ -425,11 +428,15 @@ def _judge_run(spec: Spec, by: dict[str, Result], run: Run, i: int,
                             f"error ({run.refused.splitlines()[0]}) while the checker proved "
                             f"{', '.join(proven)}", i)]
         return []
-    within = env.broken is None
+    # a run that broke a declared contract is outside what the proofs assume from then on,
+    # and whether it is a run of the automaton says nothing (the cross-check's rule,
+    # checker.crosscheck._window_alarm)
+    broke = min((b.tick for b in run.breaks), default=None)
+    within = env.broken is None and broke is None
     if within:
         out += _properties(spec, by, run, i)
     try:
-        from checker.crosscheck import crosscheck
+        from checker.crosscheck import crosscheck, membership
 
         # an evaluator run on scripted inputs has no sampling slack: the encoding claims it
         # to the tick
@@ -442,16 +449,15 @@ def _judge_run(spec: Spec, by: dict[str, Result], run: Run, i: int,
         return [*out, Finding("crash", None, "the cross-check raised:\n" +
                               traceback.format_exc(limit=6), i)]
     for a in x.alarms:
-        if a.cause == "soundness":
+        if a.cause == "soundness" and (broke is None or (a.tick < broke and not membership(a))):
             out.append(Finding("non-member", a.property, a.message, i))
-        elif a.cause == "assumption" and within:
+        elif a.cause == "assumption" and env.broken is None:
             out.append(Finding("assumption-alarm", None, "a run within the assumptions got an "
                                f"assumption alarm: {a.message}", i))
-        elif a.cause == "contract":
-            out.append(Finding("non-member", None, f"a contract alarm without a contract: "
-                               f"{a.message}", i))
-    if not within and run.steps:
-        assert env.broken is not None
+        elif a.cause == "contract" and broke is None:
+            out.append(Finding("non-member", None, "a contract alarm on a run that kept every "
+                               f"declared contract: {a.message}", i))
+    if env.broken is not None and run.steps:
         what, at = env.broken
         if at <= run.steps[-1].tick and not any(a.cause == "assumption" for a in x.alarms):
             out.append(Finding("assumption-alarm", None, f"the run breaks {what} at tick {at} "

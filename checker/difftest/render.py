@@ -341,6 +341,10 @@ class _Module:
             return self.call("lift_t", self.c(t[1]))
         if op == "mk":
             return self.call("mk_task", self.c(t[1]), [self.e(t[2])])
+        if op == "mkc":
+            hi = "None" if t[4] is None else _sec(t[4])
+            return self.call("mk_task", self.c(t[1]), [self.e(t[2])],
+                             f'contract={self.call("declared", _sec(t[3]), hi, repr("drawn"))[0]}')
         if op == "wait":
             return self.call("wait", [self.e(t[1])])
         if op == "pure":
@@ -508,6 +512,8 @@ class _Module:
                     *_indent(self.stmts(s[3]))]
         if op == "loop":
             return ["while True:", *_indent(self.stmts(s[1]))]
+        if op == "loopn":
+            return ["while True:", f"{_IND}n += 1", *_indent(self.stmts(s[1]))]
         if op == "break":
             return ["break"]
         if op == "try":
@@ -525,6 +531,8 @@ class _Module:
     def _py_names(self, text: str) -> None:
         if "TIMED_OUT" in text:
             self.use("TIMED_OUT")
+        if "Task)" in text:
+            self.use("Task")
 
     def gen_def(self, d: Term) -> Lines:
         body = self.stmts(d[2])

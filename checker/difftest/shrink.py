@@ -19,7 +19,7 @@ from checker.difftest.grammar import SpecTerm, Term
 
 __all__ = ["shrink", "SORTS"]
 
-_TASKS = ("drive", "run", "mk", "wait", "pure", "snapnow", "cmd", "send", "recv", "getstate",
+_TASKS = ("drive", "run", "mk", "mkc", "wait", "pure", "snapnow", "cmd", "send", "recv", "getstate",
           "setstate", "dbset", "dbupd", "signal", "signal_db", "send_db", "fail", "race", "both",
           "par", "then", "limit", "till", "tillb", "parobs", "repeat", "forever", "periodic",
           "scope", "spawn", "named", "catch", "maintain", "tmap", "bmap", "tsnap", "call",
@@ -32,8 +32,8 @@ _NUMS = ("sens", "const", "lift0", "asb", "time", "ltime", "dbb", "statenum", "c
 _BOOLS = ("cmp", "true", "false", "isrun", "status", "cmding", "band", "bor", "bnot")
 _CTLS = ("wheels", "speed", "heading", "buzzer", "none", "raw", "plus", "subsumes", "situ",
          "vote", "decl")
-_STMTS = ("bind", "yield", "assign", "if", "for", "forin", "while", "loop", "break", "try",
-          "raise", "return", "tail")
+_STMTS = ("bind", "yield", "assign", "if", "for", "forin", "while", "loop", "loopn", "break",
+          "try", "raise", "return", "tail")
 
 SORTS: dict[str, str] = {
     **dict.fromkeys(_TASKS, "T"), **dict.fromkeys(_EVENTS, "E"), **dict.fromkeys(_NUMS, "n"),
@@ -85,8 +85,10 @@ def _candidates(x: Any) -> Iterator[Any]:
             yield ("yield", ("pure", 0))
         if op in ("for", "forin", "while") and x[-1]:
             yield ("if", "True", x[-1], ())
-        if op == "loop":
+        if op in ("loop", "loopn"):
             yield ("if", "True", x[1], ())
+        if op == "loopn":
+            yield ("loop", x[1])
         if op == "try":
             yield ("if", "True", x[1], ())
     if _is_block(x):
@@ -96,6 +98,8 @@ def _candidates(x: Any) -> Iterator[Any]:
             if st[0] == "if":
                 yield x[:i] + st[2] + x[i + 1:]
                 yield x[:i] + st[3] + x[i + 1:]
+    if isinstance(x, tuple) and x and x[0] == "mkc":  # the same task, no contract
+        yield ("mk", x[1], x[2])
     if isinstance(x, tuple) and x and x[0] in ("race", "par", "gen_seq"):
         kids = x[-1]
         if isinstance(kids, tuple) and len(kids) > (2 if x[0] == "race" else 1):

@@ -13,7 +13,7 @@ from checker.contracts import (
     TICK_SLACK,
     Contract,
     contract_of,
-    declared,
+    from_declared,
     goto_point_contract,
     linear_settling_time,
     move_contract,
@@ -285,14 +285,18 @@ def test_bad_call_is_a_spec_error() -> None:
 
 
 def test_contract_json_and_declared() -> None:
-    c = declared(0.5, 3.0, "gripper closes within 3 s (datasheet)")
+    from frob_spec import declared
+
+    c = from_declared(declared(0.5, 3.0, "gripper closes within 3 s (datasheet)"))
     assert c.to_json() == {"lo": 0.5, "hi": 3.0, "derivation": "declared",
                            "source": "gripper closes within 3 s (datasheet)"}
     assert c.contains(1.0) and not c.contains(3.5) and not c.contains(0.1)
-    assert declared(0.0, None, "waits for an operator").to_json()["hi"] is None
-    with pytest.raises(SpecError):
+    assert from_declared(declared(0.0, None, "waits for an operator")).to_json()["hi"] is None
+    with pytest.raises(SpecError, match="below its lo"):
         declared(2.0, 1.0, "hi below lo")
-    with pytest.raises(SpecError):
+    with pytest.raises(SpecError, match="finite number of seconds"):
         declared(-1.0, 1.0, "negative")
+    with pytest.raises(SpecError, match="says why"):
+        declared(0.0, 1.0, " ")
     with pytest.raises(SpecError):
         Contract(0.0, 1.0, "x", derivation="guessed")

@@ -69,6 +69,7 @@ def physics(s: Spec, world: Path, scenario: dict[str, Any] | None = None,
 
 @pytest.mark.parametrize(("file", "name", "world"), [
     ("goto_point.py", "goto_pioneer", "goto_point.toml"),
+    ("goto_point.py", "goto_declared", "goto_point.toml"),
     ("colbert_patrol.py", "patrol", "colbert_patrol.toml"),
     ("lyons.py", "concurrent", "lyons.toml"),
     ("prs_goals.py", "docking", "prs_goals.toml"),

@@ -78,6 +78,17 @@ FIXED = {
           "after 0.05 s: the spawned task was lowered within the time limit, its send cut "
           "off, and the run that receives it was in no way (conflict, timelock PROVEN)",
     10622: "the same, smaller: spawn(s1, wait then send).time_limit(0.01) & receive()",
+    40022: "a named task with a declared contract of 0.09 s on a key the assumptions keep "
+           "from coming before 0.2 s, interrupted at 0.05 s: the contract was stated of its "
+           "own end, so the automaton had no run where it is cut in time (worst case 0 s)",
+    40405: "a declared contract of 0.08 s on a wait for a message nobody sends: the real run "
+           "breaks it at 0.08 s, but the automaton, which has no run at all (vacuous), was "
+           "left from tick 0, a soundness alarm before the contract alarm",
+    50046: "the same after a wait of 0.05 s: the wait, before the task that breaks the "
+           "contract starts, is already no run of the automaton (nothing can keep it)",
+    50385: "a declared 0.2-0.3 s on a wait for a bump the assumptions keep back until 0.45 s "
+           "(or a message nobody sends): a run whose bump came early kept the contract by "
+           "breaking the assumption, and was no run of the (vacuous) automaton from tick 0",
 }
 
 

@@ -17,7 +17,6 @@ EXCLUDED = {
     # type names: what the constructors return, never written in a spec
     "Behavior": "the type of behaviors",
     "Event": "the type of events",
-    "Task": "the type of tasks",
     "Effector": "the type of effectors (the grammar writes WHEELS, SPEED ...)",
     "Stimulus": "the type with_priority returns (the grammar uses .controller / .value)",
     "Situation": "the type situation returns (the grammar adds two of them with +)",
@@ -43,6 +42,9 @@ EXCLUDED = {
     "InstantaneousLoopError": "an error class (the oracle judges timelocks by it)",
     "TraceError": "an error class",
     "__version__": "the package version",
+    "Declared": "the type declared() returns",
+    "ContractBreak": "what the evaluator records of a broken declared contract (the oracle "
+                     "reads it)",
 }
 
 

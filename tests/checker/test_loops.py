@@ -196,3 +196,52 @@ def test_a_recursion_of_fixed_depth_is_unrolled_exactly(tmp_path: Path) -> None:
         == "PROVEN"
     assert results(laps(6), tmp_path / "b",
                    properties=[deadline(5.98)])["deadline 5.98s"].verdict == "VIOLATED"
+
+
+def test_a_while_loop_whose_counter_never_returns_is_widened_to_a_cycle(tmp_path: Path) -> None:
+    from frob_spec import task
+
+    @task
+    def patrol(n: int) -> Any:
+        # from n = -1 the counter never reaches 0 nor comes back: a cycle once n is any number
+        while n != 0:
+            n -= 1
+            yield lift_t(S).till(after(1))
+        return "done"
+
+    got = results(patrol(-1), tmp_path / "a")
+    assert {k: r.verdict for k, r in got.items()} == {
+        "no effector conflict": "PROVEN", "no deadlock": "PROVEN", "no timelock": "PROVEN"}
+    # a loop that ends is still replayed exactly, round for round
+    assert results(patrol(3), tmp_path / "b", properties=[deadline(2.98)])["deadline 2.98s"] \
+        .verdict == "VIOLATED"
+
+
+def test_a_widened_loop_still_finds_a_conflict_of_a_later_round(tmp_path: Path) -> None:
+    from frob_spec import task
+
+    @task
+    def patrol(n: int) -> Any:
+        while n != 0:
+            n -= 1
+            if n == -3:  # the second round: wheels and heading at once
+                yield both(lift_t(S).till(after(1)), lift_t(W).till(after(1)))
+            yield lift_t(S).till(after(1))
+        return "done"
+
+    assert results(patrol(-1), tmp_path)["no effector conflict"].verdict == "VIOLATED"
+
+
+def test_a_widened_loop_never_proves_what_it_cannot_tell(tmp_path: Path) -> None:
+    from frob_spec import task
+
+    @task
+    def patrol(n: int) -> Any:
+        while n != 0:
+            n -= 1
+            if n == 5:  # never, counting down from -1: the widened loop cannot tell
+                yield both(lift_t(S).till(after(1)), lift_t(W).till(after(1)))
+            yield lift_t(S).till(after(1))
+        return "done"
+
+    assert results(patrol(-1), tmp_path)["no effector conflict"].verdict == "UNKNOWN"

@@ -33,7 +33,8 @@ def drive(spec_name: str, pose: tuple[float, float, float]) -> tuple[KinematicRo
 
 
 @pytest.mark.parametrize("pose", POSES)
-@pytest.mark.parametrize("spec_name", ["goto_pioneer", "goto_b21", "goto_khepera"])
+@pytest.mark.parametrize("spec_name", ["goto_pioneer", "goto_b21", "goto_khepera",
+                                       "goto_declared"])
 def test_reaches_the_point(spec_name: str, pose: tuple[float, float, float]) -> None:
     robot, steps = drive(spec_name, pose)
     assert steps[-1].status == "done"
@@ -70,4 +71,18 @@ def test_a_robot_without_odometry_is_refused(task: object, caps: list) -> None:
 
 def test_specs_are_listed() -> None:
     mod = load_path(EXAMPLES / "goto_point.py")
-    assert [s.name for s in mod.specs] == ["goto_pioneer", "goto_b21", "goto_khepera"]
+    assert [s.name for s in mod.specs] == ["goto_pioneer", "goto_b21", "goto_khepera",
+                                           "goto_declared"]
+
+
+@pytest.mark.parametrize("pose", POSES)
+def test_the_declared_bound_holds_from_each_start(pose: tuple[float, float, float]) -> None:
+    # the kinematic robot keeps the contract the author declared (the physics robot's
+    # runs are cross-checked against it in tests/checker/test_crosscheck.py)
+    spec = GP.goto_declared
+    robot = KinematicRobot(*pose, dt=DT)
+    ev = Evaluator(spec.task, dt=DT, robot=spec.robot)
+    steps = run(spec.task, ticks=4000, dt=DT, plant=robot, plant_inputs=robot.inputs(),
+                evaluator=ev)
+    assert steps[-1].status == "done"
+    assert ev.contract_breaks == []

@@ -1,5 +1,5 @@
-; goto_b21: every chain of instantaneous tasks is finite (the lowering terminated on every alternative) and no phase ends on the tick it starts
-; frob-obligation-1: property 'no timelock' (timelock) of goto_b21 (goto_point.py:121)
+; goto_pioneer: every chain of instantaneous tasks is finite (the lowering terminated on every alternative) and no phase ends on the tick it starts
+; frob-obligation-1: property 'no timelock' (timelock) of goto_pioneer (goto_point.py:132)
 ; the constraints of every alternative of the lowered task (alt_N) and the
 ; negated property over their tick variables (violation): unsat means no
 ; alternative has a run that breaks the property
@@ -7,7 +7,7 @@
 (declare-fun a0_1_goto_point_1__2_ () Int)
 
 ; alternative 0 of 1
-;   #1 goto_point(1, 2) (line 99, branch p1.body): [0, a0_1_goto_point_1__2_), window 1.., claims base.steer+base.throttle
+;   #1 goto_point(1, 2) (line 103, branch p1.body): [0, a0_1_goto_point_1__2_), window 1.., claims base.steer+base.throttle
 ;   the task ends at tick a0_1_goto_point_1__2_
 (define-fun alt_0 () Bool
  (and (>= a0_1_goto_point_1__2_ (+ 0 1))))

@@ -1,0 +1,25 @@
+; goto_declared: every way the task can go ends by tick 3000 (30 s)
+; frob-obligation-1: property 'deadline 30s' (deadline) of goto_declared (goto_point.py:145)
+; the constraints of every alternative of the lowered task (alt_N) and the
+; negated property over their tick variables (violation): unsat means no
+; alternative has a run that breaks the property
+; expected answer: unsat
+(declare-fun a0_1_goto_point_1__2_ () Int)
+
+; alternative 0 of 1
+;   #1 goto_point(1, 2) (line 117, branch p1.body): [0, a0_1_goto_point_1__2_), window 1.., claims base.steer+base.throttle
+;   the task ends at tick a0_1_goto_point_1__2_
+(define-fun alt_0 () Bool
+ (and (>= a0_1_goto_point_1__2_ (+ 0 1))
+     (>= a0_1_goto_point_1__2_ (+ 0 1))
+     (<= a0_1_goto_point_1__2_ (+ 0 2000))))
+
+; alternative 0 ends at tick a0_1_goto_point_1__2_: late if after tick 3000
+(define-fun alt_0_late () Bool
+ (> a0_1_goto_point_1__2_ 3000))
+
+; the negated property: an alternative together with one of its cases
+(define-fun violation () Bool
+ (and alt_0 alt_0_late))
+(assert violation)
+(check-sat)
