@@ -24,7 +24,7 @@ import z3
 
 from checker import obligation
 from checker.certificate import recheck
-from checker.encode import Encoding, executed, overlap
+from checker.encode import NEVER, Encoding, executed, overlap
 from checker.ir import Phase
 from checker.lower import Timelock, Unsupported
 from checker.lowering import automaton, external_messages
@@ -105,7 +105,11 @@ class _Checker:
             # over the disjunction of hundreds than over each (51 s against 8 ms, mail_round)
             said = "unsat"
             for e in encs:
-                verdict = self.solve(e.formula())[0]
+                # a run that gets to every task with a declared contract on this way (one
+                # that never gets there keeps it for nothing: a loop's round at NEVER)
+                reach = [a.start < NEVER for a in e.actives
+                         if isinstance(a.item, Phase) and a.item.declared is not None]
+                verdict = self.solve(z3.And(e.formula(), *reach))[0]
                 if verdict == "sat":
                     said = "sat"
                     break

@@ -280,10 +280,11 @@ def _window_alarm(s: Stay, cands: list[tuple[int, Active]], dt: float,
             # says nothing then, from its first tick
             details["dooms"] = True
         pct = f" ({100 * by / max(dt, limit * dt):.0f} %)"
+        cover = "this run" if declared else "this run from here"
         return Alarm("contract", tick, None,
                      f"a controller broke its contract: {took}; its contract ({p.contract}) "
                      f"allows {bound}: {'over' if how == 'long' else 'under'} by {by:g} s{pct}. "
-                     "The proofs do not cover this run from here.", details)
+                     f"The proofs do not cover {cover}.", details)
     why = p.why or "its timing"
     return Alarm("soundness", tick, None,
                  f"BUG: {took}, but the lowered automaton allows {bound} for it ({why}); the "
@@ -582,15 +583,16 @@ def _conformance(out: CrossCheck, encs: list[Encoding], seen: list[Stay], dt: fl
 
 
 def membership(a: Alarm) -> bool:
-    """Whether a soundness alarm says the run as a whole is no run of the automaton (rather
-    than that one stay broke its window)."""
-    return a.cause == "soundness" and ("stays" in a.details or "end" in a.details)
+    """Whether a soundness alarm is about the run as a whole (it is no run of the automaton,
+    or it breaks a PROVEN property) rather than one stay's window."""
+    return a.cause == "soundness" and ("stays" in a.details or "end" in a.details
+                                       or a.property is not None)
 
 
 def _explains(cause: Alarm, a: Alarm) -> bool:
     """Whether assumption or contract alarm ``cause`` accounts for soundness alarm ``a``:
-    it came first, or it may doom a prefix (``details["dooms"]``) and ``a`` is about
-    membership."""
+    it came first, or it may doom a prefix (``details["dooms"]``) and ``a`` is about the run
+    as a whole."""
     return cause.tick <= a.tick or (bool(cause.details.get("dooms")) and membership(a))
 
 

@@ -616,11 +616,15 @@ class _Encoder:
             # a declared contract (frob_spec.contract): its own end never comes before the
             # window, and it is not active past it (cut off before, or ended in it); a cut
             # needs no own end in the window, so the event's assumptions still hold of it
+            # (only of a task a run reaches: one that starts at NEVER, after a wait that
+            # never ends, is bound to nothing, or a contract nothing can keep would cut off
+            # the runs that never get to it)
             lo, hi = p.declared
             if e is not None:
-                self.add(e >= s + lo)
+                self.add(z3.Implies(s < NEVER, e >= s + lo))
             if hi is not None:
-                self.add(z3.BoolVal(False) if stop is None else stop <= s + hi)
+                self.add(z3.Implies(s < NEVER, z3.BoolVal(False) if stop is None
+                                    else stop <= s + hi))
         self.enc.actives.append(Active(p, s, e, stop, branch, self.frozen > 0))
         return e
 

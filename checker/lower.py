@@ -55,7 +55,7 @@ from frob_spec.contract import Declared
 from frob_spec.controller import Controller
 from frob_spec.errors import FrobError, UntrackedValueError
 from frob_spec.event import Event, _const
-from frob_spec.explore import Unknown, requirements
+from frob_spec.explore import Unknown, refusals, requirements
 from frob_spec.explore import _Abandon as _Refused
 from frob_spec.node import Node
 from frob_spec.source import SourceLoc, attribute_to, is_internal, is_stdlib, is_tool
@@ -77,6 +77,10 @@ class _Unstable(Unsupported):
                  changed: frozenset[str]) -> None:
         super().__init__(message, loc, hint)
         self.changed = changed
+
+
+class _TooManyWays(Unsupported):
+    """More ways a task can go than ``max_paths``."""
 
 
 class Timelock(Unsupported):
@@ -196,9 +200,12 @@ def _sources(e: Event, ctx: LowerCtx) -> list[EndSource]:
             elif _is_unknown(s.value):
                 v = Unknown(_NO_DECIDER)  # what a function makes of data may be a task
             else:
+                mark = refusals()
                 try:
                     v = f(s.value)
                 except Exception:
+                    v = Unknown(_NO_DECIDER)
+                if refusals() != mark:  # it computed with a refusal it caught
                     v = Unknown(_NO_DECIDER)
             out.append(replace(s, value=v))
         return out
@@ -298,8 +305,15 @@ class _Never:
         raise _Abandon
 
 
-class _Abandon(Exception):
+class _Abandon(_Refused):
     """The replay branched on a value it cannot fork on: this path cannot be lowered."""
+
+
+def _kept(mark: int) -> None:
+    """Refuse again if a refusal was made since ``mark`` (:func:`frob_spec.explore.refusals`)
+    and the user's code caught it: what it did next is no way a run goes."""
+    if refusals() != mark:
+        raise _Refused
 
 
 _NO_DECIDER = _Never()
@@ -475,8 +489,8 @@ def _product(groups: list[list[Alt]], ctx: LowerCtx, loc: SourceLoc) -> list[lis
     for g in groups:
         out = [[*p, a] for p in out for a in g]
         if len(out) > ctx.max_paths:
-            raise Unsupported(f"more than {ctx.max_paths} ways this task can go", loc,
-                              "split the spec, or bound its loops with time_limit")
+            raise _TooManyWays(f"more than {ctx.max_paths} ways this task can go", loc,
+                               "split the spec, or bound its loops with time_limit")
     return out
 
 
@@ -515,11 +529,17 @@ def _do(t: Task, ctx: LowerCtx) -> list[Alt]:
     attrib = t.loc if is_internal(def_loc.file) else None
     ctx = ctx.deeper()
     if not is_gen:
+        mark = refusals()
         try:
             with attribute_to(attrib):
                 made = fn(*args, **kwargs)
         except TaskException as e:
-            return [Alt(Seq(()), Raised(e))]
+            made = Raised(e)
+        if refusals() != mark:
+            raise Unsupported(f"{t.name} computes with a task result the checker does not "
+                              "track", t.loc)
+        if isinstance(made, Raised):
+            return [Alt(Seq(()), made)]
         return _finish([], made, False, ctx, t) if isinstance(made, Task) else \
             lower(made, ctx)
     try:
@@ -551,8 +571,8 @@ def _replays(t: Task, fn: Any, args: Any, kwargs: Any, ctx: LowerCtx,
         dec = _Decider(pending.pop())
         alts.extend(_replay(t, fn, args, kwargs, dec, ctx, attrib))
         if len(alts) > ctx.max_paths:
-            raise Unsupported(f"more than {ctx.max_paths} ways {name} can go", t.loc,
-                              "split the task, or bound its loops with time_limit")
+            raise _TooManyWays(f"more than {ctx.max_paths} ways {name} can go", t.loc,
+                               "split the task, or bound its loops with time_limit")
         pending.extend(dec.forks())
     return alts
 
@@ -689,15 +709,19 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
         seen_at: dict[int, Any] = {}  # code position -> the locals when last there
         changed: set[str] = set()  # locals that had a new value on coming back
         for _ in range(ctx.max_yields):
+            mark = refusals()
             try:
                 with attribute_to(attrib):
                     y = gen.throw(thrown) if thrown is not None else gen.send(value)
             except StopIteration as stop:
+                _kept(mark)
                 end_ctx = replace(ctx.after(spent), state_set=sub.state_set)
                 return [_visited(a, visits) for a in
                         _finish(items, stop.value, data or dec.data, end_ctx, t)]
             except TaskException as e:  # raised here, or not caught: the task raises it
+                _kept(mark)
                 return [Alt(Seq(tuple(items)), Raised(e), data or dec.data, visits=visits)]
+            _kept(mark)
             if not isinstance(y, Task):
                 raise Unsupported(f"{t.name} yields {type(y).__name__}, not a task", t.loc)
             if ctx.horizon is None:
@@ -1001,11 +1025,15 @@ def _then(t: Task, ctx: LowerCtx) -> list[Alt]:
         if not ends(a.node) or isinstance(a.result, Raised):
             out.append(a)  # it never ends, or it raised: no continuation
             continue
+        mark = refusals()
         try:
             nxt = t.data(a.result)
         except Exception as e:
             raise Unsupported(f"then()'s function could not be applied for checking: {e}",
                               t.loc) from e
+        if refusals() != mark:
+            raise Unsupported("then()'s function computes with a task result the checker "
+                              "does not track", t.loc)
         after = ctx.within(None).after(min_ticks(a.node))
         if t.args[0].op == "set_state":
             after = replace(after, state_set=True)
@@ -1050,8 +1078,9 @@ def _outer_race(body: list[Alt], waits: list[Alt], ctx: LowerCtx, t: Task,
                                on_timeout if on_timeout is not None else w.result,
                                b.data or w.data))
             if ends(b.node):
-                out.append(Alt(Race((w.node, b.node), 1), None if unit else b.result,
-                               b.data or w.data))
+                # time_limit_ ends with None when its task ends first, unless that raised
+                kept = None if unit and not isinstance(b.result, Raised) else b.result
+                out.append(Alt(Race((w.node, b.node), 1), kept, b.data or w.data))
             if not w_ends and not ends(b.node):
                 # on this way neither can end: both run on for ever (a run not to drop, even
                 # where another way of the termination ends: a message that never comes)
@@ -1060,14 +1089,21 @@ def _outer_race(body: list[Alt], waits: list[Alt], ctx: LowerCtx, t: Task,
         if not waits:
             out.append(b)
     if len(out) > ctx.max_paths:
-        raise Unsupported(f"more than {ctx.max_paths} ways this task can go", t.loc)
+        raise _TooManyWays(f"more than {ctx.max_paths} ways this task can go", t.loc)
     return out
 
 
 def _time_limit(t: Task, ctx: LowerCtx) -> list[Alt]:
     seconds, unit = t.data
     n = ticks_for(seconds, ctx.dt)
-    body = lower(t.args[0], ctx.within(n))
+    try:
+        body = lower(t.args[0], ctx.within(n))
+    except _TooManyWays:
+        if ctx.within(n).horizon is None:
+            raise
+        # unrolled under the limit, its loops go too many ways: summarise them instead (one
+        # round stands for any number, as with no limit), which the limit still cuts off
+        body = lower(t.args[0], replace(ctx, horizon=None))
     limit = Phase(f"time_limit({seconds:g})", t.loc, frozenset(), (), n, n, True, None,
                   f"time limit {seconds:g} s")
     ctx.notes.setdefault("limits", {}).setdefault((t.loc.file, t.loc.line), []).append(limit)
@@ -1238,10 +1274,14 @@ def _map(t: Task, ctx: LowerCtx) -> list[Alt]:
         if isinstance(a.result, Raised):
             out.append(a)
             continue
+        mark = refusals()
         try:  # stand-ins support arithmetic and indexing, so most functions apply
-            out.append(Alt(a.node, t.data(a.result), a.data))
+            v = t.data(a.result)
         except Exception:
-            out.append(Alt(a.node, Unknown(_NO_DECIDER), a.data))
+            v = Unknown(_NO_DECIDER)
+        if refusals() != mark:  # it computed with a refusal it caught
+            v = Unknown(_NO_DECIDER)
+        out.append(Alt(a.node, v, a.data))
     return out
 
 

@@ -30,7 +30,23 @@ __all__ = ["Unknown", "Decides", "Requirements", "requirements"]
 
 
 class _Abandon(Exception):
-    """This replay cannot go on (the stand-in was used in a way it cannot model)."""
+    """This replay cannot go on (the stand-in was used in a way it cannot model).
+
+    Every one made is counted (:func:`refusals`): the user's code may catch it (an
+    ``except Exception`` around ``int(x)``) and go on down a way no run takes, so the
+    replay asks the count, not only whether one reached it."""
+
+    def __init__(self, *args: Any) -> None:
+        super().__init__(*args)
+        _REFUSED[0] += 1
+
+
+_REFUSED = [0]
+
+
+def refusals() -> int:
+    """How many refusals stand-ins (and the lowering) have made in this process."""
+    return _REFUSED[0]
 
 
 class Decides(Protocol):

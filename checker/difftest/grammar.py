@@ -693,7 +693,10 @@ class _Draw:
         if kind == "try":
             body = self.stmts(dict(env), fname, depth + 1, in_loop=in_loop)
             handler = self.stmts(dict(env), fname, depth + 1, in_loop=in_loop)
-            return ("try", body, _pick(ch, (*EXCEPTIONS, "both")), handler)
+            # ``except Exception`` also catches what the user's code raises of its own (and
+            # must not catch a stand-in's refusal: the checker would go down a way no run
+            # takes)
+            return ("try", body, _pick(ch, (*EXCEPTIONS, "both", "Exception")), handler)
         if kind == "break":
             return ("break",)
         if kind == "raise":

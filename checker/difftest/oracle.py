@@ -428,9 +428,9 @@ def _judge_run(spec: Spec, by: dict[str, Result], run: Run, i: int,
                             f"error ({run.refused.splitlines()[0]}) while the checker proved "
                             f"{', '.join(proven)}", i)]
         return []
-    # a run that broke a declared contract is outside what the proofs assume from then on,
-    # and whether it is a run of the automaton says nothing (the cross-check's rule,
-    # checker.crosscheck._window_alarm)
+    # a run that broke a declared contract is outside what the proofs assume: whether it is
+    # a run of the automaton, or keeps the properties, says nothing (the cross-check's rule,
+    # checker.crosscheck._window_alarm); a stay outside its own window still does
     broke = min((b.tick for b in run.breaks), default=None)
     within = env.broken is None and broke is None
     if within:

@@ -89,3 +89,39 @@ def test_the_distance_to_a_reading_is_a_stand_in_too(tmp_path: Path) -> None:
     assert got["d"].verdict != "PROVEN"  # how far it goes is not known
     assert distance((3.0, 4.0), (0.0, 0.0)) == 5.0
 
+
+
+def test_a_refusal_the_users_code_catches_still_refuses(tmp_path: Path) -> None:
+    # int() of a stand-in refuses (it cannot pick a number); a user's `except Exception`
+    # around it caught the refusal and the replay went on down the handler only: PROVEN,
+    # while every run takes the other way and drives two writers at once
+    from frob_spec import snapshot_now
+
+    @task
+    def careful() -> Any:
+        x = yield snapshot_now(sensor("x"))
+        try:
+            int(x)
+            yield CLASH  # what every run does
+        except Exception:
+            yield lift_t(S).till(after(0.2))
+
+    ev = Evaluator(careful(), dt=0.01)
+    assert any(ev.step({"x": 1}).conflicts for _ in range(30))
+    r = conflict(careful(), tmp_path)
+    assert r.verdict != "PROVEN"
+    assert "computes with a task result" in r.reason
+
+    @task
+    def made() -> Any:
+        x = yield snapshot_now(sensor("x"))
+        return 1 if _safe_int(x) else 0  # a helper that swallows the refusal
+
+    def _safe_int(v: Any) -> bool:
+        try:
+            return int(v) >= 0
+        except Exception:
+            return False
+
+    t = made().then(lambda v: CLASH if v == 1 else lift_t(S).till(after(0.2)))
+    assert conflict(t, tmp_path / "b").verdict != "PROVEN"

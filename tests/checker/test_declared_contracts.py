@@ -208,3 +208,37 @@ def test_a_run_that_keeps_a_contract_by_breaking_an_assumption_is_no_bug(tmp_pat
     trace, ev = _trace(s, {24: {"bumped": True}}, 40)
     assert ev.contract_breaks == []
     assert [a.cause for a in crosscheck(s, trace, got, slack=0).alarms] == ["assumption"]
+
+
+def test_a_task_a_run_never_gets_to_is_bound_by_no_contract(tmp_path: Path) -> None:
+    # (soak seed 62296) the wait may never end; the task after it cannot keep its contract
+    # (nobody sends t2): the runs that wait for ever are runs, not excluded with the others,
+    # but no run gets to the task and keeps its contract, so every proof is vacuous
+    from frob_spec import message, no_command
+
+    hear = mk_task(no_command(), message("t2"), name="hear", contract=declared(0, 0.08, "x"))
+    s = spec(wait(sensor_event("e1")).then(lambda _: hear), name="t")
+    got = check_spec(s, "t", CheckOptions(out=tmp_path, dt=DT))
+    assert all("vacuous" in r.reason for r in got)
+    trace, ev = _trace(s, {}, 60)
+    assert ev.contract_breaks == []
+    assert crosscheck(s, trace, got, slack=0).ok
+    trace, ev = _trace(s, {10: {"e1": True}}, 60)  # one that gets there breaks it
+    assert [b.how for b in ev.contract_breaks] == ["long"]
+    assert [a.cause for a in crosscheck(s, trace, got, slack=0).alarms] == ["contract"]
+
+
+def test_a_loop_whose_every_round_breaks_its_contract_proves_nothing(tmp_path: Path) -> None:
+    # (soak seed 70848) a loop's round stands for every round, at any tick, none too: a
+    # contract no round can keep left the round for ever out of reach, and the conflict on
+    # the first tick (the spawned command against the wheels) was PROVEN absent
+    from frob_spec import SPEED, command, forever, message, spawn, task
+
+    @task
+    def body() -> Any:
+        yield spawn("s2", command(SPEED, 0.2))
+        yield forever(mk_task(W, message("t1"), name="drive", contract=declared(0, 0.01, "x")))
+
+    got = check_spec(spec(body(), name="t"), "t", CheckOptions(out=tmp_path, dt=DT))
+    assert {r.verdict for r in got} == {"UNKNOWN"}
+    assert all("vacuous" in r.reason for r in got)

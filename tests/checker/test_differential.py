@@ -89,6 +89,15 @@ FIXED = {
     50385: "a declared 0.2-0.3 s on a wait for a bump the assumptions keep back until 0.45 s "
            "(or a message nobody sends): a run whose bump came early kept the contract by "
            "breaking the assumption, and was no run of the (vacuous) automaton from tick 0",
+    61616: "time_limit_(0.3, g0(2)) where g0 raises: the lowering ended time_limit_ with () "
+           "whenever its task ended first, a raise too, so the run that fails at once was in "
+           "no way (and a handler of the raise could never run: PROVEN where runs conflict)",
+    62296: "a wait for an event that may never come, then a task whose declared contract "
+           "nothing can keep: the contract was stated of the task at whatever tick it starts, "
+           "so no run was left, not even those that wait for ever and never get to it",
+    70848: "forever of a task whose declared contract no round can keep, beside a spawned "
+           "command: the loop's round was placed out of reach, the spec was not vacuous, and "
+           "the conflict on the first tick was PROVEN absent (every run breaks the contract)",
 }
 
 

@@ -245,3 +245,22 @@ def test_a_widened_loop_never_proves_what_it_cannot_tell(tmp_path: Path) -> None
         return "done"
 
     assert results(patrol(-1), tmp_path)["no effector conflict"].verdict == "UNKNOWN"
+
+
+def test_a_loop_too_branchy_to_unroll_under_a_time_limit_is_summarised(tmp_path: Path) -> None:
+    from frob_spec import race, task, time_limit
+
+    @task
+    def hop() -> Any:
+        # two ways a round, 10 to 20 rounds under the limit: far more than 512 unrolled
+        yield race(wait(sensor_event("a")), wait(after(0.05)))
+        yield lift_t(S).till(after(0.05))
+        return hop()
+
+    got = results(time_limit(1.0, hop()), tmp_path / "a", properties=[deadline(1.0)])
+    assert {k: r.verdict for k, r in got.items()} == {
+        "no effector conflict": "PROVEN", "no deadlock": "PROVEN", "no timelock": "PROVEN",
+        "deadline 1s": "PROVEN"}
+    rival = wait(after(0.5)).then(lambda _: lift_t(W).till(after(0.2)))
+    assert results(both(time_limit(1.0, hop()), rival), tmp_path / "b")[
+        "no effector conflict"].verdict == "VIOLATED"

@@ -1060,3 +1060,30 @@ def test_a_loop_whose_named_body_spawns_is_not_summarised_by_one_round(tmp_path:
         run(s, 30)
     r = verdicts(s, tmp_path)
     assert {x.verdict for x in r.values()} == {"UNKNOWN"}, r
+
+
+def test_a_raise_inside_time_limit_unit_is_not_lost(tmp_path: Path) -> None:
+    # (soak seed 61616) time_limit_ ended with () whenever its task ended first, a raise
+    # too: the automaton went on past it, and a handler of it "could never run" (PROVEN)
+    from frob_spec import HeadingControl, TaskException, WheelControl, both, task
+    from frob_spec import time_limit_ as limit_
+
+    class Lost(TaskException):
+        pass
+
+    @task
+    def lose() -> Any:
+        yield wait(after(0.05))
+        raise Lost("gone")
+
+    @task
+    def body() -> Any:
+        try:
+            yield limit_(1.0, lose())
+        except Lost:
+            yield both(lift_t(HeadingControl.set_speed(0.3)).till(after(0.2)),
+                       lift_t(WheelControl.set_wheel_speeds((0.2, 0.2))).till(after(0.2)))
+
+    got = {r.property: r for r in check_spec(spec(body(), name="t"), "t",
+                                             CheckOptions(out=tmp_path))}
+    assert got["no effector conflict"].verdict == "VIOLATED"

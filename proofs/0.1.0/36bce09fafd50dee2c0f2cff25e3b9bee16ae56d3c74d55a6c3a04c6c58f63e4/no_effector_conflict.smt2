@@ -1,5 +1,5 @@
-; goto_declared: every chain of instantaneous tasks is finite (the lowering terminated on every alternative) and no phase ends on the tick it starts
-; frob-obligation-1: property 'no timelock' (timelock) of goto_declared (goto_point.py:144)
+; goto_declared: no two phases in different parallel branches that drive one actuator are active on a common tick (0 candidate pair(s) in different branches of 0 sharing an actuator, over 1 alternative(s))
+; frob-obligation-1: property 'no effector conflict' (conflict) of goto_declared (goto_point.py:144)
 ; the constraints of every alternative of the lowered task (alt_N) and the
 ; negated property over their tick variables (violation): unsat means no
 ; alternative has a run that breaks the property
@@ -9,18 +9,14 @@
 ; alternative 0 of 1
 ;   #1 goto_point(1, 2) (line 117, branch p1.body): [0, a0_1_goto_point_1__2_), window 1.., claims base.steer+base.throttle
 ;   the task ends at tick a0_1_goto_point_1__2_
+;   no two of its phases claim one actuator
 (define-fun alt_0 () Bool
  (and (>= a0_1_goto_point_1__2_ (+ 0 1))
-     (>= a0_1_goto_point_1__2_ (+ 0 1))
-     (<= a0_1_goto_point_1__2_ (+ 0 2000))))
-
-; a phase of alternative 0 ends on the tick it starts, although its window (in alt_0) makes it
-;    take at least its lower bound: #1 1..
-(define-fun alt_0_instant () Bool
- (and (>= a0_1_goto_point_1__2_ (+ 0 1)) (>= 0 a0_1_goto_point_1__2_)))
+     (=> (< 0 1000000000) (>= a0_1_goto_point_1__2_ (+ 0 1)))
+     (=> (< 0 1000000000) (<= a0_1_goto_point_1__2_ (+ 0 2000)))))
 
 ; the negated property: an alternative together with one of its cases
 (define-fun violation () Bool
- (and alt_0 alt_0_instant))
+ (and alt_0 false))
 (assert violation)
 (check-sat)
