@@ -159,8 +159,10 @@ def explain_data(spec: Spec, dt: float) -> dict[str, Any]:
     from checker.ir import Phase
     from checker.lowering import lowered
 
-    alts = lowered(spec, dt).alts
+    low = lowered(spec, dt)
+    alts = low.alts
     phases, commands = _phases(alts)
+    seen = low.ctx.notes.get("untracked", {})
     return {
         "spec": spec.name,
         "module": spec.module,
@@ -184,6 +186,10 @@ def explain_data(spec: Spec, dt: float) -> dict[str, Any]:
                           "notes": list(a.notes)}
                          for i, a in enumerate(alts)],
         "data_dependent": [i for i, a in enumerate(alts) if a.data],
+        # what the checker stands in for, where it does (any value: a replay forks where the
+        # spec's code branches on one, and refuses to read one as a single value)
+        "untracked": [{"file": shown_file(f), "line": line, "what": what, "reading": reading}
+                      for (f, line, what), reading in sorted(seen.items())],
     }
 
 
@@ -220,6 +226,14 @@ def explain_text(d: dict[str, Any]) -> str:
     for a in d["alternatives"]:
         lines.append(f"  {a['index']}: result {a['result']}, {a['phases']} phase occurrence(s)"
                      + ("  (depends on data)" if a["data"] else ""))
+    untracked = d.get("untracked", [])
+    lines += ["", "values the checker does not track (any value; a replay takes both ways "
+              "where the code branches on one):" if untracked else
+              "values the checker does not track: none"]
+    for u in untracked:
+        where = "a capability" if u["line"] == 0 else f"{u['file']}:{u['line']}"
+        lines.append(f"  {where}  {u['what']}"
+                     + ("  (a reading: never a task)" if u["reading"] else ""))
     return "\n".join(lines)
 
 

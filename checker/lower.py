@@ -179,8 +179,8 @@ def _sources(e: Event, ctx: LowerCtx) -> list[EndSource]:
     if op == "sensor":
         if e.data in ctx.env_never:
             return []
-        return [EndSource(1, None, Unknown(_NO_DECIDER, never_a_task=True), e.data,
-                          f"event {e.data}")]
+        return [EndSource(1, None, untracked(ctx, e.loc, f"the value of event {e.data!r}", True),
+                          e.data, f"event {e.data}")]
     if op in ("when", "holds"):
         where = f"{op} at {e.loc.file.rsplit('/', 1)[-1]}:{e.loc.line}"
         return [EndSource(1, None, (), f"condition@{e.loc.line}", where,
@@ -189,7 +189,8 @@ def _sources(e: Event, ctx: LowerCtx) -> list[EndSource]:
         # tied to the sends of the run by the encoding (or to outside messages)
         if e.data is not None:
             _known_name(e.loc, e.data, "the topic of a message event")
-        return [EndSource(1, None, Unknown(_NO_DECIDER), f"message:{e.data}", "a message",
+        return [EndSource(1, None, untracked(ctx, e.loc, "a message's payload"),
+                          f"message:{e.data}", "a message",
                           listens=(e.data,))]
     if op == "map":
         f = e.data[0]
@@ -197,23 +198,23 @@ def _sources(e: Event, ctx: LowerCtx) -> list[EndSource]:
         for s in _sources(e.args[0], ctx):
             if isinstance(f, _const):
                 v = f.value
-            elif _is_unknown(s.value):
-                v = Unknown(_NO_DECIDER)  # what a function makes of data may be a task
+            elif _is_unknown(s.value):  # what a function makes of data may be a task
+                v = untracked(ctx, e.loc, "what an event's map makes of an untracked value")
             else:
                 mark = refusals()
                 try:
                     v = f(s.value)
                 except Exception:
-                    v = Unknown(_NO_DECIDER)
+                    v = untracked(ctx, e.loc, "what an event's map makes of its value")
                 if refusals() != mark:  # it computed with a refusal it caught
-                    v = Unknown(_NO_DECIDER)
+                    v = untracked(ctx, e.loc, "what an event's map makes of its value")
             out.append(replace(s, value=v))
         return out
     if op in ("merge", "merge_with"):
         return [s for a in e.args for s in _sources(a, ctx)]
     if op == "snapshot":
         keep = e.data
-        taken = _reading(e.args[1])
+        taken = _reading(e.args[1], ctx, e.loc, "a snapshot an event takes")
         return [replace(s, value=(s.value, taken()) if keep else taken())
                 for s in _sources(e.args[0], ctx)]
     if op in ("filter", "once"):
@@ -221,7 +222,8 @@ def _sources(e: Event, ctx: LowerCtx) -> list[EndSource]:
         # these (not_before and at_most(0) still hold for them)
         return [replace(s, hi=None, exact=False) for s in _sources(e.args[0], ctx)]
     if op in ("clock_sample", "lift_e"):
-        return [EndSource(1, None, Unknown(_NO_DECIDER), f"clock@{e.loc.line}", "a clocked event")]
+        return [EndSource(1, None, untracked(ctx, e.loc, "a clocked event's value"),
+                          f"clock@{e.loc.line}", "a clocked event")]
     raise Unsupported(f"the checker cannot lower the event construct {op!r}", e.loc)
 
 
@@ -272,10 +274,19 @@ def _plain(v: Any, depth: int = 0) -> bool:
     return False
 
 
-def _reading(b: Any) -> Callable[[], Unknown]:
+def untracked(ctx: LowerCtx, loc: SourceLoc | None, what: str,
+              never_a_task: bool = False) -> Unknown:
+    """A stand-in for a value the checker does not track, noted (``ctx.notes["untracked"]``,
+    by where and what) for ``explain`` to list."""
+    if loc is not None:
+        ctx.notes.setdefault("untracked", {})[(loc.file, loc.line, what)] = never_a_task
+    return Unknown(_NO_DECIDER, never_a_task=never_a_task)
+
+
+def _reading(b: Any, ctx: LowerCtx, loc: SourceLoc, what: str) -> Callable[[], Unknown]:
     """A maker of stand-ins for the value of behavior ``b`` taken at some tick."""
     data = _data_valued(b)
-    return lambda: Unknown(_NO_DECIDER, never_a_task=data)
+    return lambda: untracked(ctx, loc, what, data)
 
 
 # what a condition may read that no environment sets: the run's own state
@@ -547,7 +558,7 @@ def _do(t: Task, ctx: LowerCtx) -> list[Alt]:
     except _Unstable as e:
         # a loop whose counter never comes back (``while n != 0: n -= 1`` from n = -1): the
         # call again with that argument any number, one round of which stands for them all
-        wide = _widened_params(t, e.changed) if ctx.horizon is None else None
+        wide = _widened_params(t, e.changed, ctx) if ctx.horizon is None else None
         if wide is None:
             raise
         t = wide
@@ -577,7 +588,7 @@ def _replays(t: Task, fn: Any, args: Any, kwargs: Any, ctx: LowerCtx,
     return alts
 
 
-def _widened_params(t: Task, changed: frozenset[str]) -> Task | None:
+def _widened_params(t: Task, changed: frozenset[str], ctx: LowerCtx) -> Task | None:
     """Call ``t`` with every numeric argument whose parameter is among ``changed`` a
     stand-in for any number; ``None`` when none is (the loop's counter is not an argument)."""
     bound = _bound(t)
@@ -588,6 +599,10 @@ def _widened_params(t: Task, changed: frozenset[str]) -> Task | None:
         return None
     wide = {k: Unknown(_NO_DECIDER) if k in changed and _num_like(v) else v
             for k, v in bound.items()}
+    for k in bound:
+        if wide[k] is not bound[k]:
+            untracked(ctx, t.loc, f"{t.data[3]}'s argument {k}, widened: a loop counter that "
+                      "never comes back")
     if all(wide[k] is bound[k] for k in bound):
         return None
     args = tuple(wide[p.name] for p in sig.parameters.values()
@@ -1005,6 +1020,8 @@ def _widened(ret: Task, chain: tuple[Task, ...], data: bool) -> Task | None:
 def _finish(items: list[Any], ret: Any, data: bool, ctx: LowerCtx, t: Task) -> list[Alt]:
     wide = _widened(ret, (*ctx.chain, t), data) if isinstance(ret, Task) else None
     if wide is not None:
+        untracked(ctx, ret.loc, f"{ret.name}'s changing arguments, widened: a recursion "
+                  "summarised as a loop")
         ret, data = wide, True
     # under a time bound a loop is unrolled exactly, unless it had to be widened
     if isinstance(ret, Task) and (ctx.horizon is None or wide is not None):
@@ -1278,15 +1295,15 @@ def _map(t: Task, ctx: LowerCtx) -> list[Alt]:
         try:  # stand-ins support arithmetic and indexing, so most functions apply
             v = t.data(a.result)
         except Exception:
-            v = Unknown(_NO_DECIDER)
+            v = untracked(ctx, t.loc, "what a task's map makes of its result")
         if refusals() != mark:  # it computed with a refusal it caught
-            v = Unknown(_NO_DECIDER)
+            v = untracked(ctx, t.loc, "what a task's map makes of its result")
         out.append(Alt(a.node, v, a.data))
     return out
 
 
 def _snapshot(t: Task, ctx: LowerCtx) -> list[Alt]:
-    taken = _reading(t.args[1])
+    taken = _reading(t.args[1], ctx, t.loc, "a snapshot at the task's end")
     return [a if isinstance(a.result, Raised) else
             Alt(a.node, (a.result, taken()), a.data)
             for a in lower(t.args[0], ctx.within(None))]
@@ -1305,9 +1322,10 @@ def _get_state(t: Task, ctx: LowerCtx) -> list[Alt]:
     7982: ``max(get_state(), 2)`` PROVEN while every run stops with a TypeError)."""
     if not ctx.state_written:
         return [Alt(Seq(()), None)]
+    state = untracked(ctx, t.loc, "the task state")
     if ctx.state_set:
-        return [Alt(Seq(()), Unknown(_NO_DECIDER))]
-    return [Alt(Seq(()), None), Alt(Seq(()), Unknown(_NO_DECIDER))]
+        return [Alt(Seq(()), state)]
+    return [Alt(Seq(()), None), Alt(Seq(()), state)]
 
 
 def _set_state(t: Task, ctx: LowerCtx) -> list[Alt]:
@@ -1337,7 +1355,7 @@ def _receive(t: Task, ctx: LowerCtx) -> list[Alt]:
                 f"a message on {on}", topic=topic)
     stuck = Phase(name, t.loc, frozenset(), (), 1, None, False, None, "no message left for it",
                   blocked=f"waits for a message on {on} that never comes", topic=topic)
-    return [Alt(got, Unknown(_NO_DECIDER)), Alt(stuck, None)]
+    return [Alt(got, untracked(ctx, t.loc, "a received message")), Alt(stuck, None)]
 
 
 def _repeat(t: Task, ctx: LowerCtx) -> list[Alt]:
@@ -1424,7 +1442,8 @@ _OPS: dict[str, Any] = {
     "do": _do,
     "then": _then,
     "return": _instant(lambda t: t.data),
-    "snapshot_now": _instant(lambda t: _reading(t.args[0])()),
+    "snapshot_now": lambda t, ctx: [Alt(Seq(()), _reading(t.args[0], ctx, t.loc,
+                                                           "a snapshot (snapshot_now)")())],
     "get_state": _get_state,
     "set_state": _set_state,
     "db_set": _instant(None),

@@ -198,6 +198,22 @@ def test_explain_shows_timers_events_and_data_dependent_alternatives(
     assert d["data_dependent"] == [i for i, a in enumerate(alts) if a.data] != []
     assert len(d["alternatives"]) == len(alts)
     assert any(w["data"] for p in d["phases"] for w in p["windows"])  # move(x - STANDOFF)
+    # what it stands in for, and where: the front range taken at the patrol's end (a
+    # reading), the stuck event's value
+    seen = {(u["line"], u["what"]): u["reading"] for u in d["untracked"]}
+    taken = line_of(PATROL, ".snapshot(RangeDetection.front)")
+    assert seen[(taken, "a snapshot at the task's end")] is True
+    assert seen[(0, "the value of event 'stuck'")] is True
+
+
+def test_explain_lists_what_the_checker_does_not_track(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["explain", f"{PATROL}:patrol_forever"]) == 0
+    out = capsys.readouterr().out
+    assert "values the checker does not track (any value;" in out
+    assert "patrol's argument n, widened: a loop counter that never comes back" in out
+    assert main(["explain", f"{PATROL}:patrol"]) == 0  # patrol(2) is replayed exactly
+    assert "values the checker does not track: none" in capsys.readouterr().out
 
 
 def test_explain_says_never_ends(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
