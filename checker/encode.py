@@ -417,7 +417,10 @@ class _Encoder:
                 # the body ends are still issued that tick (its phases do not run on it)
                 inner.append((end, z3.If(end > at, end, at + 1)))
             if raised is not None and sp is not n.raised_by:
-                inner.append((raised, False))
+                # cut off by the raise; but a spawned task that spawns the raising one (soak
+                # seed 104515) ran its step that spawned it on that tick
+                spawns_it = any(x is n.raised_by for x in nodes(sp.node))
+                inner.append((raised, EITHER if spawns_it else False))
             # the first terminate that happens once it runs, or never (one on its spawn tick
             # may come before the spawn, and then does nothing)
             # (tied to the terminates once the whole run is walked: one may come later in

@@ -98,6 +98,9 @@ FIXED = {
     70848: "forever of a task whose declared contract no round can keep, beside a spawned "
            "command: the loop's round was placed out of reach, the spec was not vacuous, and "
            "the conflict on the first tick was PROVEN absent (every run breaks the contract)",
+    104515: "a task spawned by a spawned task raises on its spawn tick, 0.05 s in: the raise "
+            "cut the spawning task off before its step that spawns the raiser, so there was "
+            "no run at all (every property UNKNOWN, vacuous)",
 }
 
 

@@ -108,3 +108,23 @@ def test_without_a_scope_the_exception_ends_the_whole_run(tmp_path: Path) -> Non
                 properties=[deadline(2.1, "d")])
     assert r["no effector conflict"].verdict == "PROVEN"  # the handler never runs
     assert r["d"].verdict == "PROVEN"
+
+
+def test_a_task_spawned_by_a_spawned_task_that_raises_at_once_is_a_run(tmp_path: Path) -> None:
+    # (soak seed 104515) s3, spawned by s2 at 0.05 s, raises on its spawn tick: the raise
+    # cut s2 off before its own step that spawns s3, so no alternative had a run (vacuous)
+    from frob_spec import TaskException, WheelControl, deadline, fail, race, spawn, task
+
+    class Oops(TaskException):
+        pass
+
+    @task
+    def body() -> Any:
+        yield wait(after(0.05))
+        yield spawn("s2", race(lift_t(WheelControl.set_wheel_speeds((0.2, 0.2))).till(after(0.3)),
+                               spawn("s3", fail(Oops("failed")))))
+        yield wait(after(1))
+
+    got = results(body(), tmp_path, properties=[deadline(0.2, "d")])
+    assert not any("vacuous" in r.reason for r in got.values())
+    assert got["d"].verdict == "PROVEN"  # it fails at 0.05 s
