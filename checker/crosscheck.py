@@ -598,8 +598,8 @@ def _explains(cause: Alarm, a: Alarm) -> bool:
 
 def _not_covered(alarms: list[Alarm]) -> list[Alarm]:
     """A run that broke an assumption or a contract is not covered by the proofs from that
-    tick on (a declared contract: not as a whole, see :func:`_window_alarm`): what goes wrong
-    after it is its consequence, not a bug, and is listed under that alarm
+    tick on (one that broke a declared contract: not at all, see :func:`_window_alarm`): what
+    goes wrong then is its consequence, not a bug, and is listed under that alarm
     (``details["then"]``) rather than raised again."""
     causes = sorted((a for a in alarms if a.cause != "soundness"), key=lambda a: a.tick)
     then: dict[int, list[str]] = {}

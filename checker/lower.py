@@ -592,23 +592,15 @@ def _widened_params(t: Task, changed: frozenset[str], ctx: LowerCtx) -> Task | N
     """Call ``t`` with every numeric argument whose parameter is among ``changed`` a
     stand-in for any number; ``None`` when none is (the loop's counter is not an argument)."""
     bound = _bound(t)
-    if bound is None:
+    counters = [k for k, v in (bound or {}).items() if k in changed and _num_like(v)]
+    if bound is None or not counters:
         return None
-    sig = inspect.signature(t.data[0])
-    if any(p.kind in (p.VAR_POSITIONAL, p.VAR_KEYWORD) for p in sig.parameters.values()):
-        return None
-    wide = {k: Unknown(_NO_DECIDER) if k in changed and _num_like(v) else v
-            for k, v in bound.items()}
-    for k in bound:
-        if wide[k] is not bound[k]:
-            untracked(ctx, t.loc, f"{t.data[3]}'s argument {k}, widened: a loop counter that "
-                      "never comes back")
-    if all(wide[k] is bound[k] for k in bound):
-        return None
-    args = tuple(wide[p.name] for p in sig.parameters.values()
-                 if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD))
-    kwargs = {p.name: wide[p.name] for p in sig.parameters.values() if p.kind == p.KEYWORD_ONLY}
-    return Task("do", t.args, (t.data[0], args, kwargs, *t.data[3:]), t.loc)
+    wide = _called_with(t, {k: Unknown(_NO_DECIDER) if k in counters else v
+                            for k, v in bound.items()})
+    for k in counters if wide is not None else ():
+        untracked(ctx, t.loc, f"{t.data[3]}'s argument {k}, widened: a loop counter that "
+                  "never comes back")
+    return wide
 
 
 def _num_like(v: Any) -> bool:
@@ -1007,14 +999,21 @@ def _widened(ret: Task, chain: tuple[Task, ...], data: bool) -> Task | None:
     now, before = _bound(ret), _bound(same[0])
     if now is None or before is None or now.keys() != before.keys() or _same_arg(now, before):
         return None
-    sig = inspect.signature(ret.data[0])
+    return _called_with(ret, {k: v if _same_arg(v, before[k]) else Unknown(_NO_DECIDER)
+                              for k, v in now.items()})
+
+
+def _called_with(t: Task, by_name: dict[str, Any]) -> Task | None:
+    """The call ``t`` again with its arguments given by parameter name (``None`` for a
+    function taking ``*args`` or ``**kwargs``, whose arguments have no names to give)."""
+    sig = inspect.signature(t.data[0])
     if any(p.kind in (p.VAR_POSITIONAL, p.VAR_KEYWORD) for p in sig.parameters.values()):
         return None
-    wide = {k: v if _same_arg(v, before[k]) else Unknown(_NO_DECIDER) for k, v in now.items()}
-    args = tuple(wide[p.name] for p in sig.parameters.values()
+    args = tuple(by_name[p.name] for p in sig.parameters.values()
                  if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD))
-    kwargs = {p.name: wide[p.name] for p in sig.parameters.values() if p.kind == p.KEYWORD_ONLY}
-    return Task("do", ret.args, (ret.data[0], args, kwargs, *ret.data[3:]), ret.loc)
+    kwargs = {p.name: by_name[p.name] for p in sig.parameters.values()
+              if p.kind == p.KEYWORD_ONLY}
+    return Task("do", t.args, (t.data[0], args, kwargs, *t.data[3:]), t.loc)
 
 
 def _finish(items: list[Any], ret: Any, data: bool, ctx: LowerCtx, t: Task) -> list[Alt]:

@@ -5,8 +5,8 @@ The checker derives a dwell-time window for the motion primitives (``turn_to``,
 depends on what the checker does not track (a reading crossing a threshold, a gripper's
 force), the author may declare one::
 
-    close = mk_task(Gripper.close(), holds(GripperState.holding),
-                    contract=declared(0.5, 3.0, "closes within 3 s (datasheet)"))
+    to_wall = mk_task(HeadingControl.set_speed(0.2), when(RangeDetection.front < 0.3),
+                      contract=declared(0.0, 20.0, "the wall is at most 4 m ahead"))
 
 The checker then *trusts* it: it considers only runs in which the task, once started,
 ends by itself no sooner than ``lo`` and no later than ``hi`` seconds (``hi=None``: no
@@ -14,7 +14,7 @@ upper bound is claimed). Every run is held against it: the evaluator records eac
 :class:`ContractBreak` it sees (:attr:`frob_spec.evaluator.Evaluator.contract_breaks`),
 the cross-check of a recorded run raises a ``contract`` alarm, and a counterexample is
 confirmed only by a run that keeps every declared contract. A proof says nothing of a
-run from the tick a declared contract is broken.
+run that breaks a declared contract (the contract may rule out all of it).
 
 A task ended from outside (``till``, ``time_limit``, a lost race) before ``lo`` keeps
 its contract: only its own end is bounded.

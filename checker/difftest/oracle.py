@@ -144,7 +144,7 @@ class Judgement:
 def run_env(spec: Spec, env: Env, ticks: int = BOUND) -> Run:
     """Run ``spec`` in the evaluator on ``env`` for ``ticks`` ticks (or until it ends)."""
     ev = Evaluator(spec.task, dt=DT, robot=spec.robot, monitors=spec.monitors())
-    run = Run(env, [])
+    run = Run(env, [], breaks=ev.contract_breaks)  # the evaluator's own list, as it grows
     # messages come from outside only on a robot with Messages (as the checker has it)
     outside = spec.robot is not None and spec.robot.has("Messages")
     for k in range(ticks):
@@ -163,7 +163,6 @@ def run_env(spec: Spec, env: Env, ticks: int = BOUND) -> Run:
             run.crashed = f"{type(e).__name__}: {e}"
             return run
         run.steps.append(s)
-        run.breaks = list(ev.contract_breaks)
         if ev.done:
             return run
     run.deadlock = deadlock(ev, spec, env)

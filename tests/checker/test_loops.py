@@ -5,6 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+import pytest
+
 from checker.check import CheckOptions, check_spec
 from frob_spec import (
     CAMERA,
@@ -217,34 +219,24 @@ def test_a_while_loop_whose_counter_never_returns_is_widened_to_a_cycle(tmp_path
         .verdict == "VIOLATED"
 
 
-def test_a_widened_loop_still_finds_a_conflict_of_a_later_round(tmp_path: Path) -> None:
+@pytest.mark.parametrize(("at", "verdict"), [
+    (-3, "VIOLATED"),  # the second round, counting down from -1: found and confirmed
+    (5, "UNKNOWN"),  # never, counting down from -1: the widened loop cannot tell
+])
+def test_a_widened_loop_finds_a_later_round_and_proves_nothing_it_cannot_tell(
+        at: int, verdict: str, tmp_path: Path) -> None:
     from frob_spec import task
 
     @task
     def patrol(n: int) -> Any:
         while n != 0:
             n -= 1
-            if n == -3:  # the second round: wheels and heading at once
+            if n == at:  # wheels and heading at once
                 yield both(lift_t(S).till(after(1)), lift_t(W).till(after(1)))
             yield lift_t(S).till(after(1))
         return "done"
 
-    assert results(patrol(-1), tmp_path)["no effector conflict"].verdict == "VIOLATED"
-
-
-def test_a_widened_loop_never_proves_what_it_cannot_tell(tmp_path: Path) -> None:
-    from frob_spec import task
-
-    @task
-    def patrol(n: int) -> Any:
-        while n != 0:
-            n -= 1
-            if n == 5:  # never, counting down from -1: the widened loop cannot tell
-                yield both(lift_t(S).till(after(1)), lift_t(W).till(after(1)))
-            yield lift_t(S).till(after(1))
-        return "done"
-
-    assert results(patrol(-1), tmp_path)["no effector conflict"].verdict == "UNKNOWN"
+    assert results(patrol(-1), tmp_path)["no effector conflict"].verdict == verdict
 
 
 def test_a_loop_too_branchy_to_unroll_under_a_time_limit_is_summarised(tmp_path: Path) -> None:

@@ -1069,7 +1069,7 @@ def test_a_raise_inside_time_limit_unit_is_not_lost(tmp_path: Path) -> None:
     from frob_spec import time_limit_ as limit_
 
     class Lost(TaskException):
-        pass
+        """What the timed task raises after 0.05 s."""
 
     @task
     def lose() -> Any:

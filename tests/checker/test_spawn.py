@@ -113,16 +113,13 @@ def test_without_a_scope_the_exception_ends_the_whole_run(tmp_path: Path) -> Non
 def test_a_task_spawned_by_a_spawned_task_that_raises_at_once_is_a_run(tmp_path: Path) -> None:
     # (soak seed 104515) s3, spawned by s2 at 0.05 s, raises on its spawn tick: the raise
     # cut s2 off before its own step that spawns s3, so no alternative had a run (vacuous)
-    from frob_spec import TaskException, WheelControl, deadline, fail, race, spawn, task
-
-    class Oops(TaskException):
-        pass
+    from frob_spec import WheelControl, deadline, fail, race, spawn, task
 
     @task
     def body() -> Any:
         yield wait(after(0.05))
         yield spawn("s2", race(lift_t(WheelControl.set_wheel_speeds((0.2, 0.2))).till(after(0.3)),
-                               spawn("s3", fail(Oops("failed")))))
+                               spawn("s3", fail(Slipped("failed")))))
         yield wait(after(1))
 
     got = results(body(), tmp_path, properties=[deadline(0.2, "d")])
