@@ -190,6 +190,11 @@ def explain_data(spec: Spec, dt: float) -> dict[str, Any]:
         # spec's code branches on one, and refuses to read one as a single value)
         "untracked": [{"file": shown_file(f), "line": line, "what": what, "reading": reading}
                       for (f, line, what), reading in sorted(seen.items())],
+        # the values a get_state may read (checker.task_state), where the spec writes the
+        # state: None when nothing writes it
+        "task_state": None if not low.ctx.state_written else {
+            "tracked": bool(low.ctx.states),
+            "values": [result_text(v, 120) for v in low.ctx.states or ()]},
     }
 
 
@@ -226,6 +231,13 @@ def explain_text(d: dict[str, Any]) -> str:
     for a in d["alternatives"]:
         lines.append(f"  {a['index']}: result {a['result']}, {a['phases']} phase occurrence(s)"
                      + ("  (depends on data)" if a["data"] else ""))
+    state = d.get("task_state")
+    if state is not None:
+        vs = state["values"]
+        lines += ["", f"task state: {len(vs)} value{'s' if len(vs) != 1 else ''} a get_state "
+                  "may read (None too before a set_state surely ran):" if state["tracked"]
+                  else "task state: not tracked (a get_state reads any value)"]
+        lines += [f"  {v}" for v in vs]
     untracked = d.get("untracked", [])
     lines += ["", "values the checker does not track (any value; a replay takes both ways "
               "where the code branches on one):" if untracked else
@@ -233,7 +245,7 @@ def explain_text(d: dict[str, Any]) -> str:
     for u in untracked:
         where = "a capability" if u["line"] == 0 else f"{u['file']}:{u['line']}"
         lines.append(f"  {where}  {u['what']}"
-                     + ("  (a reading: never a task)" if u["reading"] else ""))
+                     + ("  (data: never a task)" if u["reading"] else ""))
     return "\n".join(lines)
 
 

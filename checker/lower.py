@@ -25,6 +25,7 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field, replace
 from typing import Any
 
+from checker import task_state
 from checker.contracts import PLANT_ACCEL, PLANT_TURN_ACCEL, contract_of
 from checker.ir import (
     ANY_TOPIC,
@@ -51,6 +52,7 @@ from checker.ir import (
 )
 from frob_spec import primitives
 from frob_spec.behavior import Behavior
+from frob_spec.capabilities import none_free_input
 from frob_spec.contract import Declared
 from frob_spec.controller import Controller
 from frob_spec.errors import FrobError, UntrackedValueError
@@ -109,6 +111,9 @@ class LowerCtx:
     # finds out), and whether a set_state surely ran before this point (in sequence)
     state_written: bool = True
     state_set: bool = False
+    # the values the task state may hold (checker.task_state, found by earlier passes);
+    # None: it is not tracked, and a get_state reads a stand-in for any value
+    states: tuple[Any, ...] | None = None
 
     def within(self, horizon: int | None) -> LowerCtx:
         h = self.horizon if horizon is None else (
@@ -142,9 +147,16 @@ class _Decider:
         self.taken: list[tuple[int, int]] = []
         self.data = False
         self.none_fork = False  # derived stand-ins may also be None (the replay tests is None)
+        # once its replay is done and its forks are taken: a stand-in of it that reaches
+        # another replay unrebound (in an object) may not branch there, as if it were this one
+        self.closed = False
 
     def maybe_none(self) -> bool:
         """For a stand-in derived while ``none_fork``: whether this fork makes it None."""
+        if task_state.writer_running():
+            raise task_state.WriterBranched
+        if self.closed:
+            raise _Abandon
         return self.none_fork and self.choose(2) == 1
 
     def choose(self, n: int) -> int:
@@ -154,6 +166,10 @@ class _Decider:
         return c
 
     def decide(self) -> bool:  # a Python branch on an untracked result
+        if task_state.writer_running():  # a set_state's function, applied to the states
+            raise task_state.WriterBranched
+        if self.closed:
+            raise _Abandon
         self.data = True
         return self.choose(2) == 1
 
@@ -179,7 +195,8 @@ def _sources(e: Event, ctx: LowerCtx) -> list[EndSource]:
     if op == "sensor":
         if e.data in ctx.env_never:
             return []
-        return [EndSource(1, None, untracked(ctx, e.loc, f"the value of event {e.data!r}", True),
+        return [EndSource(1, None, untracked(ctx, e.loc, f"the value of event {e.data!r}", True,
+                                             none_free_input(e.data)),
                           e.data, f"event {e.data}")]
     if op in ("when", "holds"):
         where = f"{op} at {e.loc.file.rsplit('/', 1)[-1]}:{e.loc.line}"
@@ -275,18 +292,49 @@ def _plain(v: Any, depth: int = 0) -> bool:
 
 
 def untracked(ctx: LowerCtx, loc: SourceLoc | None, what: str,
-              never_a_task: bool = False) -> Unknown:
+              never_a_task: bool = False, none_free: bool = False) -> Unknown:
     """A stand-in for a value the checker does not track, noted (``ctx.notes["untracked"]``,
     by where and what) for ``explain`` to list."""
     if loc is not None:
         ctx.notes.setdefault("untracked", {})[(loc.file, loc.line, what)] = never_a_task
-    return Unknown(_NO_DECIDER, never_a_task=never_a_task)
+    return Unknown(_NO_DECIDER, never_a_task=never_a_task, none_free=none_free)
+
+
+def _none_free_valued(b: Any, depth: int = 0) -> bool:
+    """Whether behavior ``b``'s value is never None and holds no None: a capability's
+    reading that says so (:func:`~frob_spec.capabilities.none_free_input`, which the
+    evaluator holds every reading to), the time, an integral or derivative, a constant
+    without None, and the functions of :data:`_DATA_FUNCTIONS` of such."""
+    if depth > 64 or not isinstance(b, Behavior):
+        return False
+    if b.op == "sensor":
+        return none_free_input(b.data)
+    if b.op in ("time", "local_time", "integral", "derivative"):
+        return True
+    if b.op == "const":
+        return _plain(b.data) and not _holds_none_deep(b.data)
+    if b.op == "lift":
+        f = b.data[0]
+        known = f in _DATA_FUNCTIONS or isinstance(f, (operator.itemgetter, operator.attrgetter)) \
+            or getattr(f, "__qualname__", "") in ("_tuple", "_is_running")
+        return known and all(_none_free_valued(a, depth + 1) for a in b.args)
+    if b.op == "if":
+        return all(_none_free_valued(a, depth + 1) for a in b.args[1:])
+    return False
+
+
+def _holds_none_deep(v: Any) -> bool:
+    if isinstance(v, dict):
+        return any(_holds_none_deep(x) for x in (*v.keys(), *v.values()))
+    if isinstance(v, (tuple, list)):
+        return any(_holds_none_deep(x) for x in v)
+    return v is None
 
 
 def _reading(b: Any, ctx: LowerCtx, loc: SourceLoc, what: str) -> Callable[[], Unknown]:
     """A maker of stand-ins for the value of behavior ``b`` taken at some tick."""
-    data = _data_valued(b)
-    return lambda: untracked(ctx, loc, what, data)
+    data, free = _data_valued(b), _none_free_valued(b)
+    return lambda: untracked(ctx, loc, what, data, free)
 
 
 # what a condition may read that no environment sets: the run's own state
@@ -585,6 +633,7 @@ def _replays(t: Task, fn: Any, args: Any, kwargs: Any, ctx: LowerCtx,
             raise _TooManyWays(f"more than {ctx.max_paths} ways {name} can go", t.loc,
                                "split the task, or bound its loops with time_limit")
         pending.extend(dec.forks())
+        dec.closed = True
     return alts
 
 
@@ -803,9 +852,26 @@ def _identity_safe(value: Any, fn: Any, dec: _Decider, t: Task) -> Any:
         raise _Abandon
     if _has_unknown(value) and _tests_none(getattr(fn, "__code__", None)):
         dec.none_fork = True
-        if _is_unknown(value) and dec.choose(2) == 1:
-            return None
+        return _none_forks(value, dec)
     return value
+
+
+def _none_forks(x: Any, dec: _Decider) -> Any:
+    """``x`` with each stand-in in it (in its tuples, lists and dicts too) that may be None
+    forked: any value, or None."""
+    if _is_unknown(x):
+        return None if not x.none_free and dec.choose(2) == 1 else x
+    if isinstance(x, task_state.FrozenDict):
+        return task_state.FrozenDict((k, _none_forks(v, dec)) for k, v in x.items())
+    if isinstance(x, task_state.FrozenList):
+        return task_state.FrozenList(_none_forks(y, dec) for y in x)
+    if type(x) is tuple:
+        return tuple(_none_forks(y, dec) for y in x)
+    if type(x) is list:
+        return [_none_forks(y, dec) for y in x]
+    if type(x) is dict:
+        return {k: _none_forks(v, dec) for k, v in x.items()}
+    return x
 
 
 def _asks_identity(fn: Any, depth: int = 3) -> bool:
@@ -837,13 +903,33 @@ def _global_names(code: Any) -> frozenset[str]:
 @functools.cache
 def _identity_in(code: Any) -> bool:
     ins = list(dis.get_instructions(code))
+    caught = _caught_locals(ins)
     for i, x in enumerate(ins):
         if x.opname in ("LOAD_GLOBAL", "LOAD_NAME") and x.argval in ("type", "id"):
+            if i + 2 < len(ins) and ins[i + 1].opname == "LOAD_FAST" and \
+                    ins[i + 1].argval in caught and ins[i + 2].opname in ("PRECALL", "CALL") \
+                    and ins[i + 2].arg == 1:
+                continue  # type(e) of a caught exception: never a stand-in
             return True
         if x.opname == "IS_OP" and i and ins[i - 1].opname == "LOAD_CONST" \
                 and ins[i - 1].argval is not None:
             return True
     return any(_identity_in(c) for c in code.co_consts if inspect.iscode(c))
+
+
+def _caught_locals(ins: list[Any]) -> frozenset[str]:
+    """The locals that only ever hold a caught exception (``except E as e``: stored right
+    after the handler's match, cleared to None and deleted at its end)."""
+    stores: dict[str, list[bool]] = {}
+    for i, x in enumerate(ins):
+        if x.opname != "STORE_FAST":
+            continue
+        caught = i >= 2 and ins[i - 1].opname.startswith("POP_JUMP") and \
+            ins[i - 2].opname == "CHECK_EXC_MATCH"
+        cleared = i >= 1 and ins[i - 1].opname == "LOAD_CONST" and ins[i - 1].argval is None \
+            and i + 1 < len(ins) and ins[i + 1].opname == "DELETE_FAST"
+        stores.setdefault(x.argval, []).append(caught or cleared)
+    return frozenset(k for k, v in stores.items() if all(v))
 
 
 @functools.cache
@@ -928,11 +1014,17 @@ def _state_key(gen: Any, keep: list[Any]) -> Any:
 def _rebind(x: Any, dec: _Decider) -> Any:
     """Stand-ins handed to a generator fork its replay when it branches on them."""
     if _is_unknown(x):
-        return Unknown(dec, x.never_a_task)
+        return Unknown(dec, x.never_a_task, x.none_free)
+    if isinstance(x, task_state.FrozenDict):  # read from the task state
+        return task_state.FrozenDict((k, _rebind(v, dec)) for k, v in x.items())
+    if isinstance(x, task_state.FrozenList):
+        return task_state.FrozenList(_rebind(y, dec) for y in x)
     if isinstance(x, tuple):
         return tuple(_rebind(y, dec) for y in x)
     if isinstance(x, list):
         return [_rebind(y, dec) for y in x]
+    if type(x) is dict:
+        return {k: _rebind(v, dec) for k, v in x.items()}
     return x
 
 
@@ -1321,6 +1413,20 @@ def _get_state(t: Task, ctx: LowerCtx) -> list[Alt]:
     7982: ``max(get_state(), 2)`` PROVEN while every run stops with a TypeError)."""
     if not ctx.state_written:
         return [Alt(Seq(()), None)]
+    if ctx.states:  # tracked: any value a set_state may write (checker.task_state)
+        def fresh(u: Unknown) -> Unknown:
+            return untracked(ctx, t.loc, "a part of the task state", u.never_a_task,
+                             u.none_free)
+
+        values = ([] if ctx.state_set else [None]) + list(ctx.states)
+        seen: set[Any] = set()
+        out = []
+        for v in values:
+            k = task_state.shape(v)
+            if k not in seen:
+                seen.add(k)
+                out.append(task_state.frozen(v, fresh))
+        return [Alt(Seq(()), v, len(out) > 1) for v in out]
     state = untracked(ctx, t.loc, "the task state")
     if ctx.state_set:
         return [Alt(Seq(()), state)]
@@ -1329,6 +1435,9 @@ def _get_state(t: Task, ctx: LowerCtx) -> list[Alt]:
 
 def _set_state(t: Task, ctx: LowerCtx) -> list[Alt]:
     ctx.notes["state_written"] = True  # shared: the passes of _alternatives read it
+    # what it writes is found after the pass (task_state.closure): it may see None when no
+    # set_state surely ran before it
+    ctx.notes.setdefault("state_writers", []).append((t.data, not ctx.state_set, t.loc))
     return [Alt(Seq(()), None)]
 
 

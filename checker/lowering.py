@@ -15,12 +15,15 @@ fingerprint, the check and the cross-check together. :func:`forget` drops what i
 
 from __future__ import annotations
 
+import functools
 from collections import OrderedDict
 from dataclasses import dataclass
+from typing import Any
 
+from checker import task_state
 from checker.encode import Encoding, encode
 from checker.ir import Alt, Named, Spawn, Terminate, nodes
-from checker.lower import LowerCtx, Unsupported, lower
+from checker.lower import LowerCtx, Unsupported, lower, untracked
 from frob_spec.properties import AtMost, Spec
 from frob_spec.task import Task
 
@@ -29,15 +32,26 @@ __all__ = ["Lowered", "lowered", "alternatives", "automaton", "external_messages
 KEEP = 16
 """Specs whose lowering is kept at a time (a campaign works on one spec at a time)."""
 
+MAX_STATE_PASSES = 16
+"""Passes of the lowering in which the task state's values may grow; past them the state is
+not tracked (a get_state reads any value)."""
+
 
 @dataclass(frozen=True)
 class Lowered:
     """A spec's alternatives and what the lowering noticed (``ctx.notes``: warnings, time
-    limits), and their encodings, one per alternative."""
+    limits), and their encodings, one per alternative: made when first asked for (the
+    fingerprint reads the alternatives only, and a spec of many ways takes long to encode)."""
 
     alts: list[Alt]
     ctx: LowerCtx
-    encodings: list[Encoding]
+    spec: Spec
+    dt: float
+
+    @functools.cached_property
+    def encodings(self) -> list[Encoding]:
+        return [encode(a, i, list(self.spec.assumptions), self.dt, external_messages(self.spec))
+                for i, a in enumerate(self.alts)]
 
 
 _KEPT: OrderedDict[tuple[int, float], tuple[Spec, Lowered | BaseException]] = OrderedDict()
@@ -73,9 +87,7 @@ def lowered(spec: Spec, dt: float) -> Lowered:
 
 def _lower(spec: Spec, dt: float) -> Lowered:
     alts, ctx = _alternatives(spec, dt)
-    encs = [encode(a, i, list(spec.assumptions), dt, external_messages(spec))
-            for i, a in enumerate(alts)]
-    return Lowered(alts, ctx, encs)
+    return Lowered(alts, ctx, spec, dt)
 
 
 def alternatives(spec: Spec, dt: float, max_paths: int | None = None
@@ -91,7 +103,9 @@ def _alternatives(spec: Spec, dt: float, max_paths: int | None = None
     with that way too, and a terminate, interrupt or resume of a name the checker does not
     track may address any spawned or named task; the terminates and the tasks are found by
     lowering, so it is lowered again until no new name turns up (each pass only adds ways,
-    and names are finitely many). The task state is None until a set_state is found."""
+    and names are finitely many). The task state is None until a set_state is found; then
+    it holds the values its writers make (checker.task_state), found pass by pass until
+    they settle, or any value where it cannot be tracked."""
     never = frozenset(a.event for a in spec.assumptions if isinstance(a, AtMost) and a.times == 0)
     bounded = frozenset(a.event for a in spec.assumptions
                         if isinstance(a, AtMost) and a.times > 0) - never
@@ -99,14 +113,33 @@ def _alternatives(spec: Spec, dt: float, max_paths: int | None = None
     terminable: frozenset[str] = frozenset()
     names: frozenset[str] = frozenset()
     written = False  # a set_state anywhere in the run (until one is found: get_state is None)
+    # the values the task state may hold, as far as the passes so far found (task_state);
+    # None once it cannot be tracked: get_state then reads a stand-in for any value
+    states: tuple[Any, ...] | None = ()
+    growths = 0  # passes the state's values grew in: bounded, then it is not tracked
     while True:
         ctx = LowerCtx(dt, env_never=never, env_bounded=bounded, terminable=terminable,
-                       task_names=names, state_written=written)
+                       task_names=names, state_written=written, states=states)
         if max_paths is not None:
             ctx.max_paths = max_paths
+        changed = task_state.mutations()
         try:
             alts = lower(top, ctx)
+        except _WriterFails:
+            raise
         except Unsupported:
+            if states is not None and task_state.mutations() != changed:
+                states = None  # a task changed what it read of the state in place
+                continue
+            if ctx.notes.get("state_written"):
+                # the writers it met before it stopped may tell the values it read wrongly
+                grown = _grown_states(states, ctx)
+                if grown is not None and grown is not states:
+                    written, states = True, grown
+                    continue
+            if states:  # tracking the state costs ways: lower as if it were not tracked
+                states = None
+                continue
             if written or not ctx.notes.get("state_written"):
                 raise
             written = True  # it may have read None where a set_state came first: again
@@ -115,11 +148,43 @@ def _alternatives(spec: Spec, dt: float, max_paths: int | None = None
         tasks = frozenset(x.name for a in alts for x in nodes(a.node)
                           if isinstance(x, (Spawn, Named)))
         wrote = bool(ctx.notes.get("state_written"))
-        if found <= terminable and tasks <= names and wrote <= written:
+        if states is not None and task_state.mutations() != changed:
+            states = None  # a task changed what it read of the state in place
+            continue
+        grown = _grown_states(states, ctx)
+        if found <= terminable and tasks <= names and wrote <= written and grown is states:
             return alts, ctx
         terminable |= found
         names |= tasks
         written = written or wrote
+        if grown is not states:
+            growths += 1
+        states = grown if growths <= MAX_STATE_PASSES else None
+
+
+class _WriterFails(Unsupported):
+    """A ``set_state``'s function raises on a value the state may hold (the spec's
+    properties are UNKNOWN: a run may stop with the error)."""
+
+
+def _grown_states(states: tuple[Any, ...] | None, ctx: LowerCtx) -> tuple[Any, ...] | None:
+    """The state's values once the writers of this pass are applied to ``states`` (the same
+    tuple if nothing new turned up; None if the state cannot be tracked)."""
+    if states is None:
+        return None
+    writers = ctx.notes.get("state_writers", [])
+    if not writers:
+        return states
+    try:
+        got = task_state.closure(states, writers, lambda none_free: untracked(
+            ctx, None, "a part of the task state, widened", True, none_free))
+    except task_state.Untrackable:
+        return None
+    except task_state.WriterFails as e:  # final: not tracking it would not make it hold
+        raise _WriterFails(e.message, e.loc, "a run stops with the error there; make the "
+                           "function take every value the state may hold (None first)") from e
+    same = [task_state.shape(v) for v in got] == [task_state.shape(v) for v in states]
+    return states if same else tuple(got)
 
 
 def automaton(spec: Spec, dt: float) -> tuple[list[Encoding], LowerCtx]:

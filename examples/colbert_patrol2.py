@@ -37,6 +37,7 @@ from frob_spec import (
     deadline,
     get_state,
     interrupt,
+    lift,
     named,
     resume,
     set_state,
@@ -65,12 +66,16 @@ def _with(**changes: Any) -> Any:
     return lambda s: {**s, **changes}
 
 
+def _ahead(p: tuple[float, float], heading: float, dist: float) -> tuple[float, float]:
+    """The point ``dist`` ahead of ``p`` on ``heading`` (degrees)."""
+    h = math.radians(heading)
+    return (p[0] + dist * math.cos(h), p[1] + dist * math.sin(h))
+
+
 @task
 def tracked_move(dist: float) -> Any:
     """``move(dist)``, with its end point in the state while it runs (for sfDonePosition)."""
-    p = yield snapshot_now(Odometry.position)
-    h = math.radians((yield snapshot_now(Odometry.heading)))
-    goal = (p[0] + dist * math.cos(h), p[1] + dist * math.sin(h))
+    goal = yield snapshot_now(lift(_ahead, Odometry.position, Odometry.heading, dist))
     yield set_state(_with(goal=goal))
     yield move(dist)
     yield set_state(_with(goal=None))
@@ -135,15 +140,18 @@ patrol2_supervised = spec(
     description="three patrols, interrupted on key 'i' and resumed on key 'r'")
 
 # The verdicts `frob-check check` gives this spec (tests/checker checks them);
-# UNKNOWN says the checker cannot decide yet, with its reason in the report. The
-# interrupt handler moves by ``distance(p, goal)`` of two untracked values (math.hypot
-# asks them for a float, which a stand-in refuses): the lowering cannot replay it.
+# UNKNOWN says the checker cannot decide yet, with its reason in the report. The checker
+# tracks the task state (its values: a dict whose ``n`` and ``completed`` are any number,
+# widened, and whose ``goal`` is an untracked point or None), so the handler's
+# ``goal is None`` is a real branch. The deadline needs ``n`` per patrol, which the state's
+# values do not keep; the endless suspension after an "i" with no "r" is not replayed
+# (a witness cannot yet give a key its value).
 EXPECTED = {
-    ('patrol2', 'no effector conflict'): 'UNKNOWN',
-    ('patrol2', 'no deadlock'): 'UNKNOWN',
-    ('patrol2', 'no timelock'): 'UNKNOWN',
+    ('patrol2', 'no effector conflict'): 'PROVEN',
+    ('patrol2', 'no deadlock'): 'PROVEN',
+    ('patrol2', 'no timelock'): 'PROVEN',
     ('patrol2', 'deadline 35s'): 'UNKNOWN',
-    ('patrol2_supervised', 'no effector conflict'): 'UNKNOWN',
+    ('patrol2_supervised', 'no effector conflict'): 'PROVEN',
     ('patrol2_supervised', 'no deadlock'): 'UNKNOWN',
-    ('patrol2_supervised', 'no timelock'): 'UNKNOWN',
+    ('patrol2_supervised', 'no timelock'): 'PROVEN',
 }

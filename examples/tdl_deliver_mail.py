@@ -195,9 +195,9 @@ EXPECTED = {
     ("center_on_door", "no deadlock"): "PROVEN",
     ("center_on_door", "no timelock"): "PROVEN",
     ("center_on_door", "deadline 30s"): "PROVEN",
-    # mail_round names a caught exception by ``type(e).__name__``: a task function that asks
-    # ``type()`` of what it is given is not replayed with stand-ins (no stand-in can answer)
-    ("mail_round", "no effector conflict"): "UNKNOWN",
-    ("mail_round", "no deadlock"): "UNKNOWN",
-    ("mail_round", "no timelock"): "UNKNOWN",
+    # mail_round names a caught exception by ``type(e).__name__``: the class of an exception
+    # ``except ... as e`` caught, never of a stand-in, so the task is replayed
+    ("mail_round", "no effector conflict"): "PROVEN",
+    ("mail_round", "no deadlock"): "PROVEN",
+    ("mail_round", "no timelock"): "PROVEN",
 }

@@ -21,6 +21,7 @@ from collections.abc import Callable
 from typing import Any
 
 from frob_spec.behavior import Behavior, as_behavior
+from frob_spec.capabilities import holds_none, none_free_input
 from frob_spec.errors import FrobError, SpecError
 from frob_spec.event import Event, occurs
 from frob_spec.node import NO_EVENT, Node
@@ -108,6 +109,30 @@ class _Sensor:
                             f"give the input {self.name!r} (a list, a function of time, or a "
                             "constant) to the scripted backend, or run on a robot that has it"
                             ) from None
+
+
+class _NoneFreeSensor(_Sensor):
+    """A capability input whose readings never are None nor hold one (the checker relies on
+    it: :func:`~frob_spec.capabilities.none_free_input`): a reading that does is refused."""
+
+    __slots__ = ("loc",)
+
+    def __init__(self, c: Ctx, name: str, node: Node, loc: SourceLoc) -> None:
+        super().__init__(c, name, node)
+        self.loc = loc
+
+    def get(self) -> Any:
+        v = _Sensor.get(self)
+        if holds_none(v):
+            raise _none_reading(self.name, v, self.c.tick, self.loc)
+        return v
+
+
+def _none_reading(name: str, v: Any, tick: int, loc: SourceLoc) -> FrobError:
+    return FrobError(f"sensor input {name!r} read {v!r} at tick {tick}: its readings are never "
+                     "None and hold no None", loc,
+                     f"give {name!r} a reading of its kind (numbers, or tuples of them; see "
+                     "frob_spec.capabilities)")
 
 
 class _Time:
@@ -407,6 +432,22 @@ class _SensorE:
         return v if v is not _NO and occurs(v) else _NO
 
 
+class _NoneFreeSensorE(_SensorE):
+    """A capability event whose occurrences hold no None (None itself is no occurrence)."""
+
+    __slots__ = ("loc",)
+
+    def __init__(self, c: Ctx, name: str, loc: SourceLoc) -> None:
+        super().__init__(c, name)
+        self.loc = loc
+
+    def get(self) -> Any:
+        v = _SensorE.get(self)
+        if v is not _NO and holds_none(v):
+            raise _none_reading(self.name, v, self.c.tick, self.loc)
+        return v
+
+
 class _Never:
     __slots__ = ()
 
@@ -663,8 +704,15 @@ class Instantiation:
 
 def _sensor(i: Instantiation, b: Node) -> Any:
     if i.c.sensor_check is not None:
-        i.c.sensor_check(b.data, b.loc if b.loc.line or i.where is None else i.where)
+        i.c.sensor_check(b.data, _used_at(i, b))
+    if none_free_input(b.data):
+        return _NoneFreeSensor(i.c, b.data, b, _used_at(i, b))
     return _Sensor(i.c, b.data, b)
+
+
+def _used_at(i: Instantiation, n: Node) -> SourceLoc:
+    """Where a capability's input is used: the spec line (the input's own node has none)."""
+    return n.loc if n.loc.line or i.where is None else i.where
 
 
 def _lift(i: Instantiation, b: Node) -> Any:
@@ -704,8 +752,10 @@ _BEHAVIOR_OPS: dict[str, Callable[[Instantiation, Any], Any]] = {
 
 def _sensor_e(i: Instantiation, e: Node) -> Any:
     if i.c.sensor_check is not None:
-        i.c.sensor_check(e.data, e.loc if e.loc.line or i.where is None else i.where)
+        i.c.sensor_check(e.data, _used_at(i, e))
     i.c.event_inputs.add(e.data)
+    if none_free_input(e.data):
+        return _NoneFreeSensorE(i.c, e.data, _used_at(i, e))
     return _SensorE(i.c, e.data)
 
 

@@ -49,6 +49,8 @@ __all__ = [
     "capability_of_sensor",
     "capability_of_effector",
     "event_input_names",
+    "none_free_input",
+    "holds_none",
     "WHEELS",
     "HEADING",
     "SPEED",
@@ -104,6 +106,27 @@ def event_input_names() -> frozenset[str]:
 
 for _eff in (WHEELS, HEADING, SPEED, BUZZER, CAMERA, GRIPPER, SPEAKER):
     _EFFECTOR_OWNER[_eff.name] = _eff.capability
+
+
+# The capability inputs a reading of which may be None or hold a None: Vision's ``ball``
+# and ``door`` (None while none is seen) and the ``messages`` (a payload may be None).
+_MAY_HOLD_NONE = frozenset({"ball", "door", "messages"})
+
+
+def none_free_input(name: str) -> bool:
+    """Whether every reading of sensor input ``name`` is neither None nor holds a None (in a
+    tuple or list, at any depth): true of every capability input but ``ball``, ``door`` and
+    ``messages``. The checker relies on it; the evaluator refuses a reading that breaks it."""
+    return name in _SENSOR_OWNER and name not in _MAY_HOLD_NONE
+
+
+def holds_none(v: Any) -> bool:
+    """Whether ``v`` is None or a tuple or list that holds a None at any depth."""
+    if v is None:
+        return True
+    if type(v) is tuple or type(v) is list:
+        return any(x is None or holds_none(x) for x in v)
+    return False
 
 
 def capability_of_sensor(name: str) -> str | None:

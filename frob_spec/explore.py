@@ -59,22 +59,30 @@ class Unknown(Untracked):
     """A stand-in for a task result during exploration. ``never_a_task``: it stands for
     data read from the environment (a sensor's reading, a snapshot of a behavior computed
     from readings), so ``isinstance(x, Task)`` is False of it (see :class:`~frob_spec.task.Task`);
-    what is computed from it is data too."""
+    what is computed from it is data too. ``none_free``: the value is neither None nor holds
+    a None (a capability's reading: :func:`~frob_spec.capabilities.none_free_input`), so no
+    part of it forks to None."""
 
-    def __init__(self, oracle: Decides, never_a_task: bool = False) -> None:
+    def __init__(self, oracle: Decides, never_a_task: bool = False,
+                 none_free: bool = False) -> None:
         self._oracle = oracle
         self.never_a_task = never_a_task
+        self.none_free = none_free
 
-    def _same(self, *_: Any) -> Unknown:
-        return Unknown(self._oracle, self.never_a_task)
+    def _same(self, *others: Any) -> Unknown:
+        # arithmetic or a comparison: never None, and free of None where its operands are
+        # (a tuple of readings plus a tuple holding None holds one)
+        return Unknown(self._oracle, self.never_a_task,
+                       self.none_free and all(_none_free(o) for o in others))
 
     def _part(self, *_: Any) -> Unknown | None:
         # a part of an untracked value (an item, an attribute, a call's result) may be None
-        # where the replayed code can tell (it tests ``is None``): the oracle forks on it
+        # where the replayed code can tell (it tests ``is None``): the oracle forks on it;
+        # a part of a value that holds no None (a capability's reading) never is
         maybe = getattr(self._oracle, "maybe_none", None)
-        if maybe is not None and maybe():
+        if maybe is not None and not self.none_free and maybe():
             return None
-        return Unknown(self._oracle, self.never_a_task)
+        return Unknown(self._oracle, self.never_a_task, self.none_free)
 
     __add__ = __radd__ = __sub__ = __rsub__ = __mul__ = __rmul__ = _same
     __truediv__ = __rtruediv__ = __floordiv__ = __mod__ = __pow__ = _same
@@ -133,7 +141,7 @@ class Unknown(Untracked):
         return "?"
 
     def __round__(self, ndigits: int | None = None) -> Unknown:
-        return Unknown(self._oracle, self.never_a_task)
+        return Unknown(self._oracle, self.never_a_task, self.none_free)
 
     def is_a_task(self, asker: FrameType | None) -> bool:
         # data read from the environment never is; any value may be, which the user's code
@@ -141,6 +149,18 @@ class Unknown(Untracked):
         if not self.never_a_task and _asked_by_user(asker):
             raise _Abandon
         return False
+
+
+def _none_free(v: Any, depth: int = 0) -> bool:
+    """Whether ``v`` surely is not None and holds no None: a stand-in that says so, plain
+    numbers and text, and tuples or lists of such."""
+    if isinstance(v, Unknown):
+        return v.none_free
+    if isinstance(v, (bool, int, float, str)):
+        return True
+    if isinstance(v, (tuple, list)) and depth < 16:
+        return all(_none_free(x, depth + 1) for x in v)
+    return False
 
 
 def _asked_by_user(frame: FrameType | None, depth: int = 32) -> bool:

@@ -46,8 +46,9 @@ VALUES: dict[str, tuple[Any, ...]] = {"num": (0, 1, 2, 3), "str": ("a", "q"), "a
 
 SENSORS: dict[str, tuple[Any, ...]] = {"x": (0, 1, 2, 3), "front": (0.5, 1.5, 3.0),
                                        "battery": (0.2, 0.9), "heading": (0.0, 90.0),
-                                       "diameter": (0.4,)}
-"""The sensor behaviors a spec may read, with the readings the environment gives them."""
+                                       "diameter": (0.4,), "ball": (None, (1.0, 0.0))}
+"""The sensor behaviors a spec may read, with the readings the environment gives them
+(``ball``, None while none is seen, is only snapshotted, never computed with)."""
 
 TOPICS = ("t1", "t2")
 NAMED = ("n1", "n2")
@@ -143,6 +144,11 @@ def _refine_none(t: str) -> str:
 class _Draw:
     ch: Chooser
     leaves: int = 9  # task leaves left to draw
+    # what the task state holds in this spec, fixed by the first state construct drawn:
+    # numbers ("num": set_state's add / put, the state behavior) or a dict ("dict": its key
+    # put or counted up, read, changed in place), never both (a run would stop with a type
+    # error, which no spec a user writes on purpose does)
+    state_style: str | None = None
     defs: list[Term] = field(default_factory=list)
     names_used: set[str] = field(default_factory=set)
     gen_depth: int = 0
@@ -165,8 +171,17 @@ class _Draw:
             (1, ("statenum",)), (1, ("cmded",)), (1, ("asb", ch.int(0, 2))),
         ]
         if depth >= 2:
-            return _weighted(ch, leaves)
+            return self._num_leaf(leaves)
         return self._num_b_composite(depth, leaves)
+
+    def _num_leaf(self, leaves: list[tuple[int, Term]]) -> Term:
+        leaf = _weighted(self.ch, leaves)
+        if leaf == ("statenum",):  # the state as a number: only where it holds numbers
+            if self.state_style is None:
+                self.state_style = "num"
+            if self.state_style != "num":
+                return ("const", 0)
+        return leaf
 
     def _num_b_composite(self, depth: int, leaves: list[tuple[int, Term]]) -> Term:
         ch = self.ch
@@ -177,7 +192,7 @@ class _Draw:
             (1, "bswitch"), (1, "rec"), (1, "pairidx")])
         sub = lambda: self.num_b(depth + 1)
         if kind == "leaf":
-            return _weighted(ch, leaves)
+            return self._num_leaf(leaves)
         if kind == "bin":
             return ("bin", _pick(ch, ("+", "-", "*")), sub(), ch.int(0, 2))
         if kind == "bin2":
@@ -383,12 +398,13 @@ class _Draw:
         leaf_kinds: list[tuple[int, str]] = [
             (10, "drive"), (8, "wait"), (2, "mk"), (2, "mkc"), (1, "pure"), (2, "snapnow"),
             (2, "cmd"), (3, "send"), (3, "recv"), (1, "getstate"), (1, "setstate"),
+            (1, "setkey"), (1, "getkey"), (1, "mutkey"), (1, "snapball"),
             (1, "dbset"), (1, "dbupd"), (2, "signal"), (1, "fail"), (1, "run")]
         comb_kinds: list[tuple[int, str]] = [
             (5, "race"), (4, "both"), (2, "par"), (3, "then"), (3, "limit"), (3, "till"),
             (1, "tillb"), (1, "parobs"), (2, "repeat"), (2, "forever"), (1, "periodic"),
             (1, "scope"), (2, "spawn"), (2, "named"), (1, "catch"), (1, "maintain"),
-            (1, "tmap"), (1, "bmap"), (1, "tsnap"), (6, "gen"), (6, "pairup")]
+            (1, "tmap"), (1, "bmap"), (1, "tsnap"), (1, "tsnapb"), (6, "gen"), (6, "pairup")]
         if self.leaves <= 1 or depth >= 4:
             kind = _weighted(ch, leaf_kinds)
         else:
@@ -399,8 +415,20 @@ class _Draw:
             return self._leaf(kind)
         return self._comb(kind, depth)
 
+    def _state_kind(self, kind: str) -> str:
+        """``kind`` as the spec's state style has it (the first one drawn fixes the style)."""
+        style = "dict" if kind in ("setkey", "getkey", "mutkey") else "num"
+        if self.state_style is None:
+            self.state_style = style
+        if style == self.state_style:
+            return kind
+        return {"setkey": "setstate", "getkey": "getstate", "mutkey": "setstate",
+                "setstate": "setkey", "getstate": "getkey"}[kind]
+
     def _leaf(self, kind: str) -> tuple[Term, str]:
         ch = self.ch
+        if kind in ("getstate", "setstate", "setkey", "getkey", "mutkey"):
+            kind = self._state_kind(kind)
         if kind == "drive":
             return ("drive", self.controller(), self.ticks(),
                     _weighted(ch, [(4, "lift_t"), (1, "as_task"), (1, "method")])), "any"
@@ -434,6 +462,14 @@ class _Draw:
             return ("getstate",), "opt"
         if kind == "setstate":
             return ("setstate", _pick(ch, ("add", "put")), ch.int(0, 3)), "none"
+        if kind == "setkey":  # a dict state: one key put or counted up
+            return ("setkey", _pick(ch, ("add", "put")), ch.int(0, 3)), "none"
+        if kind == "getkey":
+            return ("getkey",), "opt"
+        if kind == "mutkey":  # the state changed in place, through what a read gave
+            return ("mutkey", ch.int(0, 3)), "none"
+        if kind == "snapball":
+            return ("snapball",), "optpair"
         if kind == "dbset":
             return ("dbset", "k1", ch.int(0, 3)), "none"
         if kind == "dbupd":
@@ -516,6 +552,9 @@ class _Draw:
         if kind == "tsnap":
             a, _ = sub()
             return ("tsnap", a, self.num_b(1)), "pair"
+        if kind == "tsnapb":  # the reading may be None: the pair's second part
+            a, _ = sub()
+            return ("tsnapb", a), "pair"
         if kind == "pairup":
             return self._pairup(depth)
         if kind == "gen":
@@ -770,9 +809,15 @@ class _Draw:
             return c, then_env, else_env
         if t == "container":
             return _pick(ch, (f"len({v}) > 1", f"1 in {v}")), then_env, else_env
-        if t in ("pair", "list"):
-            return _pick(ch, (f"len({v}) == 2", f"{v}[0] is None" if t == "pair"
-                              else f"len({v}) > 0")), then_env, else_env
+        if t == "optpair":
+            c = _pick(ch, (f"{v} is None", f"{v} is not None"))
+            (else_env if c.endswith("is None") else then_env)[v] = "pair"
+            return c, then_env, else_env
+        if t == "pair":
+            return _pick(ch, (f"len({v}) == 2", f"{v}[0] is None", f"{v}[1] is None")), \
+                then_env, else_env
+        if t == "list":
+            return _pick(ch, (f"len({v}) == 2", f"len({v}) > 0")), then_env, else_env
         return _pick(ch, (f"{v} is None", f"{v} is not None", f"{v} == ()")), then_env, else_env
 
     # -- assumptions and properties -------------------------------------------------------------

@@ -31,9 +31,13 @@ _EVENT_EXPR = {"e1": 'sensor_event("e1")', "e2": 'sensor_event("e2")', "key": "K
 _EVENT_CAP = {"key": "Keyboard", "bumped": "Bumpers", "stuck": "StuckDetection",
               "lost_target": "Vision", "lost_object": "GripperState"}
 _SENSOR_EXPR = {"x": 'sensor("x")', "front": "RangeDetection.front", "battery": "Battery.level",
-                "heading": "Odometry.heading", "diameter": "RobotProperties.diameter"}
+                "heading": "Odometry.heading", "diameter": "RobotProperties.diameter",
+                "ball": "Vision.ball"}
 _SENSOR_CAP = {"front": "RangeDetection", "battery": "Battery", "heading": "Odometry",
-               "diameter": "RobotProperties"}
+               "diameter": "RobotProperties", "ball": "Vision"}
+# a dict state is read and written through this helper of the rendered module: any state
+# (None, a number another writer put there, or a dict) reads as a dict
+_AS_DICT = ["def _as_dict(s):", f"{' ' * 4}return s if isinstance(s, dict) else {{}}"]
 _EFFECTOR_CAP = {"WHEELS": "WheelControl", "SPEED": "HeadingControl",
                  "HEADING": "HeadingControl", "BUZZER": "Buzzer", "CAMERA": "Camera",
                  "GRIPPER": "Gripper", "SPEAKER": "Speaker"}
@@ -58,6 +62,10 @@ class _Module:
 
     def use(self, *names: str) -> None:
         self.names.update(names)
+
+    def state_helpers(self) -> None:
+        if _AS_DICT not in self.helpers:
+            self.helpers.append(list(_AS_DICT))
 
     # -- calls, one construct per line ---------------------------------------------------------
     def call(self, fn: str, *args: Lines | str) -> Lines:
@@ -375,6 +383,20 @@ class _Module:
         if op == "setstate":
             f = f"lambda s: (s or 0) + {t[2]}" if t[1] == "add" else f"lambda _: {t[2]}"
             return self.call("set_state", f)
+        if op == "setkey":
+            self.state_helpers()
+            f = ('lambda s: {**_as_dict(s), "a": (_as_dict(s).get("a") or 0) + ' + str(t[2]) + '}'
+                 if t[1] == "add" else 'lambda s: {**_as_dict(s), "a": ' + str(t[2]) + '}')
+            return self.call("set_state", f)
+        if op == "getkey":
+            self.state_helpers()
+            return self.method(self.call("get_state"), "map", 'lambda s: _as_dict(s).get("a")')
+        if op == "mutkey":
+            self.state_helpers()
+            return self.method(self.call("get_state"), "map",
+                               f'lambda s: _as_dict(s).__setitem__("a", {t[1]})')
+        if op == "snapball":
+            return self.call("snapshot_now", self.b(("sens", "ball")))
         if op == "dbset":
             return self.call("db_set", f'"{t[1]}"', str(t[2]))
         if op == "dbupd":
@@ -467,6 +489,8 @@ class _Module:
             return self.method(self.t(t[1]), "bmap", f)
         if op == "tsnap":
             return self.method(self.t(t[1]), "snapshot", self.b(t[2]))
+        if op == "tsnapb":
+            return self.method(self.t(t[1]), "snapshot", self.b(("sens", "ball")))
         if op == "call":
             return [f"{t[1]}({_arg(t[1], t[2])})"]
         if op == "gen_seq":

@@ -20,7 +20,8 @@ from checker.difftest.grammar import SpecTerm, Term
 __all__ = ["shrink", "SORTS"]
 
 _TASKS = ("drive", "run", "mk", "mkc", "wait", "pure", "snapnow", "cmd", "send", "recv", "getstate",
-          "setstate", "dbset", "dbupd", "signal", "signal_db", "send_db", "fail", "race", "both",
+          "setstate", "setkey", "getkey", "mutkey", "snapball", "tsnapb",
+          "dbset", "dbupd", "signal", "signal_db", "send_db", "fail", "race", "both",
           "par", "then", "limit", "till", "tillb", "parobs", "repeat", "forever", "periodic",
           "scope", "spawn", "named", "catch", "maintain", "tmap", "bmap", "tsnap", "call",
           "gen_seq")

@@ -88,3 +88,30 @@ def test_catch_runs_the_handler_in_place(tmp_path: Path) -> None:
     assert r["d"].verdict == "PROVEN"
     assert r["d"].details["worst_case_seconds"] == pytest.approx(1.0)
 
+
+
+def test_the_class_of_a_caught_exception_is_read_while_a_results_is_refused(
+        tmp_path: Path) -> None:
+    # type(e) of ``except ... as e`` is of an exception object, never of a stand-in; type()
+    # of a task's result has no answer the checker may give
+    @task
+    def named_after_what_failed() -> Any:
+        v = yield wait(A)
+        try:
+            yield risky()
+        except Dropped as e:
+            yield lift_t(W).till(after(0.1))
+            return (v, type(e).__name__)
+        return (v, "ok")
+
+    @task
+    def class_of_a_result() -> Any:
+        v = yield wait(A)
+        if type(v) is int:
+            yield lift_t(W).till(after(0.1))
+
+    got = results(named_after_what_failed(), tmp_path / "a")
+    assert got["no effector conflict"].verdict == "PROVEN"
+    got = results(class_of_a_result(), tmp_path / "b")
+    assert got["no effector conflict"].verdict == "UNKNOWN"
+    assert "not track" in got["no effector conflict"].reason

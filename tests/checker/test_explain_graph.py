@@ -382,3 +382,16 @@ def test_graph_keeps_the_dot_when_dot_fails(tmp_path: Path, monkeypatch: pytest.
     said = capsys.readouterr().out
     assert "dot` failed" in said and "syntax error" in said
     assert sorted(f.name for f in out.iterdir()) == ["patrol.dot"]  # no partial SVG left
+
+
+def test_explain_shows_the_values_of_the_task_state(capsys: pytest.CaptureFixture[str]) -> None:
+    patrol2 = str(Path(PATROL).with_name("colbert_patrol2.py"))
+    assert main(["explain", f"{patrol2}:patrol2", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    state = d["task_state"]
+    assert state["tracked"] and len(state["values"]) == 1
+    assert "'goal'" in state["values"][0] and "'n'" in state["values"][0]
+    assert main(["explain", f"{patrol2}:patrol2"]) == 0
+    assert "task state: 1 value a get_state may read" in capsys.readouterr().out
+    assert main(["explain", f"{PATROL}:patrol", "--json"]) == 0  # writes no state
+    assert json.loads(capsys.readouterr().out)["task_state"] is None
