@@ -6,8 +6,10 @@ they name. Nothing read back is trusted (the checksum only catches accidents: an
 recompute it), each verdict is earned again from its evidence (:mod:`checker.trust`):
 
 * a PROVEN only if its certificate is exactly the obligation ``check`` states for that
-  property, rebuilt from the spec, the spec is not vacuous, and a fresh z3 (and cvc5,
-  where installed) re-checks it;
+  property, rebuilt from the spec, the spec is not vacuous, and a fresh z3 re-checks it:
+  the evidence a fresh PROVEN stands on (``verify-proofs`` adds cvc5, an independent
+  solver, for the stored proofs; asked here on every read it cost more than checking the
+  spec afresh);
 * a VIOLATED only if its counterexample is a valid trace whose header names that
   property with its kind (a deadline's own tick) and shows it broken there;
 * an UNKNOWN carries no evidence, and a forged one could hide a violation: its
@@ -201,7 +203,7 @@ def _earn(d: dict[str, Any], files: dict[str, Any], old_file: str, spec: Spec, m
             if wrong:
                 raise CacheEntryError(f"the certificate of {d['property']!r} is not its own: "
                                       f"{wrong[0]}")
-            rc = recheck_both(text, opts.timeout, name=rel)
+            rc = recheck_both(text, opts.timeout, cvc5=False, name=rel)
             if not rc.ok:
                 raise CacheEntryError(f"the certificate of {d['property']!r} does not "
                                       f"re-check: {'; '.join(rc.problems())}")

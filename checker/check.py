@@ -12,6 +12,7 @@ checked yet"), never dropped.
 from __future__ import annotations
 
 import itertools
+import json
 import os
 import re
 import time
@@ -31,7 +32,7 @@ from checker.lowering import automaton, external_messages
 from checker.obligation import Obligation
 from checker.result import Note, Result, SpecCheck, failed
 from checker.solver_limit import interrupt_after
-from checker.witness import replay, write_counterexample
+from checker.witness import Replay, replay, write_counterexample
 from frob_spec.atomic import write_atomically
 from frob_spec.errors import FrobError, InstantaneousLoopError, SpecError
 from frob_spec.evaluator import Evaluator, Step
@@ -75,6 +76,10 @@ class _Checker:
         self.until = time.perf_counter() + opts.timeout  # each property gets --timeout seconds
         self._vacuity: str | None = None
         self.dir = opts.out / _slug(module) / _slug(spec.name)
+        # replays that did not confirm, by property and environment: candidates that differ
+        # only in what a replay does not read (the order of phases, data it cannot stage)
+        # run the same deterministic run, which is not asked twice
+        self._unconfirmed: dict[str, Replay] = {}
 
     @property
     def until(self) -> float:
@@ -158,6 +163,10 @@ class _Checker:
               source: Any, encs: list[Encoding]) -> Result | _Model:
         """PROVEN with a re-checked certificate if the obligation's violation is unsat;
         otherwise the solver's model of a candidate violation, for confirmation."""
+        if ob.evident:  # unsat case by case: the re-check alone decides it
+            got = self._certified(name, kind, ob, t0, source, encs)
+            if not got.reason.startswith(_RECHECK_FAILED):
+                return got  # (a failed re-check: search, for a counterexample or why)
         # one alternative at a time (the violation is their disjunction): unsat iff each is
         verdict, model, why = "unsat", None, ""
         for part in ob.per_alternative():
@@ -173,6 +182,12 @@ class _Checker:
         if verdict == "sat":
             assert model is not None
             return model
+        return self._certified(name, kind, ob, t0, source, encs)
+
+    def _certified(self, name: str, kind: str, ob: Obligation, t0: float, source: Any,
+                   encs: list[Encoding]) -> Result:
+        """The verdict of an obligation believed unsat: PROVEN once its certificate is
+        written and re-checked by a fresh solver and the contracts allow some run."""
         vac = self.vacuity(encs)
         printed = z3.Context()  # no solver of the proof's runs in it
         text = ob.text(printed)
@@ -180,7 +195,7 @@ class _Checker:
         write_atomically(path, text)
         ok, said = recheck(text, max(1.0, self.left()), printed)
         if not ok:
-            return self.result(name, kind, "UNKNOWN", f"certificate re-check failed: {said}", t0,
+            return self.result(name, kind, "UNKNOWN", f"{_RECHECK_FAILED}: {said}", t0,
                                source, engine="z3-structural", certificate=str(path))
         if vac == "unknown":
             return self.result(name, kind, "UNKNOWN", "the solver could not show that any run "
@@ -258,8 +273,14 @@ class _Checker:
                                f"environment the assumptions exclude ({broken})", t0, source,
                                engine="z3-structural", details={"witness": witness,
                                                                 "events": events})
-        rep = replay(self.spec, events, min(horizon, CONFIRM_TICKS + 60 * 100), self.opts.dt,
-                     violated, readings, until=self.until)
+        ticks = min(horizon, CONFIRM_TICKS + 60 * 100)
+        key = json.dumps([name, kind, what, ticks, events, {str(k): v for k, v in
+                                                             (readings or {}).items()}],
+                         sort_keys=True, default=repr)
+        rep = self._unconfirmed.get(key) or replay(self.spec, events, ticks, self.opts.dt,
+                                                   violated, readings, until=self.until)
+        if not rep.reproduced and not rep.timed_out:
+            self._unconfirmed[key] = rep
         if rep.reproduced:
             path = self.dir / f"{_slug(name)}.cex.jsonl"
             fed = {k: dict(v) for k, v in (readings or {}).items()}
@@ -547,6 +568,7 @@ class _Model:
 
 
 CANDIDATES = 8  # candidate counterexamples tried per property before UNKNOWN
+_RECHECK_FAILED = "certificate re-check failed"
 CONFIRM_TICKS = 20_000  # the latest tick a candidate's phases may start at to be replayed
 
 Attempt = tuple[Result, Encoding | None, list[z3.ArithRef]]

@@ -36,7 +36,7 @@ import z3
 from checker.encode import NEVER, Active, Clash, Encoding, overlap, parallel
 from checker.ir import Phase
 from checker.predicate import Translation, translate
-from checker.terms import disjunction
+from checker.terms import conjunction, disjunction
 from frob_spec.properties import Always, Deadline, Never, Spec
 from frob_spec.ticks import last_tick_at_or_before
 
@@ -95,6 +95,9 @@ class Obligation:
     violations: list[list[z3.BoolRef]] = field(default_factory=list)
     notes: list[list[str]] = field(default_factory=list)  # per alternative: why no case
     cases: list[Case] = field(default_factory=list)
+    # every case is unsat on its own terms (no timelock with every window at least a tick,
+    # and no clash): the certificate's re-check is all the proof needs, no search first
+    evident: bool = False
 
     def violation(self) -> z3.BoolRef:
         """The negated property over the definitions' names."""
@@ -297,9 +300,11 @@ def timelock(spec: Spec, encs: list[Encoding]) -> Obligation:
         # there are finitely many, and a loop over receives is refused unless time bounds it)
         phases = [(x, a, a.item, a.end) for x, a in enumerate(e.actives)
                   if isinstance(a.item, Phase) and a.end is not None and a.item.topic is None]
-        for _, a, p, end in phases:
-            ob.cases.append(Case(e, z3.And(ef, end >= a.start + p.lo, end <= a.start),
-                                 True, a))
+        # each phase's case, built once (the z3 wrapper's And costs more than the solving)
+        instant = [conjunction([end >= a.start + p.lo, end <= a.start])
+                   for _, a, p, end in phases]
+        for (_, a, _, _), inst in zip(phases, instant, strict=True):
+            ob.cases.append(Case(e, conjunction([ef, inst]), True, a))
         if not phases:
             ob.notes[i].append("  none of its phases ends by itself")
             continue
@@ -307,11 +312,13 @@ def timelock(spec: Spec, encs: list[Encoding]) -> Obligation:
         ob.definitions.append(Definition(name, _wrap(
             f"a phase of alternative {i} ends on the tick it starts, although its window (in "
             f"alt_{i}) makes it take at least its lower bound: "
-            + ", ".join(f"#{x + 1} {p.lo}.." for x, _, p, _ in phases)),
-            _or([z3.And(end >= a.start + p.lo, end <= a.start) for _, a, p, end in phases])))
+            + ", ".join(f"#{x + 1} {p.lo}.." for x, _, p, _ in phases)), _or(instant)))
         ob.violations[i].append(z3.Bool(name))
     ob.claim = ("every chain of instantaneous tasks is finite (the lowering terminated on every "
                 "alternative) and no phase ends on the tick it starts")
+    ob.evident = all(not e.clashes for e in encs) and all(
+        a.item.lo >= 1 for e in encs for a in e.actives
+        if isinstance(a.item, Phase) and a.end is not None and a.item.topic is None)
     return ob
 
 
@@ -460,8 +467,25 @@ def _wrap(text: str, width: int = 96) -> tuple[str, ...]:
 
 
 def _term(x: z3.ExprRef) -> str:
-    """A term for a comment, as SMT-LIB (z3's Python printer is slow on many terms)."""
+    """A term for a comment, as SMT-LIB prints it. The comments name tick variables and
+    their sums with a constant, by the thousand: those are written here (z3's printer takes
+    longer the more terms its context holds), anything else is z3's."""
+    if z3.is_const(x) and x.sort_kind() == z3.Z3_INT_SORT:
+        if z3.is_int_value(x):
+            v = x.as_long()
+            return str(v) if v >= 0 else f"(- {-v})"
+        name = x.decl().name()
+        if _SIMPLE.fullmatch(name):
+            return name
+    elif z3.is_add(x) and x.num_args() == 2:
+        a, b = x.arg(0), x.arg(1)
+        if z3.is_const(a) and not z3.is_int_value(a) and z3.is_int_value(b) and \
+                b.as_long() >= 0 and _SIMPLE.fullmatch(a.decl().name()):
+            return f"(+ {a.decl().name()} {b.as_long()})"
     return str(x.sexpr())
+
+
+_SIMPLE = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 
 
 def _or(xs: list[z3.BoolRef]) -> z3.BoolRef:

@@ -34,6 +34,7 @@ class Replay:
     # tick -> the readings of sensors no robot has (bare ``sensor(name)``s) the run read:
     # part of the counterexample's environment, so a replay feeds the same
     filled: dict[int, dict[str, Any]] = field(default_factory=dict)
+    timed_out: bool = False  # it gave up at its time limit (more time may tell otherwise)
 
 
 # What the replay robot reads where the kinematic robot has no sensor of its own: open
@@ -91,7 +92,7 @@ def replay(spec: Spec, events: dict[str, list[int]], ticks: int, dt: float,
         for k in range(ticks + 1):
             if until is not None and k % 256 == 0 and time.perf_counter() > until:
                 return Replay(False, None, f"the replay ran out of time at tick {k}", steps,
-                              filled)
+                              filled, timed_out=True)
             s = ev.step(_Filled({**QUIET_WORLD, **fed, **at.get(k, {})}, given, k, filled))
             steps.append(s)
             if ev.contract_breaks:  # a run outside what the checker was told to assume

@@ -6,7 +6,7 @@ import os
 from collections.abc import Iterator
 
 import pytest
-from hypothesis import settings
+from hypothesis import HealthCheck, settings
 from hypothesis.database import DirectoryBasedExampleDatabase
 
 from checker.cli import CACHE_ENV
@@ -16,9 +16,14 @@ from checker.cli import CACHE_ENV
 # (HYPOTHESIS_PROFILE=explore) draws fresh ones and keeps failures in .hypothesis/; a failure
 # it finds belongs in the test as an @example (or in tests/checker/test_regressions.py).
 _DB = DirectoryBasedExampleDatabase(".hypothesis/examples")
-settings.register_profile("ci", derandomize=True, database=None, print_blob=True)
+# Nor a stopwatch: how long an example or drawing an input takes depends on the machine's
+# load, so neither the per-example deadline nor the health check that fails a slow draw is
+# on (a test that sets its own list of health checks adds too_slow to it).
+_TIMING = [HealthCheck.too_slow]
+settings.register_profile("ci", derandomize=True, database=None, print_blob=True,
+                          deadline=None, suppress_health_check=_TIMING)
 settings.register_profile("explore", derandomize=False, database=_DB, print_blob=True,
-                          max_examples=400)
+                          max_examples=400, deadline=None, suppress_health_check=_TIMING)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
 

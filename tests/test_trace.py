@@ -236,7 +236,8 @@ def test_to_json_value_keeps_json_values(value: Any) -> None:
 # Round trips and determinism
 
 
-@settings(max_examples=60, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=60, suppress_health_check=[HealthCheck.function_scoped_fixture,
+                                                   HealthCheck.too_slow])
 @given(header=headers, bodies=st.lists(tick_bodies, max_size=6), first=st.integers(0, 10**6))
 def test_round_trip(
     tmp_path: Path, header: dict[str, Any], bodies: list[dict[str, Any]], first: int
@@ -263,7 +264,8 @@ def test_round_trip(
     assert list(iter_trace(path)) == [trace.header, *trace.ticks, trace.end]
 
 
-@settings(max_examples=30, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=30, suppress_health_check=[HealthCheck.function_scoped_fixture,
+                                                   HealthCheck.too_slow])
 @given(bodies=st.lists(tick_bodies, min_size=1, max_size=4))
 def test_same_records_give_byte_identical_files(
     tmp_path: Path, bodies: list[dict[str, Any]]

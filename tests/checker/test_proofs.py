@@ -167,3 +167,32 @@ def test_cvc5_and_z3_agree_on_certificates(rows: list[tuple[int, int, int, str]]
     s.add(z3.And(*[ops[op](xs[i] - xs[j], c) for i, j, c, op in rows]))
     text = s.to_smt2()
     assert solve_unsat(text, 10)[0] == recheck_cvc5(text, 10)[0]
+
+
+@pytest.mark.skipif(not available(), reason="cvc5 is not installed")
+@settings(max_examples=40, deadline=None, derandomize=True)
+@given(st.lists(st.lists(st.tuples(st.integers(0, 2), st.integers(0, 2), st.integers(-3, 3),
+                                   st.sampled_from(["<=", ">=", "=="])), min_size=1, max_size=4),
+                min_size=1, max_size=4))
+def test_cvc5_asked_one_disjunct_at_a_time_agrees_with_z3(
+        alts: list[list[tuple[int, int, int, str]]]) -> None:
+    # the shape of a certificate: alternatives over their own variables (and a shared one),
+    # a violation that is their disjunction; cvc5 is asked each disjunct with only what it
+    # reads, z3 the whole
+    from checker.cvc5_recheck import scripts_for_cvc5
+
+    ops = {"<=": lambda a, b: a <= b, ">=": lambda a, b: a >= b, "==": lambda a, b: a == b}
+    shared = z3.Int("t")
+    lines = ["(declare-fun t () Int)"]
+    disjuncts = []
+    for k, rows in enumerate(alts):
+        xs = [shared, *z3.Ints(f"a{k}_1 a{k}_2")]
+        lines += [f"(declare-fun a{k}_{n} () Int)" for n in (1, 2)]
+        body = z3.And(*[ops[op](xs[i] - xs[j], c) for i, j, c, op in rows])
+        lines.append(f"(define-fun alt_{k} () Bool\n {body.sexpr()})")
+        disjuncts.append(f"(and alt_{k} (>= a{k}_1 t))")
+    lines += ["(define-fun violation () Bool\n (or " + " ".join(disjuncts) + "))",
+              "(assert violation)", "(check-sat)"]
+    text = "\n".join(lines) + "\n"
+    assert len(scripts_for_cvc5(text)) == (len(alts) if len(alts) > 1 else 1)
+    assert solve_unsat(text, 10)[0] == recheck_cvc5(text, 10)[0]

@@ -1,0 +1,119 @@
+; patrol2: no two phases in different parallel branches that drive one actuator are active on a common tick (0 candidate pair(s) in different branches of 40 sharing an actuator, over 4 alternative(s))
+; frob-obligation-1: property 'no effector conflict' (conflict) of patrol2 (colbert_patrol2.py:132)
+; the constraints of every alternative of the lowered task (alt_N) and the
+; negated property over their tick variables (violation): unsat means no
+; alternative has a run that breaks the property
+; expected answer: unsat
+(declare-fun a1_1_turn_to_180_ () Int)
+(declare-fun a1_2_move_1_ () Int)
+(declare-fun a1_3_turn_to_0_ () Int)
+(declare-fun a1_4_move_1_ () Int)
+(declare-fun a2_10_move_1_ () Int)
+(declare-fun a2_1_round () Int)
+(declare-fun a2_2_turn_to_180_ () Int)
+(declare-fun a2_3_move_1_ () Int)
+(declare-fun a2_4_turn_to_0_ () Int)
+(declare-fun a2_5_move_1_ () Int)
+(declare-fun a2_6_after_rounds () Int)
+(declare-fun a2_7_turn_to_180_ () Int)
+(declare-fun a2_8_move_1_ () Int)
+(declare-fun a2_9_turn_to_0_ () Int)
+(declare-fun a3_1_iteration () Int)
+(declare-fun a3_2_turn_to_180_ () Int)
+(declare-fun a3_3_move_1_ () Int)
+(declare-fun a3_4_turn_to_0_ () Int)
+(declare-fun a3_5_move_1_ () Int)
+
+; alternative 0 of 4 (it depends on data the checker does not track)
+;   the task ends at tick 0
+;   no two of its phases claim one actuator
+(define-fun alt_0 () Bool
+ true)
+
+; alternative 1 of 4 (it depends on data the checker does not track)
+;   #1 turn_to(180) (line 89, branch p1.body): [0, a1_1_turn_to_180_), window 1..217, claims base.steer+base.throttle
+;   #2 move(1) (line 80, branch p1.body): [a1_1_turn_to_180_, a1_2_move_1_), window 195..290, claims base.steer+base.throttle
+;   #3 turn_to(0) (line 91, branch p1.body): [a1_2_move_1_, a1_3_turn_to_0_), window 1..217, claims base.steer+base.throttle
+;   #4 move(1) (line 80, branch p1.body): [a1_3_turn_to_0_, a1_4_move_1_), window 195..290, claims base.steer+base.throttle
+;   the task ends at tick a1_4_move_1_
+(define-fun alt_1 () Bool
+ (and (>= a1_1_turn_to_180_ (+ 0 1))
+     (<= a1_1_turn_to_180_ (+ 0 217))
+     (>= a1_2_move_1_ (+ a1_1_turn_to_180_ 195))
+     (<= a1_2_move_1_ (+ a1_1_turn_to_180_ 290))
+     (>= a1_3_turn_to_0_ (+ a1_2_move_1_ 1))
+     (<= a1_3_turn_to_0_ (+ a1_2_move_1_ 217))
+     (>= a1_4_move_1_ (+ a1_3_turn_to_0_ 195))
+     (<= a1_4_move_1_ (+ a1_3_turn_to_0_ 290))))
+
+; alternative 2 of 4 (it depends on data the checker does not track)
+;   #1 turn_to(180) (line 89, branch p1.body): [a2_1_round, a2_2_turn_to_180_), window 1..217, claims base.steer+base.throttle
+;   #2 move(1) (line 80, branch p1.body): [a2_2_turn_to_180_, a2_3_move_1_), window 195..290, claims base.steer+base.throttle
+;   #3 turn_to(0) (line 91, branch p1.body): [a2_3_move_1_, a2_4_turn_to_0_), window 1..217, claims base.steer+base.throttle
+;   #4 move(1) (line 80, branch p1.body): [a2_4_turn_to_0_, a2_5_move_1_), window 195..290, claims base.steer+base.throttle
+;   #5 turn_to(180) (line 89, branch p1.body): [a2_6_after_rounds, a2_7_turn_to_180_), window 1..217, claims base.steer+base.throttle
+;   #6 move(1) (line 80, branch p1.body): [a2_7_turn_to_180_, a2_8_move_1_), window 195..290, claims base.steer+base.throttle
+;   #7 turn_to(0) (line 91, branch p1.body): [a2_8_move_1_, a2_9_turn_to_0_), window 1..217, claims base.steer+base.throttle
+;   #8 move(1) (line 80, branch p1.body): [a2_9_turn_to_0_, a2_10_move_1_), window 195..290, claims base.steer+base.throttle
+;   the task ends at tick a2_10_move_1_
+(define-fun alt_2 () Bool
+ (and (<= 0 a2_1_round)
+     (>= a2_2_turn_to_180_ (+ a2_1_round 1))
+     (<= a2_2_turn_to_180_ (+ a2_1_round 217))
+     (>= a2_3_move_1_ (+ a2_2_turn_to_180_ 195))
+     (<= a2_3_move_1_ (+ a2_2_turn_to_180_ 290))
+     (>= a2_4_turn_to_0_ (+ a2_3_move_1_ 1))
+     (<= a2_4_turn_to_0_ (+ a2_3_move_1_ 217))
+     (>= a2_5_move_1_ (+ a2_4_turn_to_0_ 195))
+     (<= a2_5_move_1_ (+ a2_4_turn_to_0_ 290))
+     (>= a2_6_after_rounds a2_5_move_1_)
+     (>= a2_7_turn_to_180_ (+ a2_6_after_rounds 1))
+     (<= a2_7_turn_to_180_ (+ a2_6_after_rounds 217))
+     (>= a2_8_move_1_ (+ a2_7_turn_to_180_ 195))
+     (<= a2_8_move_1_ (+ a2_7_turn_to_180_ 290))
+     (>= a2_9_turn_to_0_ (+ a2_8_move_1_ 1))
+     (<= a2_9_turn_to_0_ (+ a2_8_move_1_ 217))
+     (>= a2_10_move_1_ (+ a2_9_turn_to_0_ 195))
+     (<= a2_10_move_1_ (+ a2_9_turn_to_0_ 290))))
+
+; alternative 3 of 4 (it depends on data the checker does not track)
+;   #1 turn_to(180) (line 89, branch p1.body): [a3_1_iteration, a3_2_turn_to_180_), window 1..217, claims base.steer+base.throttle
+;   #2 move(1) (line 80, branch p1.body): [a3_2_turn_to_180_, a3_3_move_1_), window 195..290, claims base.steer+base.throttle
+;   #3 turn_to(0) (line 91, branch p1.body): [a3_3_move_1_, a3_4_turn_to_0_), window 1..217, claims base.steer+base.throttle
+;   #4 move(1) (line 80, branch p1.body): [a3_4_turn_to_0_, a3_5_move_1_), window 195..290, claims base.steer+base.throttle
+(define-fun alt_3 () Bool
+ (and (<= 0 a3_1_iteration)
+     (>= a3_2_turn_to_180_ (+ a3_1_iteration 1))
+     (<= a3_2_turn_to_180_ (+ a3_1_iteration 217))
+     (>= a3_3_move_1_ (+ a3_2_turn_to_180_ 195))
+     (<= a3_3_move_1_ (+ a3_2_turn_to_180_ 290))
+     (>= a3_4_turn_to_0_ (+ a3_3_move_1_ 1))
+     (<= a3_4_turn_to_0_ (+ a3_3_move_1_ 217))
+     (>= a3_5_move_1_ (+ a3_4_turn_to_0_ 195))
+     (<= a3_5_move_1_ (+ a3_4_turn_to_0_ 290))))
+
+; pairs of alternative 1 that claim one actuator but lie in one branch, one after the other (never
+;    active together by construction): #1-#2 #1-#3 #1-#4 #2-#3 #2-#4 #3-#4
+(define-fun alt_1_one_branch () Bool
+ false)
+
+; pairs of alternative 2 that claim one actuator but lie in one branch, one after the other (never
+;    active together by construction): #1-#2 #1-#3 #1-#4 #1-#5 #1-#6 #1-#7 #1-#8 #2-#3 #2-#4 #2-#5
+;    #2-#6 #2-#7 #2-#8 #3-#4 #3-#5 #3-#6 #3-#7 #3-#8 #4-#5 #4-#6 #4-#7 #4-#8 #5-#6 #5-#7 #5-#8
+;    #6-#7 #6-#8 #7-#8
+(define-fun alt_2_one_branch () Bool
+ false)
+
+; pairs of alternative 3 that claim one actuator but lie in one branch, one after the other (never
+;    active together by construction): #1-#2 #1-#3 #1-#4 #2-#3 #2-#4 #3-#4
+(define-fun alt_3_one_branch () Bool
+ false)
+
+; the negated property: an alternative together with one of its cases
+(define-fun violation () Bool
+ (or (and alt_0 false)
+    (and alt_1 alt_1_one_branch)
+    (and alt_2 alt_2_one_branch)
+    (and alt_3 alt_3_one_branch)))
+(assert violation)
+(check-sat)
