@@ -558,4 +558,10 @@ FROZEN: dict[int, SpecTerm] = {
                       ('wait', ('ev', 'bumped')))))),
                   ('gen_seq',
                    (('drive', ('none',), 9, 'lift_t'), ('signal', 'terminate', 's2'))))}),
+    # (the spec the soak's shrinker made of it: two writers of the state in parallel, of a
+    # dict and of a number)
+    210119: SpecTerm(**
+        {'task': ('call', 'g0', 0),
+         'defs': (('def', 'g0',
+                   (('bind', 'v0', ('par', (('setkey', 'put', 1), ('setstate', 'add', 1)))),)),)}),
 }

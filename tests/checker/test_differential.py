@@ -101,6 +101,10 @@ FIXED = {
     104515: "a task spawned by a spawned task raises on its spawn tick, 0.05 s in: the raise "
             "cut the spawning task off before its step that spawns the raiser, so there was "
             "no run at all (every property UNKNOWN, vacuous)",
+    210119: "parallel(set_state(dict), set_state((s or 0) + 1)): whichever writes second may "
+            "get the other's value, and the number's writer raises on the dict, so a run stops "
+            "with a TypeError, while the tracked state's writer failing there was passed over "
+            "and every property was PROVEN",
 }
 
 
