@@ -617,14 +617,16 @@ class _Encoder:
         stop = self.minimum(bounds, "stop") if bounds else None
         if p.declared is not None and not self.frozen and not self.partial:
             # a declared contract (frob_spec.contract): its own end never comes before the
-            # window, and it is not active past it (cut off before, or ended in it); a cut
-            # needs no own end in the window, so the event's assumptions still hold of it
-            # (only of a task a run reaches: one that starts at NEVER, after a wait that
-            # never ends, is bound to nothing, or a contract nothing can keep would cut off
-            # the runs that never get to it)
+            # window, and it is not active past it (cut off before, or ended in it); a task
+            # cut off first never ends by itself, so its own end (which the events that
+            # would end it still bound) is free of the window (soak seed 231453: a spawn cut
+            # at once by its scope's end, waiting for an event assumed before the window,
+            # left no run at all); and only of a task a run reaches: one that starts at NEVER,
+            # after a wait that never ends, is bound to nothing, or a contract nothing can
+            # keep would cut off the runs that never get to it
             lo, hi = p.declared
             if e is not None:
-                self.add(z3.Implies(s < NEVER, e >= s + lo))
+                self.add(z3.Implies(z3.And(s < NEVER, *[e < c for c in cuts]), e >= s + lo))
             if hi is not None:
                 self.add(z3.Implies(s < NEVER, z3.BoolVal(False) if stop is None
                                     else stop <= s + hi))

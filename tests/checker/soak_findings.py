@@ -564,4 +564,9 @@ FROZEN: dict[int, SpecTerm] = {
         {'task': ('call', 'g0', 0),
          'defs': (('def', 'g0',
                    (('bind', 'v0', ('par', (('setkey', 'put', 1), ('setstate', 'add', 1)))),)),)}),
+    231453: SpecTerm(**  # (shrunk by the soak)
+        {'task': ('spawn', 's2', ('mkc', ('none',), ('tag', ('tag', ('ev', 'lost_object'), '0'),
+                                                      '1'), 10, None)),
+         'assumptions': (('occurs_within', 'lost_object', 6, 6),),
+         'properties': (('deadline', 91), ('deadline', 49))}),
 }

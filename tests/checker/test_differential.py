@@ -105,6 +105,10 @@ FIXED = {
             "get the other's value, and the number's writer raises on the dict, so a run stops "
             "with a TypeError, while the tracked state's writer failing there was passed over "
             "and every property was PROVEN",
+    231453: "a spawned task with a declared contract of at least 0.1 s, waiting for an event "
+            "assumed at 0.06 s, cut off at once by its scope's end: the window was stated of "
+            "its own end even though it never gets there, so no run was left (vacuous, and "
+            "the cross-check found every run outside the automaton)",
 }
 
 

@@ -11,7 +11,7 @@
 ;   the task ends at tick a0_1_goto_point_1__2_
 (define-fun alt_0 () Bool
  (and (>= a0_1_goto_point_1__2_ (+ 0 1))
-     (=> (< 0 1000000000) (>= a0_1_goto_point_1__2_ (+ 0 1)))
+     (=> (and (< 0 1000000000)) (>= a0_1_goto_point_1__2_ (+ 0 1)))
      (=> (< 0 1000000000) (<= a0_1_goto_point_1__2_ (+ 0 2000)))))
 
 ; a phase of alternative 0 ends on the tick it starts, although its window (in alt_0) makes it

@@ -11,7 +11,7 @@
 ;   the task ends at tick a0_1_goto_point_1__2_
 (define-fun alt_0 () Bool
  (and (>= a0_1_goto_point_1__2_ (+ 0 1))
-     (=> (< 0 1000000000) (>= a0_1_goto_point_1__2_ (+ 0 1)))
+     (=> (and (< 0 1000000000)) (>= a0_1_goto_point_1__2_ (+ 0 1)))
      (=> (< 0 1000000000) (<= a0_1_goto_point_1__2_ (+ 0 2000)))))
 
 ; alternative 0 ends at tick a0_1_goto_point_1__2_: late if after tick 3000

@@ -12,7 +12,7 @@
 ;   no two of its phases claim one actuator
 (define-fun alt_0 () Bool
  (and (>= a0_1_goto_point_1__2_ (+ 0 1))
-     (=> (< 0 1000000000) (>= a0_1_goto_point_1__2_ (+ 0 1)))
+     (=> (and (< 0 1000000000)) (>= a0_1_goto_point_1__2_ (+ 0 1)))
      (=> (< 0 1000000000) (<= a0_1_goto_point_1__2_ (+ 0 2000)))))
 
 ; the negated property: an alternative together with one of its cases
