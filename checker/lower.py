@@ -257,6 +257,13 @@ _DATA_OPS = frozenset({"sensor", "time", "local_time", "integral", "derivative",
                        "commanded", "commanding"})
 
 
+def _data_function(f: Any) -> bool:
+    """Whether a lifted function makes data of data (and no None of what holds none): one of
+    :data:`_DATA_FUNCTIONS`, an item or attribute getter, the DSL's own tuple and status."""
+    return f in _DATA_FUNCTIONS or isinstance(f, (operator.itemgetter, operator.attrgetter)) \
+        or getattr(f, "__qualname__", "") in ("_tuple", "_is_running")
+
+
 def _data_valued(b: Any, depth: int = 0) -> bool:
     """Whether behavior ``b``'s value is data (never a task, nor holds one): built from
     readings (the environment's values are data), constants that are not tasks, and the
@@ -269,10 +276,7 @@ def _data_valued(b: Any, depth: int = 0) -> bool:
     if b.op == "const":
         return _plain(b.data)
     if b.op == "lift":
-        f = b.data[0]
-        known = f in _DATA_FUNCTIONS or isinstance(f, (operator.itemgetter, operator.attrgetter)) \
-            or getattr(f, "__qualname__", "") in ("_tuple", "_is_running")
-        return known and all(_data_valued(a, depth + 1) for a in b.args)
+        return _data_function(b.data[0]) and all(_data_valued(a, depth + 1) for a in b.args)
     if b.op == "if":
         return all(_data_valued(a, depth + 1) for a in b.args[1:])
     return False
@@ -314,10 +318,8 @@ def _none_free_valued(b: Any, depth: int = 0) -> bool:
     if b.op == "const":
         return _plain(b.data) and not _holds_none_deep(b.data)
     if b.op == "lift":
-        f = b.data[0]
-        known = f in _DATA_FUNCTIONS or isinstance(f, (operator.itemgetter, operator.attrgetter)) \
-            or getattr(f, "__qualname__", "") in ("_tuple", "_is_running")
-        return known and all(_none_free_valued(a, depth + 1) for a in b.args)
+        return _data_function(b.data[0]) and all(_none_free_valued(a, depth + 1)
+                                                 for a in b.args)
     if b.op == "if":
         return all(_none_free_valued(a, depth + 1) for a in b.args[1:])
     return False

@@ -148,10 +148,12 @@ plain = st.recursive(st.none() | st.integers(-3, 3) | st.sampled_from(["a", "b"]
 def test_every_value_written_is_covered(values: list[Any]) -> None:
     # whatever the widening keeps, each value some writer makes is stood for by one of them
     ws = [(lambda _, v=v: v, True, None) for v in values]
-    try:
-        got = closure([], ws, number)
-    except Untrackable:  # more structures than values kept: the state stays untracked
+    structures = {task_state._skeleton(v, True) for v in values}
+    if len(structures) > task_state.MAX_VALUES:  # more than it keeps: left untracked
+        with pytest.raises(Untrackable):
+            closure([], ws, number)
         return
+    got = closure([], ws, number)
     assert len(got) <= task_state.MAX_VALUES
     for v in values:
         assert any(task_state._covers(x, v) for x in got)
