@@ -70,17 +70,20 @@ import inspect
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, cast
+from typing import TYPE_CHECKING, Any, cast
 
-import control
 import numpy as np
 
 from frob_spec import primitives
 from frob_spec.contract import Declared
 from frob_spec.do import TaskFunction
 from frob_spec.errors import SpecError
+from frob_spec.interval import Interval
 from frob_spec.primitives import TURN_RATE
 from frob_spec.task import Task
+
+if TYPE_CHECKING:
+    import control
 
 __all__ = [
     "PLANT_ACCEL",
@@ -91,6 +94,7 @@ __all__ = [
     "turn_to_contract",
     "turn_contract",
     "move_contract",
+    "move_contract_over",
     "goto_point_contract",
     "first_order_loop",
     "linear_settling_time",
@@ -180,11 +184,20 @@ def from_declared(d: Declared) -> Contract:
 # --------------------------------------------------------------------------- linear loop
 
 
+def _control() -> Any:
+    """python-control, imported where a contract is first derived: importing it (with
+    scipy.signal and matplotlib) takes seconds, which no command that derives none should
+    pay (``--help``, a warm cache, the parent of worker processes)."""
+    import control as ct
+
+    return ct
+
+
 def first_order_loop(k: float) -> control.TransferFunction:
     """The linear part of a saturated P-loop: ``k / (s + k)``, an integrator under gain ``k``."""
     if not k > 0:
         raise ValueError(f"loop gain must be > 0, got {k!r}")
-    return control.TransferFunction([k], [1.0, k])
+    return _control().TransferFunction([k], [1.0, k])
 
 
 def linear_settling_time(k: float, e_start: float, eps: float) -> float:
@@ -211,7 +224,8 @@ def step_info_settling_time(k: float, e_start: float, eps: float) -> float:
     end = max(2.0 * t_exact, 3.0 / k)
     n = min(20_001, max(4001, math.ceil(end / (t_exact / 2000.0)) + 1))
     grid = np.linspace(0.0, end, n)
-    info = control.step_info(first_order_loop(k), T=grid, SettlingTimeThreshold=eps / e_start)
+    info = _control().step_info(first_order_loop(k), T=grid,
+                                SettlingTimeThreshold=eps / e_start)
     return float(info["SettlingTime"])
 
 
@@ -378,6 +392,17 @@ def move_contract(dist: float, speed: float, tol: float, dt: float = 0.01,
                             f"{TICK_SLACK} ticks")
 
 
+def move_contract_over(goal: Interval, speed: float, tol: float, dt: float = 0.01,
+                       max_speed: float = 1.0, *, accel: float | None = None) -> Contract:
+    """Contract of ``move(dist, speed, tol)`` for every ``abs(dist)`` in ``goal`` (``goal.lo
+    >= 0``): the least duration is the shortest move's, the greatest the longest's (both
+    grow with the distance, which the tests hold)."""
+    short = move_contract(goal.lo, speed, tol, dt, max_speed, accel=accel)
+    long = move_contract(goal.hi, speed, tol, dt, max_speed, accel=accel)
+    head = f"move(|dist| in [{_fmt(goal.lo)}, {_fmt(goal.hi)}])"
+    return Contract(short.lo, long.hi, f"{head}: the longest is {long.source}")
+
+
 def _upper_integral(f: Callable[[float], float], a: float, b: float, n: int = 200) -> float:
     """Right Riemann sum of an increasing ``f`` on [a, b]: an upper bound of its integral."""
     h = (b - a) / n
@@ -515,7 +540,11 @@ def contract_of(t: Task, dt: float = 0.01, *, max_speed: float = 1.0,
     bound.apply_defaults()
     a = bound.arguments
     nums = {k: _num(v) for k, v in a.items()}
-    unknown = [k for k in a if nums[k] is None and k not in ("heading", "point", "delta")]
+    # the size a bounded stand-in gives (a snapshot under a guard: checker.bounds)
+    sized = {k: i for k in ("dist", "delta") if k in a and nums[k] is None
+             and (i := getattr(a[k], "bounds", None)) is not None and i.bounded}
+    unknown = [k for k in a if nums[k] is None and k not in ("heading", "point", "delta")
+               and k not in sized]
     if unknown:
         return Contract(dt, None, f"{kind}: {', '.join(unknown)} not a constant number, "
                                   f"no bound on the time")
@@ -523,11 +552,21 @@ def contract_of(t: Task, dt: float = 0.01, *, max_speed: float = 1.0,
         return turn_to_contract(cast(float, nums["rate"]), cast(float, nums["tol"]), dt,
                                 turn_accel=turn_accel)
     if kind == "turn":
+        if "delta" in sized and sized["delta"].lo > -180.0 and sized["delta"].hi < 180.0:
+            e = abs(sized["delta"])  # no wrap-around within (-180, 180)
+            return turn_to_contract(cast(float, nums["rate"]), cast(float, nums["tol"]), dt,
+                                    max_error=e.hi, min_error=e.lo,
+                                    name=f"turn(delta in [{_fmt(sized['delta'].lo)}, "
+                                         f"{_fmt(sized['delta'].hi)}])",
+                                    turn_accel=turn_accel)
         if nums["delta"] is None:  # relative to an unknown heading by an unknown angle
             return turn_to_contract(cast(float, nums["rate"]), cast(float, nums["tol"]), dt,
                                     name="turn", turn_accel=turn_accel)
         return turn_contract(nums["delta"], cast(float, nums["rate"]),
                              cast(float, nums["tol"]), dt, turn_accel=turn_accel)
+    if kind == "move" and "dist" in sized:
+        return move_contract_over(abs(sized["dist"]), cast(float, nums["speed"]),
+                                  cast(float, nums["tol"]), dt, max_speed, accel=accel)
     if kind == "move":
         return move_contract(cast(float, nums["dist"]), cast(float, nums["speed"]),
                              cast(float, nums["tol"]), dt, max_speed, accel=accel)

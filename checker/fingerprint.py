@@ -60,7 +60,7 @@ FORMAT = "frob-fingerprint-2"  # bump when the serialisation changes
 # decide verdicts); every module of frob_spec is covered too
 CODE = tuple(f"checker/{m}.py" for m in (
     "ir", "lower", "encode", "contracts", "predicate", "obligation", "check", "certificate",
-    "witness", "fingerprint", "lowering", "solver_limit", "terms", "task_state"))
+    "witness", "fingerprint", "lowering", "solver_limit", "terms", "task_state", "bounds"))
 LIBRARIES = ("z3-solver", "control", "numpy", "scipy")  # the solver; what contracts come from
 _ROOT = Path(__file__).resolve().parents[1]  # the folder holding checker/ and frob_spec/
 

@@ -44,6 +44,9 @@ class EndSource:
     # False: a condition no environment can be relied on to make hold (it reads the run's
     # own state, a task's status, db, or no reading at all): it may never hold
     driven: bool = True
+    # a condition (``holds`` / ``when``): the boolean behavior that is true on the tick
+    # this source ends the phase (what a snapshot then taken is known to satisfy)
+    guard: Any = field(default=None, compare=False)
 
 
 @dataclass(frozen=True, eq=False)
@@ -207,6 +210,9 @@ class Alt:
     data: bool = False
     notes: list[str] = field(default_factory=list)
     visits: dict[Any, int] | None = None  # a generator path: its loop states, by item index
+    # a condition that is true on the tick this way ends (checker.bounds): a snapshot taken
+    # at the end satisfies it
+    guard: Any = None
 
 
 def parts(n: Any) -> tuple[Any, ...]:

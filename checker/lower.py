@@ -26,6 +26,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any
 
 from checker import task_state
+from checker.bounds import reading_interval
 from checker.contracts import PLANT_ACCEL, PLANT_TURN_ACCEL, contract_of
 from checker.ir import (
     ANY_TOPIC,
@@ -201,7 +202,7 @@ def _sources(e: Event, ctx: LowerCtx) -> list[EndSource]:
     if op in ("when", "holds"):
         where = f"{op} at {e.loc.file.rsplit('/', 1)[-1]}:{e.loc.line}"
         return [EndSource(1, None, (), f"condition@{e.loc.line}", where,
-                          driven=_driven(e.args[0]))]
+                          driven=_driven(e.args[0]), guard=e.args[0])]
     if op == "message":
         # tied to the sends of the run by the encoding (or to outside messages)
         if e.data is not None:
@@ -232,7 +233,7 @@ def _sources(e: Event, ctx: LowerCtx) -> list[EndSource]:
     if op == "snapshot":
         keep = e.data
         taken = _reading(e.args[1], ctx, e.loc, "a snapshot an event takes")
-        return [replace(s, value=(s.value, taken()) if keep else taken())
+        return [replace(s, value=(s.value, taken(s.guard)) if keep else taken(s.guard))
                 for s in _sources(e.args[0], ctx)]
     if op in ("filter", "once"):
         # only some occurrences count: an assumption that the event occurs says nothing of
@@ -333,10 +334,18 @@ def _holds_none_deep(v: Any) -> bool:
     return v is None
 
 
-def _reading(b: Any, ctx: LowerCtx, loc: SourceLoc, what: str) -> Callable[[], Unknown]:
-    """A maker of stand-ins for the value of behavior ``b`` taken at some tick."""
+def _reading(b: Any, ctx: LowerCtx, loc: SourceLoc, what: str
+             ) -> Callable[[Any], Unknown]:
+    """A maker of stand-ins for the value of behavior ``b`` taken at some tick, given the
+    condition that surely held on that tick (``None``: none), which with ``b``'s declared
+    range may bound it (:mod:`checker.bounds`)."""
     data, free = _data_valued(b), _none_free_valued(b)
-    return lambda: untracked(ctx, loc, what, data, free)
+
+    def taken(guard: Any = None) -> Unknown:
+        u = untracked(ctx, loc, what, data, free)
+        u.bounds = reading_interval(b, guard)
+        return u
+    return taken
 
 
 # what a condition may read that no environment sets: the run's own state
@@ -407,8 +416,8 @@ def _within_contract(t: Task, d: Declared, alts: list[Alt], ctx: LowerCtx) -> li
     if not any(not a.node.ends or _meets(a.node, lo, hi) for a in alts):
         raise Unsupported(f"{t.name} cannot end by itself within its declared contract "
                           f"({d})", t.loc, "widen the contract, or check what ends the task")
-    return [Alt(replace(a.node, why=f"{a.node.why}; {d}", contract=str(d), declared=(lo, hi)),
-                a.result, a.data) for a in alts]
+    return [replace(a, node=replace(a.node, why=f"{a.node.why}; {d}", contract=str(d),
+                                    declared=(lo, hi))) for a in alts]
 
 
 def _meets(p: Phase, lo: int, hi: int | None) -> bool:
@@ -447,7 +456,7 @@ def _prim_ways(t: Task, ctx: LowerCtx) -> list[Alt]:
         if hi is not None and hi < lo:
             continue  # another source always ends it first
         out.append(Alt(Phase(t.name, t.loc, res, effs, lo, hi, True, s.env, s.why,
-                             waits_on=envs, listens=s.listens), s.value))
+                             waits_on=envs, listens=s.listens), s.value, guard=s.guard))
     bounded_env = [s.env for s in srcs if s.env in ctx.env_bounded]
     if cap is None and c is None and t.data != "till" and srcs and \
             len(bounded_env) == len(srcs):
@@ -492,14 +501,28 @@ def _has_unknown(x: Any) -> bool:
     return False
 
 
+def _all_bounded(x: Any) -> bool:
+    """Whether every stand-in in ``x`` carries a finite interval (checker.bounds)."""
+    if _is_unknown(x):
+        return x.bounds is not None and x.bounds.bounded
+    if isinstance(x, (tuple, list)):
+        return all(_all_bounded(y) for y in x)
+    if isinstance(x, dict):
+        return all(_all_bounded(y) for y in x.values())
+    return True
+
+
 def _primitive(t: Task, ctx: LowerCtx) -> list[Alt] | None:
     """A call of a known primitive (turn_to, move ...) becomes one phase with its contract."""
     fn, args, kwargs = t.data[0], t.data[1], t.data[2]
     if fn not in _PRIMITIVES or ctx.xform is not None:
         return None  # under bmap its controllers change: lower its body instead
     data = _has_unknown(args) or _has_unknown(kwargs)
-    contract = None if data else contract_of(t, ctx.dt, accel=PLANT_ACCEL,
-                                             turn_accel=PLANT_TURN_ACCEL)
+    contract = None
+    if not data or _all_bounded((args, kwargs)):  # a size in a known interval is a window
+        contract = contract_of(t, ctx.dt, accel=PLANT_ACCEL, turn_accel=PLANT_TURN_ACCEL)
+        if data and contract is not None and contract.hi is None:
+            contract = None  # no bound from it: the window depends on untracked data
     # what it drives does not depend on its size: explore it with every untracked argument a
     # number (a stand-in refuses float(), so exploring it as it is would find no effector)
     probe = t if not data else Task(t.op, t.args, (fn, _numbers(args), _numbers(kwargs),
@@ -972,7 +995,8 @@ def _freeze(v: Any, keep: list[Any], depth: int = 0) -> Any:
     if v is None or isinstance(v, (bool, int, float, str, bytes)):
         return (type(v).__name__, v)
     if isinstance(v, Unknown):
-        return _UNTRACKED  # any value: both replays branch on it the same way
+        # any value its flags and bounds allow: both replays branch on it the same way
+        return (_UNTRACKED, v.never_a_task, v.none_free, v.bounds)
     if isinstance(v, (tuple, list)):
         return (type(v).__name__, tuple(_freeze(x, keep, depth + 1) for x in v))
     if isinstance(v, dict):
@@ -1016,7 +1040,7 @@ def _state_key(gen: Any, keep: list[Any]) -> Any:
 def _rebind(x: Any, dec: _Decider) -> Any:
     """Stand-ins handed to a generator fork its replay when it branches on them."""
     if _is_unknown(x):
-        return Unknown(dec, x.never_a_task, x.none_free)
+        return Unknown(dec, x.never_a_task, x.none_free, x.bounds)
     if isinstance(x, task_state.FrozenDict):  # read from the task state
         return task_state.FrozenDict((k, _rebind(v, dec)) for k, v in x.items())
     if isinstance(x, task_state.FrozenList):
@@ -1158,7 +1182,8 @@ def _race_of(children: list[list[Alt]], ctx: LowerCtx, loc: SourceLoc) -> list[A
         nodes = tuple(a.node for a in combo)
         enders = [w for w, a in enumerate(combo) if ends(a.node)]
         for w in enders:
-            out.append(Alt(Race(nodes, w), combo[w].result, _merge_data(combo)))
+            out.append(Alt(Race(nodes, w), combo[w].result, _merge_data(combo),
+                           guard=combo[w].guard))
         if not enders:  # on this way nobody ends: the race never ends
             out.append(Alt(Seq((Race(nodes, -1),), cut=True), None, _merge_data(combo)))
     return out
@@ -1186,11 +1211,12 @@ def _outer_race(body: list[Alt], waits: list[Alt], ctx: LowerCtx, t: Task,
             if w_ends:
                 out.append(Alt(Race((w.node, b.node), 0),
                                on_timeout if on_timeout is not None else w.result,
-                               b.data or w.data))
+                               b.data or w.data, guard=w.guard))
             if ends(b.node):
                 # time_limit_ ends with None when its task ends first, unless that raised
                 kept = None if unit and not isinstance(b.result, Raised) else b.result
-                out.append(Alt(Race((w.node, b.node), 1), kept, b.data or w.data))
+                out.append(Alt(Race((w.node, b.node), 1), kept, b.data or w.data,
+                               guard=b.guard))
             if not w_ends and not ends(b.node):
                 # on this way neither can end: both run on for ever (a run not to drop, even
                 # where another way of the termination ends: a message that never comes)
@@ -1391,14 +1417,15 @@ def _map(t: Task, ctx: LowerCtx) -> list[Alt]:
             v = untracked(ctx, t.loc, "what a task's map makes of its result")
         if refusals() != mark:  # it computed with a refusal it caught
             v = untracked(ctx, t.loc, "what a task's map makes of its result")
-        out.append(Alt(a.node, v, a.data))
+        out.append(Alt(a.node, v, a.data, guard=a.guard))
     return out
 
 
 def _snapshot(t: Task, ctx: LowerCtx) -> list[Alt]:
+    # taken on the tick the task ends: what held then holds of it (checker.bounds)
     taken = _reading(t.args[1], ctx, t.loc, "a snapshot at the task's end")
     return [a if isinstance(a.result, Raised) else
-            Alt(a.node, (a.result, taken()), a.data)
+            Alt(a.node, (a.result, taken(a.guard)), a.data, guard=a.guard)
             for a in lower(t.args[0], ctx.within(None))]
 
 
@@ -1553,7 +1580,7 @@ _OPS: dict[str, Any] = {
     "then": _then,
     "return": _instant(lambda t: t.data),
     "snapshot_now": lambda t, ctx: [Alt(Seq(()), _reading(t.args[0], ctx, t.loc,
-                                                           "a snapshot (snapshot_now)")())],
+                                                           "a snapshot (snapshot_now)")(None))],
     "get_state": _get_state,
     "set_state": _set_state,
     "db_set": _instant(None),

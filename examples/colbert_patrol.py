@@ -111,5 +111,5 @@ EXPECTED = {
     ('approach', 'no effector conflict'): 'PROVEN',
     ('approach', 'no deadlock'): 'PROVEN',
     ('approach', 'no timelock'): 'PROVEN',
-    ('approach', 'approach ends within 40 s'): 'UNKNOWN',
+    ('approach', 'approach ends within 40 s'): 'PROVEN',
 }

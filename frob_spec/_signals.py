@@ -16,12 +16,13 @@ evaluator's back end for the node types of :mod:`frob_spec.behavior` and
 from __future__ import annotations
 
 import abc
+import numbers
 from collections import deque
 from collections.abc import Callable
 from typing import Any
 
 from frob_spec.behavior import Behavior, as_behavior
-from frob_spec.capabilities import holds_none, none_free_input
+from frob_spec.capabilities import holds_none, input_range, none_free_input
 from frob_spec.errors import FrobError, SpecError
 from frob_spec.event import Event, occurs
 from frob_spec.node import NO_EVENT, Node
@@ -125,6 +126,28 @@ class _NoneFreeSensor(_Sensor):
         v = _Sensor.get(self)
         if holds_none(v):
             raise _none_reading(self.name, v, self.c.tick, self.loc)
+        return v
+
+
+class _RangedSensor(_NoneFreeSensor):
+    """A capability input with a declared range (:func:`~frob_spec.capabilities.input_range`,
+    which the checker relies on): a reading that is not a number within it is refused."""
+
+    __slots__ = ("lo", "hi")
+
+    def __init__(self, c: Ctx, name: str, node: Node, loc: SourceLoc,
+                 bounds: tuple[float, float]) -> None:
+        super().__init__(c, name, node, loc)
+        self.lo, self.hi = bounds
+
+    def get(self) -> Any:
+        v = _Sensor.get(self)
+        if isinstance(v, bool) or not isinstance(v, numbers.Real) or \
+                not self.lo <= float(v) <= self.hi:
+            raise FrobError(f"sensor input {self.name!r} read {v!r} at tick {self.c.tick}: its "
+                            f"readings are numbers in [{self.lo:g}, {self.hi:g}]", self.loc,
+                            f"give {self.name!r} a reading in its range (see "
+                            "frob_spec.capabilities.input_range)")
         return v
 
 
@@ -705,6 +728,9 @@ class Instantiation:
 def _sensor(i: Instantiation, b: Node) -> Any:
     if i.c.sensor_check is not None:
         i.c.sensor_check(b.data, _used_at(i, b))
+    bounds = input_range(b.data)
+    if bounds is not None:
+        return _RangedSensor(i.c, b.data, b, _used_at(i, b), bounds)
     if none_free_input(b.data):
         return _NoneFreeSensor(i.c, b.data, b, _used_at(i, b))
     return _Sensor(i.c, b.data, b)

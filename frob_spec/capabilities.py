@@ -14,6 +14,7 @@ heading controller and a speed controller share nothing.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any, ClassVar
@@ -51,6 +52,7 @@ __all__ = [
     "event_input_names",
     "none_free_input",
     "holds_none",
+    "input_range",
     "WHEELS",
     "HEADING",
     "SPEED",
@@ -118,6 +120,18 @@ def none_free_input(name: str) -> bool:
     tuple or list, at any depth): true of every capability input but ``ball``, ``door`` and
     ``messages``. The checker relies on it; the evaluator refuses a reading that breaks it."""
     return name in _SENSOR_OWNER and name not in _MAY_HOLD_NONE
+
+
+# The declared range of the capability inputs that are one real number: ``front`` is a
+# range in metres (the sonars read from 0 up to their reach, or infinity without one).
+_RANGES: dict[str, tuple[float, float]] = {"front": (0.0, math.inf)}
+
+
+def input_range(name: str) -> tuple[float, float] | None:
+    """The closed range ``(lo, hi)`` every reading of sensor input ``name`` lies in, for
+    the inputs that declare one (``front``: ``(0, inf)``), else ``None``. The checker
+    relies on it; the evaluator refuses a reading outside it (or not a number)."""
+    return _RANGES.get(name)
 
 
 def holds_none(v: Any) -> bool:

@@ -20,6 +20,7 @@ from frob_spec.capabilities import Effector, capability_of_sensor
 from frob_spec.controller import Controller
 from frob_spec.errors import FrobError, Untracked
 from frob_spec.event import Event
+from frob_spec.interval import Interval, number_interval
 from frob_spec.limits import StageTimeout, time_limit
 from frob_spec.node import Node
 from frob_spec.source import SourceLoc, is_stdlib, is_tool
@@ -61,13 +62,16 @@ class Unknown(Untracked):
     from readings), so ``isinstance(x, Task)`` is False of it (see :class:`~frob_spec.task.Task`);
     what is computed from it is data too. ``none_free``: the value is neither None nor holds
     a None (a capability's reading: :func:`~frob_spec.capabilities.none_free_input`), so no
-    part of it forks to None."""
+    part of it forks to None. ``bounds``: a real interval the value surely lies in (a
+    reading's declared range, narrowed by the guard that held when it was taken); the
+    arithmetic below carries it, and a comparison it decides is answered without a fork."""
 
     def __init__(self, oracle: Decides, never_a_task: bool = False,
-                 none_free: bool = False) -> None:
+                 none_free: bool = False, bounds: Interval | None = None) -> None:
         self._oracle = oracle
         self.never_a_task = never_a_task
         self.none_free = none_free
+        self.bounds = bounds
 
     def _same(self, *others: Any) -> Unknown:
         # arithmetic or a comparison: never None, and free of None where its operands are
@@ -84,11 +88,80 @@ class Unknown(Untracked):
             return None
         return Unknown(self._oracle, self.never_a_task, self.none_free)
 
-    __add__ = __radd__ = __sub__ = __rsub__ = __mul__ = __rmul__ = _same
-    __truediv__ = __rtruediv__ = __floordiv__ = __mod__ = __pow__ = _same
-    __neg__ = __abs__ = __pos__ = _same
-    __lt__ = __le__ = __gt__ = __ge__ = _same
-    __eq__ = __ne__ = _same  # type: ignore[assignment]
+    def _arith(self, o: Any, op: Callable[[Interval, Interval], Interval | None],
+               mine_first: bool) -> Unknown:
+        out = self._same(o)
+        a, b = self.bounds, _bounds(o)
+        if a is not None and b is not None:
+            out.bounds = op(a, b) if mine_first else op(b, a)
+        return out
+
+    def __add__(self, o: Any) -> Unknown:
+        return self._arith(o, Interval.__add__, True)
+
+    def __radd__(self, o: Any) -> Unknown:
+        return self._arith(o, Interval.__add__, False)
+
+    def __sub__(self, o: Any) -> Unknown:
+        return self._arith(o, Interval.__sub__, True)
+
+    def __rsub__(self, o: Any) -> Unknown:
+        return self._arith(o, Interval.__sub__, False)
+
+    def __mul__(self, o: Any) -> Unknown:
+        return self._arith(o, Interval.__mul__, True)
+
+    def __rmul__(self, o: Any) -> Unknown:
+        return self._arith(o, Interval.__mul__, False)
+
+    def __truediv__(self, o: Any) -> Unknown:
+        return self._arith(o, Interval.__truediv__, True)
+
+    def __rtruediv__(self, o: Any) -> Unknown:
+        return self._arith(o, Interval.__truediv__, False)
+
+    def _unary(self, op: Callable[[Interval], Interval]) -> Unknown:
+        out = self._same()
+        out.bounds = None if self.bounds is None else op(self.bounds)
+        return out
+
+    def __neg__(self) -> Unknown:
+        return self._unary(Interval.__neg__)
+
+    def __abs__(self) -> Unknown:
+        return self._unary(Interval.__abs__)
+
+    def __pos__(self) -> Unknown:
+        return self._unary(lambda i: i)
+
+    def _compare(self, o: Any, decided: Callable[[Interval, Interval], bool | None]
+                 ) -> Unknown | bool:
+        a, b = self.bounds, _bounds(o)
+        if a is not None and b is not None:
+            d = decided(a, b)
+            if d is not None:  # every value it stands for answers alike
+                return d
+        return self._same(o)
+
+    def __lt__(self, o: Any) -> Unknown | bool:
+        return self._compare(o, Interval.lt)
+
+    def __le__(self, o: Any) -> Unknown | bool:
+        return self._compare(o, Interval.le)
+
+    def __gt__(self, o: Any) -> Unknown | bool:
+        return self._compare(o, lambda a, b: b.lt(a))
+
+    def __ge__(self, o: Any) -> Unknown | bool:
+        return self._compare(o, lambda a, b: b.le(a))
+
+    def __eq__(self, o: object) -> Unknown | bool:  # type: ignore[override]
+        return self._compare(o, Interval.eq)
+
+    def __ne__(self, o: object) -> Unknown | bool:  # type: ignore[override]
+        return self._compare(o, lambda a, b: None if (d := a.eq(b)) is None else not d)
+
+    __floordiv__ = __mod__ = __pow__ = _same
     __getitem__ = __call__ = _part
 
     def __getattr__(self, name: str) -> Any:
@@ -131,7 +204,9 @@ class Unknown(Untracked):
     def __repr__(self) -> str:
         if _asked_by_user(sys._getframe(1)):
             raise _Abandon
-        return "<result>"
+        if self.bounds is None:
+            return "<result>"
+        return f"<result in [{self.bounds.lo:g}, {self.bounds.hi:g}]>"
 
     __str__ = __repr__
 
@@ -149,6 +224,13 @@ class Unknown(Untracked):
         if not self.never_a_task and _asked_by_user(asker):
             raise _Abandon
         return False
+
+
+def _bounds(x: Any) -> Interval | None:
+    """The interval of a stand-in that carries one, or of a plain number."""
+    if isinstance(x, Unknown):
+        return x.bounds
+    return number_interval(x)
 
 
 def _none_free(v: Any, depth: int = 0) -> bool:

@@ -404,7 +404,8 @@ class _Draw:
             (5, "race"), (4, "both"), (2, "par"), (3, "then"), (3, "limit"), (3, "till"),
             (1, "tillb"), (1, "parobs"), (2, "repeat"), (2, "forever"), (1, "periodic"),
             (1, "scope"), (2, "spawn"), (2, "named"), (1, "catch"), (1, "maintain"),
-            (1, "tmap"), (1, "bmap"), (1, "tsnap"), (1, "tsnapb"), (6, "gen"), (6, "pairup")]
+            (1, "tmap"), (1, "bmap"), (1, "tsnap"), (1, "tsnapb"), (2, "gsnap"), (6, "gen"),
+            (6, "pairup")]
         if self.leaves <= 1 or depth >= 4:
             kind = _weighted(ch, leaf_kinds)
         else:
@@ -552,6 +553,8 @@ class _Draw:
         if kind == "tsnap":
             a, _ = sub()
             return ("tsnap", a, self.num_b(1)), "pair"
+        if kind == "gsnap":
+            return self._gsnap(depth), "num"
         if kind == "tsnapb":  # the reading may be None: the pair's second part
             a, _ = sub()
             return ("tsnapb", a), "pair"
@@ -560,6 +563,19 @@ class _Draw:
         if kind == "gen":
             return self.gen_call(depth)
         raise AssertionError(kind)
+
+    def _gsnap(self, depth: int) -> Term:
+        """A reading snapshotted on the tick a condition on it held (the checker bounds it
+        by the condition): an event's snapshot waited for, or a task's cut off by it."""
+        ch = self.ch
+        sensor = _pick(ch, ("x", "front"))
+        guard: Term = ("cmp", _pick(ch, (">", "<", ">=", "<=", "==")), ("sens", sensor),
+                       ch.int(0, 3))
+        if _flag(ch, 30):
+            guard = (_pick(ch, ("band", "bor")), guard,
+                     ("cmp", _pick(ch, (">", "<", ">=", "<=")), ("sens", sensor), ch.int(0, 3)))
+        inner = self.task(depth + 1)[0] if _flag(ch, 50) else None
+        return ("gsnap", sensor, guard, inner)
 
     def _pairup(self, depth: int) -> tuple[Term, str]:
         """A task and a sibling that acts on it by name or topic (interrupt / resume a named
@@ -664,7 +680,7 @@ class _Draw:
         ch = self.ch
         var = f"v{sum(1 for k in env if k.startswith('v'))}"
         kinds: list[tuple[int, str]] = [(6, "bind"), (4, "yield"), (2, "assign"), (3, "if"),
-                                        (1, "container"), (1, "timeout")]
+                                        (1, "container"), (1, "timeout"), (1, "guarded")]
         if depth < 5 and self.leaves > 1:
             kinds += [(1, "for"), (1, "while"), (1, "loop"), (1, "try"), (1, "forin")]
         if in_loop:
@@ -697,6 +713,13 @@ class _Draw:
                                    "dict": "{" + ", ".join(f"'k{i}': {x}" for i, x in
                                                            enumerate(items.split(", "))) + "}"
                                    }[style])
+        if kind == "guarded":  # a guarded snapshot, then a branch on it the guard may decide
+            inner = dict(env, **{var: "num"})
+            test = f"{var} {_pick(ch, ('>', '<', '>=', '<=', '=='))} {ch.int(0, 3)}"
+            a = self.stmts(inner, fname, depth + 1, in_loop=in_loop)
+            b = self.stmts(inner, fname, depth + 1, in_loop=in_loop) if _flag(ch, 60) else ()
+            return ("if", "True", (("bind", var, self._gsnap(depth + 1)), ("if", test, a, b)),
+                    ())
         if kind == "if":
             cond, then_env, else_env = self.cond(env)
             a = self.stmts(then_env, fname, depth + 1, in_loop=in_loop)

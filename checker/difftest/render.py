@@ -491,6 +491,14 @@ class _Module:
             return self.method(self.t(t[1]), "snapshot", self.b(t[2]))
         if op == "tsnapb":
             return self.method(self.t(t[1]), "snapshot", self.b(("sens", "ball")))
+        if op == "gsnap":  # ("gsnap", sensor, guard, task or None)
+            guard = f"holds({self.bb(t[2])})"
+            reading = self.b(("sens", t[1]))
+            self.use("holds")
+            if t[3] is None:
+                return self.call("wait", f"{guard}.snapshot_({reading})")
+            cut = self.method(self.method(self.t(t[3]), "till", guard), "snapshot", reading)
+            return self.method(cut, "map", "lambda r: r[1]")
         if op == "call":
             return [f"{t[1]}({_arg(t[1], t[2])})"]
         if op == "gen_seq":

@@ -20,7 +20,7 @@ from checker.difftest.grammar import SpecTerm, Term
 __all__ = ["shrink", "SORTS"]
 
 _TASKS = ("drive", "run", "mk", "mkc", "wait", "pure", "snapnow", "cmd", "send", "recv", "getstate",
-          "setstate", "setkey", "getkey", "mutkey", "snapball", "tsnapb",
+          "setstate", "setkey", "getkey", "mutkey", "snapball", "tsnapb", "gsnap",
           "dbset", "dbupd", "signal", "signal_db", "send_db", "fail", "race", "both",
           "par", "then", "limit", "till", "tillb", "parobs", "repeat", "forever", "periodic",
           "scope", "spawn", "named", "catch", "maintain", "tmap", "bmap", "tsnap", "call",

@@ -23,6 +23,7 @@ from frob_spec.properties import Spec
 
 ROOT = Path(__file__).resolve().parents[2]
 PATROL = ROOT / "examples" / "colbert_patrol.py"
+MOVE_OBJECT = ROOT / "examples" / "rap_move_object.py"
 
 
 @pytest.fixture(autouse=True)
@@ -195,15 +196,23 @@ def test_explain_shows_timers_events_and_data_dependent_alternatives(
     assert stuck and all(w["hi_seconds"] is None and w["why"] == "event stuck" for w in stuck)
     spec = resolve(f"{PATROL}:approach")
     alts = lowered(spec, 0.01).alts
-    assert d["data_dependent"] == [i for i, a in enumerate(alts) if a.data] != []
     assert len(d["alternatives"]) == len(alts)
-    assert any(w["data"] for p in d["phases"] for w in p["windows"])  # move(x - STANDOFF)
+    # move(x - STANDOFF), x a reading below 2 m when taken: sized by its interval
+    (move,) = [p for p in d["phases"] if p["name"].startswith("move(<result in [-0.2, 1.8]>")]
+    assert [(w["hi_seconds"] is not None, w["data"]) for w in move["windows"]] == [(True, False)]
+    assert "move(|dist| in [0, 1.8])" in move["windows"][0]["why"]
     # what it stands in for, and where: the front range taken at the patrol's end (a
     # reading), the stuck event's value
     seen = {(u["line"], u["what"]): u["reading"] for u in d["untracked"]}
     taken = line_of(PATROL, ".snapshot(RangeDetection.front)")
     assert seen[(taken, "a snapshot at the task's end")] is True
     assert seen[(0, "the value of event 'stuck'")] is True
+    # a goto_point to a point computed from a position: its window depends on data
+    assert main(["explain", f"{MOVE_OBJECT}:move_object", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    alts = lowered(resolve(f"{MOVE_OBJECT}:move_object"), 0.01).alts
+    assert d["data_dependent"] == [i for i, a in enumerate(alts) if a.data] != []
+    assert any(w["data"] for p in d["phases"] for w in p["windows"] if p["name"] == "goto_point")
 
 
 def test_explain_lists_what_the_checker_does_not_track(

@@ -20,8 +20,10 @@ BUDGET = range(300)  # soak seeds tried, in order, until the mutant is killed
 # stand-in's class or text decides a branch in 3% of specs, and one in 150 of those lowers a
 # run the evaluator does not take; (1) and (5) died within the budget until the grammar drew
 # parallel and periodic too, and now die on seeds 743 and 504; (6) on seed 437 since the
-# grammar draws declared contracts and counting loops
-FAR = {"(8) a stand-in's class or text read as a value": 3808,
+# grammar draws declared contracts and counting loops; (9) died on seed 42 until the grammar
+# drew guarded snapshots
+FAR = {"(9) two tasks of one name at once not stated": 42,
+       "(8) a stand-in's class or text read as a value": 3808,
        "(6) a name or topic read from data taken as its text": 437,
        "(1) a terminate does not end a named task": 743,
        "(5) forever refused only if every way takes no time": 504}
