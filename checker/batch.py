@@ -30,14 +30,40 @@ from frob_spec.validation import validate_spec
 __all__ = ["check_modules", "check_files", "Mismatch", "compare_expected"]
 
 
-def _one(path: str, name: str, opts: CheckOptions) -> SpecCheck:
+def _one(path: str, name: str, opts: CheckOptions, cache: str | None) -> SpecCheck:
     os.environ.setdefault("PYTHONHASHSEED", "0")
     # whatever a solver prints from C++ (assertion messages) must not mix into the report:
     # results travel back by pipe, so the worker's own stdout can go
     null = os.open(os.devnull, os.O_WRONLY)
     os.dup2(null, 1)
     m = load_path(Path(path))
-    return check(find_spec(m, name), m.name, opts)
+    return _checked(m.name, find_spec(m, name), opts, None if cache is None else Cache(Path(cache)))
+
+
+def _checked(module: str, s: Spec, opts: CheckOptions, cache: Cache | None) -> SpecCheck:
+    """The check of spec ``s``: with ``cache``, its stored verdicts re-earned if it is
+    unchanged, else checked afresh and stored (in a worker, the look-up's re-check runs in
+    parallel and a crash in it is the worker's)."""
+    if cache is None:
+        return check(s, module, opts)
+    from checker.fingerprint import fingerprint
+
+    try:
+        # first: a stored verdict must never stand for a spec now refused (validating
+        # explores the task: bounded, as the lowering is)
+        with time_limit(opts.timeout, stage="lowering"):
+            validate_spec(s)
+        print_ = fingerprint(s, opts)
+    except StageTimeout:
+        return check(s, module, opts)  # it ran out of time: checked (UNKNOWN), never cached
+    except FrobError as e:
+        return failed(module, s.name, s.loc, e)
+    hit = cache.lookup(s, module, print_, opts)
+    if hit is not None:
+        return hit
+    res = check(s, module, opts)
+    cache.store(s, module, print_, res, opts)
+    return res
 
 
 def check_files(items: list[SpecModule | LoadFailure], opts: CheckOptions, jobs: int = 1,
@@ -62,44 +88,20 @@ def check_modules(modules: list[SpecModule], opts: CheckOptions, jobs: int = 1,
     :class:`checker.cache.Cache`), unchanged specs reuse their re-checked verdicts:
     entries are looked up here, only the misses are checked (in the pool with ``jobs``)."""
     specs = [(m, s) for m in modules for s in m.specs]
-    done: dict[int, SpecCheck] = {}
-    prints: dict[int, str] = {}
-    if cache is not None:  # (without it, no spec code runs here: a worker's crash is its own)
-        from checker.fingerprint import fingerprint
-
-        for i, (m, s) in enumerate(specs):
-            try:
-                # first: a stored verdict must never stand for a spec now refused (validating
-                # explores the task: bounded, as the lowering is)
-                with time_limit(opts.timeout, stage="lowering"):
-                    validate_spec(s)
-                prints[i] = fingerprint(s, opts)
-            except StageTimeout:
-                continue  # it ran out of time: checked (UNKNOWN), never cached
-            except FrobError as e:
-                done[i] = failed(m.name, s.name, s.loc, e)
-                continue
-            hit = cache.lookup(s, m.name, prints[i], opts)
-            if hit is not None:
-                done[i] = hit
-    todo = [i for i in range(len(specs)) if i not in done]
-    for i, res in _check(specs, todo, opts, jobs, progress).items():
-        done[i] = res
-        if cache is not None and i in prints:
-            cache.store(specs[i][1], specs[i][0].name, prints[i], res, opts)
+    done = _check(specs, list(range(len(specs))), opts, jobs, progress, cache)
     return [done[i] for i in range(len(specs))]
 
 
 def _check(specs: list[tuple[SpecModule, Spec]], todo: list[int], opts: CheckOptions,
-           jobs: int, progress: bool) -> dict[int, SpecCheck]:
-    """The checks of the specs at the indices ``todo``."""
+           jobs: int, progress: bool, cache: Cache | None) -> dict[int, SpecCheck]:
+    """The checks of the specs at the indices ``todo`` (:func:`_checked`)."""
     done: dict[int, SpecCheck] = {}
     if jobs <= 1 or len(todo) <= 1:
         for n, i in enumerate(todo, 1):
             m, s = specs[i]
             if progress:
                 print(f"[{n}/{len(todo)}] {m.name} {s.name}", flush=True, file=sys.stderr)
-            done[i] = check(s, m.name, opts)
+            done[i] = _checked(m.name, s, opts, cache)
         return done
     def budget(n: int) -> float:
         return wall_budget(specs[todo[n]][1], opts)
@@ -112,8 +114,9 @@ def _check(specs: list[tuple[SpecModule, Spec]], todo: list[int], opts: CheckOpt
         if progress:
             print(f"[{ended}/{len(todo)}] done", flush=True, file=sys.stderr)
 
-    outcomes = run_jobs(_one, [(str(specs[i][0].path), specs[i][1].name, opts) for i in todo],
-                        jobs, budget, finished)
+    folder = None if cache is None else str(cache.folder)
+    outcomes = run_jobs(_one, [(str(specs[i][0].path), specs[i][1].name, opts, folder)
+                               for i in todo], jobs, budget, finished)
     for i, o in zip(todo, outcomes, strict=True):
         if isinstance(o.error, FrobError):
             raise o.error

@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import os
 import re
+import weakref
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -410,8 +411,23 @@ def _start(spec: Spec, name: str, kind: str, loc: Any, encs: list[Encoding]) -> 
     return ob
 
 
+# the comment of each encoding, made once: every property of a spec states the same
+# alternatives, and writing the terms of hundreds of them is most of a certificate's cost
+_COMMENTS: dict[int, tuple[weakref.ref[Encoding], int, int, tuple[str, ...]]] = {}
+
+
 def _alternative(i: int, e: Encoding, n: int) -> list[str]:
     """The comment of alternative ``i`` of ``n``: its phases and instants, numbered."""
+    key = id(e)
+    hit = _COMMENTS.get(key)
+    if hit is not None and hit[0]() is e and hit[1:3] == (i, n):
+        return list(hit[3])
+    lines = _alternative_lines(i, e, n)
+    _COMMENTS[key] = (weakref.ref(e, lambda _: _COMMENTS.pop(key, None)), i, n, tuple(lines))
+    return lines
+
+
+def _alternative_lines(i: int, e: Encoding, n: int) -> list[str]:
     out = [f"alternative {i} of {n}"
            + (" (it depends on data the checker does not track)" if e.alt.data else "")]
     out += [f"  #{x + 1} {_who(a)}: {_vars(a)}" for x, a in enumerate(e.actives)]

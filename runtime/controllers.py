@@ -29,11 +29,22 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
-import control
 import numpy as np
 
 from runtime.world import RobotParams
+
+if TYPE_CHECKING:
+    import control
+
+
+def _control() -> Any:
+    """python-control, imported where a loop is designed: importing it (with scipy.signal
+    and matplotlib) takes seconds that a command designing none should not pay."""
+    import control as ct
+
+    return ct
 
 __all__ = ["HeadingLoop", "SpeedLoop", "design_heading_gain", "heading_loop", "speed_loop",
            "mix", "contract_limits"]
@@ -45,8 +56,9 @@ def design_heading_gain(dt: float) -> float:
     >>> round(design_heading_gain(0.01), 6)
     100.0
     """
-    plant = control.c2d(control.ss([[0.0]], [[1.0]], [[1.0]], [[0.0]]), dt)  # heading' = w
-    gain = control.place(plant.A, plant.B, [0.0])
+    ct = _control()
+    plant = ct.c2d(ct.ss([[0.0]], [[1.0]], [[1.0]], [[0.0]]), dt)  # heading' = w
+    gain = ct.place(plant.A, plant.B, [0.0])
     return float(np.asarray(gain)[0, 0])
 
 
@@ -66,12 +78,13 @@ class HeadingLoop:
 
     def closed_loop(self) -> control.TransferFunction:
         """The unsaturated loop, heading over target: ``k / (s + k)``."""
-        return control.feedback(control.tf([self.k], [1.0, 0.0]), 1)
+        ct = _control()
+        return ct.feedback(ct.tf([self.k], [1.0, 0.0]), 1)
 
     def sampled_loop(self) -> control.TransferFunction:
         """The loop as the plant runs it, sampled at ``dt`` (forward Euler of the integrator)."""
-        open_loop = control.tf([self.k * self.dt], [1.0, -1.0], self.dt)
-        return control.feedback(open_loop, 1)
+        ct = _control()
+        return ct.feedback(ct.tf([self.k * self.dt], [1.0, -1.0], self.dt), 1)
 
     @property
     def limits(self) -> dict[str, float]:
@@ -92,7 +105,7 @@ class SpeedLoop:
 
     def closed_loop(self) -> control.StateSpace:
         """Unity gain: the speed reached is the speed commanded (within the limits)."""
-        return control.ss([], [], [], [[1.0]])
+        return _control().ss([], [], [], [[1.0]])
 
     @property
     def limits(self) -> dict[str, float]:

@@ -217,7 +217,7 @@
 (declare-fun a2_70_stop () Int)
 (declare-fun a2_71_move_1_ () Int)
 (declare-fun a2_72_stop () Int)
-(declare-fun a2_73_move () Int)
+(declare-fun a2_73_move__result_in___0_2__1 () Int)
 (declare-fun a2_74_stop () Int)
 (declare-fun a2_7_till () Int)
 (declare-fun a2_8_stop () Int)
@@ -291,7 +291,7 @@
 (declare-fun a3_70_stop () Int)
 (declare-fun a3_71_move_1_ () Int)
 (declare-fun a3_72_stop () Int)
-(declare-fun a3_73_move () Int)
+(declare-fun a3_73_move__result_in___0_2__1 () Int)
 (declare-fun a3_7_race_end () Int)
 (declare-fun a3_8_till () Int)
 (declare-fun a3_9_turn_to_180_ () Int)
@@ -983,7 +983,7 @@
      (= a1_1_race_end a1_4_race_end)
      (> a1_2_till a1_1_race_end)))
 
-; alternative 2 of 4 (it depends on data the checker does not track)
+; alternative 2 of 4
 ;   #1 till (line 80, branch p1.body > p2.0): [0, a2_2_till), window 1..
 ;   #2 time_limit(30) (line 71, branch p1.body > p2.1 > p3.0): [0, a2_4_time_limit_30_) (active until a2_5_stop), window 3000..3000
 ;   #3 till (line 69, branch p1.body > p2.1 > p3.1 > p4.0): [0, a2_7_till) (active until a2_8_stop), window 1..
@@ -1019,7 +1019,7 @@
 ;   #33 move(1) (line 60, branch p1.body > p2.1 > p3.1 > p4.1): [a2_65_turn_to_180_, a2_67_move_1_) (active until a2_68_stop), window 195..290, claims base.steer+base.throttle
 ;   #34 turn_to(0) (line 61, branch p1.body > p2.1 > p3.1 > p4.1): [a2_67_move_1_, a2_69_turn_to_0_) (active until a2_70_stop), window 1..217, claims base.steer+base.throttle
 ;   #35 move(1) (line 62, branch p1.body > p2.1 > p3.1 > p4.1): [a2_69_turn_to_0_, a2_71_move_1_) (active until a2_72_stop), window 195..290, claims base.steer+base.throttle
-;   #36 move (line 74, branch p1.body > p2.1): [a2_3_race_end, a2_73_move) (active until a2_74_stop), window 1.., claims base.steer+base.throttle
+;   #36 move(<result in [-0.2, 1.8]>) (line 74, branch p1.body > p2.1): [a2_3_race_end, a2_73_move__result_in___0_2__1) (active until a2_74_stop), window 1..450, claims base.steer+base.throttle
 ;   the task ends at tick a2_1_race_end
 (define-fun alt_2 () Bool
  (and (>= a2_2_till (+ 0 1))
@@ -1294,14 +1294,16 @@
      (= a2_6_race_end a2_7_till)
      (= a2_3_race_end a2_6_race_end)
      (> a2_4_time_limit_30_ a2_3_race_end)
-     (>= a2_73_move (+ a2_3_race_end 1))
-     (<= a2_74_stop a2_73_move)
+     (>= a2_73_move__result_in___0_2__1 (+ a2_3_race_end 1))
+     (<= a2_73_move__result_in___0_2__1 (+ a2_3_race_end 450))
+     (<= a2_74_stop a2_73_move__result_in___0_2__1)
      (<= a2_74_stop a2_1_race_end)
-     (or (= a2_74_stop a2_73_move) (= a2_74_stop a2_1_race_end))
+     (or (= a2_74_stop a2_73_move__result_in___0_2__1)
+         (= a2_74_stop a2_1_race_end))
      (= a2_1_race_end a2_2_till)
-     (>= a2_73_move a2_1_race_end)))
+     (>= a2_73_move__result_in___0_2__1 a2_1_race_end)))
 
-; alternative 3 of 4 (it depends on data the checker does not track)
+; alternative 3 of 4
 ;   #1 till (line 80, branch p1.body > p2.0): [0, a3_2_till) (active until a3_3_stop), window 1..
 ;   #2 time_limit(30) (line 71, branch p1.body > p2.1 > p3.0): [0, a3_5_time_limit_30_) (active until a3_6_stop), window 3000..3000
 ;   #3 till (line 69, branch p1.body > p2.1 > p3.1 > p4.0): [0, a3_8_till), window 1..
@@ -1337,7 +1339,7 @@
 ;   #33 move(1) (line 60, branch p1.body > p2.1 > p3.1 > p4.1): [a3_65_turn_to_180_, a3_67_move_1_) (active until a3_68_stop), window 195..290, claims base.steer+base.throttle
 ;   #34 turn_to(0) (line 61, branch p1.body > p2.1 > p3.1 > p4.1): [a3_67_move_1_, a3_69_turn_to_0_) (active until a3_70_stop), window 1..217, claims base.steer+base.throttle
 ;   #35 move(1) (line 62, branch p1.body > p2.1 > p3.1 > p4.1): [a3_69_turn_to_0_, a3_71_move_1_) (active until a3_72_stop), window 195..290, claims base.steer+base.throttle
-;   #36 move (line 74, branch p1.body > p2.1): [a3_4_race_end, a3_73_move), window 1.., claims base.steer+base.throttle
+;   #36 move(<result in [-0.2, 1.8]>) (line 74, branch p1.body > p2.1): [a3_4_race_end, a3_73_move__result_in___0_2__1), window 1..450, claims base.steer+base.throttle
 ;   the task ends at tick a3_1_race_end
 (define-fun alt_3 () Bool
  (and (>= a3_2_till (+ 0 1))
@@ -1513,8 +1515,9 @@
      (= a3_7_race_end a3_8_till)
      (= a3_4_race_end a3_7_race_end)
      (> a3_5_time_limit_30_ a3_4_race_end)
-     (>= a3_73_move (+ a3_4_race_end 1))
-     (= a3_1_race_end a3_73_move)
+     (>= a3_73_move__result_in___0_2__1 (+ a3_4_race_end 1))
+     (<= a3_73_move__result_in___0_2__1 (+ a3_4_race_end 450))
+     (= a3_1_race_end a3_73_move__result_in___0_2__1)
      (> a3_2_till a3_1_race_end)))
 
 ; pairs of alternative 0 that claim one actuator but lie in one branch, one after the other (never
