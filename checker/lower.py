@@ -60,6 +60,7 @@ from frob_spec.errors import FrobError, UntrackedValueError
 from frob_spec.event import Event, _const
 from frob_spec.explore import Unknown, refusals, requirements
 from frob_spec.explore import _Abandon as _Refused
+from frob_spec.generator_state import NotComparable, state_key
 from frob_spec.node import Node
 from frob_spec.source import SourceLoc, attribute_to, is_internal, is_stdlib, is_tool
 from frob_spec.task import TIMED_OUT, Task, TaskException
@@ -188,6 +189,10 @@ def _sources(e: Event, ctx: LowerCtx) -> list[EndSource]:
     if op == "never":
         return []
     if op == "after":
+        if _is_unknown(e.data):  # a duration read from data: its positive interval
+            b = e.data.bounds
+            return [EndSource(ticks_for(b.lo, ctx.dt), ticks_for(b.hi, ctx.dt), (), None,
+                              f"after(a value in [{b.lo:g}, {b.hi:g}] s)")]
         n = ticks_for(e.data, ctx.dt)
         return [EndSource(n, n, (), None, f"after({e.data:g})")]
     if op == "every":
@@ -980,7 +985,7 @@ class _LoopAt:
     index: int
 
 
-class _NoKey(Exception):
+class _NoKey(NotComparable):
     """A local the checker cannot compare: no loop is recognised."""
 
 
@@ -1015,26 +1020,8 @@ def _ident(v: Any, keep: list[Any]) -> Any:
     return ("id", id(v))
 
 
-_HIDDEN_STATE = frozenset({"FOR_ITER", "SEND", "GET_YIELD_FROM_ITER", "BEFORE_WITH",
-                           "SETUP_WITH", "GET_ITER"})
-
-
-@functools.cache
-def _locals_are_the_state(code: Any) -> bool:
-    """Whether a generator's locals are all its state: no ``for`` loop, ``yield from`` or
-    ``with`` keeps an iterator or a context manager on its stack, out of sight."""
-    return not any(ins.opname in _HIDDEN_STATE for ins in dis.get_instructions(code))
-
-
 def _state_key(gen: Any, keep: list[Any]) -> Any:
-    frame = gen.gi_frame
-    if frame is None or not _locals_are_the_state(frame.f_code):
-        return None
-    try:
-        return (frame.f_lasti, tuple(sorted((k, _freeze(v, keep))
-                                            for k, v in frame.f_locals.items())))
-    except _NoKey:
-        return None
+    return state_key(gen, lambda v: _freeze(v, keep))
 
 
 def _rebind(x: Any, dec: _Decider) -> Any:

@@ -354,10 +354,12 @@ def state_property(spec: Spec, p: Always | Never, encs: list[Encoding]) -> Oblig
         tr = translate(p.predicate, e, at, f"p{e.index}")
         free.update(tr.free)
         bad = tr.formula if isinstance(p, Never) else z3.Not(tr.formula)
-        within = [at >= 0] + ([at <= e.end] if e.end is not None else [])
+        within = [at >= 0] + ([at <= e.end] if e.end is not None else []) + tr.ranges
         ob.definitions.append(Definition(f"alt_{i}_tick", (
             f"a tick {_term(at)} of alternative {i}, from its start"
-            + ("" if e.end is None else f" to its end {_term(e.end)}"),), z3.And(*within)))
+            + ("" if e.end is None else f" to its end {_term(e.end)}")
+            + (", each reading in its declared range" if tr.ranges else ""),),
+            z3.And(*within)))
         ob.definitions.append(Definition(f"alt_{i}_broken", (
             f"  on which the predicate is {broken}"
             + (f" (taking {', '.join(tr.free)} as any value)" if tr.free else ""),), bad))

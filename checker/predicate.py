@@ -18,6 +18,7 @@ can write ``e`` (it is then ``d``).
 
 from __future__ import annotations
 
+import math
 import operator
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -27,6 +28,7 @@ import z3
 
 from checker.encode import Active, Encoding
 from frob_spec.behavior import Behavior
+from frob_spec.capabilities import input_range
 
 __all__ = ["Translation", "translate", "active_at"]
 
@@ -46,6 +48,9 @@ class Translation:
     formula: z3.BoolRef
     sensors: dict[str, z3.ArithRef] = field(default_factory=dict)  # name -> its reading
     free: list[str] = field(default_factory=list)  # what was taken as any value, for reasons
+    # each reading within its declared range (frob_spec.capabilities.input_range, which the
+    # evaluator holds every reading to): no witness asks for a reading no run can have
+    ranges: list[z3.BoolRef] = field(default_factory=list)
 
 
 def active_at(a: Active, at: z3.ArithRef) -> z3.BoolRef:
@@ -80,7 +85,11 @@ class _Tr:
         if op == "sensor":
             name = str(b.data)
             if name not in self.out.sensors:
-                self.out.sensors[name] = z3.Real(f"{self.tag}!{name}")
+                v = self.out.sensors[name] = z3.Real(f"{self.tag}!{name}")
+                declared = input_range(name)
+                if declared is not None:
+                    lo, hi = declared
+                    self.out.ranges += [v >= lo] if math.isinf(hi) else [v >= lo, v <= hi]
             return self.out.sensors[name]
         if op == "commanding":
             ws = self.writers(str(b.data))

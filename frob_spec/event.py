@@ -36,6 +36,7 @@ from frob_spec.errors import (
     SpecError,
     SpecTypeError,
     SymbolicBranchError,
+    Untracked,
     refuse_untracked,
 )
 from frob_spec.node import Node
@@ -259,6 +260,11 @@ def after(seconds: float) -> Event:
     [_, _, (), _]
     """
     loc = caller_loc()
+    bounds = getattr(seconds, "bounds", None) if isinstance(seconds, Untracked) else None
+    if bounds is not None and bounds.lo > 0 and bounds.bounded:
+        # the checker's stand-in for a duration read from data, within a positive interval
+        # (checker.bounds): it times the wait by the interval
+        return Event("after", (), seconds, loc)
     return Event("after", (), _ticks(seconds, "after", loc), loc)
 
 

@@ -20,6 +20,7 @@ from frob_spec.capabilities import Effector, capability_of_sensor
 from frob_spec.controller import Controller
 from frob_spec.errors import FrobError, Untracked
 from frob_spec.event import Event
+from frob_spec.generator_state import NotComparable, state_key
 from frob_spec.interval import Interval, number_interval
 from frob_spec.limits import StageTimeout, time_limit
 from frob_spec.node import Node
@@ -226,6 +227,21 @@ class Unknown(Untracked):
         return False
 
 
+def _comparable(v: Any, depth: int = 0) -> Any:
+    """A local as :func:`~frob_spec.generator_state.state_key` compares it: plain values by
+    value, a stand-in as any value (every way a branch on it goes is explored), containers
+    of those; anything else cannot be compared (a task built anew each round)."""
+    if depth > 8:
+        raise NotComparable
+    if v is None or isinstance(v, (bool, int, float, str, bytes)):
+        return (type(v).__name__, v)
+    if isinstance(v, Unknown):
+        return ("stand-in", v.never_a_task, v.none_free, v.bounds)
+    if isinstance(v, (tuple, list)):
+        return (type(v).__name__, tuple(_comparable(x, depth + 1) for x in v))
+    raise NotComparable
+
+
 def _bounds(x: Any) -> Interval | None:
     """The interval of a stand-in that carries one, or of a plain number."""
     if isinstance(x, Unknown):
@@ -425,8 +441,17 @@ class _Explorer:
         try:
             gen = fn(*args, **kwargs)
             value: Any = None
+            states: set[Any] = set()
             for _ in range(self.max_yields):
                 y = gen.send(value)
+                key = state_key(gen, _comparable)
+                if key is not None and key in states:
+                    # back where it was, with equal locals: what follows was (or is being)
+                    # explored from there, each way its branches go
+                    gen.close()
+                    return
+                if key is not None:
+                    states.add(key)
                 self.task(y, depth + 1)
                 value = y.data if isinstance(y, Task) and y.op == "return" else Unknown(oracle)
             else:

@@ -718,6 +718,8 @@ class _Draw:
             test = f"{var} {_pick(ch, ('>', '<', '>=', '<=', '=='))} {ch.int(0, 3)}"
             a = self.stmts(inner, fname, depth + 1, in_loop=in_loop)
             b = self.stmts(inner, fname, depth + 1, in_loop=in_loop) if _flag(ch, 60) else ()
+            if _flag(ch, 40):  # a wait as long as the reading says (timed by its interval)
+                a = (("yield", ("wait", ("afterv", f"{var} / {ch.int(1, 3)} + 0.05"))), *a)
             return ("if", "True", (("bind", var, self._gsnap(depth + 1)), ("if", test, a, b)),
                     ())
         if kind == "if":

@@ -230,6 +230,9 @@ class _Module:
         if op in ("after", "every"):
             self.use(op)
             return f"{op}({_sec(t[1])})"
+        if op == "afterv":  # after(seconds computed by the task function)
+            self.use("after")
+            return f"after({t[1]})"
         if op in ("when", "holds"):
             self.use(op)
             return f"{op}({self.bb(t[1])})"

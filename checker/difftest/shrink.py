@@ -25,8 +25,8 @@ _TASKS = ("drive", "run", "mk", "mkc", "wait", "pure", "snapnow", "cmd", "send",
           "par", "then", "limit", "till", "tillb", "parobs", "repeat", "forever", "periodic",
           "scope", "spawn", "named", "catch", "maintain", "tmap", "bmap", "tsnap", "call",
           "gen_seq")
-_EVENTS = ("ev", "never", "after", "every", "when", "holds", "msg", "filter", "emap", "tag",
-           "once", "bar", "merge", "mergew", "snap", "snap_", "clk", "lifte", "eplus")
+_EVENTS = ("ev", "never", "after", "afterv", "every", "when", "holds", "msg", "filter", "emap",
+           "tag", "once", "bar", "merge", "mergew", "snap", "snap_", "clk", "lifte", "eplus")
 _NUMS = ("sens", "const", "lift0", "asb", "time", "ltime", "dbb", "statenum", "cmded", "bin",
          "bin2", "neg", "abs", "lift", "lift2", "lift3", "lift4", "ap", "ifb", "integral",
          "deriv", "delay", "step", "stepacc", "btill", "bswitch", "rec", "pairidx")

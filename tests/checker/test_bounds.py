@@ -209,3 +209,53 @@ def test_the_window_over_an_interval_of_sizes_holds_every_size_in_it(
     one = move_contract(lo + (hi - lo) * at, 0.5, 0.02, accel=PLANT_ACCEL)
     assert over.hi is not None and one.hi is not None
     assert over.lo <= one.lo and one.hi <= over.hi
+
+
+# -- state predicates over a ranged reading --------------------------------------------------
+
+
+def _state_verdict(p: Any, tmp_path: Path) -> str:
+    from frob_spec import lift_t as drive
+
+    t = drive(S).till(after(0.5))
+    got = check_spec(spec(t, name="t", robot=ROBOT, properties=[p]), "t",
+                     CheckOptions(out=tmp_path))
+    return next(r for r in got if r.property == p.name).verdict
+
+
+def test_a_reading_outside_its_declared_range_is_no_run(tmp_path: Path) -> None:
+    from frob_spec import always, never_
+
+    assert _state_verdict(never_(FRONT < 0, "never negative"), tmp_path) == "PROVEN"
+    assert _state_verdict(always(FRONT >= 0, "never negative"), tmp_path) == "PROVEN"
+    # a reading inside the range that breaks it is still found and shown
+    assert _state_verdict(never_(FRONT < 1, "never near"), tmp_path) == "VIOLATED"
+
+
+# -- a wait timed by a reading ----------------------------------------------------------------
+
+
+def _timed(offset: float) -> Any:
+    @task
+    def body() -> Any:
+        x = yield time_limit(1.0, wait(holds(FRONT < 2).snapshot_(FRONT)))
+        if x is TIMED_OUT:
+            return None
+        yield wait(after(x + offset))  # x in [0, 2]: a wait of [offset, 2 + offset] s
+        return x
+
+    return body()
+
+
+def test_a_wait_timed_by_a_bounded_reading_gets_its_interval_as_window(tmp_path: Path) -> None:
+    def verdict(t: Any, seconds: float) -> str:
+        got = check_spec(spec(t, name="t", robot=ROBOT, properties=[deadline(seconds, "d")]),
+                         "t", CheckOptions(out=tmp_path))
+        return next(r for r in got if r.property == "d").verdict
+
+    assert verdict(_timed(0.5), 3.6) == "PROVEN"  # at most 1 s, then at most 2.5 s
+    assert verdict(_timed(0.5), 3.0) != "PROVEN"  # a reading near 2 m late waits longer
+    # a wait whose length may be 0 or less is refused by the run: never PROVEN here
+    assert verdict(_timed(-1.0), 3.6) != "PROVEN"
+    with pytest.raises(FrobError, match="positive number of seconds"):
+        run(_timed(-1.0), ticks=5, dt=0.01, front=[0.5] * 5)
