@@ -21,6 +21,7 @@ import functools
 import inspect
 import math
 import operator
+import types
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field, replace
 from typing import Any
@@ -719,9 +720,9 @@ def _visited(a: Alt, visits: dict[Any, int]) -> Alt:
 
 
 def _generator_loops(t: Task, alts: list[Alt]) -> list[Alt]:
-    """A generator that came back to an earlier state (same place, equal locals) loops: the
-    items since then are one round. Every path through that state may go round any number of
-    times there; a path that came back goes round for ever."""
+    """A generator that came back to an earlier state (same place, equal locals, the same
+    task yielded) loops: the items since then are one round. Every path through that state
+    may go round any number of times there; a path that came back goes round for ever."""
     loops = [a for a in alts if isinstance(a.result, _LoopAt)]
     if not loops:
         return alts
@@ -811,7 +812,7 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
             if not isinstance(y, Task):
                 raise Unsupported(f"{t.name} yields {type(y).__name__}, not a task", t.loc)
             if ctx.horizon is None:
-                key = _state_key(gen, keep)
+                key = _state_key(gen, keep, y)
                 if key is not None and key in visits:  # back where it was: a loop
                     gen.close()
                     return [Alt(Seq(tuple(items)), _LoopAt(key, visits[key]), data or dec.data,
@@ -992,25 +993,39 @@ class _NoKey(NotComparable):
 _UNTRACKED = ("untracked",)
 
 
-def _freeze(v: Any, keep: list[Any], depth: int = 0) -> Any:
-    """A value-comparable image of a local. Objects compared by identity are kept alive, so
-    an id is never reused while the replay runs."""
-    if depth > 8:
+def _freeze(v: Any, keep: list[Any], depth: int = 0, limit: int = 8) -> Any:
+    """A value-comparable image of a local (or of a task, with a larger ``limit``). A
+    function is its code, defaults and captured values (a lambda made anew each round is
+    the same lambda; the DSL's functions are pure); a controller is what it writes. Other
+    objects compared by identity are kept alive, so an id is never reused while the replay
+    runs."""
+    if depth > limit:
         raise _NoKey
+
+    def sub(x: Any) -> Any:
+        return _freeze(x, keep, depth + 1, limit)
+
     if v is None or isinstance(v, (bool, int, float, str, bytes)):
         return (type(v).__name__, v)
     if isinstance(v, Unknown):
         # any value its flags and bounds allow: both replays branch on it the same way
         return (_UNTRACKED, v.never_a_task, v.none_free, v.bounds)
     if isinstance(v, (tuple, list)):
-        return (type(v).__name__, tuple(_freeze(x, keep, depth + 1) for x in v))
+        return (type(v).__name__, tuple(sub(x) for x in v))
     if isinstance(v, dict):
-        return ("dict", tuple(sorted((repr(k), _freeze(x, keep, depth + 1))
-                                     for k, x in v.items())))
+        return ("dict", tuple(sorted((repr(k), sub(x)) for k, x in v.items())))
     if isinstance(v, Node):
-        return ("node", v.op, v.loc.file, v.loc.line, _freeze(v.args, keep, depth + 1),
-                _freeze(v.data, keep, depth + 1) if not callable(v.data) else _ident(v.data, keep))
-    if callable(v) or isinstance(v, (Controller, Raised)) or hasattr(v, "__dataclass_fields__"):
+        return ("node", v.op, v.loc.file, v.loc.line, sub(v.args), sub(v.data))
+    if isinstance(v, types.FunctionType):
+        try:
+            cells = tuple(c.cell_contents for c in v.__closure__ or ())
+        except ValueError:  # a cell not filled yet
+            return _ident(v, keep)
+        return ("fn", v.__code__, sub(v.__defaults__), sub(v.__kwdefaults__), sub(cells))
+    if isinstance(v, Controller):
+        return ("controller", v.name, v.loc.file, v.loc.line,
+                tuple(sorted((e.name, sub(c)) for e, c in v.writes.items())))
+    if callable(v) or isinstance(v, Raised) or hasattr(v, "__dataclass_fields__"):
         return _ident(v, keep)
     raise _NoKey
 
@@ -1020,8 +1035,17 @@ def _ident(v: Any, keep: list[Any]) -> Any:
     return ("id", id(v))
 
 
-def _state_key(gen: Any, keep: list[Any]) -> Any:
-    return state_key(gen, lambda v: _freeze(v, keep))
+def _state_key(gen: Any, keep: list[Any], y: Task) -> Any:
+    """The paused generator's state with the task it yields: its locals no longer show what
+    that task was made of (``yield t if xs.pop() else u`` leaves ``xs`` as it was after the
+    pop), so two rounds with equal locals may still yield different tasks."""
+    base = state_key(gen, lambda v: _freeze(v, keep))
+    if base is None:
+        return None
+    try:
+        return (*base, _freeze(y, keep, limit=64))
+    except _NoKey:
+        return None
 
 
 def _rebind(x: Any, dec: _Decider) -> Any:

@@ -227,6 +227,18 @@ class Unknown(Untracked):
         return False
 
 
+def _resumed(gen: Any, value: Any) -> Any:
+    """The state a paused generator goes on from: where it is, its locals and the value it
+    is sent (``None``: it cannot be compared)."""
+    base = state_key(gen, _comparable)
+    if base is None:
+        return None
+    try:
+        return (*base, _comparable(value))
+    except NotComparable:
+        return None
+
+
 def _comparable(v: Any, depth: int = 0) -> Any:
     """A local as :func:`~frob_spec.generator_state.state_key` compares it: plain values by
     value, a stand-in as any value (every way a branch on it goes is explored), containers
@@ -444,16 +456,17 @@ class _Explorer:
             states: set[Any] = set()
             for _ in range(self.max_yields):
                 y = gen.send(value)
-                key = state_key(gen, _comparable)
+                self.task(y, depth + 1)
+                value = y.data if isinstance(y, Task) and y.op == "return" else Unknown(oracle)
+                key = _resumed(gen, value)
                 if key is not None and key in states:
-                    # back where it was, with equal locals: what follows was (or is being)
-                    # explored from there, each way its branches go
+                    # about to go on from where it was, with equal locals and an equal value:
+                    # what follows was (or is being) explored from there, each way its
+                    # branches go
                     gen.close()
                     return
                 if key is not None:
                     states.add(key)
-                self.task(y, depth + 1)
-                value = y.data if isinstance(y, Task) and y.op == "return" else Unknown(oracle)
             else:
                 self.req.incomplete(f"{name} loops: its first {self.max_yields} steps were "
                                     "explored")

@@ -682,7 +682,8 @@ class _Draw:
         kinds: list[tuple[int, str]] = [(6, "bind"), (4, "yield"), (2, "assign"), (3, "if"),
                                         (1, "container"), (1, "timeout"), (1, "guarded")]
         if depth < 5 and self.leaves > 1:
-            kinds += [(1, "for"), (1, "while"), (1, "loop"), (1, "try"), (1, "forin")]
+            kinds += [(1, "for"), (1, "while"), (1, "loop"), (1, "try"), (1, "forin"),
+                      (1, "popyield")]
         if in_loop:
             kinds += [(1, "break")]
         kinds += [(1, "raise")]
@@ -745,6 +746,14 @@ class _Draw:
             bound = self.small_count(env)
             return ("while", k, bound, self.stmts(dict(env, **{k: "num"}), fname, depth + 1,
                                                   in_loop=True))
+        if kind == "popyield":
+            # a loop whose yield changes a local before the pause (a pop): with 5 put back,
+            # every round after the first leaves the locals as the first did yet yields
+            # the other task
+            xs = f"xs{sum(1 for k in env if k.startswith('xs'))}"
+            env[xs] = "list"
+            return ("popyield", xs, self.task(depth + 1)[0], self.task(depth + 1)[0],
+                    _pick(ch, (0, 5)))
         if kind == "loop":
             body = self.stmts(dict(env), fname, depth + 1, in_loop=True)
             if not any(s[0] in ("bind", "yield") for s in body):

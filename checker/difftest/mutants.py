@@ -5,7 +5,7 @@ checker does not (a wrong verdict, or a run that is not in the automaton).
 
 Three mutants are the textbook slips (a window off by one tick, a race's cut dropped, a
 receive decoupled from its send); the numbered ones put back the classes of wrong PROVEN
-this harness was built against (the five of its issue, and four found since), so that it
+this harness was built against (the five of its issue, and five found since), so that it
 must find each again without being pointed at it. ``tests/checker/test_harness_mutants.py``
 holds the ones killed within a test's budget; ``bench/bench_mutants.py`` gives every one a
 larger budget and reports the seed that kills it.
@@ -151,6 +151,18 @@ def _names_unchecked() -> Iterator[None]:
         yield
 
 
+@contextmanager
+def _state_without_the_yield() -> Iterator[None]:
+    """(10) A generator's loop state is its code position and locals at the pause, without
+    the task it yields: ``yield t if xs.pop() else u`` leaves the locals of round 1 in
+    round 2 too, and round 2's other task is never lowered."""
+    def key(gen: Any, keep: list[Any], y: Any) -> Any:
+        return lowering.state_key(gen, lambda v: lowering._freeze(v, keep))
+
+    with mock.patch.object(lowering, "_state_key", key):
+        yield
+
+
 MUTANTS: dict[str, Callable[[], AbstractContextManager[None]]] = {
     "a phase window off by one tick": _off_by_one,
     "a race's cut dropped": _no_race_cut,
@@ -177,6 +189,7 @@ MUTANTS: dict[str, Callable[[], AbstractContextManager[None]]] = {
         lambda s: dataclasses.replace(s, driven=True)),
     "(8) a stand-in's class or text read as a value": _stand_in_read_as_value,
     "(9) two tasks of one name at once not stated": _names_unchecked,
+    "(10) a loop's state without the task it yields": _state_without_the_yield,
 }
 
 

@@ -547,6 +547,11 @@ class _Module:
                     *_indent(self.stmts(s[3]))]
         if op == "loop":
             return ["while True:", *_indent(self.stmts(s[1]))]
+        if op == "popyield":  # ("popyield", list local, task, task, what is put back)
+            _, xs, a, b, k = s
+            return [f"{xs} = [1, 0]", "while True:", f"{_IND}yield (",
+                    *_indent(self.t(a), _IND * 2), f"{_IND * 2}if {xs}.pop() == 0 else",
+                    *_indent(self.t(b), _IND * 2), f"{_IND})", f"{_IND}{xs}.append({k})"]
         if op == "loopn":
             return ["while True:", f"{_IND}n += 1", *_indent(self.stmts(s[1]))]
         if op == "break":

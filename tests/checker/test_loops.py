@@ -256,3 +256,48 @@ def test_a_loop_too_branchy_to_unroll_under_a_time_limit_is_summarised(tmp_path:
     rival = wait(after(0.5)).then(lambda _: lift_t(W).till(after(0.2)))
     assert results(both(time_limit(1.0, hop()), rival), tmp_path / "b")[
         "no effector conflict"].verdict == "VIOLATED"
+
+
+# -- a generator back at equal locals may still yield another task ---------------------------
+
+CLASH = both(lift_t(S).till(after(0.2)), lift_t(W).till(after(0.2)))
+
+
+def _popping() -> Any:
+    from frob_spec import task
+
+    @task
+    def body() -> Any:
+        xs = [1, 0]
+        while True:
+            # the pop happens before the pause: round 1 yields the wait and leaves [1], round
+            # 2 yields the clash and leaves [1] too
+            yield wait(after(0.1)) if xs.pop() == 0 else CLASH
+            xs.append(5)
+
+    return body()
+
+
+def test_equal_locals_at_a_yield_of_another_task_are_not_a_loop(tmp_path: Path) -> None:
+    # was PROVEN: the state key (code position and locals) was taken at the pause, after the
+    # yielded task was made, so round 2 looked like round 1 and its clash was never lowered
+    from frob_spec import requirements
+    from frob_spec.scripted import run
+
+    steps = run(_popping(), ticks=60, dt=0.01)
+    assert any(s.conflicts for s in steps)  # the reference semantics: a clash at round 2
+    r = results(_popping(), tmp_path)["no effector conflict"]
+    assert r.verdict == "VIOLATED"
+    # and the explorer finds the clash's writers too (it stopped there before)
+    assert {e.name for e in requirements(_popping()).effectors} >= {"wheels", "speed"}
+
+
+def test_a_loop_yielding_a_fresh_lambda_each_round_is_still_a_loop(tmp_path: Path) -> None:
+    from frob_spec import task
+
+    @task
+    def body() -> Any:
+        while True:  # a new lambda and controller each round, equal to the last
+            yield lift_t(HeadingControl.set_speed(0.3)).till(after(0.1)).map(lambda _: 1)
+
+    assert results(body(), tmp_path)["no effector conflict"].verdict == "PROVEN"
