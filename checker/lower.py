@@ -16,7 +16,9 @@ its spec line; nothing is dropped silently.
 
 from __future__ import annotations
 
+import dataclasses
 import dis
+import enum
 import functools
 import inspect
 import math
@@ -1025,9 +1027,25 @@ def _freeze(v: Any, keep: list[Any], depth: int = 0, limit: int = 8) -> Any:
     if isinstance(v, Controller):
         return ("controller", v.name, v.loc.file, v.loc.line,
                 tuple(sorted((e.name, sub(c)) for e, c in v.writes.items())))
-    if callable(v) or isinstance(v, Raised) or hasattr(v, "__dataclass_fields__"):
+    if isinstance(v, types.MethodType):  # a bound method: its function and its object
+        return ("method", sub(v.__func__), sub(v.__self__))
+    if isinstance(v, functools.partial):
+        return ("partial", sub(v.func), sub(v.args), sub(v.keywords))
+    if isinstance(v, types.BuiltinFunctionType) and not isinstance(v.__self__, (
+            types.ModuleType, type(None))):  # a builtin bound to an object: xs.append
+        return ("builtin method", v.__name__, sub(v.__self__))
+    if dataclasses.is_dataclass(v) and not isinstance(v, type):
+        if not v.__dataclass_params__.frozen:  # type: ignore[attr-defined]
+            raise _NoKey  # its fields may change while it is the same object
+        return ("dataclass", _ident(type(v), keep),
+                tuple(sub(getattr(v, f.name)) for f in dataclasses.fields(v)))
+    if isinstance(v, (type, types.BuiltinFunctionType, operator.itemgetter,
+                      operator.attrgetter, operator.methodcaller, enum.Enum, Raised)) or \
+            v is TIMED_OUT:
+        # what does not change while it is the same object (a class, a builtin, a getter,
+        # an enum member, a caught exception's result, the time-out marker)
         return _ident(v, keep)
-    raise _NoKey
+    raise _NoKey  # any other object may change while it is the same one
 
 
 def _ident(v: Any, keep: list[Any]) -> Any:

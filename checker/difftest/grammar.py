@@ -766,6 +766,8 @@ class _Draw:
         if kind == "try":
             body = self.stmts(dict(env), fname, depth + 1, in_loop=in_loop)
             handler = self.stmts(dict(env), fname, depth + 1, in_loop=in_loop)
+            if _flag(ch, 25):  # the exception handled raised again, after what the handler does
+                handler = (*handler, ("reraise",))
             # ``except Exception`` also catches what the user's code raises of its own (and
             # must not catch a stand-in's refusal: the checker would go down a way no run
             # takes)

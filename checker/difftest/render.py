@@ -562,6 +562,8 @@ class _Module:
                     *_indent(self.stmts(s[3]))]
         if op == "raise":
             return [f'raise {s[1]}("raised")']
+        if op == "reraise":  # only the last statement of a handler
+            return ["raise"]
         if op == "return":
             return [f"return {s[1]}"]
         if op == "tail":

@@ -34,7 +34,7 @@ _BOOLS = ("cmp", "true", "false", "isrun", "status", "cmding", "band", "bor", "b
 _CTLS = ("wheels", "speed", "heading", "buzzer", "none", "raw", "plus", "subsumes", "situ",
          "vote", "decl")
 _STMTS = ("bind", "yield", "assign", "if", "for", "forin", "while", "loop", "loopn", "break",
-          "try", "raise", "return", "tail", "popyield")
+          "try", "raise", "reraise", "return", "tail", "popyield")
 
 SORTS: dict[str, str] = {
     **dict.fromkeys(_TASKS, "T"), **dict.fromkeys(_EVENTS, "E"), **dict.fromkeys(_NUMS, "n"),

@@ -301,3 +301,117 @@ def test_a_loop_yielding_a_fresh_lambda_each_round_is_still_a_loop(tmp_path: Pat
             yield lift_t(HeadingControl.set_speed(0.3)).till(after(0.1)).map(lambda _: 1)
 
     assert results(body(), tmp_path)["no effector conflict"].verdict == "PROVEN"
+
+
+class _A(TaskException):
+    pass
+
+
+class _B(TaskException):
+    pass
+
+
+def _handling() -> Any:
+    from frob_spec import task
+
+    @task
+    def body() -> Any:
+        xs = [1, 0]
+        while True:
+            try:
+                try:
+                    yield fail(_A("a") if xs.pop() == 0 else _B("b"))
+                except TaskException:
+                    # paused in the handler: which exception is being handled is on the
+                    # stack, not in the locals (round 2 looks like round 1 here)
+                    yield wait(after(0.1))
+                    raise
+            except _A:
+                xs.append(5)
+            except _B:
+                yield CLASH
+                return
+
+    return body()
+
+
+def test_a_pause_inside_an_exception_handler_is_not_a_loop_state(tmp_path: Path) -> None:
+    # was PROVEN: the second pause in the handler matched the first, so the _B raised
+    # again (and the clash it leads to) was never lowered
+    from frob_spec.scripted import run
+
+    steps = run(_handling(), ticks=80, dt=0.01)
+    assert any(s.conflicts for s in steps)
+    assert results(_handling(), tmp_path)["no effector conflict"].verdict == "VIOLATED"
+
+
+def test_which_generators_keep_state_out_of_their_locals() -> None:
+    from frob_spec.generator_state import locals_are_the_state
+
+    def after_handler() -> Any:
+        while True:
+            try:
+                yield 1
+            except ValueError:  # the handler does not yield
+                x = 0  # noqa: F841
+            yield 2
+
+    def in_handler() -> Any:
+        while True:
+            try:
+                yield 1
+            except ValueError:
+                yield 3
+
+    def in_finally() -> Any:
+        try:
+            yield 1
+        finally:
+            yield 2  # on the way out of an exception too: it is on the stack
+
+    def in_for() -> Any:
+        for i in range(3):  # noqa: UP028 (the iterator is on the stack)
+            yield i
+
+    assert locals_are_the_state(after_handler.__code__)
+    assert not locals_are_the_state(in_handler.__code__)
+    assert not locals_are_the_state(in_finally.__code__)
+    assert not locals_are_the_state(in_for.__code__)
+
+
+def test_a_mutable_object_in_the_locals_is_no_loop_state(tmp_path: Path) -> None:
+    # was PROVEN: a mutable dataclass instance was compared by identity, so round 2 (its
+    # count 1 -> 2) looked like round 1 and the clash at count 2 was never lowered
+    from dataclasses import dataclass
+
+    from frob_spec import task
+    from frob_spec.scripted import run
+
+    @dataclass
+    class Count:
+        n: int = 0
+
+    @dataclass(frozen=True)
+    class Fixed:
+        n: int = 0
+
+    @task
+    def counting() -> Any:
+        c = Count()
+        while True:
+            yield wait(after(0.1))
+            c.n += 1
+            if c.n == 2:
+                yield CLASH
+
+    @task
+    def fixed() -> Any:
+        c = Fixed(3)
+        while True:  # a frozen one is its fields: this loop still closes
+            yield wait(after(0.1))
+            if c.n == 2:
+                yield CLASH
+
+    assert any(s.conflicts for s in run(counting(), ticks=60, dt=0.01))
+    assert results(counting(), tmp_path)["no effector conflict"].verdict != "PROVEN"
+    assert results(fixed(), tmp_path)["no effector conflict"].verdict == "PROVEN"

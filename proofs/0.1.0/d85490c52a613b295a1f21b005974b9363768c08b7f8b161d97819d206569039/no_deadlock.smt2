@@ -8,11 +8,12 @@
 (declare-fun a0_2_till () Int)
 (declare-fun a0_3_goto_point__3_0__0_0__ () Int)
 (declare-fun a0_4_stop () Int)
-(declare-fun a10_10_iteration () Int)
-(declare-fun a10_11_stop () Int)
+(declare-fun a10_10_stop () Int)
+(declare-fun a10_11_iteration () Int)
 (declare-fun a10_12_wait () Int)
 (declare-fun a10_13_stop () Int)
-(declare-fun a10_14_monitor_pick_up () Int)
+(declare-fun a10_14_stop () Int)
+(declare-fun a10_15_monitor_pick_up () Int)
 (declare-fun a10_1_race_end () Int)
 (declare-fun a10_2_till () Int)
 (declare-fun a10_3_stop () Int)
@@ -22,11 +23,12 @@
 (declare-fun a10_7_stop () Int)
 (declare-fun a10_8_look_for_door () Int)
 (declare-fun a10_9_race_end () Int)
-(declare-fun a11_10_iteration () Int)
-(declare-fun a11_11_stop () Int)
+(declare-fun a11_10_stop () Int)
+(declare-fun a11_11_iteration () Int)
 (declare-fun a11_12_wait () Int)
 (declare-fun a11_13_stop () Int)
-(declare-fun a11_14_monitor_pick_up () Int)
+(declare-fun a11_14_stop () Int)
+(declare-fun a11_15_monitor_pick_up () Int)
 (declare-fun a11_1_race_end () Int)
 (declare-fun a11_2_till () Int)
 (declare-fun a11_3_stop () Int)
@@ -52,12 +54,13 @@
 (declare-fun a12_22_turn_to () Int)
 (declare-fun a12_23_stop () Int)
 (declare-fun a12_24_race_end () Int)
-(declare-fun a12_25_iteration () Int)
-(declare-fun a12_26_stop () Int)
+(declare-fun a12_25_stop () Int)
+(declare-fun a12_26_iteration () Int)
 (declare-fun a12_27_wait () Int)
 (declare-fun a12_28_stop () Int)
-(declare-fun a12_29_monitor_pick_up () Int)
+(declare-fun a12_29_stop () Int)
 (declare-fun a12_2_till () Int)
+(declare-fun a12_30_monitor_pick_up () Int)
 (declare-fun a12_3_stop () Int)
 (declare-fun a12_4_goto_point__3_0__0_0__ () Int)
 (declare-fun a12_5_race_end () Int)
@@ -76,11 +79,12 @@
 (declare-fun a13_18_look_for_door () Int)
 (declare-fun a13_19_race_end () Int)
 (declare-fun a13_1_race_end () Int)
-(declare-fun a13_20_iteration () Int)
-(declare-fun a13_21_stop () Int)
+(declare-fun a13_20_stop () Int)
+(declare-fun a13_21_iteration () Int)
 (declare-fun a13_22_wait () Int)
 (declare-fun a13_23_stop () Int)
-(declare-fun a13_24_monitor_pick_up () Int)
+(declare-fun a13_24_stop () Int)
+(declare-fun a13_25_monitor_pick_up () Int)
 (declare-fun a13_2_till () Int)
 (declare-fun a13_3_stop () Int)
 (declare-fun a13_4_goto_point__3_0__0_0__ () Int)
@@ -108,12 +112,13 @@
 (declare-fun a14_25_look_for_door () Int)
 (declare-fun a14_26_stop () Int)
 (declare-fun a14_27_race_end () Int)
-(declare-fun a14_28_iteration () Int)
-(declare-fun a14_29_stop () Int)
+(declare-fun a14_28_stop () Int)
+(declare-fun a14_29_iteration () Int)
 (declare-fun a14_2_till () Int)
 (declare-fun a14_30_wait () Int)
 (declare-fun a14_31_stop () Int)
-(declare-fun a14_32_monitor_pick_up () Int)
+(declare-fun a14_32_stop () Int)
+(declare-fun a14_33_monitor_pick_up () Int)
 (declare-fun a14_3_stop () Int)
 (declare-fun a14_4_goto_point__3_0__0_0__ () Int)
 (declare-fun a14_5_race_end () Int)
@@ -125,11 +130,12 @@
 (declare-fun a15_11_turn_to () Int)
 (declare-fun a15_12_look_for_door () Int)
 (declare-fun a15_13_race_end () Int)
-(declare-fun a15_14_iteration () Int)
-(declare-fun a15_15_stop () Int)
+(declare-fun a15_14_stop () Int)
+(declare-fun a15_15_iteration () Int)
 (declare-fun a15_16_wait () Int)
 (declare-fun a15_17_stop () Int)
-(declare-fun a15_18_monitor_pick_up () Int)
+(declare-fun a15_18_stop () Int)
+(declare-fun a15_19_monitor_pick_up () Int)
 (declare-fun a15_1_race_end () Int)
 (declare-fun a15_2_till () Int)
 (declare-fun a15_3_stop () Int)
@@ -147,12 +153,13 @@
 (declare-fun a1_15_look_for_door () Int)
 (declare-fun a1_16_stop () Int)
 (declare-fun a1_17_race_end () Int)
-(declare-fun a1_18_iteration () Int)
-(declare-fun a1_19_stop () Int)
+(declare-fun a1_18_stop () Int)
+(declare-fun a1_19_iteration () Int)
 (declare-fun a1_1_race_end () Int)
 (declare-fun a1_20_wait () Int)
 (declare-fun a1_21_stop () Int)
-(declare-fun a1_22_monitor_pick_up () Int)
+(declare-fun a1_22_stop () Int)
+(declare-fun a1_23_monitor_pick_up () Int)
 (declare-fun a1_2_till () Int)
 (declare-fun a1_3_stop () Int)
 (declare-fun a1_4_goto_point__3_0__0_0__ () Int)
@@ -161,11 +168,12 @@
 (declare-fun a1_7_look_for_door () Int)
 (declare-fun a1_8_stop () Int)
 (declare-fun a1_9_turn_to () Int)
-(declare-fun a2_10_iteration () Int)
-(declare-fun a2_11_stop () Int)
+(declare-fun a2_10_stop () Int)
+(declare-fun a2_11_iteration () Int)
 (declare-fun a2_12_wait () Int)
 (declare-fun a2_13_stop () Int)
-(declare-fun a2_14_monitor_pick_up () Int)
+(declare-fun a2_14_stop () Int)
+(declare-fun a2_15_monitor_pick_up () Int)
 (declare-fun a2_1_race_end () Int)
 (declare-fun a2_2_till () Int)
 (declare-fun a2_3_stop () Int)
@@ -175,11 +183,12 @@
 (declare-fun a2_7_stop () Int)
 (declare-fun a2_8_look_for_door () Int)
 (declare-fun a2_9_race_end () Int)
-(declare-fun a3_10_iteration () Int)
-(declare-fun a3_11_stop () Int)
+(declare-fun a3_10_stop () Int)
+(declare-fun a3_11_iteration () Int)
 (declare-fun a3_12_wait () Int)
 (declare-fun a3_13_stop () Int)
-(declare-fun a3_14_monitor_pick_up () Int)
+(declare-fun a3_14_stop () Int)
+(declare-fun a3_15_monitor_pick_up () Int)
 (declare-fun a3_1_race_end () Int)
 (declare-fun a3_2_till () Int)
 (declare-fun a3_3_stop () Int)
@@ -205,12 +214,13 @@
 (declare-fun a4_22_turn_to () Int)
 (declare-fun a4_23_stop () Int)
 (declare-fun a4_24_race_end () Int)
-(declare-fun a4_25_iteration () Int)
-(declare-fun a4_26_stop () Int)
+(declare-fun a4_25_stop () Int)
+(declare-fun a4_26_iteration () Int)
 (declare-fun a4_27_wait () Int)
 (declare-fun a4_28_stop () Int)
-(declare-fun a4_29_monitor_pick_up () Int)
+(declare-fun a4_29_stop () Int)
 (declare-fun a4_2_till () Int)
+(declare-fun a4_30_monitor_pick_up () Int)
 (declare-fun a4_3_stop () Int)
 (declare-fun a4_4_goto_point__3_0__0_0__ () Int)
 (declare-fun a4_5_race_end () Int)
@@ -229,11 +239,12 @@
 (declare-fun a5_18_look_for_door () Int)
 (declare-fun a5_19_race_end () Int)
 (declare-fun a5_1_race_end () Int)
-(declare-fun a5_20_iteration () Int)
-(declare-fun a5_21_stop () Int)
+(declare-fun a5_20_stop () Int)
+(declare-fun a5_21_iteration () Int)
 (declare-fun a5_22_wait () Int)
 (declare-fun a5_23_stop () Int)
-(declare-fun a5_24_monitor_pick_up () Int)
+(declare-fun a5_24_stop () Int)
+(declare-fun a5_25_monitor_pick_up () Int)
 (declare-fun a5_2_till () Int)
 (declare-fun a5_3_stop () Int)
 (declare-fun a5_4_goto_point__3_0__0_0__ () Int)
@@ -261,12 +272,13 @@
 (declare-fun a6_25_look_for_door () Int)
 (declare-fun a6_26_stop () Int)
 (declare-fun a6_27_race_end () Int)
-(declare-fun a6_28_iteration () Int)
-(declare-fun a6_29_stop () Int)
+(declare-fun a6_28_stop () Int)
+(declare-fun a6_29_iteration () Int)
 (declare-fun a6_2_till () Int)
 (declare-fun a6_30_wait () Int)
 (declare-fun a6_31_stop () Int)
-(declare-fun a6_32_monitor_pick_up () Int)
+(declare-fun a6_32_stop () Int)
+(declare-fun a6_33_monitor_pick_up () Int)
 (declare-fun a6_3_stop () Int)
 (declare-fun a6_4_goto_point__3_0__0_0__ () Int)
 (declare-fun a6_5_race_end () Int)
@@ -278,11 +290,12 @@
 (declare-fun a7_11_turn_to () Int)
 (declare-fun a7_12_look_for_door () Int)
 (declare-fun a7_13_race_end () Int)
-(declare-fun a7_14_iteration () Int)
-(declare-fun a7_15_stop () Int)
+(declare-fun a7_14_stop () Int)
+(declare-fun a7_15_iteration () Int)
 (declare-fun a7_16_wait () Int)
 (declare-fun a7_17_stop () Int)
-(declare-fun a7_18_monitor_pick_up () Int)
+(declare-fun a7_18_stop () Int)
+(declare-fun a7_19_monitor_pick_up () Int)
 (declare-fun a7_1_race_end () Int)
 (declare-fun a7_2_till () Int)
 (declare-fun a7_3_stop () Int)
@@ -304,12 +317,13 @@
 (declare-fun a9_15_look_for_door () Int)
 (declare-fun a9_16_stop () Int)
 (declare-fun a9_17_race_end () Int)
-(declare-fun a9_18_iteration () Int)
-(declare-fun a9_19_stop () Int)
+(declare-fun a9_18_stop () Int)
+(declare-fun a9_19_iteration () Int)
 (declare-fun a9_1_race_end () Int)
 (declare-fun a9_20_wait () Int)
 (declare-fun a9_21_stop () Int)
-(declare-fun a9_22_monitor_pick_up () Int)
+(declare-fun a9_22_stop () Int)
+(declare-fun a9_23_monitor_pick_up () Int)
 (declare-fun a9_2_till () Int)
 (declare-fun a9_3_stop () Int)
 (declare-fun a9_4_goto_point__3_0__0_0__ () Int)
@@ -341,9 +355,10 @@
 ;   #6 move (line 121, branch p1.body > p3.1): [a1_9_turn_to, a1_11_move) (active until a1_12_stop), window 1.., claims base.steer+base.throttle
 ;   #7 turn_to (line 122, branch p1.body > p3.1): [a1_11_move, a1_13_turn_to) (active until a1_14_stop), window 1.., claims base.steer+base.throttle
 ;   #8 look_for_door (line 107, branch p1.body > p3.1): [a1_13_turn_to, a1_15_look_for_door) (active until a1_16_stop), window 1..
-;   #9 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a1_18_iteration, claims speaker
-;   #10 wait (line 140, branch p1.body > p4.0): [a1_18_iteration, a1_20_wait) (active until a1_21_stop), window 500..500
-;   #11 monitor_pick_up (line 145, branch p1.body > p4.1): [a1_5_race_end, a1_22_monitor_pick_up), window 1..
+;   #9 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a1_5_race_end, claims speaker
+;   #10 wait (line 140, branch p1.body > p4.0): [a1_19_iteration, a1_20_wait) (active until a1_21_stop), window 500..500
+;   #11 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a1_20_wait, claims speaker
+;   #12 monitor_pick_up (line 145, branch p1.body > p4.1): [a1_5_race_end, a1_23_monitor_pick_up), window 1..
 ;   the task ends at tick a1_17_race_end
 (define-fun alt_1 () Bool
  (and (>= a1_2_till (+ 0 1))
@@ -377,27 +392,30 @@
      (or (= a1_16_stop a1_15_look_for_door) (= a1_16_stop a1_5_race_end))
      (= a1_5_race_end a1_6_time_limit_30_)
      (>= a1_15_look_for_door a1_5_race_end)
-     (>= a1_18_iteration a1_5_race_end)
-     (<= a1_19_stop (+ a1_18_iteration 1))
-     (<= a1_19_stop (+ a1_17_race_end 1))
-     (or (= a1_19_stop (+ a1_18_iteration 1))
-         (= a1_19_stop (+ a1_17_race_end 1)))
-     (>= a1_20_wait (+ a1_18_iteration 500))
-     (<= a1_20_wait (+ a1_18_iteration 500))
+     (<= a1_18_stop (+ a1_5_race_end 1))
+     (<= a1_18_stop (+ a1_17_race_end 1))
+     (or (= a1_18_stop (+ a1_5_race_end 1)) (= a1_18_stop (+ a1_17_race_end 1)))
+     (>= a1_19_iteration a1_5_race_end)
+     (>= a1_20_wait (+ a1_19_iteration 500))
+     (<= a1_20_wait (+ a1_19_iteration 500))
      (<= a1_21_stop a1_20_wait)
      (<= a1_21_stop a1_17_race_end)
      (or (= a1_21_stop a1_20_wait) (= a1_21_stop a1_17_race_end))
-     (>= a1_22_monitor_pick_up (+ a1_5_race_end 1))
-     (= a1_17_race_end a1_22_monitor_pick_up)))
+     (<= a1_22_stop (+ a1_20_wait 1))
+     (<= a1_22_stop (+ a1_17_race_end 1))
+     (or (= a1_22_stop (+ a1_20_wait 1)) (= a1_22_stop (+ a1_17_race_end 1)))
+     (>= a1_23_monitor_pick_up (+ a1_5_race_end 1))
+     (= a1_17_race_end a1_23_monitor_pick_up)))
 
 ; alternative 2 of 16 (it depends on data the checker does not track)
 ;   #1 till (line 96, branch p1.body > p2.0): [0, a2_2_till) (active until a2_3_stop), window 1..
 ;   #2 goto_point((3.0, 0.0)) (line 97, branch p1.body > p2.1): [0, a2_4_goto_point__3_0__0_0__), window 1.., claims base.steer+base.throttle
 ;   #3 time_limit(30) (line 153, branch p1.body > p3.0): [a2_1_race_end, a2_6_time_limit_30_) (active until a2_7_stop), window 3000..3000
 ;   #4 look_for_door (line 107, branch p1.body > p3.1): [a2_1_race_end, a2_8_look_for_door), window 1..
-;   #5 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a2_10_iteration, claims speaker
-;   #6 wait (line 140, branch p1.body > p4.0): [a2_10_iteration, a2_12_wait) (active until a2_13_stop), window 500..500
-;   #7 monitor_pick_up (line 145, branch p1.body > p4.1): [a2_5_race_end, a2_14_monitor_pick_up), window 1..
+;   #5 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a2_5_race_end, claims speaker
+;   #6 wait (line 140, branch p1.body > p4.0): [a2_11_iteration, a2_12_wait) (active until a2_13_stop), window 500..500
+;   #7 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a2_12_wait, claims speaker
+;   #8 monitor_pick_up (line 145, branch p1.body > p4.1): [a2_5_race_end, a2_15_monitor_pick_up), window 1..
 ;   the task ends at tick a2_9_race_end
 (define-fun alt_2 () Bool
  (and (>= a2_2_till (+ 0 1))
@@ -415,27 +433,30 @@
      (>= a2_8_look_for_door (+ a2_1_race_end 1))
      (= a2_5_race_end a2_8_look_for_door)
      (> a2_6_time_limit_30_ a2_5_race_end)
-     (>= a2_10_iteration a2_5_race_end)
-     (<= a2_11_stop (+ a2_10_iteration 1))
-     (<= a2_11_stop (+ a2_9_race_end 1))
-     (or (= a2_11_stop (+ a2_10_iteration 1))
-         (= a2_11_stop (+ a2_9_race_end 1)))
-     (>= a2_12_wait (+ a2_10_iteration 500))
-     (<= a2_12_wait (+ a2_10_iteration 500))
+     (<= a2_10_stop (+ a2_5_race_end 1))
+     (<= a2_10_stop (+ a2_9_race_end 1))
+     (or (= a2_10_stop (+ a2_5_race_end 1)) (= a2_10_stop (+ a2_9_race_end 1)))
+     (>= a2_11_iteration a2_5_race_end)
+     (>= a2_12_wait (+ a2_11_iteration 500))
+     (<= a2_12_wait (+ a2_11_iteration 500))
      (<= a2_13_stop a2_12_wait)
      (<= a2_13_stop a2_9_race_end)
      (or (= a2_13_stop a2_12_wait) (= a2_13_stop a2_9_race_end))
-     (>= a2_14_monitor_pick_up (+ a2_5_race_end 1))
-     (= a2_9_race_end a2_14_monitor_pick_up)))
+     (<= a2_14_stop (+ a2_12_wait 1))
+     (<= a2_14_stop (+ a2_9_race_end 1))
+     (or (= a2_14_stop (+ a2_12_wait 1)) (= a2_14_stop (+ a2_9_race_end 1)))
+     (>= a2_15_monitor_pick_up (+ a2_5_race_end 1))
+     (= a2_9_race_end a2_15_monitor_pick_up)))
 
 ; alternative 3 of 16 (it depends on data the checker does not track)
 ;   #1 till (line 96, branch p1.body > p2.0): [0, a3_2_till) (active until a3_3_stop), window 1..
 ;   #2 goto_point((3.0, 0.0)) (line 97, branch p1.body > p2.1): [0, a3_4_goto_point__3_0__0_0__), window 1.., claims base.steer+base.throttle
 ;   #3 time_limit(30) (line 153, branch p1.body > p3.0): [a3_1_race_end, a3_6_time_limit_30_), window 3000..3000
 ;   #4 look_for_door (line 107, branch p1.body > p3.1): [a3_1_race_end, a3_7_look_for_door) (active until a3_8_stop), window 1..
-;   #5 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a3_10_iteration, claims speaker
-;   #6 wait (line 140, branch p1.body > p4.0): [a3_10_iteration, a3_12_wait) (active until a3_13_stop), window 500..500
-;   #7 monitor_pick_up (line 145, branch p1.body > p4.1): [a3_5_race_end, a3_14_monitor_pick_up), window 1..
+;   #5 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a3_5_race_end, claims speaker
+;   #6 wait (line 140, branch p1.body > p4.0): [a3_11_iteration, a3_12_wait) (active until a3_13_stop), window 500..500
+;   #7 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a3_12_wait, claims speaker
+;   #8 monitor_pick_up (line 145, branch p1.body > p4.1): [a3_5_race_end, a3_15_monitor_pick_up), window 1..
 ;   the task ends at tick a3_9_race_end
 (define-fun alt_3 () Bool
  (and (>= a3_2_till (+ 0 1))
@@ -453,18 +474,20 @@
      (or (= a3_8_stop a3_7_look_for_door) (= a3_8_stop a3_5_race_end))
      (= a3_5_race_end a3_6_time_limit_30_)
      (>= a3_7_look_for_door a3_5_race_end)
-     (>= a3_10_iteration a3_5_race_end)
-     (<= a3_11_stop (+ a3_10_iteration 1))
-     (<= a3_11_stop (+ a3_9_race_end 1))
-     (or (= a3_11_stop (+ a3_10_iteration 1))
-         (= a3_11_stop (+ a3_9_race_end 1)))
-     (>= a3_12_wait (+ a3_10_iteration 500))
-     (<= a3_12_wait (+ a3_10_iteration 500))
+     (<= a3_10_stop (+ a3_5_race_end 1))
+     (<= a3_10_stop (+ a3_9_race_end 1))
+     (or (= a3_10_stop (+ a3_5_race_end 1)) (= a3_10_stop (+ a3_9_race_end 1)))
+     (>= a3_11_iteration a3_5_race_end)
+     (>= a3_12_wait (+ a3_11_iteration 500))
+     (<= a3_12_wait (+ a3_11_iteration 500))
      (<= a3_13_stop a3_12_wait)
      (<= a3_13_stop a3_9_race_end)
      (or (= a3_13_stop a3_12_wait) (= a3_13_stop a3_9_race_end))
-     (>= a3_14_monitor_pick_up (+ a3_5_race_end 1))
-     (= a3_9_race_end a3_14_monitor_pick_up)))
+     (<= a3_14_stop (+ a3_12_wait 1))
+     (<= a3_14_stop (+ a3_9_race_end 1))
+     (or (= a3_14_stop (+ a3_12_wait 1)) (= a3_14_stop (+ a3_9_race_end 1)))
+     (>= a3_15_monitor_pick_up (+ a3_5_race_end 1))
+     (= a3_9_race_end a3_15_monitor_pick_up)))
 
 ; alternative 4 of 16 (it depends on data the checker does not track)
 ;   #1 till (line 96, branch p1.body > p2.0): [0, a4_2_till) (active until a4_3_stop), window 1..
@@ -478,9 +501,10 @@
 ;   #9 turn_to (line 120, branch p1.body > p3.1): [a4_16_look_for_door, a4_18_turn_to) (active until a4_19_stop), window 1.., claims base.steer+base.throttle
 ;   #10 move (line 121, branch p1.body > p3.1): [a4_18_turn_to, a4_20_move) (active until a4_21_stop), window 1.., claims base.steer+base.throttle
 ;   #11 turn_to (line 122, branch p1.body > p3.1): [a4_20_move, a4_22_turn_to) (active until a4_23_stop), window 1.., claims base.steer+base.throttle
-;   #12 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a4_25_iteration, claims speaker
-;   #13 wait (line 140, branch p1.body > p4.0): [a4_25_iteration, a4_27_wait) (active until a4_28_stop), window 500..500
-;   #14 monitor_pick_up (line 145, branch p1.body > p4.1): [a4_5_race_end, a4_29_monitor_pick_up), window 1..
+;   #12 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a4_5_race_end, claims speaker
+;   #13 wait (line 140, branch p1.body > p4.0): [a4_26_iteration, a4_27_wait) (active until a4_28_stop), window 500..500
+;   #14 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a4_27_wait, claims speaker
+;   #15 monitor_pick_up (line 145, branch p1.body > p4.1): [a4_5_race_end, a4_30_monitor_pick_up), window 1..
 ;   the task ends at tick a4_24_race_end
 (define-fun alt_4 () Bool
  (and (>= a4_2_till (+ 0 1))
@@ -526,18 +550,20 @@
      (<= a4_23_stop a4_5_race_end)
      (or (= a4_23_stop a4_22_turn_to) (= a4_23_stop a4_5_race_end))
      (= a4_5_race_end a4_6_time_limit_30_)
-     (>= a4_25_iteration a4_5_race_end)
-     (<= a4_26_stop (+ a4_25_iteration 1))
-     (<= a4_26_stop (+ a4_24_race_end 1))
-     (or (= a4_26_stop (+ a4_25_iteration 1))
-         (= a4_26_stop (+ a4_24_race_end 1)))
-     (>= a4_27_wait (+ a4_25_iteration 500))
-     (<= a4_27_wait (+ a4_25_iteration 500))
+     (<= a4_25_stop (+ a4_5_race_end 1))
+     (<= a4_25_stop (+ a4_24_race_end 1))
+     (or (= a4_25_stop (+ a4_5_race_end 1)) (= a4_25_stop (+ a4_24_race_end 1)))
+     (>= a4_26_iteration a4_5_race_end)
+     (>= a4_27_wait (+ a4_26_iteration 500))
+     (<= a4_27_wait (+ a4_26_iteration 500))
      (<= a4_28_stop a4_27_wait)
      (<= a4_28_stop a4_24_race_end)
      (or (= a4_28_stop a4_27_wait) (= a4_28_stop a4_24_race_end))
-     (>= a4_29_monitor_pick_up (+ a4_5_race_end 1))
-     (= a4_24_race_end a4_29_monitor_pick_up)))
+     (<= a4_29_stop (+ a4_27_wait 1))
+     (<= a4_29_stop (+ a4_24_race_end 1))
+     (or (= a4_29_stop (+ a4_27_wait 1)) (= a4_29_stop (+ a4_24_race_end 1)))
+     (>= a4_30_monitor_pick_up (+ a4_5_race_end 1))
+     (= a4_24_race_end a4_30_monitor_pick_up)))
 
 ; alternative 5 of 16 (it depends on data the checker does not track)
 ;   #1 till (line 96, branch p1.body > p2.0): [0, a5_2_till) (active until a5_3_stop), window 1..
@@ -552,9 +578,10 @@
 ;   #10 move (line 121, branch p1.body > p3.1): [a5_14_turn_to, a5_15_move), window 1.., claims base.steer+base.throttle
 ;   #11 turn_to (line 122, branch p1.body > p3.1): [a5_15_move, a5_16_turn_to), window 1.., claims base.steer+base.throttle
 ;   #12 look_for_door (line 107, branch p1.body > p3.1): [a5_17_after_rounds, a5_18_look_for_door), window 1..
-;   #13 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a5_20_iteration, claims speaker
-;   #14 wait (line 140, branch p1.body > p4.0): [a5_20_iteration, a5_22_wait) (active until a5_23_stop), window 500..500
-;   #15 monitor_pick_up (line 145, branch p1.body > p4.1): [a5_5_race_end, a5_24_monitor_pick_up), window 1..
+;   #13 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a5_5_race_end, claims speaker
+;   #14 wait (line 140, branch p1.body > p4.0): [a5_21_iteration, a5_22_wait) (active until a5_23_stop), window 500..500
+;   #15 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a5_22_wait, claims speaker
+;   #16 monitor_pick_up (line 145, branch p1.body > p4.1): [a5_5_race_end, a5_25_monitor_pick_up), window 1..
 ;   the task ends at tick a5_19_race_end
 (define-fun alt_5 () Bool
  (and (>= a5_2_till (+ 0 1))
@@ -582,18 +609,20 @@
      (>= a5_18_look_for_door (+ a5_17_after_rounds 1))
      (= a5_5_race_end a5_18_look_for_door)
      (> a5_6_time_limit_30_ a5_5_race_end)
-     (>= a5_20_iteration a5_5_race_end)
-     (<= a5_21_stop (+ a5_20_iteration 1))
-     (<= a5_21_stop (+ a5_19_race_end 1))
-     (or (= a5_21_stop (+ a5_20_iteration 1))
-         (= a5_21_stop (+ a5_19_race_end 1)))
-     (>= a5_22_wait (+ a5_20_iteration 500))
-     (<= a5_22_wait (+ a5_20_iteration 500))
+     (<= a5_20_stop (+ a5_5_race_end 1))
+     (<= a5_20_stop (+ a5_19_race_end 1))
+     (or (= a5_20_stop (+ a5_5_race_end 1)) (= a5_20_stop (+ a5_19_race_end 1)))
+     (>= a5_21_iteration a5_5_race_end)
+     (>= a5_22_wait (+ a5_21_iteration 500))
+     (<= a5_22_wait (+ a5_21_iteration 500))
      (<= a5_23_stop a5_22_wait)
      (<= a5_23_stop a5_19_race_end)
      (or (= a5_23_stop a5_22_wait) (= a5_23_stop a5_19_race_end))
-     (>= a5_24_monitor_pick_up (+ a5_5_race_end 1))
-     (= a5_19_race_end a5_24_monitor_pick_up)))
+     (<= a5_24_stop (+ a5_22_wait 1))
+     (<= a5_24_stop (+ a5_19_race_end 1))
+     (or (= a5_24_stop (+ a5_22_wait 1)) (= a5_24_stop (+ a5_19_race_end 1)))
+     (>= a5_25_monitor_pick_up (+ a5_5_race_end 1))
+     (= a5_19_race_end a5_25_monitor_pick_up)))
 
 ; alternative 6 of 16 (it depends on data the checker does not track)
 ;   #1 till (line 96, branch p1.body > p2.0): [0, a6_2_till) (active until a6_3_stop), window 1..
@@ -608,9 +637,10 @@
 ;   #10 move (line 121, branch p1.body > p3.1): [a6_18_turn_to, a6_20_move) (active until a6_21_stop), window 1.., claims base.steer+base.throttle
 ;   #11 turn_to (line 122, branch p1.body > p3.1): [a6_20_move, a6_22_turn_to) (active until a6_23_stop), window 1.., claims base.steer+base.throttle
 ;   #12 look_for_door (line 107, branch p1.body > p3.1): [a6_24_after_rounds, a6_25_look_for_door) (active until a6_26_stop), window 1..
-;   #13 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a6_28_iteration, claims speaker
-;   #14 wait (line 140, branch p1.body > p4.0): [a6_28_iteration, a6_30_wait) (active until a6_31_stop), window 500..500
-;   #15 monitor_pick_up (line 145, branch p1.body > p4.1): [a6_5_race_end, a6_32_monitor_pick_up), window 1..
+;   #13 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a6_5_race_end, claims speaker
+;   #14 wait (line 140, branch p1.body > p4.0): [a6_29_iteration, a6_30_wait) (active until a6_31_stop), window 500..500
+;   #15 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a6_30_wait, claims speaker
+;   #16 monitor_pick_up (line 145, branch p1.body > p4.1): [a6_5_race_end, a6_33_monitor_pick_up), window 1..
 ;   the task ends at tick a6_27_race_end
 (define-fun alt_6 () Bool
  (and (>= a6_2_till (+ 0 1))
@@ -662,18 +692,20 @@
      (or (= a6_26_stop a6_25_look_for_door) (= a6_26_stop a6_5_race_end))
      (= a6_5_race_end a6_6_time_limit_30_)
      (>= a6_25_look_for_door a6_5_race_end)
-     (>= a6_28_iteration a6_5_race_end)
-     (<= a6_29_stop (+ a6_28_iteration 1))
-     (<= a6_29_stop (+ a6_27_race_end 1))
-     (or (= a6_29_stop (+ a6_28_iteration 1))
-         (= a6_29_stop (+ a6_27_race_end 1)))
-     (>= a6_30_wait (+ a6_28_iteration 500))
-     (<= a6_30_wait (+ a6_28_iteration 500))
+     (<= a6_28_stop (+ a6_5_race_end 1))
+     (<= a6_28_stop (+ a6_27_race_end 1))
+     (or (= a6_28_stop (+ a6_5_race_end 1)) (= a6_28_stop (+ a6_27_race_end 1)))
+     (>= a6_29_iteration a6_5_race_end)
+     (>= a6_30_wait (+ a6_29_iteration 500))
+     (<= a6_30_wait (+ a6_29_iteration 500))
      (<= a6_31_stop a6_30_wait)
      (<= a6_31_stop a6_27_race_end)
      (or (= a6_31_stop a6_30_wait) (= a6_31_stop a6_27_race_end))
-     (>= a6_32_monitor_pick_up (+ a6_5_race_end 1))
-     (= a6_27_race_end a6_32_monitor_pick_up)))
+     (<= a6_32_stop (+ a6_30_wait 1))
+     (<= a6_32_stop (+ a6_27_race_end 1))
+     (or (= a6_32_stop (+ a6_30_wait 1)) (= a6_32_stop (+ a6_27_race_end 1)))
+     (>= a6_33_monitor_pick_up (+ a6_5_race_end 1))
+     (= a6_27_race_end a6_33_monitor_pick_up)))
 
 ; alternative 7 of 16 (it depends on data the checker does not track)
 ;   #1 till (line 96, branch p1.body > p2.0): [0, a7_2_till) (active until a7_3_stop), window 1..
@@ -684,9 +716,10 @@
 ;   #6 move (line 121, branch p1.body > p3.1): [a7_9_turn_to, a7_10_move), window 1.., claims base.steer+base.throttle
 ;   #7 turn_to (line 122, branch p1.body > p3.1): [a7_10_move, a7_11_turn_to), window 1.., claims base.steer+base.throttle
 ;   #8 look_for_door (line 107, branch p1.body > p3.1): [a7_11_turn_to, a7_12_look_for_door), window 1..
-;   #9 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a7_14_iteration, claims speaker
-;   #10 wait (line 140, branch p1.body > p4.0): [a7_14_iteration, a7_16_wait) (active until a7_17_stop), window 500..500
-;   #11 monitor_pick_up (line 145, branch p1.body > p4.1): [a7_5_race_end, a7_18_monitor_pick_up), window 1..
+;   #9 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a7_5_race_end, claims speaker
+;   #10 wait (line 140, branch p1.body > p4.0): [a7_15_iteration, a7_16_wait) (active until a7_17_stop), window 500..500
+;   #11 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a7_16_wait, claims speaker
+;   #12 monitor_pick_up (line 145, branch p1.body > p4.1): [a7_5_race_end, a7_19_monitor_pick_up), window 1..
 ;   the task ends at tick a7_13_race_end
 (define-fun alt_7 () Bool
  (and (>= a7_2_till (+ 0 1))
@@ -708,18 +741,20 @@
      (>= a7_12_look_for_door (+ a7_11_turn_to 1))
      (= a7_5_race_end a7_12_look_for_door)
      (> a7_6_time_limit_30_ a7_5_race_end)
-     (>= a7_14_iteration a7_5_race_end)
-     (<= a7_15_stop (+ a7_14_iteration 1))
-     (<= a7_15_stop (+ a7_13_race_end 1))
-     (or (= a7_15_stop (+ a7_14_iteration 1))
-         (= a7_15_stop (+ a7_13_race_end 1)))
-     (>= a7_16_wait (+ a7_14_iteration 500))
-     (<= a7_16_wait (+ a7_14_iteration 500))
+     (<= a7_14_stop (+ a7_5_race_end 1))
+     (<= a7_14_stop (+ a7_13_race_end 1))
+     (or (= a7_14_stop (+ a7_5_race_end 1)) (= a7_14_stop (+ a7_13_race_end 1)))
+     (>= a7_15_iteration a7_5_race_end)
+     (>= a7_16_wait (+ a7_15_iteration 500))
+     (<= a7_16_wait (+ a7_15_iteration 500))
      (<= a7_17_stop a7_16_wait)
      (<= a7_17_stop a7_13_race_end)
      (or (= a7_17_stop a7_16_wait) (= a7_17_stop a7_13_race_end))
-     (>= a7_18_monitor_pick_up (+ a7_5_race_end 1))
-     (= a7_13_race_end a7_18_monitor_pick_up)))
+     (<= a7_18_stop (+ a7_16_wait 1))
+     (<= a7_18_stop (+ a7_13_race_end 1))
+     (or (= a7_18_stop (+ a7_16_wait 1)) (= a7_18_stop (+ a7_13_race_end 1)))
+     (>= a7_19_monitor_pick_up (+ a7_5_race_end 1))
+     (= a7_13_race_end a7_19_monitor_pick_up)))
 
 ; alternative 8 of 16
 ;   #1 till (line 96, branch p1.body > p2.0): [0, a8_2_till), window 1..
@@ -743,9 +778,10 @@
 ;   #6 move (line 121, branch p1.body > p3.1): [a9_9_turn_to, a9_11_move) (active until a9_12_stop), window 1.., claims base.steer+base.throttle
 ;   #7 turn_to (line 122, branch p1.body > p3.1): [a9_11_move, a9_13_turn_to) (active until a9_14_stop), window 1.., claims base.steer+base.throttle
 ;   #8 look_for_door (line 107, branch p1.body > p3.1): [a9_13_turn_to, a9_15_look_for_door) (active until a9_16_stop), window 1..
-;   #9 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a9_18_iteration, claims speaker
-;   #10 wait (line 140, branch p1.body > p4.0): [a9_18_iteration, a9_20_wait) (active until a9_21_stop), window 500..500
-;   #11 monitor_pick_up (line 145, branch p1.body > p4.1): [a9_5_race_end, a9_22_monitor_pick_up), window 1..
+;   #9 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a9_5_race_end, claims speaker
+;   #10 wait (line 140, branch p1.body > p4.0): [a9_19_iteration, a9_20_wait) (active until a9_21_stop), window 500..500
+;   #11 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a9_20_wait, claims speaker
+;   #12 monitor_pick_up (line 145, branch p1.body > p4.1): [a9_5_race_end, a9_23_monitor_pick_up), window 1..
 ;   the task ends at tick a9_17_race_end
 (define-fun alt_9 () Bool
  (and (>= a9_2_till (+ 0 1))
@@ -779,27 +815,30 @@
      (or (= a9_16_stop a9_15_look_for_door) (= a9_16_stop a9_5_race_end))
      (= a9_5_race_end a9_6_time_limit_30_)
      (>= a9_15_look_for_door a9_5_race_end)
-     (>= a9_18_iteration a9_5_race_end)
-     (<= a9_19_stop (+ a9_18_iteration 1))
-     (<= a9_19_stop (+ a9_17_race_end 1))
-     (or (= a9_19_stop (+ a9_18_iteration 1))
-         (= a9_19_stop (+ a9_17_race_end 1)))
-     (>= a9_20_wait (+ a9_18_iteration 500))
-     (<= a9_20_wait (+ a9_18_iteration 500))
+     (<= a9_18_stop (+ a9_5_race_end 1))
+     (<= a9_18_stop (+ a9_17_race_end 1))
+     (or (= a9_18_stop (+ a9_5_race_end 1)) (= a9_18_stop (+ a9_17_race_end 1)))
+     (>= a9_19_iteration a9_5_race_end)
+     (>= a9_20_wait (+ a9_19_iteration 500))
+     (<= a9_20_wait (+ a9_19_iteration 500))
      (<= a9_21_stop a9_20_wait)
      (<= a9_21_stop a9_17_race_end)
      (or (= a9_21_stop a9_20_wait) (= a9_21_stop a9_17_race_end))
-     (>= a9_22_monitor_pick_up (+ a9_5_race_end 1))
-     (= a9_17_race_end a9_22_monitor_pick_up)))
+     (<= a9_22_stop (+ a9_20_wait 1))
+     (<= a9_22_stop (+ a9_17_race_end 1))
+     (or (= a9_22_stop (+ a9_20_wait 1)) (= a9_22_stop (+ a9_17_race_end 1)))
+     (>= a9_23_monitor_pick_up (+ a9_5_race_end 1))
+     (= a9_17_race_end a9_23_monitor_pick_up)))
 
 ; alternative 10 of 16 (it depends on data the checker does not track)
 ;   #1 till (line 96, branch p1.body > p2.0): [0, a10_2_till) (active until a10_3_stop), window 1..
 ;   #2 goto_point((3.0, 0.0)) (line 97, branch p1.body > p2.1): [0, a10_4_goto_point__3_0__0_0__), window 1.., claims base.steer+base.throttle
 ;   #3 time_limit(30) (line 153, branch p1.body > p3.0): [a10_1_race_end, a10_6_time_limit_30_) (active until a10_7_stop), window 3000..3000
 ;   #4 look_for_door (line 107, branch p1.body > p3.1): [a10_1_race_end, a10_8_look_for_door), window 1..
-;   #5 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a10_10_iteration, claims speaker
-;   #6 wait (line 140, branch p1.body > p4.0): [a10_10_iteration, a10_12_wait) (active until a10_13_stop), window 500..500
-;   #7 monitor_pick_up (line 145, branch p1.body > p4.1): [a10_5_race_end, a10_14_monitor_pick_up), window 1..
+;   #5 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a10_5_race_end, claims speaker
+;   #6 wait (line 140, branch p1.body > p4.0): [a10_11_iteration, a10_12_wait) (active until a10_13_stop), window 500..500
+;   #7 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a10_12_wait, claims speaker
+;   #8 monitor_pick_up (line 145, branch p1.body > p4.1): [a10_5_race_end, a10_15_monitor_pick_up), window 1..
 ;   the task ends at tick a10_9_race_end
 (define-fun alt_10 () Bool
  (and (>= a10_2_till (+ 0 1))
@@ -817,27 +856,31 @@
      (>= a10_8_look_for_door (+ a10_1_race_end 1))
      (= a10_5_race_end a10_8_look_for_door)
      (> a10_6_time_limit_30_ a10_5_race_end)
-     (>= a10_10_iteration a10_5_race_end)
-     (<= a10_11_stop (+ a10_10_iteration 1))
-     (<= a10_11_stop (+ a10_9_race_end 1))
-     (or (= a10_11_stop (+ a10_10_iteration 1))
-         (= a10_11_stop (+ a10_9_race_end 1)))
-     (>= a10_12_wait (+ a10_10_iteration 500))
-     (<= a10_12_wait (+ a10_10_iteration 500))
+     (<= a10_10_stop (+ a10_5_race_end 1))
+     (<= a10_10_stop (+ a10_9_race_end 1))
+     (or (= a10_10_stop (+ a10_5_race_end 1))
+         (= a10_10_stop (+ a10_9_race_end 1)))
+     (>= a10_11_iteration a10_5_race_end)
+     (>= a10_12_wait (+ a10_11_iteration 500))
+     (<= a10_12_wait (+ a10_11_iteration 500))
      (<= a10_13_stop a10_12_wait)
      (<= a10_13_stop a10_9_race_end)
      (or (= a10_13_stop a10_12_wait) (= a10_13_stop a10_9_race_end))
-     (>= a10_14_monitor_pick_up (+ a10_5_race_end 1))
-     (= a10_9_race_end a10_14_monitor_pick_up)))
+     (<= a10_14_stop (+ a10_12_wait 1))
+     (<= a10_14_stop (+ a10_9_race_end 1))
+     (or (= a10_14_stop (+ a10_12_wait 1)) (= a10_14_stop (+ a10_9_race_end 1)))
+     (>= a10_15_monitor_pick_up (+ a10_5_race_end 1))
+     (= a10_9_race_end a10_15_monitor_pick_up)))
 
 ; alternative 11 of 16 (it depends on data the checker does not track)
 ;   #1 till (line 96, branch p1.body > p2.0): [0, a11_2_till) (active until a11_3_stop), window 1..
 ;   #2 goto_point((3.0, 0.0)) (line 97, branch p1.body > p2.1): [0, a11_4_goto_point__3_0__0_0__), window 1.., claims base.steer+base.throttle
 ;   #3 time_limit(30) (line 153, branch p1.body > p3.0): [a11_1_race_end, a11_6_time_limit_30_), window 3000..3000
 ;   #4 look_for_door (line 107, branch p1.body > p3.1): [a11_1_race_end, a11_7_look_for_door) (active until a11_8_stop), window 1..
-;   #5 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a11_10_iteration, claims speaker
-;   #6 wait (line 140, branch p1.body > p4.0): [a11_10_iteration, a11_12_wait) (active until a11_13_stop), window 500..500
-;   #7 monitor_pick_up (line 145, branch p1.body > p4.1): [a11_5_race_end, a11_14_monitor_pick_up), window 1..
+;   #5 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a11_5_race_end, claims speaker
+;   #6 wait (line 140, branch p1.body > p4.0): [a11_11_iteration, a11_12_wait) (active until a11_13_stop), window 500..500
+;   #7 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a11_12_wait, claims speaker
+;   #8 monitor_pick_up (line 145, branch p1.body > p4.1): [a11_5_race_end, a11_15_monitor_pick_up), window 1..
 ;   the task ends at tick a11_9_race_end
 (define-fun alt_11 () Bool
  (and (>= a11_2_till (+ 0 1))
@@ -855,18 +898,21 @@
      (or (= a11_8_stop a11_7_look_for_door) (= a11_8_stop a11_5_race_end))
      (= a11_5_race_end a11_6_time_limit_30_)
      (>= a11_7_look_for_door a11_5_race_end)
-     (>= a11_10_iteration a11_5_race_end)
-     (<= a11_11_stop (+ a11_10_iteration 1))
-     (<= a11_11_stop (+ a11_9_race_end 1))
-     (or (= a11_11_stop (+ a11_10_iteration 1))
-         (= a11_11_stop (+ a11_9_race_end 1)))
-     (>= a11_12_wait (+ a11_10_iteration 500))
-     (<= a11_12_wait (+ a11_10_iteration 500))
+     (<= a11_10_stop (+ a11_5_race_end 1))
+     (<= a11_10_stop (+ a11_9_race_end 1))
+     (or (= a11_10_stop (+ a11_5_race_end 1))
+         (= a11_10_stop (+ a11_9_race_end 1)))
+     (>= a11_11_iteration a11_5_race_end)
+     (>= a11_12_wait (+ a11_11_iteration 500))
+     (<= a11_12_wait (+ a11_11_iteration 500))
      (<= a11_13_stop a11_12_wait)
      (<= a11_13_stop a11_9_race_end)
      (or (= a11_13_stop a11_12_wait) (= a11_13_stop a11_9_race_end))
-     (>= a11_14_monitor_pick_up (+ a11_5_race_end 1))
-     (= a11_9_race_end a11_14_monitor_pick_up)))
+     (<= a11_14_stop (+ a11_12_wait 1))
+     (<= a11_14_stop (+ a11_9_race_end 1))
+     (or (= a11_14_stop (+ a11_12_wait 1)) (= a11_14_stop (+ a11_9_race_end 1)))
+     (>= a11_15_monitor_pick_up (+ a11_5_race_end 1))
+     (= a11_9_race_end a11_15_monitor_pick_up)))
 
 ; alternative 12 of 16 (it depends on data the checker does not track)
 ;   #1 till (line 96, branch p1.body > p2.0): [0, a12_2_till) (active until a12_3_stop), window 1..
@@ -880,9 +926,10 @@
 ;   #9 turn_to (line 120, branch p1.body > p3.1): [a12_16_look_for_door, a12_18_turn_to) (active until a12_19_stop), window 1.., claims base.steer+base.throttle
 ;   #10 move (line 121, branch p1.body > p3.1): [a12_18_turn_to, a12_20_move) (active until a12_21_stop), window 1.., claims base.steer+base.throttle
 ;   #11 turn_to (line 122, branch p1.body > p3.1): [a12_20_move, a12_22_turn_to) (active until a12_23_stop), window 1.., claims base.steer+base.throttle
-;   #12 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a12_25_iteration, claims speaker
-;   #13 wait (line 140, branch p1.body > p4.0): [a12_25_iteration, a12_27_wait) (active until a12_28_stop), window 500..500
-;   #14 monitor_pick_up (line 145, branch p1.body > p4.1): [a12_5_race_end, a12_29_monitor_pick_up), window 1..
+;   #12 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a12_5_race_end, claims speaker
+;   #13 wait (line 140, branch p1.body > p4.0): [a12_26_iteration, a12_27_wait) (active until a12_28_stop), window 500..500
+;   #14 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a12_27_wait, claims speaker
+;   #15 monitor_pick_up (line 145, branch p1.body > p4.1): [a12_5_race_end, a12_30_monitor_pick_up), window 1..
 ;   the task ends at tick a12_24_race_end
 (define-fun alt_12 () Bool
  (and (>= a12_2_till (+ 0 1))
@@ -928,18 +975,22 @@
      (<= a12_23_stop a12_5_race_end)
      (or (= a12_23_stop a12_22_turn_to) (= a12_23_stop a12_5_race_end))
      (= a12_5_race_end a12_6_time_limit_30_)
-     (>= a12_25_iteration a12_5_race_end)
-     (<= a12_26_stop (+ a12_25_iteration 1))
-     (<= a12_26_stop (+ a12_24_race_end 1))
-     (or (= a12_26_stop (+ a12_25_iteration 1))
-         (= a12_26_stop (+ a12_24_race_end 1)))
-     (>= a12_27_wait (+ a12_25_iteration 500))
-     (<= a12_27_wait (+ a12_25_iteration 500))
+     (<= a12_25_stop (+ a12_5_race_end 1))
+     (<= a12_25_stop (+ a12_24_race_end 1))
+     (or (= a12_25_stop (+ a12_5_race_end 1))
+         (= a12_25_stop (+ a12_24_race_end 1)))
+     (>= a12_26_iteration a12_5_race_end)
+     (>= a12_27_wait (+ a12_26_iteration 500))
+     (<= a12_27_wait (+ a12_26_iteration 500))
      (<= a12_28_stop a12_27_wait)
      (<= a12_28_stop a12_24_race_end)
      (or (= a12_28_stop a12_27_wait) (= a12_28_stop a12_24_race_end))
-     (>= a12_29_monitor_pick_up (+ a12_5_race_end 1))
-     (= a12_24_race_end a12_29_monitor_pick_up)))
+     (<= a12_29_stop (+ a12_27_wait 1))
+     (<= a12_29_stop (+ a12_24_race_end 1))
+     (or (= a12_29_stop (+ a12_27_wait 1))
+         (= a12_29_stop (+ a12_24_race_end 1)))
+     (>= a12_30_monitor_pick_up (+ a12_5_race_end 1))
+     (= a12_24_race_end a12_30_monitor_pick_up)))
 
 ; alternative 13 of 16 (it depends on data the checker does not track)
 ;   #1 till (line 96, branch p1.body > p2.0): [0, a13_2_till) (active until a13_3_stop), window 1..
@@ -954,9 +1005,10 @@
 ;   #10 move (line 121, branch p1.body > p3.1): [a13_14_turn_to, a13_15_move), window 1.., claims base.steer+base.throttle
 ;   #11 turn_to (line 122, branch p1.body > p3.1): [a13_15_move, a13_16_turn_to), window 1.., claims base.steer+base.throttle
 ;   #12 look_for_door (line 107, branch p1.body > p3.1): [a13_17_after_rounds, a13_18_look_for_door), window 1..
-;   #13 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a13_20_iteration, claims speaker
-;   #14 wait (line 140, branch p1.body > p4.0): [a13_20_iteration, a13_22_wait) (active until a13_23_stop), window 500..500
-;   #15 monitor_pick_up (line 145, branch p1.body > p4.1): [a13_5_race_end, a13_24_monitor_pick_up), window 1..
+;   #13 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a13_5_race_end, claims speaker
+;   #14 wait (line 140, branch p1.body > p4.0): [a13_21_iteration, a13_22_wait) (active until a13_23_stop), window 500..500
+;   #15 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a13_22_wait, claims speaker
+;   #16 monitor_pick_up (line 145, branch p1.body > p4.1): [a13_5_race_end, a13_25_monitor_pick_up), window 1..
 ;   the task ends at tick a13_19_race_end
 (define-fun alt_13 () Bool
  (and (>= a13_2_till (+ 0 1))
@@ -984,18 +1036,22 @@
      (>= a13_18_look_for_door (+ a13_17_after_rounds 1))
      (= a13_5_race_end a13_18_look_for_door)
      (> a13_6_time_limit_30_ a13_5_race_end)
-     (>= a13_20_iteration a13_5_race_end)
-     (<= a13_21_stop (+ a13_20_iteration 1))
-     (<= a13_21_stop (+ a13_19_race_end 1))
-     (or (= a13_21_stop (+ a13_20_iteration 1))
-         (= a13_21_stop (+ a13_19_race_end 1)))
-     (>= a13_22_wait (+ a13_20_iteration 500))
-     (<= a13_22_wait (+ a13_20_iteration 500))
+     (<= a13_20_stop (+ a13_5_race_end 1))
+     (<= a13_20_stop (+ a13_19_race_end 1))
+     (or (= a13_20_stop (+ a13_5_race_end 1))
+         (= a13_20_stop (+ a13_19_race_end 1)))
+     (>= a13_21_iteration a13_5_race_end)
+     (>= a13_22_wait (+ a13_21_iteration 500))
+     (<= a13_22_wait (+ a13_21_iteration 500))
      (<= a13_23_stop a13_22_wait)
      (<= a13_23_stop a13_19_race_end)
      (or (= a13_23_stop a13_22_wait) (= a13_23_stop a13_19_race_end))
-     (>= a13_24_monitor_pick_up (+ a13_5_race_end 1))
-     (= a13_19_race_end a13_24_monitor_pick_up)))
+     (<= a13_24_stop (+ a13_22_wait 1))
+     (<= a13_24_stop (+ a13_19_race_end 1))
+     (or (= a13_24_stop (+ a13_22_wait 1))
+         (= a13_24_stop (+ a13_19_race_end 1)))
+     (>= a13_25_monitor_pick_up (+ a13_5_race_end 1))
+     (= a13_19_race_end a13_25_monitor_pick_up)))
 
 ; alternative 14 of 16 (it depends on data the checker does not track)
 ;   #1 till (line 96, branch p1.body > p2.0): [0, a14_2_till) (active until a14_3_stop), window 1..
@@ -1010,9 +1066,10 @@
 ;   #10 move (line 121, branch p1.body > p3.1): [a14_18_turn_to, a14_20_move) (active until a14_21_stop), window 1.., claims base.steer+base.throttle
 ;   #11 turn_to (line 122, branch p1.body > p3.1): [a14_20_move, a14_22_turn_to) (active until a14_23_stop), window 1.., claims base.steer+base.throttle
 ;   #12 look_for_door (line 107, branch p1.body > p3.1): [a14_24_after_rounds, a14_25_look_for_door) (active until a14_26_stop), window 1..
-;   #13 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a14_28_iteration, claims speaker
-;   #14 wait (line 140, branch p1.body > p4.0): [a14_28_iteration, a14_30_wait) (active until a14_31_stop), window 500..500
-;   #15 monitor_pick_up (line 145, branch p1.body > p4.1): [a14_5_race_end, a14_32_monitor_pick_up), window 1..
+;   #13 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a14_5_race_end, claims speaker
+;   #14 wait (line 140, branch p1.body > p4.0): [a14_29_iteration, a14_30_wait) (active until a14_31_stop), window 500..500
+;   #15 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a14_30_wait, claims speaker
+;   #16 monitor_pick_up (line 145, branch p1.body > p4.1): [a14_5_race_end, a14_33_monitor_pick_up), window 1..
 ;   the task ends at tick a14_27_race_end
 (define-fun alt_14 () Bool
  (and (>= a14_2_till (+ 0 1))
@@ -1064,18 +1121,22 @@
      (or (= a14_26_stop a14_25_look_for_door) (= a14_26_stop a14_5_race_end))
      (= a14_5_race_end a14_6_time_limit_30_)
      (>= a14_25_look_for_door a14_5_race_end)
-     (>= a14_28_iteration a14_5_race_end)
-     (<= a14_29_stop (+ a14_28_iteration 1))
-     (<= a14_29_stop (+ a14_27_race_end 1))
-     (or (= a14_29_stop (+ a14_28_iteration 1))
-         (= a14_29_stop (+ a14_27_race_end 1)))
-     (>= a14_30_wait (+ a14_28_iteration 500))
-     (<= a14_30_wait (+ a14_28_iteration 500))
+     (<= a14_28_stop (+ a14_5_race_end 1))
+     (<= a14_28_stop (+ a14_27_race_end 1))
+     (or (= a14_28_stop (+ a14_5_race_end 1))
+         (= a14_28_stop (+ a14_27_race_end 1)))
+     (>= a14_29_iteration a14_5_race_end)
+     (>= a14_30_wait (+ a14_29_iteration 500))
+     (<= a14_30_wait (+ a14_29_iteration 500))
      (<= a14_31_stop a14_30_wait)
      (<= a14_31_stop a14_27_race_end)
      (or (= a14_31_stop a14_30_wait) (= a14_31_stop a14_27_race_end))
-     (>= a14_32_monitor_pick_up (+ a14_5_race_end 1))
-     (= a14_27_race_end a14_32_monitor_pick_up)))
+     (<= a14_32_stop (+ a14_30_wait 1))
+     (<= a14_32_stop (+ a14_27_race_end 1))
+     (or (= a14_32_stop (+ a14_30_wait 1))
+         (= a14_32_stop (+ a14_27_race_end 1)))
+     (>= a14_33_monitor_pick_up (+ a14_5_race_end 1))
+     (= a14_27_race_end a14_33_monitor_pick_up)))
 
 ; alternative 15 of 16 (it depends on data the checker does not track)
 ;   #1 till (line 96, branch p1.body > p2.0): [0, a15_2_till) (active until a15_3_stop), window 1..
@@ -1086,9 +1147,10 @@
 ;   #6 move (line 121, branch p1.body > p3.1): [a15_9_turn_to, a15_10_move), window 1.., claims base.steer+base.throttle
 ;   #7 turn_to (line 122, branch p1.body > p3.1): [a15_10_move, a15_11_turn_to), window 1.., claims base.steer+base.throttle
 ;   #8 look_for_door (line 107, branch p1.body > p3.1): [a15_11_turn_to, a15_12_look_for_door), window 1..
-;   #9 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a15_14_iteration, claims speaker
-;   #10 wait (line 140, branch p1.body > p4.0): [a15_14_iteration, a15_16_wait) (active until a15_17_stop), window 500..500
-;   #11 monitor_pick_up (line 145, branch p1.body > p4.1): [a15_5_race_end, a15_18_monitor_pick_up), window 1..
+;   #9 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a15_5_race_end, claims speaker
+;   #10 wait (line 140, branch p1.body > p4.0): [a15_15_iteration, a15_16_wait) (active until a15_17_stop), window 500..500
+;   #11 speaker := 'Xavier here with your mail.' (line 139, branch p1.body > p4.0): an instant at a15_16_wait, claims speaker
+;   #12 monitor_pick_up (line 145, branch p1.body > p4.1): [a15_5_race_end, a15_19_monitor_pick_up), window 1..
 ;   the task ends at tick a15_13_race_end
 (define-fun alt_15 () Bool
  (and (>= a15_2_till (+ 0 1))
@@ -1110,55 +1172,59 @@
      (>= a15_12_look_for_door (+ a15_11_turn_to 1))
      (= a15_5_race_end a15_12_look_for_door)
      (> a15_6_time_limit_30_ a15_5_race_end)
-     (>= a15_14_iteration a15_5_race_end)
-     (<= a15_15_stop (+ a15_14_iteration 1))
-     (<= a15_15_stop (+ a15_13_race_end 1))
-     (or (= a15_15_stop (+ a15_14_iteration 1))
-         (= a15_15_stop (+ a15_13_race_end 1)))
-     (>= a15_16_wait (+ a15_14_iteration 500))
-     (<= a15_16_wait (+ a15_14_iteration 500))
+     (<= a15_14_stop (+ a15_5_race_end 1))
+     (<= a15_14_stop (+ a15_13_race_end 1))
+     (or (= a15_14_stop (+ a15_5_race_end 1))
+         (= a15_14_stop (+ a15_13_race_end 1)))
+     (>= a15_15_iteration a15_5_race_end)
+     (>= a15_16_wait (+ a15_15_iteration 500))
+     (<= a15_16_wait (+ a15_15_iteration 500))
      (<= a15_17_stop a15_16_wait)
      (<= a15_17_stop a15_13_race_end)
      (or (= a15_17_stop a15_16_wait) (= a15_17_stop a15_13_race_end))
-     (>= a15_18_monitor_pick_up (+ a15_5_race_end 1))
-     (= a15_13_race_end a15_18_monitor_pick_up)))
+     (<= a15_18_stop (+ a15_16_wait 1))
+     (<= a15_18_stop (+ a15_13_race_end 1))
+     (or (= a15_18_stop (+ a15_16_wait 1))
+         (= a15_18_stop (+ a15_13_race_end 1)))
+     (>= a15_19_monitor_pick_up (+ a15_5_race_end 1))
+     (= a15_13_race_end a15_19_monitor_pick_up)))
 
 ; the waits of alternative 0 that an event or a message may always end (they cannot block): #1
 (define-fun alt_0_waits_end () Bool
  false)
 
 ; the waits of alternative 1 that an event or a message may always end (they cannot block): #1,
-;    #4, #8, #11
+;    #4, #8, #12
 (define-fun alt_1_waits_end () Bool
  false)
 
 ; the waits of alternative 2 that an event or a message may always end (they cannot block): #1,
-;    #4, #7
+;    #4, #8
 (define-fun alt_2_waits_end () Bool
  false)
 
 ; the waits of alternative 3 that an event or a message may always end (they cannot block): #1,
-;    #4, #7
+;    #4, #8
 (define-fun alt_3_waits_end () Bool
  false)
 
 ; the waits of alternative 4 that an event or a message may always end (they cannot block): #1,
-;    #4, #8, #14
+;    #4, #8, #15
 (define-fun alt_4_waits_end () Bool
  false)
 
 ; the waits of alternative 5 that an event or a message may always end (they cannot block): #1,
-;    #4, #8, #12, #15
+;    #4, #8, #12, #16
 (define-fun alt_5_waits_end () Bool
  false)
 
 ; the waits of alternative 6 that an event or a message may always end (they cannot block): #1,
-;    #4, #8, #12, #15
+;    #4, #8, #12, #16
 (define-fun alt_6_waits_end () Bool
  false)
 
 ; the waits of alternative 7 that an event or a message may always end (they cannot block): #1,
-;    #4, #8, #11
+;    #4, #8, #12
 (define-fun alt_7_waits_end () Bool
  false)
 
@@ -1167,37 +1233,37 @@
  false)
 
 ; the waits of alternative 9 that an event or a message may always end (they cannot block): #1,
-;    #4, #8, #11
+;    #4, #8, #12
 (define-fun alt_9_waits_end () Bool
  false)
 
 ; the waits of alternative 10 that an event or a message may always end (they cannot block): #1,
-;    #4, #7
+;    #4, #8
 (define-fun alt_10_waits_end () Bool
  false)
 
 ; the waits of alternative 11 that an event or a message may always end (they cannot block): #1,
-;    #4, #7
+;    #4, #8
 (define-fun alt_11_waits_end () Bool
  false)
 
 ; the waits of alternative 12 that an event or a message may always end (they cannot block): #1,
-;    #4, #8, #14
+;    #4, #8, #15
 (define-fun alt_12_waits_end () Bool
  false)
 
 ; the waits of alternative 13 that an event or a message may always end (they cannot block): #1,
-;    #4, #8, #12, #15
+;    #4, #8, #12, #16
 (define-fun alt_13_waits_end () Bool
  false)
 
 ; the waits of alternative 14 that an event or a message may always end (they cannot block): #1,
-;    #4, #8, #12, #15
+;    #4, #8, #12, #16
 (define-fun alt_14_waits_end () Bool
  false)
 
 ; the waits of alternative 15 that an event or a message may always end (they cannot block): #1,
-;    #4, #8, #11
+;    #4, #8, #12
 (define-fun alt_15_waits_end () Bool
  false)
 
