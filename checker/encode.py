@@ -297,12 +297,16 @@ class _Encoder:
                 return None
             end = self.var("race_end")
             ends: list[z3.ArithRef | None] = []
+            # a winner a terminate ends: the loser's terminate that ends it happens on that
+            # tick, whatever its side (soak seed 311059: race(named n1, both(x, terminate
+            # n1)) ended on tick 0, which no way allowed)
+            killed = any(isinstance(x, Named) and x.killed for x in nodes(n.children[n.winner]))
             for i, c in enumerate(n.children):
                 # a race of both() ended by a raise (not ordered): a loser's step on that tick
                 # may come before the raise, whatever its side (it may even cause it: a
                 # terminate that ends the task which then raises, soak seed 19523)
                 inner = cuts if i == n.winner else \
-                    [*cuts, (end, i < n.winner if n.ordered else EITHER)]
+                    [*cuts, (end, i < n.winner if n.ordered and not killed else EITHER)]
                 ends.append(self.walk(c, s, inner, (*branch, (pid, i))))
             we = ends[n.winner]
             assert we is not None, "a race's winner must be able to end"

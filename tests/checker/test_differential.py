@@ -109,6 +109,9 @@ FIXED = {
             "assumed at 0.06 s, cut off at once by its scope's end: the window was stated of "
             "its own end even though it never gets there, so no run was left (vacuous, and "
             "the cross-check found every run outside the automaton)",
+    311059: "race(named n1, both(x, terminate n1)) where the terminate comes on tick 0: the "
+            "race's loser to the right of its winner was cut on the end tick, the terminate "
+            "that ends the winner with it, so the run that ends on tick 0 was in no way",
 }
 
 
