@@ -17,6 +17,7 @@ from pathlib import Path
 
 from checker.cache import Cache
 from checker.check import CheckOptions, check, checked_properties, wall_budget
+from checker.contracts import preload
 from checker.expected import Expected, Mismatch
 from checker.result import Result, SpecCheck, failed
 from checker.worker_pool import Outcome, run_jobs
@@ -115,6 +116,7 @@ def _check(specs: list[tuple[SpecModule, Spec]], todo: list[int], opts: CheckOpt
             print(f"[{ended}/{len(todo)}] done", flush=True, file=sys.stderr)
 
     folder = None if cache is None else str(cache.folder)
+    preload()  # forked workers share the import instead of each paying it
     outcomes = run_jobs(_one, [(str(specs[i][0].path), specs[i][1].name, opts, folder)
                                for i in todo], jobs, budget, finished)
     for i, o in zip(todo, outcomes, strict=True):

@@ -96,6 +96,7 @@ __all__ = [
     "move_contract",
     "move_contract_over",
     "goto_point_contract",
+    "preload",
     "first_order_loop",
     "linear_settling_time",
     "step_info_settling_time",
@@ -187,10 +188,16 @@ def from_declared(d: Declared) -> Contract:
 def _control() -> Any:
     """python-control, imported where a contract is first derived: importing it (with
     scipy.signal and matplotlib) takes seconds, which no command that derives none should
-    pay (``--help``, a warm cache, the parent of worker processes)."""
+    pay (``--help``, ``--version``, ``list``)."""
     import control as ct
 
     return ct
+
+
+def preload() -> None:
+    """Import what deriving a contract needs now: a process about to fork workers that
+    derive contracts does it once for them all (each would pay the seconds again)."""
+    _control()
 
 
 def first_order_loop(k: float) -> control.TransferFunction:
