@@ -24,6 +24,8 @@ __all__ = [
     "Untracked",
     "UntrackedValueError",
     "refuse_untracked",
+    "refusal_made",
+    "refusals_made",
 ]
 
 
@@ -103,9 +105,33 @@ class Untracked:
         return False
 
 
+# every refusal a stand-in (or the lowering) makes in this process, counted where it is
+# made: the user's code may catch one (``except Exception``) and go on down a way no run
+# takes, so the lowering asks the count (frob_spec.explore.refusals), not only whether one
+# reached it
+_REFUSED = [0]
+
+
+def refusal_made() -> None:
+    """Count a refusal (see :data:`_REFUSED`)."""
+    _REFUSED[0] += 1
+
+
+def refusals_made() -> int:
+    """How many refusals have been made in this process."""
+    return _REFUSED[0]
+
+
 class UntrackedValueError(FrobError, ValueError):
     """A parameter that must be a concrete number (a timer's seconds, a count) is a value
-    the checker does not track: the spec is well formed, the checker cannot lower it."""
+    the checker does not track: the spec is well formed, the checker cannot lower it. Each
+    one made is a refusal (:func:`refusals_made`): a spec whose code catches it (soak seed
+    330034: ``except Exception`` around ``wait(after(x))``) goes on down a way no run
+    takes, which the lowering must not follow."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        refusal_made()
 
 
 def refuse_untracked(x: Any, what: str, loc: SourceLoc | None) -> None:

@@ -18,7 +18,7 @@ from typing import Any, Protocol
 from frob_spec.behavior import Behavior
 from frob_spec.capabilities import Effector, capability_of_sensor
 from frob_spec.controller import Controller
-from frob_spec.errors import FrobError, Untracked
+from frob_spec.errors import FrobError, Untracked, refusal_made, refusals_made
 from frob_spec.event import Event
 from frob_spec.generator_state import NotComparable, state_key
 from frob_spec.interval import Interval, number_interval
@@ -40,15 +40,13 @@ class _Abandon(Exception):
 
     def __init__(self, *args: Any) -> None:
         super().__init__(*args)
-        _REFUSED[0] += 1
-
-
-_REFUSED = [0]
+        refusal_made()
 
 
 def refusals() -> int:
-    """How many refusals stand-ins (and the lowering) have made in this process."""
-    return _REFUSED[0]
+    """How many refusals stand-ins (and the lowering) have made in this process, an
+    untracked parameter refused (:class:`~frob_spec.errors.UntrackedValueError`) too."""
+    return refusals_made()
 
 
 class Decides(Protocol):

@@ -656,4 +656,14 @@ FROZEN: dict[int, SpecTerm] = {
                         None,
                         0))),
                      ('gen_seq', (('signal_db', 'terminate', 'n1'),))))))}),
+    330034: SpecTerm(**  # (shrunk by the soak)
+        {'defs': (('def',
+                   'g0',
+                   (('try',
+                     (('bind', 'v1', ('gsnap', 'x', ('true',), ('pure', 0))),
+                      ('yield', ('wait', ('afterv', 'v1 / 3 + 0.05')))),
+                     'Exception',
+                     (('assign', 'xs0', '[n, 3]'), ('yield', ('signal', 'interrupt', 'n1')))),)),),
+         'properties': (('deadline', 11),),
+         'task': ('call', 'g0', 0)}),
 }

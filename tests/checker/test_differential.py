@@ -112,6 +112,9 @@ FIXED = {
     311059: "race(named n1, both(x, terminate n1)) where the terminate comes on tick 0: the "
             "race's loser to the right of its winner was cut on the end tick, the terminate "
             "that ends the winner with it, so the run that ends on tick 0 was in no way",
+    330034: "wait(after(x)) on an unbounded reading inside try / except Exception: the "
+            "refusal of the untracked seconds was caught by the spec, and the lowering went "
+            "down the handler's way, which no run takes (a deadline PROVEN the run breaks)",
 }
 
 
