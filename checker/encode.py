@@ -305,8 +305,9 @@ class _Encoder:
                 # a race of both() ended by a raise (not ordered): a loser's step on that tick
                 # may come before the raise, whatever its side (it may even cause it: a
                 # terminate that ends the task which then raises, soak seed 19523)
-                inner = cuts if i == n.winner else \
-                    [*cuts, (end, i < n.winner if n.ordered and not killed else EITHER)]
+                left: bool | str = (i < n.winner or (EITHER if killed else False)) \
+                    if n.ordered else EITHER
+                inner = cuts if i == n.winner else [*cuts, (end, left)]
                 ends.append(self.walk(c, s, inner, (*branch, (pid, i))))
             we = ends[n.winner]
             assert we is not None, "a race's winner must be able to end"

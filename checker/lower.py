@@ -1017,12 +1017,13 @@ def _freeze(v: Any, keep: list[Any], depth: int = 0, limit: int = 8) -> Any:
     if isinstance(v, dict):
         return ("dict", tuple(sorted((repr(k), sub(x)) for k, x in v.items())))
     if isinstance(v, Node):
-        return ("node", v.op, v.loc.file, v.loc.line, sub(v.args), sub(v.data))
+        return ("node", type(v).__name__, v.op, v.loc.file, v.loc.line, sub(v.args),
+                sub(v.data))
     if isinstance(v, types.FunctionType):
         try:
             cells = tuple(c.cell_contents for c in v.__closure__ or ())
-        except ValueError:  # a cell not filled yet
-            return _ident(v, keep)
+        except ValueError:  # a cell not filled yet: what it will hold is not known
+            raise _NoKey from None
         return ("fn", v.__code__, sub(v.__defaults__), sub(v.__kwdefaults__), sub(cells))
     if isinstance(v, Controller):
         return ("controller", v.name, v.loc.file, v.loc.line,

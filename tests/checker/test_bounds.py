@@ -15,7 +15,14 @@ from hypothesis import strategies as st
 
 from checker.bounds import guard_interval, reading_interval
 from checker.check import CheckOptions, check_spec
-from checker.contracts import PLANT_ACCEL, move_contract, move_contract_over
+from checker.contracts import (
+    PLANT_ACCEL,
+    PLANT_TURN_ACCEL,
+    move_contract,
+    move_contract_over,
+    turn_contract,
+    turn_to_contract,
+)
 from frob_spec import (
     Evaluator,
     FrobError,
@@ -201,14 +208,27 @@ def test_a_branch_the_bounds_allow_is_still_checked(tmp_path: Path) -> None:
 # -- the contract over an interval of sizes -------------------------------------------------
 
 
-@given(st.floats(0.0, 20.0), st.floats(0.0, 20.0), st.floats(0.0, 1.0))
+@given(st.floats(0.0, 20.0), st.floats(0.0, 20.0), st.floats(0.0, 1.0),
+       st.floats(0.05, 1.5), st.floats(0.005, 0.2))
 def test_the_window_over_an_interval_of_sizes_holds_every_size_in_it(
-        a: float, b: float, at: float) -> None:
+        a: float, b: float, at: float, speed: float, tol: float) -> None:
     lo, hi = sorted((a, b))
-    over = move_contract_over(Interval(lo, hi), 0.5, 0.02, accel=PLANT_ACCEL)
-    one = move_contract(lo + (hi - lo) * at, 0.5, 0.02, accel=PLANT_ACCEL)
+    over = move_contract_over(Interval(lo, hi), speed, tol, accel=PLANT_ACCEL)
+    one = move_contract(lo + (hi - lo) * at, speed, tol, accel=PLANT_ACCEL)
     assert over.hi is not None and one.hi is not None
     assert over.lo <= one.lo and one.hi <= over.hi
+
+
+@given(st.floats(0.0, 179.0), st.floats(0.0, 179.0), st.floats(0.0, 1.0),
+       st.floats(5.0, 120.0), st.floats(0.5, 10.0))
+def test_the_window_of_a_turn_over_an_interval_of_angles_holds_every_angle_in_it(
+        a: float, b: float, at: float, rate: float, tol: float) -> None:
+    # what a turn(delta) sized by a bounded reading stands on (contracts.contract_of)
+    lo, hi = sorted((a, b))
+    over = turn_to_contract(rate, tol, max_error=hi, min_error=lo, turn_accel=PLANT_TURN_ACCEL)
+    one = turn_contract(lo + (hi - lo) * at, rate, tol, turn_accel=PLANT_TURN_ACCEL)
+    assert over.hi is not None and one.hi is not None
+    assert over.lo <= one.lo + 1e-12 and one.hi <= over.hi + 1e-12
 
 
 # -- state predicates over a ranged reading --------------------------------------------------

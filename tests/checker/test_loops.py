@@ -304,11 +304,11 @@ def test_a_loop_yielding_a_fresh_lambda_each_round_is_still_a_loop(tmp_path: Pat
 
 
 class _A(TaskException):
-    pass
+    """One exception the handler below raises again."""
 
 
 class _B(TaskException):
-    pass
+    """The other: the one that leads to the clash."""
 
 
 def _handling() -> Any:
