@@ -192,9 +192,16 @@ def explain_data(spec: Spec, dt: float) -> dict[str, Any]:
                       for (f, line, what), reading in sorted(seen.items())],
         # the values a get_state may read (checker.task_state), where the spec writes the
         # state: None when nothing writes it
+        # topics a loop sends on for ever that no receive or message event of the run
+        # listens on: those sends change nothing a run can observe (checker.lowering)
+        "unheard_topics": sorted(low.ctx.notes.get("quiet_topics", ())),
         "task_state": None if not low.ctx.state_written else {
             "tracked": bool(low.ctx.states),
-            "values": [result_text(v, 120) for v in low.ctx.states or ()]},
+            "values": [result_text(v, 120) for v in low.ctx.states or ()],
+            # the get_state reads that had the one value the run has there (the lowering
+            # follows the state along the run's one thread: checker.lower.LowerCtx)
+            "followed": [{"file": shown_file(f), "line": line}
+                         for f, line in sorted(low.ctx.notes.get("state_followed", ()))]},
     }
 
 
@@ -238,6 +245,16 @@ def explain_text(d: dict[str, Any]) -> str:
                   "may read (None too before a set_state surely ran):" if state["tracked"]
                   else "task state: not tracked (a get_state reads any value)"]
         lines += [f"  {v}" for v in vs]
+        followed = state.get("followed", [])
+        if followed:
+            at = ", ".join(f"{x['file']}:{x['line']}" for x in followed)
+            lines.append(f"  read as the one value the run has there (nothing else writes it "
+                         f"meanwhile): {at}")
+    unheard = d.get("unheard_topics", [])
+    if unheard:
+        shown = ", ".join(repr(x) for x in unheard)
+        lines += ["", f"sent on in a loop, heard by nothing in the run: {shown} (a receive or "
+                  "message event on it would make those sends count)"]
     untracked = d.get("untracked", [])
     lines += ["", "values the checker does not track (any value; a replay takes both ways "
               "where the code branches on one):" if untracked else

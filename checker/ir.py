@@ -213,6 +213,10 @@ class Alt:
     # a condition that is true on the tick this way ends (checker.bounds): a snapshot taken
     # at the end satisfies it
     guard: Any = None
+    # the task state when this way ends, as ``(value,)`` where the lowering follows it along
+    # one thread of the run (checker.lower: nothing else can write it meanwhile); None: not
+    # known here (a get_state after it reads any value the run's writers may make)
+    state_after: tuple[Any] | None = None
 
 
 def parts(n: Any) -> tuple[Any, ...]:

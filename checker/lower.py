@@ -10,6 +10,17 @@ Python branch on it forks both ways, marking the alternative *data-dependent*
 reported). Loops are unrolled while an enclosing time bound (``time_limit``, a
 timed ``till``) can still be running; an unbounded loop is refused.
 
+The task state is followed exactly along the run's one thread
+(``LowerCtx.state_now``): from the run's start through task functions, ``then``
+and named tasks nothing addresses, each ``set_state`` applied to the one value
+the state has there and each ``get_state`` reading it. Every other construct
+lowers its parts with the state not followed (a read takes any value the
+run's writers make: :mod:`checker.task_state`), since what it runs may run
+beside others or be cut off at a time not known; after it the state is the
+same if nothing inside wrote it (:func:`_writes`), else not followed. The
+state is part of a generator's loop state and of a tail call's, so a loop is
+one only where the state comes back too.
+
 A construct that cannot be lowered raises :class:`Unsupported` naming it and
 its spec line; nothing is dropped silently.
 """
@@ -69,11 +80,17 @@ from frob_spec.source import SourceLoc, attribute_to, is_internal, is_stdlib, is
 from frob_spec.task import TIMED_OUT, Task, TaskException
 from frob_spec.ticks import first_tick_at_or_after, last_tick_at_or_before, ticks_for
 
-__all__ = ["Unsupported", "Timelock", "Raised", "LowerCtx", "lower"]
+__all__ = ["Unsupported", "Timelock", "WriterFailsHere", "Raised", "LowerCtx", "lower",
+           "heard_topics"]
 
 
 class Unsupported(FrobError, ValueError):
     """A construct the checker cannot lower (yet); names it and its line."""
+
+
+class WriterFailsHere(Unsupported):
+    """A ``set_state``'s function raises on the one value the state has where it runs (the
+    lowering follows the state there): a run stops with the error."""
 
 
 class _Unstable(Unsupported):
@@ -119,6 +136,22 @@ class LowerCtx:
     # the values the task state may hold (checker.task_state, found by earlier passes);
     # None: it is not tracked, and a get_state reads a stand-in for any value
     states: tuple[Any, ...] | None = None
+    # the topics some receive or message event of the run listens on (an earlier pass finds
+    # them); None: every topic may be heard. A send on a topic nobody hears changes nothing
+    # a run can observe, so a loop may send on it for ever (one round stands for all)
+    heard: frozenset[str] | None = None
+    # the task state here, as ``(value,)``, where the lowering follows it exactly: on the run's
+    # one thread from its start, through task functions, ``then`` and named tasks nothing
+    # interrupts, resumes or terminates; None past anything that may run beside it or cut
+    # it off at a time not known (a parallel branch, a spawn, a till, a loop), where a
+    # get_state reads any value the writers may make (``states``)
+    state_now: tuple[Any] | None = None
+    # the state each call of ``chain`` was entered with: a tail call of one of them is the
+    # same loop again only if it comes back with the same state
+    chain_states: tuple[tuple[Any] | None, ...] = ()
+    # the names some interrupt or resume of the run addresses (an earlier pass finds them);
+    # None: any. A named task none of them, nor a terminate, addresses runs as its body does
+    signalled: frozenset[str] | None = None
 
     def within(self, horizon: int | None) -> LowerCtx:
         h = self.horizon if horizon is None else (
@@ -602,21 +635,45 @@ def lower(t: Any, ctx: LowerCtx) -> list[Alt]:
         return [Alt(Seq((), cut=True), None)]
     op = t.op
     if op != "do" and ctx.chain:
-        ctx = replace(ctx, chain=())  # only a call in tail position continues a chain
+        ctx = replace(ctx, chain=(), chain_states=())  # only a tail call continues a chain
     handler = _OPS.get(op)
     if handler is None:
         raise Unsupported(f"the checker cannot lower {op!r} yet", t.loc,
                           "this construct runs in the evaluator; its properties are UNKNOWN")
+    now = ctx.state_now
+    if now is not None and _state_inside(op, now) is None:
+        ctx = replace(ctx, state_now=None)  # what it runs may run beside others, or be cut
+    before = _writes(ctx)
     alts: list[Alt] = handler(t, ctx)
     if not alts:  # every run must be represented; an empty lowering would drop some
         raise Unsupported(f"the checker found no way {t.name} can go", t.loc)
+    if now is not None and op not in _FOLLOWS_STATE and _writes(ctx) == before:
+        # nothing in it writes the state: it is the same after it, whichever way it went
+        alts = [a if a.state_after is not None else replace(a, state_after=now) for a in alts]
     return alts
+
+
+# ops that follow the task state exactly through what they run (the rest lower their parts
+# with the state not known: checker.lower.LowerCtx.state_now)
+_FOLLOWS_STATE = frozenset({"do", "then", "get_state", "set_state", "named", "scope"})
+
+
+def _state_inside(op: str, now: tuple[Any] | None) -> tuple[Any] | None:
+    """The task state an ``op`` task's parts are lowered with, where it is ``now`` before
+    it: followed into the ops of :data:`_FOLLOWS_STATE` only."""
+    return now if op in _FOLLOWS_STATE else None
+
+
+def _writes(ctx: LowerCtx) -> int:
+    """How many set_state the lowering has met so far (those of remembered lowerings too,
+    each time one is used again: :func:`_lower_yielded`)."""
+    return int(ctx.notes.get("state_writes", 0))
 
 
 def _do(t: Task, ctx: LowerCtx) -> list[Alt]:
     prim = _primitive(t, ctx)
-    if prim is not None:
-        return prim
+    if prim is not None:  # a primitive writes no state
+        return [replace(a, state_after=ctx.state_now) for a in prim]
     fn, args, kwargs, _, is_gen, def_loc = t.data
     attrib = t.loc if is_internal(def_loc.file) else None
     ctx = ctx.deeper()
@@ -631,8 +688,8 @@ def _do(t: Task, ctx: LowerCtx) -> list[Alt]:
             raise Unsupported(f"{t.name} computes with a task result the checker does not "
                               "track", t.loc)
         if isinstance(made, Raised):
-            return [Alt(Seq(()), made)]
-        return _finish([], made, False, ctx, t) if isinstance(made, Task) else \
+            return [Alt(Seq(()), made, state_after=ctx.state_now)]
+        return _finish([], made, False, ctx, t, ctx.state_now) if isinstance(made, Task) else \
             lower(made, ctx)
     try:
         alts = _replays(t, fn, args, kwargs, ctx, attrib)
@@ -646,11 +703,11 @@ def _do(t: Task, ctx: LowerCtx) -> list[Alt]:
         alts = _replays(t, fn, t.data[1], t.data[2], ctx, attrib)
         for a in alts:
             a.data = True
-    alts = _generator_loops(t, alts)
+    alts = _generator_loops(t, alts, ctx)
     backs = [a for a in alts if isinstance(a.result, _LoopBack) and a.result.target is t]
     if not backs:
         return alts
-    return _self_loop(t, backs, [a for a in alts if a not in backs])
+    return _self_loop(t, backs, [a for a in alts if a not in backs], ctx)
 
 
 def _replays(t: Task, fn: Any, args: Any, kwargs: Any, ctx: LowerCtx,
@@ -693,7 +750,7 @@ def _lower_yielded(y: Task, ctx: LowerCtx) -> list[Alt]:
     """``lower`` of a task a generator yields, remembered across the replays of one check:
     each replay of a generator yields the same subtasks again (equal, not identical), and
     re-lowering them made the replays quadratic in the ways the subtasks can go."""
-    memo: dict[Any, list[Alt]] = ctx.notes.setdefault("memo", {})
+    memo: dict[Any, tuple[list[Alt], int]] = ctx.notes.setdefault("memo", {})
     keep: list[Any] = ctx.notes.setdefault("memo_keep", [])
     try:
         frozen = _freeze(y, keep)
@@ -703,11 +760,15 @@ def _lower_yielded(y: Task, ctx: LowerCtx) -> list[Alt]:
         # a stand-in of this replay inside: lowering it may ask this replay's decider, so
         # the answer belongs to this replay only
         return lower(y, ctx)
+    state = None if ctx.state_now is None else task_state.shape(ctx.state_now[0])
     key = (frozen, ctx.horizon, ctx.depth, ctx.env_never, id(ctx.xform), ctx.state_written,
-           ctx.state_set)
+           ctx.state_set, ctx.heard, state, ctx.signalled)
     if key not in memo:
-        memo[key] = lower(y, ctx)
-    return memo[key]
+        before = _writes(ctx)
+        memo[key] = (lower(y, ctx), _writes(ctx) - before)
+    alts, writes = memo[key]
+    ctx.notes["state_writes"] = _writes(ctx) + writes  # as if lowered again
+    return alts
 
 
 def _untracked_in(k: Any) -> bool:
@@ -721,7 +782,7 @@ def _visited(a: Alt, visits: dict[Any, int]) -> Alt:
     return a
 
 
-def _generator_loops(t: Task, alts: list[Alt]) -> list[Alt]:
+def _generator_loops(t: Task, alts: list[Alt], ctx: LowerCtx) -> list[Alt]:
     """A generator that came back to an earlier state (same place, equal locals, the same
     task yielded) loops: the items since then are one round. Every path through that state
     may go round any number of times there; a path that came back goes round for ever."""
@@ -736,7 +797,7 @@ def _generator_loops(t: Task, alts: list[Alt]) -> list[Alt]:
             if min_ticks(r, spin=True) == 0:
                 raise Timelock(f"{t.name} loops without taking time: it never lets a tick pass",
                                t.loc, "make the loop wait for something (an event, a timer)")
-            if _has_messages_or_spawns(r):
+            if _has_messages_or_spawns(r, ctx):
                 raise Unsupported(f"{t.name} loops over sending, receiving or spawning with no "
                                   "bound on its time: one round cannot stand for all of them",
                                   t.loc, "bound it with time_limit(...) or a timed till(...)")
@@ -761,14 +822,14 @@ def _generator_loops(t: Task, alts: list[Alt]) -> list[Alt]:
     return out
 
 
-def _self_loop(t: Task, backs: list[Alt], exits: list[Alt]) -> list[Alt]:
+def _self_loop(t: Task, backs: list[Alt], exits: list[Alt], ctx: LowerCtx) -> list[Alt]:
     """A task that calls itself again: it goes on some way after any number of rounds
     (or none), or goes round for ever."""
     for b in backs:
         if min_ticks(b.node, spin=True) == 0:
             raise Timelock(f"{t.name} can call itself again without taking time", t.loc,
                            "make each round wait for something (an event, a timer)")
-        if _has_messages_or_spawns(b.node):
+        if _has_messages_or_spawns(b.node, ctx):
             raise Unsupported(f"{t.name} calls itself again after sending, receiving or "
                               "spawning: one round cannot stand for all of them", t.loc,
                               "bound it with time_limit(...) or a timed till(...)")
@@ -785,7 +846,8 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
     items: list[Any] = []
     data = False
     spent = 0
-    sub = replace(ctx, chain=())  # what it yields is not in tail position
+    sub = replace(ctx, chain=(), chain_states=())  # what it yields is not in tail position
+    entry = cur = ctx.state_now  # the task state as it is followed (LowerCtx.state_now)
     try:
         with attribute_to(attrib):
             # a widened call's stand-in arguments fork this replay when it branches on them
@@ -804,17 +866,20 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
                     y = gen.throw(thrown) if thrown is not None else gen.send(value)
             except StopIteration as stop:
                 _kept(mark)
-                end_ctx = replace(ctx.after(spent), state_set=sub.state_set)
+                end_ctx = replace(ctx.after(spent), state_set=sub.state_set, state_now=cur)
                 return [_visited(a, visits) for a in
-                        _finish(items, stop.value, data or dec.data, end_ctx, t)]
+                        _finish(items, stop.value, data or dec.data, end_ctx, t, entry)]
             except TaskException as e:  # raised here, or not caught: the task raises it
                 _kept(mark)
-                return [Alt(Seq(tuple(items)), Raised(e), data or dec.data, visits=visits)]
+                return [Alt(Seq(tuple(items)), Raised(e), data or dec.data, visits=visits,
+                            state_after=cur)]
             _kept(mark)
             if not isinstance(y, Task):
                 raise Unsupported(f"{t.name} yields {type(y).__name__}, not a task", t.loc)
             if ctx.horizon is None:
                 key = _state_key(gen, keep, y)
+                if key is not None and cur is not None:  # the same place in the same state
+                    key = (*key, ("task state", task_state.shape(cur[0])))
                 if key is not None and key in visits:  # back where it was: a loop
                     gen.close()
                     return [Alt(Seq(tuple(items)), _LoopAt(key, visits[key]), data or dec.data,
@@ -826,10 +891,11 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
                         changed |= {k for (k, v), (k2, v2) in zip(key[1], before, strict=False)
                                     if k == k2 and v != v2}
                     seen_at[key[0]] = key[1]
-            choices = _lower_yielded(y, sub.after(spent))
+            choices = _lower_yielded(y, replace(sub.after(spent), state_now=cur))
             if y.op == "set_state":  # what follows it in this generator reads a state
                 sub = replace(sub, state_set=True)
             a = choices[dec.choose(len(choices))]
+            cur = a.state_after
             items.append(a.node)
             data = data or a.data
             spent += min_ticks(a.node)
@@ -853,8 +919,11 @@ def _replay(t: Task, fn: Any, args: Any, kwargs: Any, dec: _Decider, ctx: LowerC
         raise
     except (_Abandon, _Refused) as e:
         at = _user_line(e)
+        how = str(e.args[0]) if e.args and isinstance(e.args[0], str) else ""
+        said = (f": line {at} {how}" if at else f": the code {how}") if how else (
+            f" (line {at})" if at else "")
         raise Unsupported(f"{t.name} computes with a task result the checker does not track"
-                          + (f" (line {at})" if at else ""), t.loc,
+                          + said, t.loc,
                           "the checker replays the task with stand-ins for such results, "
                           "and a stand-in is never read as one value (int(), float(), "
                           "isinstance, str, type, is)") from None
@@ -1164,7 +1233,10 @@ def _called_with(t: Task, by_name: dict[str, Any]) -> Task | None:
     return Task("do", t.args, (t.data[0], args, kwargs, *t.data[3:]), t.loc)
 
 
-def _finish(items: list[Any], ret: Any, data: bool, ctx: LowerCtx, t: Task) -> list[Alt]:
+def _finish(items: list[Any], ret: Any, data: bool, ctx: LowerCtx, t: Task,
+            entry: tuple[Any] | None) -> list[Alt]:
+    """The ways a task function's call goes once its body returned ``ret`` (``ctx.state_now``:
+    the task state then; ``entry``: the one it was called with)."""
     wide = _widened(ret, (*ctx.chain, t), data) if isinstance(ret, Task) else None
     if wide is not None:
         untracked(ctx, ret.loc, f"{ret.name}'s changing arguments, widened: a recursion "
@@ -1172,15 +1244,36 @@ def _finish(items: list[Any], ret: Any, data: bool, ctx: LowerCtx, t: Task) -> l
         ret, data = wide, True
     # under a time bound a loop is unrolled exactly, unless it had to be widened
     if isinstance(ret, Task) and (ctx.horizon is None or wide is not None):
-        for c in (*ctx.chain, t):
-            if _same_call(ret, c):
+        calls = list(zip((*ctx.chain, t), (*ctx.chain_states, entry), strict=True))
+        if ctx.state_now is not None and \
+                sum(_same_call(ret, c) for c, _ in calls) >= MAX_FOLLOWED_CALLS:
+            raise Unsupported(f"{t.name} calls itself again, each time in another task state, "
+                              f"more than {MAX_FOLLOWED_CALLS} times: the state is followed "
+                              "no further", t.loc)
+        for c, went_in in calls:
+            if _same_call(ret, c) and _same_state(ctx.state_now, went_in):
                 # the same call again, in tail position: it starts over in the same state (a
-                # task function's behaviour depends on its arguments and the results it gets)
+                # task function's behaviour depends on its arguments, the results it gets
+                # and the task state it reads)
                 return [Alt(Seq(tuple(items)), _LoopBack(c), data)]
     if isinstance(ret, Task):
-        ctx = replace(ctx, chain=(*ctx.chain, t))
-        return [Alt(Seq((*items, a.node)), a.result, data or a.data) for a in lower(ret, ctx)]
-    return [Alt(Seq(tuple(items)), ret, data)]
+        ctx = replace(ctx, chain=(*ctx.chain, t), chain_states=(*ctx.chain_states, entry))
+        return [Alt(Seq((*items, a.node)), a.result, data or a.data, state_after=a.state_after)
+                for a in lower(ret, ctx)]
+    return [Alt(Seq(tuple(items)), ret, data, state_after=ctx.state_now)]
+
+
+MAX_FOLLOWED_CALLS = 16
+"""Tail calls of one task function, each in another task state, that the lowering follows
+before it lowers the spec without following the state (a counter that never comes back)."""
+
+
+def _same_state(a: tuple[Any] | None, b: tuple[Any] | None) -> bool:
+    """Whether two points of a run have the same task state, as the lowering follows it:
+    both not followed (any value the writers make), or both the same value."""
+    if a is None or b is None:
+        return a is b
+    return task_state.shape(a[0]) == task_state.shape(b[0])
 
 
 def _then(t: Task, ctx: LowerCtx) -> list[Alt]:
@@ -1198,11 +1291,12 @@ def _then(t: Task, ctx: LowerCtx) -> list[Alt]:
         if refusals() != mark:
             raise Unsupported("then()'s function computes with a task result the checker "
                               "does not track", t.loc)
-        after = ctx.within(None).after(min_ticks(a.node))
+        after = replace(ctx.within(None).after(min_ticks(a.node)), state_now=a.state_after)
         if t.args[0].op == "set_state":
             after = replace(after, state_set=True)
         for b in lower(nxt, after):
-            out.append(Alt(Seq((a.node, b.node)), b.result, a.data or b.data))
+            out.append(Alt(Seq((a.node, b.node)), b.result, a.data or b.data,
+                           state_after=b.state_after))
     return out
 
 
@@ -1373,15 +1467,20 @@ def _named(t: Task, ctx: LowerCtx) -> list[Alt]:
     for h in t.args[1:]:
         if h is None:
             continue
-        for a in lower(h, ctx.within(None)):
+        for a in lower(h, replace(ctx.within(None), state_now=None)):  # run at any time
             if isinstance(a.result, Raised):
                 raise Unsupported(f"a handler of {name!r} can raise: not lowered yet", t.loc)
             handlers.append(a.node)
     out = []
-    for a in lower(t.args[0], ctx.within(None)):
+    # addressed by no interrupt, resume or terminate of the run, it runs as its body does
+    # (its handlers never run): the state is followed through it
+    alone = ctx.signalled is not None and name not in ctx.signalled and \
+        name not in ctx.terminable
+    for a in lower(t.args[0], ctx.within(None) if alone else replace(ctx.within(None),
+                                                                       state_now=None)):
         if name not in ctx.terminable:
             out.append(Alt(Named(name, t.loc, a.node, tuple(handlers), None, restart), a.result,
-                           a.data))
+                           a.data, state_after=a.state_after if alone else None))
             continue
         # a terminate of this name may end it first (with no result), or none does (then it
         # ends by itself, or runs for ever)
@@ -1396,7 +1495,7 @@ def _maintain(t: Task, ctx: LowerCtx) -> list[Alt]:
     for a in lower(t.args[1], ctx.within(None)):
         if isinstance(a.result, Raised):
             raise Unsupported("a maintain's restoring task can raise: not lowered yet", t.loc)
-        if _has_messages_or_spawns(a.node):
+        if _has_messages_or_spawns(a.node, ctx):
             # it runs each time the condition fails (soak seed 21662: a restore that spawns
             # s1, run again while s1 still ran): one copy cannot stand for all of them
             raise Unsupported("a maintain's restoring task that sends, receives or spawns: it "
@@ -1469,7 +1568,13 @@ def _get_state(t: Task, ctx: LowerCtx) -> list[Alt]:
     """The task state: None while nothing has written it (the evaluator's start), any value
     once a set_state surely has; otherwise either (one in a parallel branch may come first).
     Code that computes with it as if it were set raises on None, as the run does (soak seed
-    7982: ``max(get_state(), 2)`` PROVEN while every run stops with a TypeError)."""
+    7982: ``max(get_state(), 2)`` PROVEN while every run stops with a TypeError). Where the
+    lowering follows the state (``ctx.state_now``), it is the one value the run has there."""
+    if ctx.state_now is not None:
+        ctx.notes.setdefault("state_followed", set()).add((t.loc.file, t.loc.line))
+        return [Alt(Seq(()), task_state.frozen(ctx.state_now[0], lambda u: untracked(
+            ctx, t.loc, "a part of the task state", u.never_a_task, u.none_free)),
+            state_after=ctx.state_now)]
     if not ctx.state_written:
         return [Alt(Seq(()), None)]
     if ctx.states:  # tracked: any value a set_state may write (checker.task_state)
@@ -1494,10 +1599,25 @@ def _get_state(t: Task, ctx: LowerCtx) -> list[Alt]:
 
 def _set_state(t: Task, ctx: LowerCtx) -> list[Alt]:
     ctx.notes["state_written"] = True  # shared: the passes of _alternatives read it
+    ctx.notes["state_writes"] = _writes(ctx) + 1
     # what it writes is found after the pass (task_state.closure): it may see None when no
     # set_state surely ran before it
     ctx.notes.setdefault("state_writers", []).append((t.data, not ctx.state_set, t.loc))
-    return [Alt(Seq(()), None)]
+    if ctx.state_now is None:
+        return [Alt(Seq(()), None)]
+    # followed: what the function makes of the one value the state has here, each way its
+    # branches on stand-ins in it go
+    try:
+        made = task_state.apply(t.data, ctx.state_now[0], t.loc)
+    except task_state.Untrackable:
+        return [Alt(Seq(()), None)]  # not followed from here on
+    except task_state.WriterFails as e:
+        raise WriterFailsHere(e.message, e.loc, "a run stops with the error there; make the "
+                              "function take every value the state may hold") from e
+    out: dict[Any, Alt] = {}
+    for v in made:
+        out.setdefault(task_state.shape(v), Alt(Seq(()), None, len(made) > 1, state_after=(v,)))
+    return list(out.values())
 
 
 def _command(t: Task, ctx: LowerCtx) -> list[Alt]:
@@ -1542,15 +1662,15 @@ def _forever(t: Task, ctx: LowerCtx) -> list[Alt]:
                        "results): it may never let a tick pass", t.loc,
                        "make every way of the loop wait for something (an event, a timer)")
     if ctx.horizon is None:
-        return _summary(t, body)
+        return _summary(t, body, ctx)
     return _loop(t, ctx, None)
 
 
-def _summary(t: Task, body: list[Alt]) -> list[Alt]:
+def _summary(t: Task, body: list[Alt], ctx: LowerCtx) -> list[Alt]:
     """An unbounded ``forever``: one alternative per way an iteration can go."""
     out = []
     for a in body:
-        if _has_messages_or_spawns(a.node):
+        if _has_messages_or_spawns(a.node, ctx):
             raise Unsupported("forever(...) whose body sends, receives or spawns, with no bound "
                               "on its time: one iteration cannot stand for all of them", t.loc,
                               "bound it with time_limit(...) or a timed till(...)")
@@ -1560,13 +1680,44 @@ def _summary(t: Task, body: list[Alt]) -> list[Alt]:
     return out
 
 
-def _has_messages_or_spawns(n: Any) -> bool:
+def _has_messages_or_spawns(n: Any, ctx: LowerCtx) -> bool:
     """Whether anything inside ``n`` (a named task's body and handlers too: soak seed
     21662's kin, ``forever(named(n, spawn(s1, ...)))``, spawned s1 again while it ran)
-    sends, receives, spawns or terminates: what one copy of a task that runs any number of
-    times cannot stand for."""
-    return any(isinstance(x, (Spawn, Terminate, Scope, Maintain)) or (
-        isinstance(x, (Instant, Phase)) and x.topic is not None) for x in nodes(n))
+    sends on a topic that may be heard, receives, spawns or terminates: what one copy of a
+    task that runs any number of times cannot stand for. A send on a topic no receive or
+    message event of the run listens on (``ctx.heard``) is noted, so the pass that finds a
+    listener after all lowers again (:func:`checker.lowering.alternatives`)."""
+    for x in nodes(n):
+        if isinstance(x, (Spawn, Terminate, Scope, Maintain)):
+            return True
+        if isinstance(x, Phase) and x.topic is not None:
+            return True
+        if isinstance(x, Instant) and x.topic is not None:
+            if ctx.heard is None or x.topic in ctx.heard:
+                return True
+            ctx.notes.setdefault("quiet_topics", set()).add(x.topic)
+    return False
+
+
+def heard_topics(alts: list[Alt]) -> frozenset[str] | None:
+    """The topics some receive or message event in ``alts`` listens on; None when one
+    listens on any topic."""
+    out: set[str] = set()
+    for a in alts:
+        for x in nodes(a.node):
+            if not isinstance(x, Phase):
+                continue
+            topics: list[str | None] = list(x.listens)
+            if x.topic is not None:
+                topics.append(None if x.topic == ANY_TOPIC else x.topic)
+            if x.env is not None and x.env.startswith("message:"):
+                said = x.env[len("message:"):]
+                topics.append(None if said == "None" else said)
+            for tp in topics:
+                if tp is None:
+                    return None
+                out.add(tp)
+    return frozenset(out)
 
 
 def _loop(t: Task, ctx: LowerCtx, n: int | None) -> list[Alt]:

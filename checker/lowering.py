@@ -22,8 +22,15 @@ from typing import Any
 
 from checker import task_state
 from checker.encode import Encoding, encode
-from checker.ir import Alt, Named, Spawn, Terminate, nodes
-from checker.lower import LowerCtx, Unsupported, lower, untracked
+from checker.ir import Alt, Named, Signal, Spawn, Terminate, nodes
+from checker.lower import (
+    LowerCtx,
+    Unsupported,
+    WriterFailsHere,
+    heard_topics,
+    lower,
+    untracked,
+)
 from frob_spec.properties import AtMost, Spec
 from frob_spec.task import Task
 
@@ -117,16 +124,30 @@ def _alternatives(spec: Spec, dt: float, max_paths: int | None = None
     # None once it cannot be tracked: get_state then reads a stand-in for any value
     states: tuple[Any, ...] | None = ()
     growths = 0  # passes the state's values grew in: bounded, then it is not tracked
+    # the topics a receive or message event listens on (None: any may be heard); none until
+    # a pass finds one that a loop's quiet send was taken not to be heard on
+    heard: frozenset[str] | None = frozenset()
+    # the names an interrupt or resume addresses (None until a pass found them): a named
+    # task none addresses is followed as its body (the task state through it, exactly)
+    signalled: frozenset[str] | None = None
+    # whether the state is followed exactly where the run has one thread (LowerCtx.state_now):
+    # until a pass that follows it cannot be lowered (a counter in the state that never
+    # comes back, more ways than allowed); then it is lowered as before
+    follow = True
     while True:
         ctx = LowerCtx(dt, env_never=never, env_bounded=bounded, terminable=terminable,
-                       task_names=names, state_written=written, states=states)
+                       task_names=names, state_written=written, states=states, heard=heard,
+                       # the state followed from the run's start (None there), while it
+                       # is tracked: not once a task changed what it read in place
+                       state_now=(None,) if follow and states is not None else None,
+                       signalled=signalled)
         if max_paths is not None:
             ctx.max_paths = max_paths
         changed = task_state.mutations()
         try:
             alts = lower(top, ctx)
-        except _WriterFails:
-            raise
+        except (_WriterFails, WriterFailsHere):
+            raise  # a set_state's function raises on a value the state holds there
         except Unsupported:
             if states is not None and task_state.mutations() != changed:
                 states = None  # a task changed what it read of the state in place
@@ -137,6 +158,9 @@ def _alternatives(spec: Spec, dt: float, max_paths: int | None = None
                 if grown is not None and grown is not states:
                     written, states = True, grown
                     continue
+            if follow and states is not None:
+                follow = False  # the state followed exactly may keep changing: as before
+                continue
             if states:  # tracking the state costs ways: lower as if it were not tracked
                 states = None
                 continue
@@ -152,8 +176,20 @@ def _alternatives(spec: Spec, dt: float, max_paths: int | None = None
             states = None  # a task changed what it read of the state in place
             continue
         grown = _grown_states(states, ctx)
-        if found <= terminable and tasks <= names and wrote <= written and grown is states:
+        listened = heard_topics(alts)
+        quiet = frozenset(ctx.notes.get("quiet_topics", ()))
+        if quiet and heard is not None and (listened is None or quiet & listened):
+            # a loop sent for ever on a topic that was taken as unheard, and is heard
+            heard = None if listened is None else heard | (quiet & listened)
+            continue
+        sig = frozenset(x.name for a in alts for x in nodes(a.node) if isinstance(x, Signal))
+        # (only a run that writes the state has anything to follow through named tasks)
+        sig_new = wrote and (signalled is None or not sig <= signalled)
+        if found <= terminable and tasks <= names and wrote <= written and grown is states \
+                and not sig_new:
             return alts, ctx
+        if sig_new:
+            signalled = sig | (signalled or frozenset())  # grows: names are finitely many
         terminable |= found
         names |= tasks
         written = written or wrote

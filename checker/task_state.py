@@ -32,8 +32,7 @@ from frob_spec.limits import StageTimeout
 
 __all__ = ["MAX_VALUES", "MAX_DEPTH", "MAX_ROUNDS", "MAX_WAYS", "Untrackable", "WriterBranched",
            "WriterFails", "FrozenDict", "FrozenList", "Writer", "shape", "frozen", "closure",
-           "writer_running",
-           "mutations"]
+           "writer_running", "apply", "mutations"]
 
 MAX_VALUES = 12
 MAX_DEPTH = 8
@@ -311,7 +310,7 @@ def _bound_to(dec: _Forks) -> Callable[[Unknown], Unknown]:
     return lambda u: Unknown(dec, u.never_a_task, u.none_free)
 
 
-def _apply(f: Callable[[Any], Any], s: Any, loc: Any) -> list[Any]:
+def apply(f: Callable[[Any], Any], s: Any, loc: Any) -> list[Any]:
     """What writer ``f`` makes of ``s``, each way its branches on stand-ins in ``s`` go."""
     out: list[Any] = []
     pending: list[list[bool]] = [[]]
@@ -361,7 +360,7 @@ def closure(states: Iterable[Any], writers: Iterable[Writer],
         new: list[Any] = []
         for f, none_in, loc in ws:
             for s in ([None] if none_in else []) + known:
-                for v in _apply(f, s, loc):
+                for v in apply(f, s, loc):
                     if not any(_covers(x, v) for x in known + new):
                         new.append(v)
         if not new:

@@ -150,7 +150,7 @@ EXPECTED = {
     ('patrol2', 'no effector conflict'): 'PROVEN',
     ('patrol2', 'no deadlock'): 'PROVEN',
     ('patrol2', 'no timelock'): 'PROVEN',
-    ('patrol2', 'deadline 35s'): 'UNKNOWN',
+    ('patrol2', 'deadline 35s'): 'PROVEN',
     ('patrol2_supervised', 'no effector conflict'): 'PROVEN',
     ('patrol2_supervised', 'no deadlock'): 'UNKNOWN',
     ('patrol2_supervised', 'no timelock'): 'PROVEN',

@@ -130,9 +130,9 @@ click_beeper = spec(lift_t(click_tones()), name="click_beeper",
 # The verdicts `frob-check check` gives this spec (tests/checker checks them);
 # UNKNOWN says the checker cannot decide yet, with its reason in the report.
 EXPECTED = {
-    ('double_click', 'no effector conflict'): 'UNKNOWN',
-    ('double_click', 'no deadlock'): 'UNKNOWN',
-    ('double_click', 'no timelock'): 'UNKNOWN',
+    ('double_click', 'no effector conflict'): 'PROVEN',
+    ('double_click', 'no deadlock'): 'PROVEN',
+    ('double_click', 'no timelock'): 'PROVEN',
     ('click_beeper', 'no effector conflict'): 'PROVEN',
     ('click_beeper', 'no deadlock'): 'PROVEN',
     ('click_beeper', 'no timelock'): 'PROVEN',

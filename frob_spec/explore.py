@@ -170,7 +170,7 @@ class Unknown(Untracked):
 
     def __hash__(self) -> int:
         # as a dict key or in a set it would be found by identity: a silent "not there"
-        raise _Abandon
+        raise _Abandon("uses it as a dict key or a set member")
 
     def __bool__(self) -> bool:
         return self._oracle.decide()
@@ -178,18 +178,18 @@ class Unknown(Untracked):
     # a stand-in never picks a value: int(), float(), range() and indexing by it refuse
     # (the lowering then reports the line as one it cannot replay)
     def __float__(self) -> float:
-        raise _Abandon
+        raise _Abandon("reads it as one number (float())")
 
     def __int__(self) -> int:
-        raise _Abandon
+        raise _Abandon("reads it as one whole number (int(), range(), an index)")
 
     __index__ = __int__
 
     def __iter__(self) -> Any:
-        raise _Abandon
+        raise _Abandon("unpacks or iterates it, and how many items it has is not known")
 
     def __len__(self) -> int:
-        raise _Abandon
+        raise _Abandon("asks its length, which is not known")
 
     # what the user's code would read off a stand-in as if it were the value — its class
     # (isinstance, match), its text (str, repr, an f-string) — refuses; the tool's own code
@@ -197,12 +197,12 @@ class Unknown(Untracked):
     @property  # type: ignore[misc]
     def __class__(self) -> type:
         if _asked_by_user(sys._getframe(1)):
-            raise _Abandon
+            raise _Abandon("asks its class (isinstance, type(), match)")
         return Unknown
 
     def __repr__(self) -> str:
         if _asked_by_user(sys._getframe(1)):
-            raise _Abandon
+            raise _Abandon("reads it as text (str(), repr())")
         if self.bounds is None:
             return "<result>"
         return f"<result in [{self.bounds.lo:g}, {self.bounds.hi:g}]>"
@@ -211,7 +211,7 @@ class Unknown(Untracked):
 
     def __format__(self, spec: str) -> str:
         if _asked_by_user(sys._getframe(1)):
-            raise _Abandon
+            raise _Abandon("formats it as text (an f-string, format())")
         return "?"
 
     def __round__(self, ndigits: int | None = None) -> Unknown:
@@ -221,7 +221,7 @@ class Unknown(Untracked):
         # data read from the environment never is; any value may be, which the user's code
         # may not be told (the tool's own code sees no task, as it sees the class Unknown)
         if not self.never_a_task and _asked_by_user(asker):
-            raise _Abandon
+            raise _Abandon("asks whether it is a task")
         return False
 
 

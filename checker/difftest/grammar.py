@@ -582,7 +582,7 @@ class _Draw:
         task, terminate a spawned one, send what the other receives), in either order."""
         ch = self.ch
         sub = lambda: self.task(depth + 1)
-        what = _pick(ch, ("named", "spawn", "message"))
+        what = _pick(ch, ("named", "spawn", "message", "state"))
         steps: list[Term] = []
         signals: list[Term]
         if what == "named":
@@ -605,6 +605,23 @@ class _Draw:
             body, _ = sub()
             target = ("gen_seq", (("spawn", name, body), sub()[0]))
             signals = [(_pick(ch, ("signal", "signal_db")), "terminate", name)]
+        elif what == "state":
+            # a write of the task state beside a read that branches on it: which way the
+            # read goes shows whether the write came first
+            # (most often the write comes first, and the way it sends the read drives)
+            put, get = self._state_kind("setstate"), self._state_kind("getstate")
+            k = ch.int(0, 3)
+            name = f"g{len(self.defs)}"
+            write_at = self.ticks(1, 10)
+            read_at = write_at + self.ticks(1, 10) if _flag(ch, 70) else self.ticks()
+            shows = (("yield", ("drive", self._arbitrable(), self.ticks(), "lift_t")),)
+            other = (("yield", self._observable(depth)),) if _flag(ch, 50) else ()
+            self.defs.append(("def", name, (
+                ("yield", ("drive", ("none",), read_at, "lift_t")),
+                ("bind", "v0", (get,)),
+                ("if", "v0 is not None", (("if", f"v0 == {k}", shows, other),), other))))
+            target = ("call", name, 0)
+            signals = [("drive", ("none",), write_at, "lift_t"), (put, "put", k)]
         else:
             topic = _pick(ch, TOPICS)
             waiter = _pick(ch, (("recv", topic), ("wait", ("msg", topic))))
@@ -615,6 +632,14 @@ class _Draw:
             signals = [("send", topic, ch.int(0, 3))]
             if _flag(ch, 30):
                 signals.append(("send", topic, ch.int(0, 3)))
+            if _flag(ch, 25):
+                # a sender that loops for ever, on the waiter's topic or one nobody hears
+                # (then one round stands for all); a second take shows each send counts
+                on = topic if _flag(ch, 60) else _pick(ch, [x for x in TOPICS if x != topic])
+                signals = [("forever", ("gen_seq", (("drive", ("none",), self.ticks(), "lift_t"),
+                                                    ("send", on, ch.int(0, 3)))))]
+                if _flag(ch, 50):
+                    target = ("gen_seq", (waiter, waiter, self._observable(depth)))
         # the target may start late, so the other side's signal or message can come first
         # (a terminate before the spawn, a message already waiting for the receive)
         # often the first signal or message surely comes first: the target starts late and

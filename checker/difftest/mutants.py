@@ -5,10 +5,11 @@ checker does not (a wrong verdict, or a run that is not in the automaton).
 
 Three mutants are the textbook slips (a window off by one tick, a race's cut dropped, a
 receive decoupled from its send); the numbered ones put back the classes of wrong PROVEN
-this harness was built against (the five of its issue, and five found since), so that it
-must find each again without being pointed at it. ``tests/checker/test_harness_mutants.py``
-holds the ones killed within a test's budget; ``bench/bench_mutants.py`` gives every one a
-larger budget and reports the seed that kills it.
+this harness was built against (the five of its issue, five found since, and one added with
+the code it guards), so that it must find each again without being pointed at it.
+``tests/checker/test_harness_mutants.py`` holds the ones killed within a test's budget;
+``bench/bench_mutants.py`` gives every one a larger budget and reports the seed that kills
+it.
 """
 
 from __future__ import annotations
@@ -108,7 +109,7 @@ def _forever_all_ways() -> Iterator[None]:
                for a in body):
             raise lowering.Timelock("forever(...) of a task that takes no time", t.loc, "")
         if ctx.horizon is None:
-            return lowering._summary(t, body)
+            return lowering._summary(t, body, ctx)
         return lowering._loop(t, ctx, None)
 
     with mock.patch.dict(lowering._OPS, {"forever": forever}):
@@ -163,6 +164,15 @@ def _state_without_the_yield() -> Iterator[None]:
         yield
 
 
+@contextmanager
+def _state_followed_into_branches() -> Iterator[None]:
+    """(11) The task state is followed exactly into parallel branches and cut-off tasks, as
+    if each ran alone: a read in one branch takes the value the state had when the branches
+    began, and misses what the other branch wrote meanwhile."""
+    with mock.patch.object(lowering, "_state_inside", lambda op, now: now):
+        yield
+
+
 MUTANTS: dict[str, Callable[[], AbstractContextManager[None]]] = {
     "a phase window off by one tick": _off_by_one,
     "a race's cut dropped": _no_race_cut,
@@ -190,6 +200,7 @@ MUTANTS: dict[str, Callable[[], AbstractContextManager[None]]] = {
     "(8) a stand-in's class or text read as a value": _stand_in_read_as_value,
     "(9) two tasks of one name at once not stated": _names_unchecked,
     "(10) a loop's state without the task it yields": _state_without_the_yield,
+    "(11) the task state followed into parallel branches": _state_followed_into_branches,
 }
 
 

@@ -666,4 +666,12 @@ FROZEN: dict[int, SpecTerm] = {
                      (('assign', 'xs0', '[n, 3]'), ('yield', ('signal', 'interrupt', 'n1')))),)),),
          'properties': (('deadline', 11),),
          'task': ('call', 'g0', 0)}),
+    390: SpecTerm(**
+        {'properties': (('deadline', 137), ('always', ('true',), 'p0')),
+         'robot': True,
+         'task': ('both',
+                  'both',
+                  ('gen_seq',
+                   (('send', 't1', 2), ('drive', ('none',), 10, 'lift_t'), ('send', 't1', 2))),
+                  ('gen_seq', (('drive', ('none',), 23, 'lift_t'), ('recv', 't1'))))}),
 }

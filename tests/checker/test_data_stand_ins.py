@@ -8,6 +8,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+import pytest
+
 from checker.check import CheckOptions, check_spec
 from frob_spec import (
     Evaluator,
@@ -125,3 +127,28 @@ def test_a_refusal_the_users_code_catches_still_refuses(tmp_path: Path) -> None:
 
     t = made().then(lambda v: CLASH if v == 1 else lift_t(S).till(after(0.2)))
     assert conflict(t, tmp_path / "b").verdict != "PROVEN"
+
+
+def _reads(how: Any) -> Any:
+    @task
+    def reader() -> Any:
+        v = yield wait(sensor_event("seen"))
+        how(v)
+        yield wait(after(0.1))
+
+    return reader()
+
+
+@pytest.mark.parametrize(("how", "said"), [
+    (lambda v: tuple(v), "unpacks or iterates it, and how many items it has is not known"),
+    (lambda v: f"{v}", "formats it as text"),
+    (lambda v: len(v), "asks its length"),
+    (lambda v: {v}, "as a dict key or a set member"),
+    (lambda v: int(v), "reads it as one whole number"),
+    (lambda v: str(v), "reads it as text"),
+], ids=["unpack", "f-string", "len", "set", "int", "str"])
+def test_a_refusal_says_what_the_code_did_with_the_stand_in(how: Any, said: str,
+                                                              tmp_path: Path) -> None:
+    r = conflict(_reads(how), tmp_path)
+    assert r.verdict == "UNKNOWN" and "does not track: line" in r.reason, r.reason
+    assert said in r.reason, r.reason

@@ -21,8 +21,9 @@ BUDGET = range(300)  # soak seeds tried, in order, until the mutant is killed
 # run the evaluator does not take; (1) and (5) died within the budget until the grammar drew
 # parallel and periodic too, and now die on seeds 743 and 504; (6) on seed 437 since the
 # grammar draws declared contracts and counting loops; (9) died on seed 42 until the grammar
-# drew guarded snapshots
+# drew guarded snapshots; (2) on seed 390 since it draws state writes beside reads
 FAR = {"(9) two tasks of one name at once not stated": 42,
+       "(2) a waiting message taken a tick late": 390,
        "(8) a stand-in's class or text read as a value": 3808,
        "(6) a name or topic read from data taken as its text": 437,
        "(1) a terminate does not end a named task": 743,

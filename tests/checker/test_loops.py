@@ -20,9 +20,12 @@ from frob_spec import (
     fail,
     forever,
     lift_t,
+    message,
     receive,
+    send,
     sensor_event,
     spec,
+    task,
     wait,
 )
 
@@ -73,6 +76,55 @@ def test_a_loop_never_ends_unless_it_raises(tmp_path: Path) -> None:
 def test_loops_over_messages_are_refused(tmp_path: Path) -> None:
     r = results(forever(receive("tick")), tmp_path)["no deadlock"]
     assert r.verdict == "UNKNOWN" and "one iteration cannot stand for all" in r.reason
+
+
+def _sender(topic: str) -> Any:
+    """A loop that sends on ``topic`` for ever, each round after a press of ``go``."""
+    return forever(wait(sensor_event("go")).then(lambda _: send(topic, 1)))
+
+
+@task
+def _sending_generator(topic: str) -> Any:
+    while True:
+        yield wait(sensor_event("go"))
+        yield send(topic, 1)
+
+
+@task
+def _sending_recursion(topic: str) -> Any:
+    yield wait(sensor_event("go"))
+    yield send(topic, 1)
+    return _sending_recursion(topic)
+
+
+LOOPS = [_sender, _sending_generator, _sending_recursion]
+
+
+@pytest.mark.parametrize("loop", LOOPS, ids=["forever", "while", "recursion"])
+def test_a_loop_that_sends_where_nothing_listens_is_checked(loop: Any, tmp_path: Path) -> None:
+    # its sends change nothing a run can observe: one round stands for all
+    r = results(loop("log"), tmp_path)
+    assert r["no deadlock"].verdict == "PROVEN"
+    assert r["no timelock"].verdict == "PROVEN"
+    # a receive on another topic does not hear it; the receive's wait for ever is found
+    r = results(both(loop("log"), receive("cmd")), tmp_path)
+    assert r["no deadlock"].verdict == "VIOLATED"
+    # a clash beside it is still found
+    clash = both(loop("log"), both(lift_t(S).till(after(1)), lift_t(W).till(after(1))))
+    assert results(clash, tmp_path)["no effector conflict"].verdict == "VIOLATED"
+
+
+@pytest.mark.parametrize("listener", [
+    lambda: receive("log"), lambda: receive(), lambda: wait(message("log")),
+    lambda: wait(message()), lambda: forever(wait(after(1))).till(message("log"))],
+    ids=["receive", "receive any", "message event", "any message event", "till a message"])
+@pytest.mark.parametrize("loop", LOOPS, ids=["forever", "while", "recursion"])
+def test_a_loop_that_sends_where_something_listens_stays_refused(
+        loop: Any, listener: Any, tmp_path: Path) -> None:
+    # the listener may be found only after the loop was lowered: the lowering goes again
+    for t in (both(loop("log"), listener()), both(listener(), loop("log"))):
+        r = results(t, tmp_path)["no deadlock"]
+        assert r.verdict == "UNKNOWN" and "cannot stand for all" in r.reason, r.reason
 
 
 # -- a task that calls itself again: ``return t()`` ---------------------------------------------

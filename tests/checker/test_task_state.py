@@ -38,9 +38,15 @@ from frob_spec import (
     both,
     deadline,
     get_state,
+    interrupt,
     lift_t,
+    named,
+    race,
+    resume,
+    scope,
     set_state,
     snapshot_now,
+    spawn,
     spec,
     task,
     wait,
@@ -251,6 +257,126 @@ def test_a_counter_in_the_state_lowers_as_a_cycle(tmp_path: Path) -> None:
     assert got["no timelock"].verdict == "PROVEN"
 
 
+# -- followed along the run's one thread ----------------------------------------------------------
+
+@task
+def _laps(n: int) -> Any:
+    """Colbert's counter in the state: ``n`` laps of 1 s, counted down through the state."""
+    yield set_state(lambda _: {"n": n})
+    while (yield get_state())["n"] != 0:
+        yield set_state(lambda s: {**s, "n": s["n"] - 1})
+        yield lift_t(S).till(after(1))
+
+
+@pytest.mark.parametrize(("seconds", "verdict"), [(3.5, "PROVEN"), (2.5, "VIOLATED")])
+def test_a_counter_in_the_state_bounds_the_loop_where_one_thread_runs(
+        seconds: float, verdict: str, tmp_path: Path) -> None:
+    # three laps of 1 s: read along the run's one thread, the counter is each lap's value
+    r = verdicts(_laps(3), tmp_path, properties=[deadline(seconds)])
+    assert r[f"deadline {seconds:g}s"].verdict == verdict
+
+
+@task
+def _counting_down() -> Any:
+    yield set_state(lambda _: 3)
+    yield _step_down()
+
+
+@task
+def _step_down() -> Any:
+    # a tail call of itself in another state is no loop back to where it began
+    if (yield get_state()) > 0:
+        yield set_state(lambda n: n - 1)
+        yield lift_t(S).till(after(1))
+        return _step_down()
+    return "done"
+
+
+def test_a_tail_call_in_another_state_is_followed_call_by_call(tmp_path: Path) -> None:
+    r = verdicts(_counting_down(), tmp_path, properties=[deadline(3.5), deadline(2.5, "short")])
+    assert r["deadline 3.5s"].verdict == "PROVEN"
+    assert r["short"].verdict == "VIOLATED"
+
+
+@task
+def _reads_five() -> Any:
+    yield set_state(lambda _: 0)
+    yield wait(after(0.3))
+    if (yield get_state()) == 5:
+        yield CLASH
+
+
+@task
+def _writes_five() -> Any:
+    yield wait(after(0.1))
+    yield set_state(lambda _: 5)
+
+
+@pytest.mark.parametrize("beside", [
+    lambda r: both(r, _writes_five()),
+    lambda r: both(_writes_five(), r),
+    lambda r: race(r, _writes_five().then(lambda _: wait(after(5)))),
+    lambda r: spawn("w", _writes_five()).then(lambda _: r),
+], ids=["both", "both, left", "race", "spawn"])
+def test_a_write_beside_the_thread_is_one_the_read_may_see(beside: Any, tmp_path: Path) -> None:
+    t = scope(beside(_reads_five()))
+    assert conflicts_in_run(t)
+    assert verdicts(t, tmp_path)["no effector conflict"].verdict != "PROVEN"
+
+
+@task
+def _reads_five_later() -> Any:
+    yield wait(after(0.3))
+    if (yield get_state()) == 5:
+        yield CLASH
+
+
+def test_a_named_task_an_interrupt_addresses_is_not_followed(tmp_path: Path) -> None:
+    # the handler writes while the body is suspended; resumed, the body reads what it wrote
+    body = named("n", _reads_five_later(), on_interrupt=set_state(lambda _: 5))
+    supervisor = wait(after(0.1)).then(lambda _: interrupt("n")).then(
+        lambda _: wait(after(0.05))).then(lambda _: resume("n")).then(lambda _: wait(after(5)))
+    t = set_state(lambda _: 0).then(lambda _: race(body, supervisor))
+    assert conflicts_in_run(t)
+    assert verdicts(t, tmp_path)["no effector conflict"].verdict != "PROVEN"
+    # nothing addresses it: followed through, the read is the 0 written before
+    quiet = set_state(lambda _: 0).then(lambda _: body)
+    assert not conflicts_in_run(quiet)
+    assert verdicts(quiet, tmp_path / "q")["no effector conflict"].verdict == "PROVEN"
+
+
+def test_a_write_cut_off_by_a_till_leaves_the_state_not_known(tmp_path: Path) -> None:
+    @task
+    def writes_late() -> Any:
+        yield wait(after(0.5))
+        yield set_state(lambda _: 5)
+        yield wait(after(5))
+
+    @task
+    def body() -> Any:
+        yield set_state(lambda _: 0)
+        yield writes_late().till(after(1))  # cut after the write
+        if (yield get_state()) == 5:
+            yield CLASH
+
+    assert conflicts_in_run(body())
+    assert verdicts(body(), tmp_path)["no effector conflict"].verdict == "VIOLATED"
+
+
+def test_a_counter_that_never_comes_back_is_read_as_any_value(tmp_path: Path) -> None:
+    # followed exactly it never repeats: lowered as before, the loop is a cycle
+    @task
+    def body() -> Any:
+        yield set_state(lambda _: 0)
+        while True:
+            yield set_state(lambda n: n + 1)
+            yield lift_t(S).till(after(0.1))
+
+    got = verdicts(body(), tmp_path)
+    assert got["no effector conflict"].verdict == "PROVEN"
+    assert got["no timelock"].verdict == "PROVEN"
+
+
 # -- stand-ins in containers --------------------------------------------------------------------
 
 def test_a_reading_that_may_be_none_forks_inside_a_snapshot_pair(tmp_path: Path) -> None:
@@ -330,3 +456,18 @@ def test_a_stand_in_in_an_object_is_refused_where_it_is_branched_on(tmp_path: Pa
 
     r = verdicts(outer(), tmp_path, properties=[deadline(5)])["deadline 5s"]
     assert r.verdict == "UNKNOWN" and "does not track" in r.reason
+
+
+def test_a_writer_that_fails_on_the_value_the_state_has_there_is_reported(
+        tmp_path: Path) -> None:
+    # followed exactly, the write divides by the 0 the state holds: a run stops there
+    @task
+    def body() -> Any:
+        yield set_state(lambda _: 0)
+        yield lift_t(S).till(after(0.1))
+        yield set_state(lambda n: 10 // n)
+
+    with pytest.raises(FrobError):
+        run(body(), ticks=50)
+    r = verdicts(body(), tmp_path)["no effector conflict"]
+    assert r.verdict == "UNKNOWN" and "raises ZeroDivisionError" in r.reason, r.reason
