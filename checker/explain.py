@@ -190,11 +190,11 @@ def explain_data(spec: Spec, dt: float) -> dict[str, Any]:
         # spec's code branches on one, and refuses to read one as a single value)
         "untracked": [{"file": shown_file(f), "line": line, "what": what, "reading": reading}
                       for (f, line, what), reading in sorted(seen.items())],
-        # the values a get_state may read (checker.task_state), where the spec writes the
-        # state: None when nothing writes it
         # topics a loop sends on for ever that no receive or message event of the run
         # listens on: those sends change nothing a run can observe (checker.lowering)
         "unheard_topics": sorted(low.ctx.notes.get("quiet_topics", ())),
+        # the values a get_state may read (checker.task_state), where the spec writes the
+        # state: None when nothing writes it
         "task_state": None if not low.ctx.state_written else {
             "tracked": bool(low.ctx.states),
             "values": [result_text(v, 120) for v in low.ctx.states or ()],

@@ -233,6 +233,10 @@ class _Forks:
     """The decider of the stand-ins a writer is given: each way its branches on them can go
     is one application (a prefix of decisions to follow, then False)."""
 
+    # a division by a stand-in that may be 0 is one way the writer goes, raising (a counter
+    # widened to any number may be 0 in the run: frob_spec.explore._divisor)
+    forks_on_zero = True
+
     def __init__(self, prefix: list[bool]) -> None:
         self.prefix, self.taken = prefix, []  # type: list[bool], list[bool]
 
@@ -335,11 +339,14 @@ def _apply_once(f: Callable[[Any], Any], given: Any, loc: Any) -> Any:
     except StageTimeout:
         raise
     except Exception as e:
-        # of a stand-in, the error may be the stand-in's (no ``<<`` on it); of plain values,
-        # the run computes the same and stops there with the error
+        # of plain values, the run computes the same and stops there with the error; of a
+        # stand-in, the error may be the stand-in's (no ``<<`` on it) or the run's (a
+        # division by a counter that reaches 0): a run may stop there all the same, which no
+        # proof may leave out (left untracked, the writer would never be applied again)
         if _holds_stand_in(given) or _closes_over_stand_in(f):
-            raise Untrackable(f"a writer of the state raised {type(e).__name__} on a value "
-                              "the checker does not track") from e
+            raise WriterFails(f"the function given to set_state raises {type(e).__name__} "
+                              f"({e}) on a value the checker does not track, which the state "
+                              f"may hold when it runs: {_shown(given)}", loc) from e
         raise WriterFails(f"the function given to set_state raises {type(e).__name__} ({e}) "
                           f"on a value the state may hold when it runs: {_shown(given)}",
                           loc) from e

@@ -114,10 +114,22 @@ class Unknown(Untracked):
         return self._arith(o, Interval.__mul__, False)
 
     def __truediv__(self, o: Any) -> Unknown:
+        _divisor(o)
         return self._arith(o, Interval.__truediv__, True)
 
     def __rtruediv__(self, o: Any) -> Unknown:
+        _divisor(self)
         return self._arith(o, Interval.__truediv__, False)
+
+    def __floordiv__(self, o: Any) -> Unknown:
+        _divisor(o)
+        return self._same(o)
+
+    def __rfloordiv__(self, o: Any) -> Unknown:
+        _divisor(self)
+        return self._same(o)
+
+    __mod__, __rmod__ = __floordiv__, __rfloordiv__
 
     def _unary(self, op: Callable[[Interval], Interval]) -> Unknown:
         out = self._same()
@@ -160,7 +172,7 @@ class Unknown(Untracked):
     def __ne__(self, o: object) -> Unknown | bool:  # type: ignore[override]
         return self._compare(o, lambda a, b: None if (d := a.eq(b)) is None else not d)
 
-    __floordiv__ = __mod__ = __pow__ = _same
+    __pow__ = _same
     __getitem__ = __call__ = _part
 
     def __getattr__(self, name: str) -> Any:
@@ -250,6 +262,20 @@ def _comparable(v: Any, depth: int = 0) -> Any:
     if isinstance(v, (tuple, list)):
         return (type(v).__name__, tuple(_comparable(x, depth + 1) for x in v))
     raise NotComparable
+
+
+def _divisor(d: Any) -> None:
+    """Division by ``d``: by a number that is 0 it raises, as it does in the run. By a
+    stand-in that may be 0 (its interval, if any, holds 0) whose decider asks for it
+    (``forks_on_zero``: the checker's application of a set_state's function), it forks,
+    and the way where it is 0 raises too (a run with that value stops there)."""
+    if isinstance(d, Unknown):
+        if getattr(d._oracle, "forks_on_zero", False) and \
+                (d.bounds is None or d.bounds.contains(0.0)) and d._oracle.decide():
+            raise ZeroDivisionError("division by a value the checker does not track, which "
+                                    "may be 0")
+    elif (isinstance(d, (int, float)) and not isinstance(d, bool) and d == 0) or d is False:
+        raise ZeroDivisionError("division by zero")
 
 
 def _bounds(x: Any) -> Interval | None:

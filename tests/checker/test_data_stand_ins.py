@@ -152,3 +152,31 @@ def test_a_refusal_says_what_the_code_did_with_the_stand_in(how: Any, said: str,
     r = conflict(_reads(how), tmp_path)
     assert r.verdict == "UNKNOWN" and "does not track: line" in r.reason, r.reason
     assert said in r.reason, r.reason
+
+
+def test_a_stand_in_divides_as_a_number_would() -> None:
+    from frob_spec.explore import Unknown
+    from frob_spec.interval import Interval
+
+    class Never:
+        def decide(self) -> bool:
+            raise AssertionError("forked")
+
+    class Zero:  # a decider that asks for the fork (as a set_state's application does)
+        forks_on_zero = True
+
+        def decide(self) -> bool:
+            return True
+
+    with pytest.raises(ZeroDivisionError):
+        _ = Unknown(Never()) / 0
+    with pytest.raises(ZeroDivisionError):
+        _ = Unknown(Never()) % 0
+    with pytest.raises(ZeroDivisionError):  # the way where the divisor is 0
+        _ = 1.0 / Unknown(Zero())
+    with pytest.raises(ZeroDivisionError):
+        _ = 7 // Unknown(Zero(), bounds=Interval(-1.0, 1.0))
+    # an interval without 0 decides it: no fork; nor where the decider does not ask
+    assert isinstance(1.0 / Unknown(Zero(), bounds=Interval(0.5, 2.0)), Unknown)
+    assert isinstance(Unknown(Never()) / 2, Unknown)
+    assert isinstance(1.0 / Unknown(Never()), Unknown)

@@ -422,17 +422,37 @@ def test_a_capability_reading_is_never_none(tmp_path: Path) -> None:
             run(body(), ticks=3, position=bad, heading=0.0)
 
 
-def test_an_error_on_a_stand_in_is_no_error_of_the_run() -> None:
-    # ``<<`` has no answer of a stand-in, while the number it stands for shifts: no value
-    # may be dropped for it
-    with pytest.raises(Untrackable):
+def test_an_error_on_a_stand_in_may_be_an_error_of_the_run() -> None:
+    # ``<<`` has no answer of a stand-in, while the number it stands for may shift or not:
+    # whether the run stops there is not known, so no proof may leave it out
+    with pytest.raises(WriterFails, match="does not track"):
         closure([number()], [(lambda s: s << 1, False, None)], number)
     theirs = number()
-    with pytest.raises(Untrackable):
+    with pytest.raises(WriterFails, match="does not track"):
         closure([None], [(lambda s: theirs << 1, True, None)], number)
     # of plain values the run raises the same, and stops there
     with pytest.raises(WriterFails):
         closure([None], [(lambda s: s << 1, True, None)], number)
+
+
+def test_a_division_by_a_widened_counter_may_stop_the_run(tmp_path: Path) -> None:
+    # review of this change: the counter is widened to any number after 12 values, and the
+    # division by it went through as a stand-in's: PROVEN while every run stops at n = 14
+    # with a ZeroDivisionError. Beside a parallel branch (the state not followed) too.
+    @task
+    def body() -> Any:
+        yield set_state(lambda _: 0)
+        for _ in range(14):
+            yield set_state(lambda n: n + 1)
+            yield lift_t(S).till(after(0.01))
+        yield set_state(lambda n: 10 // (n - 14))
+        yield lift_t(S).till(after(0.1))
+
+    for t in (body(), both(body(), wait(after(1)))):
+        with pytest.raises(FrobError, match="ZeroDivisionError"):
+            run(t, ticks=100)
+        r = verdicts(t, tmp_path)["no effector conflict"]
+        assert r.verdict == "UNKNOWN" and "ZeroDivisionError" in r.reason, r.reason
 
 
 def test_a_stand_in_in_an_object_is_refused_where_it_is_branched_on(tmp_path: Path) -> None:
